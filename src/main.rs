@@ -1,0 +1,90 @@
+//! The `tuckplot` command line: parse arguments, call the library, map errors to exit codes
+//! (0 success, 2 a mistake in the input, 1 anything else).
+
+use anyhow::Context;
+use clap::{Parser, Subcommand};
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use tuckplot::{ModelOptions, Report, Tolerances};
+
+/// Fabrication pipeline for tucked axisymmetric origami on cutting plotters.
+#[derive(Parser)]
+#[command(name = "tuckplot", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Build a design and print its vertices, regions, creases and sizes.
+    Inspect {
+        /// The design file (TOML, format = 1).
+        design: PathBuf,
+        /// Print the JSON report instead of the table.
+        #[arg(long)]
+        json: bool,
+        /// Creases with |fold angle| below this many degrees count as almost flat (F).
+        #[arg(long, default_value_t = 1.0, value_name = "DEG")]
+        flat_deg: f64,
+    },
+}
+
+/// A mistake in the user's input: exit code 2.
+#[derive(Debug)]
+struct UserError(String);
+
+impl std::fmt::Display for UserError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for UserError {}
+
+fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Inspect { design, json, flat_deg } => {
+            if !(flat_deg.is_finite() && flat_deg >= 0.0 && flat_deg < 180.0) {
+                return Err(UserError(format!("--flat-deg {flat_deg}: must be in [0, 180)")).into());
+            }
+            let design = tuckplot::design::load(&design).map_err(|e| UserError(e.to_string()))?;
+            let options = ModelOptions { tol: Tolerances { flat_deg, ..Tolerances::default() } };
+            let model = tuckplot::build(&design, &options).map_err(|e| UserError(e.to_string()))?;
+            let report = Report::new(&design, &model);
+            let text = if json {
+                let mut s = serde_json::to_string_pretty(&report).context("serialising the report")?;
+                s.push('\n');
+                s
+            } else {
+                report.to_table(&model)
+            };
+            write_stdout(&text)?;
+            for w in &report.warnings {
+                eprintln!("warning: {}", w.message);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Write to standard output; a closed pipe (`| head`) is not an error.
+fn write_stdout(text: &str) -> anyhow::Result<()> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        other => other.context("writing to standard output"),
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            if e.downcast_ref::<UserError>().is_some() { ExitCode::from(2) } else { ExitCode::from(1) }
+        }
+    }
+}
