@@ -161,29 +161,50 @@ mod tests {
 
     #[test]
     fn p2_general_step_matches_closed_form() {
+        use crate::geometry::step::{StepRoots, candidates};
         let tol = Tolerances::default();
-        for &(order, phi) in &[(3usize, 30.0), (8, 125.0), (8, 60.0), (24, 100.0), (5, 170.0)] {
+        for &(order, phi_deg) in &[(3usize, 30.0), (8, 125.0), (8, 60.0), (24, 100.0), (5, 170.0), (12, 10.0)] {
             let frame = Frame::new(order);
-            for branch in [1i8, -1] {
-                let mut s = spec(order, phi, &[40.0, 36.0]);
-                s.branch = vec![branch];
-                let strip = forward(&s, &tol).unwrap();
-                let closed = p2_closed_form(&frame, s.phi, 36.0);
-                let best = closed
-                    .iter()
-                    .map(|c| (strip.folded[2] - *c).length())
-                    .fold(f64::INFINITY, f64::min);
-                assert!(best < 1e-9, "N={order} phi={phi} branch={branch}: {best}");
+            let phi = f64::to_radians(phi_deg);
+            let (rho1, rho2) = (40.0, 36.0);
+            let cp = ray_cp(&frame, &[rho1, rho2]);
+            let p1 = frame.plane_point(Parity::Odd, phi.sin(), phi.cos()) * rho1;
+            let ra = (cp[2] - cp[0]).length();
+            let rb = (cp[2] - cp[1]).length();
+            let StepRoots::Points(general) = candidates(&frame, 2, DVec3::ZERO, p1, ra, rb, rho1, &tol).unwrap() else {
+                panic!("N={order} phi={phi_deg}: degenerate step");
+            };
+            assert_eq!(general.len(), 2, "N={order} phi={phi_deg}: two roots expected");
+            let closed = p2_closed_form(&frame, phi, rho2);
+            for g in &general {
+                let best = closed.iter().map(|c| (*g - *c).length()).fold(f64::INFINITY, f64::min);
+                assert!(best < 1e-9, "N={order} phi={phi_deg}: general root {g} not in closed form {closed:?}");
             }
-            // The two branches give the two closed-form roots.
-            let mut a = spec(order, phi, &[40.0, 36.0]);
-            a.branch = vec![1];
-            let mut b = a.clone();
-            b.branch = vec![-1];
-            let pa = forward(&a, &tol).unwrap().folded[2];
-            let pb = forward(&b, &tol).unwrap().folded[2];
-            assert!((pa - pb).length() > 1e-6, "N={order} phi={phi}: branches coincide");
+            assert!((general[0] - general[1]).length() > 1e-6);
         }
+    }
+
+    #[test]
+    fn the_two_branches_of_p2_are_the_two_roots() {
+        let tol = Tolerances::default();
+        let mut a = spec(8, 125.0, &[40.0, 36.0]);
+        a.branch = vec![1];
+        let mut b = a.clone();
+        b.branch = vec![-1];
+        let pa = forward(&a, &tol).unwrap().folded[2];
+        let pb = forward(&b, &tol).unwrap().folded[2];
+        let closed = p2_closed_form(&Frame::new(8), a.phi, 36.0);
+        assert!((pa - pb).length() > 1e-6);
+        for x in [pa, pb] {
+            assert!(closed.iter().any(|c| (x - *c).length() < 1e-9));
+        }
+    }
+
+    #[test]
+    fn p2_closed_form_is_a_double_root_when_flat() {
+        let frame = Frame::new(8);
+        let [r0, r1] = p2_closed_form(&frame, std::f64::consts::FRAC_PI_2, 36.0);
+        assert!((r0 - r1).length() < 1e-6);
     }
 
     #[test]

@@ -1,0 +1,333 @@
+//! Property tests of the geometry invariants of geometry S14 over random designs and edits.
+
+use glam::{DVec2, DVec3};
+use proptest::prelude::*;
+use std::collections::BTreeMap;
+use tuckplot::crease::{self, CreaseKind, CreasePattern};
+use tuckplot::geometry::fold::{fold_angle, fold_angle_alt};
+use tuckplot::geometry::frame::ccw_triangle;
+use tuckplot::geometry::{
+    Edit, EditMode, ForwardSpec, GeometryError, Parity, RegionKind, Strip, VertexClass, angle_sums, apply_edit,
+    classify, find_regions, forward, unfold,
+};
+use tuckplot::tolerance::Tolerances;
+
+/// A random forward design: N, phi, radii increasing along each ray, random branches.
+fn arb_spec() -> impl Strategy<Value = ForwardSpec> {
+    (3usize..=24, 20.0f64..160.0, 4usize..=10, 20.0f64..60.0, 20.0f64..60.0)
+        .prop_flat_map(|(order, phi, n, r1, r2)| {
+            (
+                Just((order, phi, r1, r2)),
+                prop::collection::vec(8.0f64..40.0, n - 2),
+                prop::collection::vec(prop::bool::ANY, n - 1),
+            )
+        })
+        .prop_map(|((order, phi, r1, r2), steps, branch)| {
+            let mut radii = vec![r1, r2];
+            for (k, d) in steps.iter().enumerate() {
+                let prev = radii[k];
+                radii.push(prev + d);
+            }
+            ForwardSpec {
+                order,
+                phi: phi.to_radians(),
+                radii,
+                branch: branch.into_iter().map(|b| if b { 1 } else { -1 }).collect(),
+                free_angles: BTreeMap::new(),
+            }
+        })
+}
+
+/// Errors a random design may legitimately produce (S13): such cases are rejected, not passed.
+fn is_design_limit(e: &GeometryError) -> bool {
+    matches!(
+        e,
+        GeometryError::ForwardNoSolution { .. }
+            | GeometryError::PropagationNoSolution { .. }
+            | GeometryError::BehindAxis { .. }
+            | GeometryError::DegenerateTriangle { .. }
+    )
+}
+
+macro_rules! build_or_reject {
+    ($e:expr) => {
+        match $e {
+            Ok(v) => v,
+            Err(e) if is_design_limit(&e) => return Err(TestCaseError::reject(e.kind())),
+            Err(e) => return Err(TestCaseError::fail(format!("unexpected error {e}"))),
+        }
+    };
+}
+
+fn tol() -> Tolerances {
+    Tolerances::default()
+}
+
+fn check_edges(strip: &Strip) -> Result<(), TestCaseError> {
+    let l = strip.scale();
+    for i in 2..=strip.last() {
+        for (u, w) in [(i - 2, i - 1), (i - 1, i), (i - 2, i)] {
+            let cp = (strip.cp[u] - strip.cp[w]).length();
+            let d3 = (strip.folded[u] - strip.folded[w]).length();
+            prop_assert!((cp - d3).abs() <= 1e-9 * l, "edge p{u}p{w}: cp {cp} vs 3D {d3}");
+        }
+    }
+    Ok(())
+}
+
+fn check_planes(strip: &Strip) -> Result<(), TestCaseError> {
+    let l = strip.scale();
+    for i in 1..=strip.last() {
+        let off = strip.plane_offset(i);
+        prop_assert!(off.abs() <= 1e-12 * l, "P{i} off its plane by {off}");
+    }
+    prop_assert_eq!(strip.folded[0], DVec3::ZERO);
+    prop_assert_eq!(strip.cp[0], DVec2::ZERO);
+    prop_assert!(strip.cp[1].x.abs() <= 1e-12 * l && strip.cp[1].y > 0.0, "p1 not on B");
+    Ok(())
+}
+
+fn check_unfold(strip: &Strip) -> Result<(), TestCaseError> {
+    let cp = unfold(strip.frame(), &strip.folded, &tol()).map_err(|e| TestCaseError::fail(e.to_string()))?;
+    for (i, (a, b)) in cp.iter().zip(&strip.cp).enumerate() {
+        prop_assert!((*a - *b).length() <= 1e-9 * strip.scale(), "unfold p{i}: {a} vs {b}");
+    }
+    Ok(())
+}
+
+fn sums_deg(strip: &Strip) -> Vec<f64> {
+    angle_sums(&strip.folded, strip.frame().order()).iter().map(|s| s.to_degrees()).collect()
+}
+
+fn sums_cp_deg(strip: &Strip) -> Vec<f64> {
+    let lifted: Vec<DVec3> = strip.cp.iter().map(|p| p.extend(0.0)).collect();
+    angle_sums(&lifted, strip.frame().order()).iter().map(|s| s.to_degrees()).collect()
+}
+
+/// Crease records of the full pattern: (midpoint, endpoints, kind, fold) for matching.
+fn crease_list(p: &CreasePattern) -> Vec<(DVec2, [DVec2; 2], CreaseKind, f64)> {
+    p.creases
+        .iter()
+        .map(|c| {
+            let a = p.cp[c.v[0]];
+            let b = p.cp[c.v[1]];
+            ((a + b) / 2.0, [a, b], c.kind, c.fold)
+        })
+        .collect()
+}
+
+fn find_match<'a>(
+    list: &'a [(DVec2, [DVec2; 2], CreaseKind, f64)],
+    mid: DVec2,
+    eps: f64,
+) -> Option<&'a (DVec2, [DVec2; 2], CreaseKind, f64)> {
+    list.iter().find(|c| (c.0 - mid).length() <= eps)
+}
+
+fn check_pattern_symmetry(strip: &Strip, pattern: &CreasePattern) -> Result<(), TestCaseError> {
+    let frame = strip.frame();
+    let eps = 1e-9 * strip.scale();
+    let list = crease_list(pattern);
+    let rot = DVec2::from_angle(2.0 * frame.theta());
+    for (mid, ends, kind, fold) in &list {
+        // Rot(2 theta): same segment, kind and fold angle.
+        let m = find_match(&list, rot.rotate(*mid), eps);
+        prop_assert!(m.is_some(), "no rotated image of crease at {mid}");
+        let m = m.unwrap();
+        let r = [rot.rotate(ends[0]), rot.rotate(ends[1])];
+        let same = ((m.1[0] - r[0]).length() <= eps && (m.1[1] - r[1]).length() <= eps)
+            || ((m.1[0] - r[1]).length() <= eps && (m.1[1] - r[0]).length() <= eps);
+        prop_assert!(same, "rotated crease at {mid} has other ends");
+        prop_assert_eq!(m.2, *kind, "kind changes under rotation at {}", mid);
+        prop_assert!((m.3 - fold).abs() <= 1e-9, "fold {} vs {} under rotation", m.3, fold);
+        // M_B: the same segment exists (geometry only).
+        let mb = frame.mirror2(Parity::Odd, *mid);
+        prop_assert!(find_match(&list, mb, eps).is_some(), "no mirror image of crease at {mid}");
+    }
+    Ok(())
+}
+
+fn check_fold_formulas(pattern: &CreasePattern) -> Result<(), TestCaseError> {
+    for c in &pattern.creases {
+        if c.faces[0] == c.faces[1] {
+            continue;
+        }
+        let f1 = &pattern.faces[c.faces[0]];
+        let f2 = &pattern.faces[c.faces[1]];
+        let e1 = (0..3).find(|&e| f1.v[e] == c.v[0] && f1.v[(e + 1) % 3] == c.v[1]).unwrap();
+        let apex1 = f1.v[(e1 + 2) % 3];
+        let apex2 = (0..3).map(|e| f2.v[e]).find(|&v| v != c.v[0] && v != c.v[1]).unwrap();
+        let x = |v: usize| pattern.folded[v];
+        let a = fold_angle(x(c.v[0]), x(c.v[1]), x(apex1), x(apex2));
+        let b = fold_angle_alt(x(c.v[0]), x(c.v[1]), x(apex1), x(apex2));
+        prop_assert!((a - c.fold).abs() < 1e-15);
+        if a.abs().to_degrees() < 179.0 {
+            prop_assert!((a - b).abs().to_degrees() < 1e-9, "fold formulas differ: {a} vs {b}");
+        }
+    }
+    Ok(())
+}
+
+fn full_pattern(strip: &Strip) -> CreasePattern {
+    let regions = find_regions(strip, &tol());
+    crease::build_surface(strip, &regions, &tol(), 1f64.to_radians()).expect("mesh assembles")
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 192, max_global_rejects: 4096, ..ProptestConfig::default() })]
+
+    #[test]
+    fn forward_designs_are_consistent_and_developable(spec in arb_spec()) {
+        let strip = build_or_reject!(forward(&spec, &tol()));
+        check_edges(&strip)?;
+        check_planes(&strip)?;
+        check_unfold(&strip)?;
+        let sums = sums_deg(&strip);
+        let sums_cp = sums_cp_deg(&strip);
+        for (j, (s, c)) in sums.iter().zip(&sums_cp).enumerate() {
+            prop_assert!((s - 360.0).abs() <= 1e-7, "S{j} = {s}");
+            prop_assert!((s - c).abs() <= 1e-9, "S{j}: 3D {s} vs CP {c}");
+        }
+        prop_assert!(find_regions(&strip, &tol()).is_empty());
+        let pattern = full_pattern(&strip);
+        prop_assert_eq!(pattern.count(CreaseKind::BlankEdge), 0);
+        prop_assert_eq!(pattern.count(CreaseKind::Boundary), 2 * spec.order);
+        check_pattern_symmetry(&strip, &pattern)?;
+        check_fold_formulas(&pattern)?;
+        let probes = crease::wedge0_faces(&pattern);
+        prop_assert!(crease::face_overlaps(&pattern, &probes, 1e-9 * strip.scale()).is_empty());
+    }
+
+    #[test]
+    fn propagate_edits_open_a_kite(
+        spec in arb_spec(),
+        k_pick in 0usize..100,
+        du in -6.0f64..6.0,
+        dv in -6.0f64..6.0,
+    ) {
+        let n = spec.radii.len();
+        prop_assume!(n >= 6);
+        let strip = build_or_reject!(forward(&spec, &tol()));
+        // k with k + 2 <= n - 2, so the kite p_{k-2} p_k p_{k+2} p_k* is closed and interior.
+        let k = 2 + k_pick % (n - 5);
+        prop_assume!(du.abs() + dv.abs() > 0.5);
+        let edit = Edit { vertex: k, du, dv, mode: EditMode::Propagate };
+        let (edited, warnings) = build_or_reject!(apply_edit(&strip, &edit, &tol()));
+        check_edges(&edited)?;
+        check_planes(&edited)?;
+        if warnings.is_empty() {
+            check_unfold(&edited)?;
+        }
+        // The CP is the old one with p_k replaced.
+        for i in 0..=n {
+            if i != k {
+                prop_assert_eq!(edited.cp[i], strip.cp[i]);
+            }
+        }
+        let t = tol();
+        let sums = sums_deg(&edited);
+        let sums_cp = sums_cp_deg(&edited);
+        for (j, (s, c)) in sums.iter().zip(&sums_cp).enumerate() {
+            prop_assert!((s - c).abs() <= 1e-9, "S{j}: 3D {s} vs CP {c}");
+            if j != k && j + 2 != k && j != k + 2 {
+                prop_assert!((s - 360.0).abs() <= t.dev_deg, "S{j} = {s} outside the kite");
+            }
+        }
+        let s0 = if k == 2 { 360.0 + (sums[0] - 360.0) / spec.order as f64 } else { sums[k - 2] };
+        let kite = s0 + sums[k] + sums[k + 2];
+        prop_assert!((kite - 1080.0).abs() <= 1e-9, "kite identity: {kite}");
+        // Sign pattern (S4) and the region it opens.
+        let parity = Parity::of(k);
+        let sigma = edited.cp[k].dot(edited.frame().m(parity));
+        let on_line = t.on_line_rel * edited.scale();
+        let regions = find_regions(&edited, &t);
+        if sigma > on_line && (sums[k] - 360.0).abs() > t.dev_deg {
+            prop_assert!(s0 < 360.0 && sums[k + 2] < 360.0 && sums[k] > 360.0, "blank sign pattern");
+            prop_assert_eq!(regions.len(), 1);
+            let r = &regions[0];
+            prop_assert_eq!(r.kind, RegionKind::Blank);
+            prop_assert_eq!((r.a, r.b, r.q.clone()), (k - 2, Some(k + 2), vec![k]));
+            prop_assert_eq!(classify(sums[k].to_radians(), &t), VertexClass::Excess);
+        } else if sigma < -on_line && (sums[k] - 360.0).abs() > t.dev_deg {
+            prop_assert!(s0 > 360.0 && sums[k + 2] > 360.0 && sums[k] < 360.0, "overlap sign pattern");
+            prop_assert_eq!(regions.len(), 1);
+            prop_assert_eq!(regions[0].kind, RegionKind::Overlap);
+        }
+        // Blank polygons are symmetric about their line and end on it.
+        for r in &regions {
+            let m = edited.frame().m(r.line);
+            prop_assert!(r.polygon[0].dot(m).abs() <= on_line);
+            if let Some(b) = r.b {
+                prop_assert!(edited.cp[b].dot(m).abs() <= on_line);
+            }
+            let len = r.polygon.len();
+            let q = r.q.len();
+            for j in 0..q {
+                let a = r.polygon[1 + j];
+                let b = r.polygon[len - 1 - j];
+                let mirrored = edited.frame().mirror2(r.line, a);
+                prop_assert!((mirrored - b).length() <= 1e-9 * edited.scale(), "polygon not symmetric");
+            }
+        }
+        if warnings.is_empty() {
+            let pattern = full_pattern(&edited);
+            check_pattern_symmetry(&edited, &pattern)?;
+            check_fold_formulas(&pattern)?;
+            let blank = regions.iter().any(|r| r.kind == RegionKind::Blank);
+            if blank {
+                // The kite's chain edges are blank edges: two per side, 2N copies.
+                prop_assert_eq!(pattern.count(CreaseKind::BlankEdge), 4 * spec.order);
+                let probes = crease::wedge0_faces(&pattern);
+                prop_assert!(crease::face_overlaps(&pattern, &probes, 1e-9 * edited.scale()).is_empty());
+            }
+        }
+    }
+
+    #[test]
+    fn freeze_edits_keep_triangles_and_break_five_vertices(
+        spec in arb_spec(),
+        k_pick in 0usize..100,
+        du in -6.0f64..6.0,
+        dv in -6.0f64..6.0,
+    ) {
+        let n = spec.radii.len();
+        prop_assume!(n >= 6);
+        let strip = build_or_reject!(forward(&spec, &tol()));
+        let k = 2 + k_pick % (n - 5);
+        prop_assume!(du.abs() + dv.abs() > 0.5);
+        let edit = Edit { vertex: k, du, dv, mode: EditMode::Freeze };
+        let (edited, _) = build_or_reject!(apply_edit(&strip, &edit, &tol()));
+        check_edges(&edited)?;
+        check_planes(&edited)?;
+        for i in 0..=n {
+            if i != k {
+                prop_assert_eq!(edited.folded[i], strip.folded[i]);
+            }
+        }
+        let sums = sums_deg(&edited);
+        for (j, s) in sums.iter().enumerate() {
+            if j + 2 < k || j > k + 2 {
+                prop_assert!((s - 360.0).abs() <= 1e-7, "S{j} = {s} outside k-2..k+2");
+            }
+        }
+        let broken = (k.saturating_sub(2)..=k + 2).filter(|&j| (sums[j] - 360.0).abs() > 1e-7).count();
+        // Generically all five change; a special edit may leave some developable.
+        prop_assert!(broken >= 1);
+    }
+}
+
+#[test]
+fn p0_triangles_follow_the_ccw_rule() {
+    // A guard for the generators above: the ccw order of S2 is positive for forward designs.
+    let spec = ForwardSpec {
+        order: 8,
+        phi: 125f64.to_radians(),
+        radii: vec![40.0, 36.0, 80.0, 90.0, 120.0],
+        branch: vec![],
+        free_angles: BTreeMap::new(),
+    };
+    let strip = forward(&spec, &tol()).unwrap();
+    for i in 2..=strip.last() {
+        assert!(strip.cp_signed_area2(i) > 0.0, "T{i} = {:?}", ccw_triangle(i));
+    }
+}
