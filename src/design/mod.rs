@@ -20,6 +20,8 @@ use toml::Spanned;
 pub const MAX_ORDER: usize = 360;
 /// Largest number of radii accepted (size budget, see [`MAX_ORDER`]).
 pub const MAX_RADII: usize = 2000;
+/// With `flat_centre = true`, `rho_2` within this distance of `rho_1 / cos theta` is snapped.
+pub const FLAT_CENTRE_SNAP_MM: f64 = 0.01;
 /// Largest sheet side accepted, mm.
 pub const MAX_SHEET_MM: f64 = 10_000.0;
 
@@ -144,6 +146,8 @@ struct RawShape {
     free_angles_deg: Option<Spanned<BTreeMap<String, Spanned<f64>>>>,
     #[serde(default)]
     outside: OutsideChoice,
+    #[serde(default)]
+    flat_centre: bool,
 }
 
 #[derive(Deserialize)]
@@ -336,6 +340,30 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
             ));
         }
         radii.push(v);
+    }
+    if raw.flat_centre {
+        // S3 flat centre: the step for P3 is degenerate only if rho_2 = rho_1 / cos(theta)
+        // holds to merge_rel L, far tighter than anyone types; snap a value close to it.
+        let field = "shape.flat_centre";
+        if phi != 90.0 {
+            return Err(ck.error(Some(raw.phi_deg.span()), field, "invalid_input", format!("flat_centre = true needs phi_deg = 90, got {phi}")));
+        }
+        let exact = radii[0] / (std::f64::consts::PI / order as f64).cos();
+        if (radii[1] - exact).abs() > FLAT_CENTRE_SNAP_MM {
+            return Err(ck.error(
+                Some(radii_raw[1].span()),
+                "shape.radii_mm[1] (rho_2)",
+                "invalid_input",
+                format!(
+                    "flat_centre = true needs rho_2 = rho_1 / cos(180/N) = {exact:.6} mm (within {FLAT_CENTRE_SNAP_MM} mm), got {}",
+                    radii[1]
+                ),
+            ));
+        }
+        radii[1] = exact;
+        if radii.len() >= 3 && radii[2] <= radii[0] {
+            return Err(ck.error(Some(radii_raw[2].span()), "shape.radii_mm[2] (rho_3)", "invalid_input", "rho_3 must exceed rho_1"));
+        }
     }
     let n = radii.len();
     let mut branch = Vec::new();
