@@ -45,16 +45,28 @@ impl std::error::Error for UserError {}
 
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
-        Command::Inspect { design, json, flat_deg } => {
-            if !(flat_deg.is_finite() && flat_deg >= 0.0 && flat_deg < 180.0) {
-                return Err(UserError(format!("--flat-deg {flat_deg}: must be in [0, 180)")).into());
+        Command::Inspect {
+            design,
+            json,
+            flat_deg,
+        } => {
+            if !(0.0..180.0).contains(&flat_deg) {
+                return Err(
+                    UserError(format!("--flat-deg {flat_deg}: must be in [0, 180)")).into(),
+                );
             }
             let design = tuckplot::design::load(&design).map_err(|e| UserError(e.to_string()))?;
-            let options = ModelOptions { tol: Tolerances { flat_deg, ..Tolerances::default() } };
+            let options = ModelOptions {
+                tol: Tolerances {
+                    flat_deg,
+                    ..Tolerances::default()
+                },
+            };
             let model = tuckplot::build(&design, &options).map_err(|e| UserError(e.to_string()))?;
             let report = Report::new(&design, &model);
             let text = if json {
-                let mut s = serde_json::to_string_pretty(&report).context("serialising the report")?;
+                let mut s =
+                    serde_json::to_string_pretty(&report).context("serialising the report")?;
                 s.push('\n');
                 s
             } else {
@@ -84,7 +96,11 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");
-            if e.downcast_ref::<UserError>().is_some() { ExitCode::from(2) } else { ExitCode::from(1) }
+            if e.downcast_ref::<UserError>().is_some() {
+                ExitCode::from(2)
+            } else {
+                ExitCode::from(1)
+            }
         }
     }
 }

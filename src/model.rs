@@ -4,7 +4,8 @@
 use crate::crease::{self, CreasePattern, FaceOverlap, Side};
 use crate::design::{Design, OutsideChoice};
 use crate::geometry::{
-    EditWarning, GeometryError, Region, Strip, VertexClass, angle_sums, apply_edit, classify, find_regions, forward,
+    EditWarning, GeometryError, Region, Strip, VertexClass, angle_sums, apply_edit, classify,
+    find_regions, forward,
 };
 use crate::tolerance::Tolerances;
 use glam::DVec3;
@@ -26,16 +27,10 @@ pub struct BuildError {
 }
 
 /// Options of the geometry pipeline.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ModelOptions {
     /// Tolerances (S1); `flat_deg` is the almost-flat threshold.
     pub tol: Tolerances,
-}
-
-impl Default for ModelOptions {
-    fn default() -> Self {
-        ModelOptions { tol: Tolerances::default() }
-    }
 }
 
 /// Everything the geometry core knows about a design.
@@ -69,7 +64,9 @@ impl Model {
     /// The crease pattern is valid: no overlap / crossing region, no overlapping faces, no
     /// flipped triangle.
     pub fn cp_valid(&self) -> bool {
-        self.regions.iter().all(|r| !r.kind.is_invalid()) && self.overlaps.is_empty() && self.warnings.is_empty()
+        self.regions.iter().all(|r| !r.kind.is_invalid())
+            && self.overlaps.is_empty()
+            && self.warnings.is_empty()
     }
 
     /// The model scale L.
@@ -84,9 +81,15 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
     let file = design.file.display().to_string();
     let fail = |line: usize, place: String| {
         let file = file.clone();
-        move |source: GeometryError| BuildError { file, line, place, source }
+        move |source: GeometryError| BuildError {
+            file,
+            line,
+            place,
+            source,
+        }
     };
-    let mut strip = forward(&design.shape, &tol).map_err(fail(design.shape_line, "shape".into()))?;
+    let mut strip =
+        forward(&design.shape, &tol).map_err(fail(design.shape_line, "shape".into()))?;
     let mut warnings = Vec::new();
     for (e, spec) in design.edits.iter().enumerate() {
         let place = format!("edit[{}] (vertex {})", e + 1, spec.edit.vertex);
@@ -110,5 +113,17 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
         OutsideChoice::Front => (Side::Front, false),
         OutsideChoice::Back => (Side::Back, false),
     };
-    Ok(Model { strip, sums, sums_cp, classes, regions, pattern, overlaps, warnings, outside, outside_detected, tol })
+    Ok(Model {
+        strip,
+        sums,
+        sums_cp,
+        classes,
+        regions,
+        pattern,
+        overlaps,
+        warnings,
+        outside,
+        outside_detected,
+        tol,
+    })
 }

@@ -7,14 +7,20 @@ use tuckplot::crease::{self, CreaseKind, CreasePattern};
 use tuckplot::geometry::fold::{fold_angle, fold_angle_alt};
 use tuckplot::geometry::frame::ccw_triangle;
 use tuckplot::geometry::{
-    Edit, EditMode, ForwardSpec, GeometryError, Parity, RegionKind, Strip, VertexClass, angle_sums, apply_edit,
-    classify, find_regions, forward, unfold,
+    Edit, EditMode, ForwardSpec, GeometryError, Parity, RegionKind, Strip, VertexClass, angle_sums,
+    apply_edit, classify, find_regions, forward, unfold,
 };
 use tuckplot::tolerance::Tolerances;
 
 /// A random forward design: N, phi, radii increasing along each ray, random branches.
 fn arb_spec() -> impl Strategy<Value = ForwardSpec> {
-    (3usize..=24, 20.0f64..160.0, 4usize..=10, 20.0f64..60.0, 20.0f64..60.0)
+    (
+        3usize..=24,
+        20.0f64..160.0,
+        4usize..=10,
+        20.0f64..60.0,
+        20.0f64..60.0,
+    )
         .prop_flat_map(|(order, phi, n, r1, r2)| {
             (
                 Just((order, phi, r1, r2)),
@@ -69,7 +75,10 @@ fn check_edges(strip: &Strip) -> Result<(), TestCaseError> {
         for (u, w) in [(i - 2, i - 1), (i - 1, i), (i - 2, i)] {
             let cp = (strip.cp[u] - strip.cp[w]).length();
             let d3 = (strip.folded[u] - strip.folded[w]).length();
-            prop_assert!((cp - d3).abs() <= 1e-9 * l, "edge p{u}p{w}: cp {cp} vs 3D {d3}");
+            prop_assert!(
+                (cp - d3).abs() <= 1e-9 * l,
+                "edge p{u}p{w}: cp {cp} vs 3D {d3}"
+            );
         }
     }
     Ok(())
@@ -83,25 +92,38 @@ fn check_planes(strip: &Strip) -> Result<(), TestCaseError> {
     }
     prop_assert_eq!(strip.folded[0], DVec3::ZERO);
     prop_assert_eq!(strip.cp[0], DVec2::ZERO);
-    prop_assert!(strip.cp[1].x.abs() <= 1e-12 * l && strip.cp[1].y > 0.0, "p1 not on B");
+    prop_assert!(
+        strip.cp[1].x.abs() <= 1e-12 * l && strip.cp[1].y > 0.0,
+        "p1 not on B"
+    );
     Ok(())
 }
 
 fn check_unfold(strip: &Strip) -> Result<(), TestCaseError> {
-    let cp = unfold(strip.frame(), &strip.folded, &tol()).map_err(|e| TestCaseError::fail(e.to_string()))?;
+    let cp = unfold(strip.frame(), &strip.folded, &tol())
+        .map_err(|e| TestCaseError::fail(e.to_string()))?;
     for (i, (a, b)) in cp.iter().zip(&strip.cp).enumerate() {
-        prop_assert!((*a - *b).length() <= 1e-9 * strip.scale(), "unfold p{i}: {a} vs {b}");
+        prop_assert!(
+            (*a - *b).length() <= 1e-9 * strip.scale(),
+            "unfold p{i}: {a} vs {b}"
+        );
     }
     Ok(())
 }
 
 fn sums_deg(strip: &Strip) -> Vec<f64> {
-    angle_sums(&strip.folded, strip.frame().order()).iter().map(|s| s.to_degrees()).collect()
+    angle_sums(&strip.folded, strip.frame().order())
+        .iter()
+        .map(|s| s.to_degrees())
+        .collect()
 }
 
 fn sums_cp_deg(strip: &Strip) -> Vec<f64> {
     let lifted: Vec<DVec3> = strip.cp.iter().map(|p| p.extend(0.0)).collect();
-    angle_sums(&lifted, strip.frame().order()).iter().map(|s| s.to_degrees()).collect()
+    angle_sums(&lifted, strip.frame().order())
+        .iter()
+        .map(|s| s.to_degrees())
+        .collect()
 }
 
 /// Crease records of the full pattern: (midpoint, endpoints, kind, fold) for matching.
@@ -116,11 +138,11 @@ fn crease_list(p: &CreasePattern) -> Vec<(DVec2, [DVec2; 2], CreaseKind, f64)> {
         .collect()
 }
 
-fn find_match<'a>(
-    list: &'a [(DVec2, [DVec2; 2], CreaseKind, f64)],
+fn find_match(
+    list: &[(DVec2, [DVec2; 2], CreaseKind, f64)],
     mid: DVec2,
     eps: f64,
-) -> Option<&'a (DVec2, [DVec2; 2], CreaseKind, f64)> {
+) -> Option<&(DVec2, [DVec2; 2], CreaseKind, f64)> {
     list.iter().find(|c| (c.0 - mid).length() <= eps)
 }
 
@@ -139,10 +161,18 @@ fn check_pattern_symmetry(strip: &Strip, pattern: &CreasePattern) -> Result<(), 
             || ((m.1[0] - r[1]).length() <= eps && (m.1[1] - r[0]).length() <= eps);
         prop_assert!(same, "rotated crease at {mid} has other ends");
         prop_assert_eq!(m.2, *kind, "kind changes under rotation at {}", mid);
-        prop_assert!((m.3 - fold).abs() <= 1e-9, "fold {} vs {} under rotation", m.3, fold);
+        prop_assert!(
+            (m.3 - fold).abs() <= 1e-9,
+            "fold {} vs {} under rotation",
+            m.3,
+            fold
+        );
         // M_B: the same segment exists (geometry only).
         let mb = frame.mirror2(Parity::Odd, *mid);
-        prop_assert!(find_match(&list, mb, eps).is_some(), "no mirror image of crease at {mid}");
+        prop_assert!(
+            find_match(&list, mb, eps).is_some(),
+            "no mirror image of crease at {mid}"
+        );
     }
     Ok(())
 }
@@ -154,15 +184,23 @@ fn check_fold_formulas(pattern: &CreasePattern) -> Result<(), TestCaseError> {
         }
         let f1 = &pattern.faces[c.faces[0]];
         let f2 = &pattern.faces[c.faces[1]];
-        let e1 = (0..3).find(|&e| f1.v[e] == c.v[0] && f1.v[(e + 1) % 3] == c.v[1]).unwrap();
+        let e1 = (0..3)
+            .find(|&e| f1.v[e] == c.v[0] && f1.v[(e + 1) % 3] == c.v[1])
+            .unwrap();
         let apex1 = f1.v[(e1 + 2) % 3];
-        let apex2 = (0..3).map(|e| f2.v[e]).find(|&v| v != c.v[0] && v != c.v[1]).unwrap();
+        let apex2 = (0..3)
+            .map(|e| f2.v[e])
+            .find(|&v| v != c.v[0] && v != c.v[1])
+            .unwrap();
         let x = |v: usize| pattern.folded[v];
         let a = fold_angle(x(c.v[0]), x(c.v[1]), x(apex1), x(apex2));
         let b = fold_angle_alt(x(c.v[0]), x(c.v[1]), x(apex1), x(apex2));
         prop_assert!((a - c.fold).abs() < 1e-15);
         if a.abs().to_degrees() < 179.0 {
-            prop_assert!((a - b).abs().to_degrees() < 1e-9, "fold formulas differ: {a} vs {b}");
+            prop_assert!(
+                (a - b).abs().to_degrees() < 1e-9,
+                "fold formulas differ: {a} vs {b}"
+            );
         }
     }
     Ok(())
@@ -328,6 +366,10 @@ fn p0_triangles_follow_the_ccw_rule() {
     };
     let strip = forward(&spec, &tol()).unwrap();
     for i in 2..=strip.last() {
-        assert!(strip.cp_signed_area2(i) > 0.0, "T{i} = {:?}", ccw_triangle(i));
+        assert!(
+            strip.cp_signed_area2(i) > 0.0,
+            "T{i} = {:?}",
+            ccw_triangle(i)
+        );
     }
 }

@@ -131,12 +131,20 @@ impl CreasePattern {
 
     /// Bounding box of the CP (min, max).
     pub fn bbox_cp(&self) -> (DVec2, DVec2) {
-        self.cp.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), p| (lo.min(*p), hi.max(*p)))
+        self.cp
+            .iter()
+            .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(*p), hi.max(*p))
+            })
     }
 
     /// Bounding box of the folded shape (min, max).
     pub fn bbox_3d(&self) -> (DVec3, DVec3) {
-        self.folded.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| (lo.min(*p), hi.max(*p)))
+        self.folded
+            .iter()
+            .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(*p), hi.max(*p))
+            })
     }
 }
 
@@ -176,7 +184,10 @@ impl MeshBuilder {
     }
 
     fn cell(&self, p: DVec2) -> (i64, i64) {
-        ((p.x / self.merge).floor() as i64, (p.y / self.merge).floor() as i64)
+        (
+            (p.x / self.merge).floor() as i64,
+            (p.y / self.merge).floor() as i64,
+        )
     }
 
     fn vertex(&mut self, p: DVec2, x: DVec3) -> Result<usize, GeometryError> {
@@ -258,7 +269,12 @@ impl MeshBuilder {
                     } else {
                         CreaseKind::BlankEdge
                     };
-                    creases.push(Crease { v: [face.v[e], face.v[(e + 1) % 3]], kind, fold: 0.0, faces: [f, f] });
+                    creases.push(Crease {
+                        v: [face.v[e], face.v[(e + 1) % 3]],
+                        kind,
+                        fold: 0.0,
+                        faces: [f, f],
+                    });
                 }
                 2 => {
                     let (_, _, f1, e1) = group[0];
@@ -267,9 +283,19 @@ impl MeshBuilder {
                     let w = self.faces[f1].v[(e1 + 1) % 3];
                     let c = self.faces[f1].v[(e1 + 2) % 3];
                     let d = self.faces[f2].v[(e2 + 2) % 3];
-                    let fold = fold_angle(self.folded[u], self.folded[w], self.folded[c], self.folded[d]);
+                    let fold = fold_angle(
+                        self.folded[u],
+                        self.folded[w],
+                        self.folded[c],
+                        self.folded[d],
+                    );
                     let kind = CreaseKind::of_fold(fold, flat);
-                    creases.push(Crease { v: [u, w], kind, fold, faces: [f1, f2] });
+                    creases.push(Crease {
+                        v: [u, w],
+                        kind,
+                        fold,
+                        faces: [f1, f2],
+                    });
                 }
                 count => {
                     return Err(GeometryError::NonManifoldEdge {
@@ -283,6 +309,11 @@ impl MeshBuilder {
             }
             i = j;
         }
-        Ok(CreasePattern { cp: self.cp, folded: self.folded, faces: self.faces, creases })
+        Ok(CreasePattern {
+            cp: self.cp,
+            folded: self.folded,
+            faces: self.faces,
+            creases,
+        })
     }
 }

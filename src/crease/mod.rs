@@ -31,7 +31,16 @@ pub fn surface_builder(strip: &Strip, tol: &Tolerances) -> Result<MeshBuilder, G
                 }
                 let cp = idx.map(|j| frame.copy2(copy, mirrored, strip.cp[j]));
                 let folded = idx.map(|j| frame.copy3(copy, mirrored, strip.folded[j]));
-                builder.add_face(cp, folded, idx, FaceOrigin::Surface { triangle: i, copy, mirrored })?;
+                builder.add_face(
+                    cp,
+                    folded,
+                    idx,
+                    FaceOrigin::Surface {
+                        triangle: i,
+                        copy,
+                        mirrored,
+                    },
+                )?;
             }
         }
     }
@@ -40,12 +49,17 @@ pub fn surface_builder(strip: &Strip, tol: &Tolerances) -> Result<MeshBuilder, G
 
 /// The edge context of a strip and its regions: open blank chains are cut with the outline.
 pub fn edge_context(strip: &Strip, regions: &[Region]) -> EdgeContext {
-    let mut context = EdgeContext { last: strip.last(), ..EdgeContext::default() };
+    let mut context = EdgeContext {
+        last: strip.last(),
+        ..EdgeContext::default()
+    };
     for region in regions.iter().filter(|r| r.kind == RegionKind::OpenBlank) {
         let mut chain = vec![region.a];
         chain.extend(&region.q);
         for pair in chain.windows(2) {
-            context.open_chain_edges.insert((pair[0].min(pair[1]), pair[0].max(pair[1])));
+            context
+                .open_chain_edges
+                .insert((pair[0].min(pair[1]), pair[0].max(pair[1])));
         }
     }
     context

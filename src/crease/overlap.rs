@@ -55,11 +55,17 @@ pub fn face_overlaps(pattern: &CreasePattern, probes: &[usize], eps: f64) -> Vec
     if probes.is_empty() {
         return vec![];
     }
-    let boxes: Vec<(DVec2, DVec2)> = (0..pattern.faces.len()).map(|f| bbox(&pattern.face2(f))).collect();
-    let region = probes.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &f| {
-        (lo.min(boxes[f].0), hi.max(boxes[f].1))
-    });
-    let near: Vec<usize> = (0..pattern.faces.len()).filter(|&f| boxes_meet(boxes[f], region, -eps)).collect();
+    let boxes: Vec<(DVec2, DVec2)> = (0..pattern.faces.len())
+        .map(|f| bbox(&pattern.face2(f)))
+        .collect();
+    let region = probes
+        .iter()
+        .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &f| {
+            (lo.min(boxes[f].0), hi.max(boxes[f].1))
+        });
+    let near: Vec<usize> = (0..pattern.faces.len())
+        .filter(|&f| boxes_meet(boxes[f], region, -eps))
+        .collect();
     let mut hits = Vec::new();
     for &p in probes {
         let tp = pattern.face2(p);
@@ -80,7 +86,11 @@ mod tests {
     use super::*;
 
     fn t(a: (f64, f64), b: (f64, f64), c: (f64, f64)) -> [DVec2; 3] {
-        [DVec2::new(a.0, a.1), DVec2::new(b.0, b.1), DVec2::new(c.0, c.1)]
+        [
+            DVec2::new(a.0, a.1),
+            DVec2::new(b.0, b.1),
+            DVec2::new(c.0, c.1),
+        ]
     }
 
     #[test]
@@ -88,14 +98,34 @@ mod tests {
         let eps = 1e-9;
         let base = t((0.0, 0.0), (1.0, 0.0), (0.0, 1.0));
         // Sharing an edge, on opposite sides: no overlap.
-        assert!(!triangles_overlap(&base, &t((1.0, 0.0), (0.0, 1.0), (1.0, 1.0)), eps));
+        assert!(!triangles_overlap(
+            &base,
+            &t((1.0, 0.0), (0.0, 1.0), (1.0, 1.0)),
+            eps
+        ));
         // Touching at a vertex: no overlap.
-        assert!(!triangles_overlap(&base, &t((1.0, 0.0), (2.0, 0.0), (1.5, 1.0)), eps));
+        assert!(!triangles_overlap(
+            &base,
+            &t((1.0, 0.0), (2.0, 0.0), (1.5, 1.0)),
+            eps
+        ));
         // Sharing an edge, folded onto each other: overlap.
-        assert!(triangles_overlap(&base, &t((1.0, 0.0), (0.0, 1.0), (0.2, 0.2)), eps));
+        assert!(triangles_overlap(
+            &base,
+            &t((1.0, 0.0), (0.0, 1.0), (0.2, 0.2)),
+            eps
+        ));
         // Crossing.
-        assert!(triangles_overlap(&base, &t((0.2, -0.5), (0.4, 0.9), (-0.3, 0.4)), eps));
+        assert!(triangles_overlap(
+            &base,
+            &t((0.2, -0.5), (0.4, 0.9), (-0.3, 0.4)),
+            eps
+        ));
         // Disjoint.
-        assert!(!triangles_overlap(&base, &t((2.0, 2.0), (3.0, 2.0), (2.0, 3.0)), eps));
+        assert!(!triangles_overlap(
+            &base,
+            &t((2.0, 2.0), (3.0, 2.0), (2.0, 3.0)),
+            eps
+        ));
     }
 }

@@ -31,7 +31,11 @@ fn place(file: &std::path::Path, line: Option<usize>, column: Option<usize>) -> 
 }
 
 fn field_part(field: &str) -> String {
-    if field.is_empty() { String::new() } else { format!(": {field}") }
+    if field.is_empty() {
+        String::new()
+    } else {
+        format!(": {field}")
+    }
 }
 
 /// 1-based (line, column) of a byte offset in `source` (column in characters).

@@ -195,7 +195,13 @@ struct Checker<'a> {
 }
 
 impl Checker<'_> {
-    fn error(&self, span: Option<Range<usize>>, field: impl Into<String>, kind: &'static str, message: impl Into<String>) -> DesignError {
+    fn error(
+        &self,
+        span: Option<Range<usize>>,
+        field: impl Into<String>,
+        kind: &'static str,
+        message: impl Into<String>,
+    ) -> DesignError {
         let (line, column) = match span {
             Some(s) => {
                 let (l, c) = line_column(self.source, s.start);
@@ -203,7 +209,14 @@ impl Checker<'_> {
             }
             None => (None, None),
         };
-        DesignError { file: self.file.to_path_buf(), line, column, field: field.into(), kind, message: message.into() }
+        DesignError {
+            file: self.file.to_path_buf(),
+            line,
+            column,
+            field: field.into(),
+            kind,
+            message: message.into(),
+        }
     }
 
     fn line_of(&self, span: &Range<usize>) -> usize {
@@ -215,7 +228,12 @@ impl Checker<'_> {
         if x.is_finite() {
             Ok(x)
         } else {
-            Err(self.error(Some(v.span()), field, "invalid_input", format!("{x} is not a finite number")))
+            Err(self.error(
+                Some(v.span()),
+                field,
+                "invalid_input",
+                format!("{x} is not a finite number"),
+            ))
         }
     }
 }
@@ -243,7 +261,14 @@ pub fn parse(file: &Path, source: &str) -> Result<Design, DesignError> {
     // The format comes first: a future format must not be judged by this one's rules.
     let probe: FormatProbe = toml::from_str(source).map_err(|e| toml_error(e, "toml_syntax"))?;
     match probe.format {
-        None => return Err(ck.error(None, "format", "unsupported_format", "missing `format = 1` at the top of the file")),
+        None => {
+            return Err(ck.error(
+                None,
+                "format",
+                "unsupported_format",
+                "missing `format = 1` at the top of the file",
+            ));
+        }
         Some(f) => match f.get_ref() {
             toml::Value::Integer(1) => {}
             other => {
@@ -261,11 +286,19 @@ pub fn parse(file: &Path, source: &str) -> Result<Design, DesignError> {
         Some(n) => {
             let s = n.get_ref().trim().to_string();
             if s.is_empty() || s.chars().any(|c| c.is_control() || c == '/' || c == '\\') {
-                return Err(ck.error(Some(n.span()), "name", "invalid_input", "name must be non-empty, without control characters or path separators"));
+                return Err(ck.error(
+                    Some(n.span()),
+                    "name",
+                    "invalid_input",
+                    "name must be non-empty, without control characters or path separators",
+                ));
             }
             s
         }
-        None => file.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "design".into()),
+        None => file
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "design".into()),
     };
     let shape = shape(&ck, &raw.shape)?;
     let n = shape.radii.len();
@@ -281,18 +314,54 @@ pub fn parse(file: &Path, source: &str) -> Result<Design, DesignError> {
                 format!("vertex {k} cannot move: only P_2..P_{n} can be edited (P_0 and P_1 are fixed, n = {n})"),
             ));
         }
-        let du = r.du_mm.as_ref().map(|v| ck.finite(v, &format!("{field}.du_mm"))).transpose()?.unwrap_or(0.0);
-        let dv = r.dv_mm.as_ref().map(|v| ck.finite(v, &format!("{field}.dv_mm"))).transpose()?.unwrap_or(0.0);
+        let du = r
+            .du_mm
+            .as_ref()
+            .map(|v| ck.finite(v, &format!("{field}.du_mm")))
+            .transpose()?
+            .unwrap_or(0.0);
+        let dv = r
+            .dv_mm
+            .as_ref()
+            .map(|v| ck.finite(v, &format!("{field}.dv_mm")))
+            .transpose()?
+            .unwrap_or(0.0);
         let mode = match r.mode {
             EditModeName::Propagate => EditMode::Propagate,
             EditModeName::Freeze => EditMode::Freeze,
         };
-        edits.push(EditSpec { edit: Edit { vertex: k as usize, du, dv, mode }, line: ck.line_of(&r.vertex.span()) });
+        edits.push(EditSpec {
+            edit: Edit {
+                vertex: k as usize,
+                du,
+                dv,
+                mode,
+            },
+            line: ck.line_of(&r.vertex.span()),
+        });
     }
-    let tucks = raw.tuck.iter().enumerate().map(|(t, r)| tuck(&ck, t + 1, r)).collect::<Result<Vec<_>, _>>()?;
-    let fabrication = raw.fabrication.as_ref().map(|f| fabrication(&ck, f)).transpose()?;
+    let tucks = raw
+        .tuck
+        .iter()
+        .enumerate()
+        .map(|(t, r)| tuck(&ck, t + 1, r))
+        .collect::<Result<Vec<_>, _>>()?;
+    let fabrication = raw
+        .fabrication
+        .as_ref()
+        .map(|f| fabrication(&ck, f))
+        .transpose()?;
     let shape_line = ck.line_of(&raw.shape.radii_mm.span());
-    Ok(Design { file: file.to_path_buf(), name, shape, outside: raw.shape.outside, shape_line, edits, tucks, fabrication })
+    Ok(Design {
+        file: file.to_path_buf(),
+        name,
+        shape,
+        outside: raw.shape.outside,
+        shape_line,
+        edits,
+        tucks,
+        fabrication,
+    })
 }
 
 fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
@@ -311,7 +380,9 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
             Some(raw.phi_deg.span()),
             "shape.phi_deg",
             "invalid_input",
-            format!("phi = {phi} deg must lie strictly between 0 and 180 (the angle of P0P1 from +z)"),
+            format!(
+                "phi = {phi} deg must lie strictly between 0 and 180 (the angle of P0P1 from +z)"
+            ),
         ));
     }
     let radii_raw = raw.radii_mm.get_ref();
@@ -320,7 +391,10 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
             Some(raw.radii_mm.span()),
             "shape.radii_mm",
             "invalid_input",
-            format!("{} radii given; a design needs between 2 and {MAX_RADII} (rho_1..rho_n)", radii_raw.len()),
+            format!(
+                "{} radii given; a design needs between 2 and {MAX_RADII} (rho_1..rho_n)",
+                radii_raw.len()
+            ),
         ));
     }
     let mut radii = Vec::with_capacity(radii_raw.len());
@@ -329,7 +403,12 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
         let field = format!("shape.radii_mm[{k}] (rho_{i})");
         let v = ck.finite(r, &field)?;
         if v <= 0.0 {
-            return Err(ck.error(Some(r.span()), field, "invalid_input", format!("rho_{i} = {v} mm must be positive")));
+            return Err(ck.error(
+                Some(r.span()),
+                field,
+                "invalid_input",
+                format!("rho_{i} = {v} mm must be positive"),
+            ));
         }
         if i >= 3 && v <= radii[k - 2] {
             return Err(ck.error(
@@ -346,7 +425,12 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
         // holds to merge_rel L, far tighter than anyone types; snap a value close to it.
         let field = "shape.flat_centre";
         if phi != 90.0 {
-            return Err(ck.error(Some(raw.phi_deg.span()), field, "invalid_input", format!("flat_centre = true needs phi_deg = 90, got {phi}")));
+            return Err(ck.error(
+                Some(raw.phi_deg.span()),
+                field,
+                "invalid_input",
+                format!("flat_centre = true needs phi_deg = 90, got {phi}"),
+            ));
         }
         let exact = radii[0] / (std::f64::consts::PI / order as f64).cos();
         if (radii[1] - exact).abs() > FLAT_CENTRE_SNAP_MM {
@@ -362,7 +446,12 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
         }
         radii[1] = exact;
         if radii.len() >= 3 && radii[2] <= radii[0] {
-            return Err(ck.error(Some(radii_raw[2].span()), "shape.radii_mm[2] (rho_3)", "invalid_input", "rho_3 must exceed rho_1"));
+            return Err(ck.error(
+                Some(radii_raw[2].span()),
+                "shape.radii_mm[2] (rho_3)",
+                "invalid_input",
+                "rho_3 must exceed rho_1",
+            ));
         }
     }
     let n = radii.len();
@@ -373,7 +462,11 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
                 Some(b.span()),
                 "shape.branch",
                 "invalid_input",
-                format!("branch has {} entries; it needs n - 1 = {} (one per step i = 2..{n})", b.get_ref().len(), n - 1),
+                format!(
+                    "branch has {} entries; it needs n - 1 = {} (one per step i = 2..{n})",
+                    b.get_ref().len(),
+                    n - 1
+                ),
             ));
         }
         for (k, x) in b.get_ref().iter().enumerate() {
@@ -410,14 +503,26 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
             free_angles.insert(i, a.to_radians());
         }
     }
-    Ok(ForwardSpec { order: order as usize, phi: phi.to_radians(), radii, branch, free_angles })
+    Ok(ForwardSpec {
+        order: order as usize,
+        phi: phi.to_radians(),
+        radii,
+        branch,
+        free_angles,
+    })
 }
 
 /// Whether `id` has the form of a region id: `B:a-b`, `R:a-b` or `X:a-end`.
 fn region_id_form(id: &str) -> bool {
-    let Some((line, rest)) = id.split_once(':') else { return false };
-    let Some((a, b)) = rest.split_once('-') else { return false };
-    (line == "B" || line == "R") && a.parse::<usize>().is_ok() && (b == "end" || b.parse::<usize>().is_ok())
+    let Some((line, rest)) = id.split_once(':') else {
+        return false;
+    };
+    let Some((a, b)) = rest.split_once('-') else {
+        return false;
+    };
+    (line == "B" || line == "R")
+        && a.parse::<usize>().is_ok()
+        && (b == "end" || b.parse::<usize>().is_ok())
 }
 
 fn tuck(ck: &Checker<'_>, t: usize, raw: &RawTuck) -> Result<TuckSpec, DesignError> {
@@ -434,21 +539,41 @@ fn tuck(ck: &Checker<'_>, t: usize, raw: &RawTuck) -> Result<TuckSpec, DesignErr
     let mut s = Vec::new();
     if let Some(list) = &raw.s {
         if raw.t_mode == TMode::Extend {
-            return Err(ck.error(Some(list.span()), format!("{field}.s"), "invalid_tuck", "s is not used with t_mode = \"extend\"; remove it"));
+            return Err(ck.error(
+                Some(list.span()),
+                format!("{field}.s"),
+                "invalid_tuck",
+                "s is not used with t_mode = \"extend\"; remove it",
+            ));
         }
         if list.get_ref().is_empty() {
-            return Err(ck.error(Some(list.span()), format!("{field}.s"), "invalid_tuck", "s is empty; give m values or omit it"));
+            return Err(ck.error(
+                Some(list.span()),
+                format!("{field}.s"),
+                "invalid_tuck",
+                "s is empty; give m values or omit it",
+            ));
         }
         for (j, v) in list.get_ref().iter().enumerate() {
             let f = format!("{field}.s[{j}]");
             let x = ck.finite(v, &f)?;
             if !(0.0..=1.0).contains(&x) {
-                return Err(ck.error(Some(v.span()), f, "invalid_tuck", format!("s = {x} must lie in [0, 1]")));
+                return Err(ck.error(
+                    Some(v.span()),
+                    f,
+                    "invalid_tuck",
+                    format!("s = {x} must lie in [0, 1]"),
+                ));
             }
             if let Some(&prev) = s.last()
                 && x < prev
             {
-                return Err(ck.error(Some(v.span()), f, "invalid_tuck", format!("s must not decrease: {x} follows {prev}")));
+                return Err(ck.error(
+                    Some(v.span()),
+                    f,
+                    "invalid_tuck",
+                    format!("s must not decrease: {x} follows {prev}"),
+                ));
             }
             s.push(x);
         }
@@ -474,12 +599,21 @@ fn tuck(ck: &Checker<'_>, t: usize, raw: &RawTuck) -> Result<TuckSpec, DesignErr
                 Some(list.span()),
                 format!("{field}.roots"),
                 "invalid_tuck",
-                format!("{} roots for {} values of s; give one per t-point", roots.len(), s.len()),
+                format!(
+                    "{} roots for {} values of s; give one per t-point",
+                    roots.len(),
+                    s.len()
+                ),
             ));
         }
     }
     if raw.prefer.is_some() && !raw.search {
-        return Err(ck.error(Some(raw.region.span()), format!("{field}.prefer"), "invalid_tuck", "prefer only applies with search = true"));
+        return Err(ck.error(
+            Some(raw.region.span()),
+            format!("{field}.prefer"),
+            "invalid_tuck",
+            "prefer only applies with search = true",
+        ));
     }
     Ok(TuckSpec {
         region,
@@ -495,7 +629,12 @@ fn tuck(ck: &Checker<'_>, t: usize, raw: &RawTuck) -> Result<TuckSpec, DesignErr
 fn fabrication(ck: &Checker<'_>, raw: &RawFabrication) -> Result<Fabrication, DesignError> {
     let profile = match &raw.profile {
         Some(p) if p.get_ref().trim().is_empty() => {
-            return Err(ck.error(Some(p.span()), "fabrication.profile", "invalid_input", "profile name is empty"));
+            return Err(ck.error(
+                Some(p.span()),
+                "fabrication.profile",
+                "invalid_input",
+                "profile name is empty",
+            ));
         }
         Some(p) => Some(p.get_ref().trim().to_string()),
         None => None,
@@ -505,14 +644,24 @@ fn fabrication(ck: &Checker<'_>, raw: &RawFabrication) -> Result<Fabrication, De
         Some(list) => {
             let v = list.get_ref();
             if v.len() != 2 {
-                return Err(ck.error(Some(list.span()), "fabrication.sheet_mm", "invalid_input", format!("sheet_mm needs [width, height], got {} values", v.len())));
+                return Err(ck.error(
+                    Some(list.span()),
+                    "fabrication.sheet_mm",
+                    "invalid_input",
+                    format!("sheet_mm needs [width, height], got {} values", v.len()),
+                ));
             }
             let mut wh = [0.0; 2];
             for (j, x) in v.iter().enumerate() {
                 let f = format!("fabrication.sheet_mm[{j}]");
                 let val = ck.finite(x, &f)?;
                 if !(val > 0.0 && val <= MAX_SHEET_MM) {
-                    return Err(ck.error(Some(x.span()), f, "invalid_input", format!("sheet side {val} mm must be in (0, {MAX_SHEET_MM}]")));
+                    return Err(ck.error(
+                        Some(x.span()),
+                        f,
+                        "invalid_input",
+                        format!("sheet side {val} mm must be in (0, {MAX_SHEET_MM}]"),
+                    ));
                 }
                 wh[j] = val;
             }
@@ -530,7 +679,8 @@ mod tests {
         parse(Path::new("t.toml"), s)
     }
 
-    const GOOD: &str = "format = 1\n[shape]\norder = 8\nphi_deg = 125.0\nradii_mm = [40.0, 36.0, 80.0]\n";
+    const GOOD: &str =
+        "format = 1\n[shape]\norder = 8\nphi_deg = 125.0\nradii_mm = [40.0, 36.0, 80.0]\n";
 
     #[test]
     fn a_minimal_design_parses() {
@@ -542,16 +692,21 @@ mod tests {
 
     #[test]
     fn integers_are_accepted_where_floats_are_expected() {
-        let d = parse_str("format = 1\n[shape]\norder = 8\nphi_deg = 90\nradii_mm = [40, 50]\n").unwrap();
+        let d = parse_str("format = 1\n[shape]\norder = 8\nphi_deg = 90\nradii_mm = [40, 50]\n")
+            .unwrap();
         assert_eq!(d.shape.radii, vec![40.0, 50.0]);
     }
 
     #[test]
     fn errors_name_line_and_field() {
-        let e = parse_str("format = 1\n[shape]\norder = 8\nphi_deg = 125.0\nradii_mm = [40.0, 36.0, 30.0]\n").unwrap_err();
+        let e = parse_str(
+            "format = 1\n[shape]\norder = 8\nphi_deg = 125.0\nradii_mm = [40.0, 36.0, 30.0]\n",
+        )
+        .unwrap_err();
         assert_eq!(e.line, Some(5));
         assert!(e.field.contains("radii_mm[2]"), "{e}");
-        let e = parse_str("format = 1\n[shape]\norder = 8\nphi_deg = 125.0\nradii = [40.0]\n").unwrap_err();
+        let e = parse_str("format = 1\n[shape]\norder = 8\nphi_deg = 125.0\nradii = [40.0]\n")
+            .unwrap_err();
         assert_eq!(e.line, Some(5), "{e}");
         assert!(e.to_string().contains("radii"), "{e}");
         let e = parse_str("format = 2\n").unwrap_err();

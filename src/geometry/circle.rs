@@ -101,6 +101,9 @@ mod tests {
             intersect(a, 1.0, a, 2.0, MERGE, ROOT),
             CircleMeet::Concentric { .. }
         ));
-        assert_eq!(intersect(a, 1.0, a, 1.0, MERGE, ROOT), CircleMeet::Coincident);
+        assert_eq!(
+            intersect(a, 1.0, a, 1.0, MERGE, ROOT),
+            CircleMeet::Coincident
+        );
     }
 }

@@ -5,7 +5,7 @@
 use super::error::GeometryError;
 use super::forward::check_not_behind_axis;
 use super::frame::Parity;
-use super::step::{StepRoots, candidates, circle_point_closest, hinge_fold};
+use super::step::{Step, StepRoots, candidates, circle_point_closest, hinge_fold};
 use super::strip::{Strip, area3};
 use super::unfold::{place_cp_vertex, unfold};
 use crate::tolerance::Tolerances;
@@ -78,7 +78,10 @@ pub fn apply_edit(
         });
     }
     if !(edit.du.is_finite() && edit.dv.is_finite()) {
-        return Err(GeometryError::InvalidEdit { k, reason: "du/dv must be finite".into() });
+        return Err(GeometryError::InvalidEdit {
+            k,
+            reason: "du/dv must be finite".into(),
+        });
     }
     let frame = *strip.frame();
     let mut folded = strip.folded.clone();
@@ -117,12 +120,23 @@ fn propagate(
         let ra = (cp[j] - cp[j - 2]).length();
         let rb = (cp[j] - cp[j - 1]).length();
         let old_pj = old.folded[j];
-        let roots = candidates(&frame, j, folded[j - 2], folded[j - 1], ra, rb, scale, tol)
-            .map_err(|f| GeometryError::PropagationNoSolution {
-                vertex: j,
-                reason: f.reason,
-                value: f.value,
-            })?;
+        let roots = candidates(
+            &frame,
+            &Step {
+                i: j,
+                prev2: folded[j - 2],
+                prev1: folded[j - 1],
+                r_prev2: ra,
+                r_prev1: rb,
+            },
+            scale,
+            tol,
+        )
+        .map_err(|f| GeometryError::PropagationNoSolution {
+            vertex: j,
+            reason: f.reason,
+            value: f.value,
+        })?;
         let x = match roots {
             StepRoots::Points(c) if c.len() == 1 => c[0],
             StepRoots::Points(c) => {
@@ -148,12 +162,16 @@ fn propagate(
     }
     let strip = Strip::new(frame, folded, cp);
     // 3. Flipped CP triangles next to p_k.
-    let flipped: Vec<usize> =
-        (k..=(k + 2).min(n)).filter(|&i| strip.cp_signed_area2(i) <= 0.0).collect();
+    let flipped: Vec<usize> = (k..=(k + 2).min(n))
+        .filter(|&i| strip.cp_signed_area2(i) <= 0.0)
+        .collect();
     let warnings = if flipped.is_empty() {
         vec![]
     } else {
-        vec![EditWarning::CpTriangleFlipped { vertex: k, triangles: flipped }]
+        vec![EditWarning::CpTriangleFlipped {
+            vertex: k,
+            triangles: flipped,
+        }]
     };
     Ok((strip, warnings))
 }

@@ -12,7 +12,11 @@ pub fn fold_angle(u: DVec3, w: DVec3, c: DVec3, d: DVec3) -> f64 {
     let n1 = (w - u).cross(c - u).normalize();
     let n2 = (u - w).cross(d - w).normalize();
     let magnitude = n1.cross(n2).length().atan2(n1.dot(n2));
-    if n1.dot(d - u) > 0.0 { magnitude } else { -magnitude }
+    if n1.dot(d - u) > 0.0 {
+        magnitude
+    } else {
+        -magnitude
+    }
 }
 
 /// The second formula of S10, `rho = atan2((n2 x n1).e, n1.n2)` with `e` the unit crease

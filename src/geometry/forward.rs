@@ -3,7 +3,7 @@
 
 use super::error::GeometryError;
 use super::frame::{Frame, Parity};
-use super::step::{StepRoots, candidates, circle_point, pick_branch};
+use super::step::{Step, StepRoots, candidates, circle_point, pick_branch};
 use super::strip::Strip;
 use crate::tolerance::Tolerances;
 use glam::{DVec2, DVec3};
@@ -28,47 +28,77 @@ pub struct ForwardSpec {
 impl ForwardSpec {
     /// Check the S3.6 `invalid_input` conditions.
     pub fn validate(&self) -> Result<(), GeometryError> {
-        let bad = |reason: String, index: Option<usize>| GeometryError::InvalidInput { reason, index };
+        let bad =
+            |reason: String, index: Option<usize>| GeometryError::InvalidInput { reason, index };
         if self.order < 3 {
-            return Err(bad(format!("order N = {} must be at least 3", self.order), None));
+            return Err(bad(
+                format!("order N = {} must be at least 3", self.order),
+                None,
+            ));
         }
         if !(self.phi.is_finite() && self.phi > 0.0 && self.phi < PI) {
             return Err(bad(
-                format!("phi = {} deg must lie strictly between 0 and 180", self.phi.to_degrees()),
+                format!(
+                    "phi = {} deg must lie strictly between 0 and 180",
+                    self.phi.to_degrees()
+                ),
                 None,
             ));
         }
         let n = self.radii.len();
         if n < 2 {
-            return Err(bad(format!("need at least 2 radii (n >= 2), got {n}"), None));
+            return Err(bad(
+                format!("need at least 2 radii (n >= 2), got {n}"),
+                None,
+            ));
         }
         for (k, &r) in self.radii.iter().enumerate() {
             let i = k + 1;
             if !r.is_finite() || r <= 0.0 {
-                return Err(bad(format!("rho_{i} = {r} must be a positive finite length"), Some(i)));
+                return Err(bad(
+                    format!("rho_{i} = {r} must be a positive finite length"),
+                    Some(i),
+                ));
             }
             if i >= 3 && r <= self.radii[k - 2] {
                 return Err(bad(
-                    format!("rho_{i} = {r} must exceed rho_{} = {}", i - 2, self.radii[k - 2]),
+                    format!(
+                        "rho_{i} = {r} must exceed rho_{} = {}",
+                        i - 2,
+                        self.radii[k - 2]
+                    ),
                     Some(i),
                 ));
             }
         }
         if !self.branch.is_empty() && self.branch.len() != n - 1 {
             return Err(bad(
-                format!("branch has {} entries, expected n - 1 = {}", self.branch.len(), n - 1),
+                format!(
+                    "branch has {} entries, expected n - 1 = {}",
+                    self.branch.len(),
+                    n - 1
+                ),
                 None,
             ));
         }
         if let Some(&b) = self.branch.iter().find(|&&b| b != 1 && b != -1) {
-            return Err(bad(format!("branch entries must be +1 or -1, got {b}"), None));
+            return Err(bad(
+                format!("branch entries must be +1 or -1, got {b}"),
+                None,
+            ));
         }
         for (&i, &a) in &self.free_angles {
             if !(2..=n).contains(&i) {
-                return Err(bad(format!("free angle for vertex {i}: steps are 2..={n}"), Some(i)));
+                return Err(bad(
+                    format!("free angle for vertex {i}: steps are 2..={n}"),
+                    Some(i),
+                ));
             }
             if !a.is_finite() {
-                return Err(bad(format!("free angle for vertex {i} is not finite"), Some(i)));
+                return Err(bad(
+                    format!("free angle for vertex {i} is not finite"),
+                    Some(i),
+                ));
             }
         }
         Ok(())
@@ -83,7 +113,12 @@ impl ForwardSpec {
 /// The ray crease pattern of S3.1: `p_0 = 0`, odd `p_i = rho_i b`, even `p_i = rho_i d`.
 pub fn ray_cp(frame: &Frame, radii: &[f64]) -> Vec<DVec2> {
     std::iter::once(DVec2::ZERO)
-        .chain(radii.iter().enumerate().map(|(k, &r)| frame.ray(Parity::of(k + 1)) * r))
+        .chain(
+            radii
+                .iter()
+                .enumerate()
+                .map(|(k, &r)| frame.ray(Parity::of(k + 1)) * r),
+        )
         .collect()
 }
 
@@ -100,12 +135,23 @@ pub fn forward(spec: &ForwardSpec, tol: &Tolerances) -> Result<Strip, GeometryEr
     for i in 2..=n {
         let ra = (cp[i] - cp[i - 2]).length();
         let rb = (cp[i] - cp[i - 1]).length();
-        let roots = candidates(&frame, i, folded[i - 2], folded[i - 1], ra, rb, scale, tol)
-            .map_err(|f| GeometryError::ForwardNoSolution {
-                vertex: i,
-                reason: f.reason,
-                value: f.value,
-            })?;
+        let roots = candidates(
+            &frame,
+            &Step {
+                i,
+                prev2: folded[i - 2],
+                prev1: folded[i - 1],
+                r_prev2: ra,
+                r_prev1: rb,
+            },
+            scale,
+            tol,
+        )
+        .map_err(|f| GeometryError::ForwardNoSolution {
+            vertex: i,
+            reason: f.reason,
+            value: f.value,
+        })?;
         let x = match roots {
             StepRoots::Points(c) => pick_branch(&frame, i, &folded, &c, spec.branch_of(i)),
             StepRoots::Circle { centre, radius } => match spec.free_angles.get(&i) {
@@ -161,9 +207,16 @@ mod tests {
 
     #[test]
     fn p2_general_step_matches_closed_form() {
-        use crate::geometry::step::{StepRoots, candidates};
+        use crate::geometry::step::{Step, StepRoots, candidates};
         let tol = Tolerances::default();
-        for &(order, phi_deg) in &[(3usize, 30.0), (8, 125.0), (8, 60.0), (24, 100.0), (5, 170.0), (12, 10.0)] {
+        for &(order, phi_deg) in &[
+            (3usize, 30.0),
+            (8, 125.0),
+            (8, 60.0),
+            (24, 100.0),
+            (5, 170.0),
+            (12, 10.0),
+        ] {
             let frame = Frame::new(order);
             let phi = f64::to_radians(phi_deg);
             let (rho1, rho2) = (40.0, 36.0);
@@ -171,14 +224,36 @@ mod tests {
             let p1 = frame.plane_point(Parity::Odd, phi.sin(), phi.cos()) * rho1;
             let ra = (cp[2] - cp[0]).length();
             let rb = (cp[2] - cp[1]).length();
-            let StepRoots::Points(general) = candidates(&frame, 2, DVec3::ZERO, p1, ra, rb, rho1, &tol).unwrap() else {
+            let StepRoots::Points(general) = candidates(
+                &frame,
+                &Step {
+                    i: 2,
+                    prev2: DVec3::ZERO,
+                    prev1: p1,
+                    r_prev2: ra,
+                    r_prev1: rb,
+                },
+                rho1,
+                &tol,
+            )
+            .unwrap() else {
                 panic!("N={order} phi={phi_deg}: degenerate step");
             };
-            assert_eq!(general.len(), 2, "N={order} phi={phi_deg}: two roots expected");
+            assert_eq!(
+                general.len(),
+                2,
+                "N={order} phi={phi_deg}: two roots expected"
+            );
             let closed = p2_closed_form(&frame, phi, rho2);
             for g in &general {
-                let best = closed.iter().map(|c| (*g - *c).length()).fold(f64::INFINITY, f64::min);
-                assert!(best < 1e-9, "N={order} phi={phi_deg}: general root {g} not in closed form {closed:?}");
+                let best = closed
+                    .iter()
+                    .map(|c| (*g - *c).length())
+                    .fold(f64::INFINITY, f64::min);
+                assert!(
+                    best < 1e-9,
+                    "N={order} phi={phi_deg}: general root {g} not in closed form {closed:?}"
+                );
             }
             assert!((general[0] - general[1]).length() > 1e-6);
         }
@@ -210,7 +285,11 @@ mod tests {
     #[test]
     fn flat_design_stays_flat() {
         let tol = Tolerances::default();
-        let s = spec(8, 90.0, &[40.0, 50.0, 70.0, 85.0, 100.0, 120.0, 130.0, 150.0]);
+        let s = spec(
+            8,
+            90.0,
+            &[40.0, 50.0, 70.0, 85.0, 100.0, 120.0, 130.0, 150.0],
+        );
         let strip = forward(&s, &tol).unwrap();
         for (i, (pp, cp)) in strip.folded.iter().zip(&strip.cp).enumerate() {
             assert!(pp.z.abs() < 1e-9, "P{i} z = {}", pp.z);
@@ -226,7 +305,11 @@ mod tests {
             let strip = forward(&s, &tol).unwrap();
             let sums = angle_sums(&strip.folded, order);
             for (j, s) in sums.iter().enumerate().take(strip.last() - 1) {
-                assert!((s.to_degrees() - 360.0).abs() < 1e-7, "N={order} S{j} = {}", s.to_degrees());
+                assert!(
+                    (s.to_degrees() - 360.0).abs() < 1e-7,
+                    "N={order} S{j} = {}",
+                    s.to_degrees()
+                );
             }
         }
     }
@@ -234,14 +317,26 @@ mod tests {
     #[test]
     fn invalid_inputs_are_rejected() {
         let tol = Tolerances::default();
-        assert!(matches!(forward(&spec(2, 90.0, &[1.0, 2.0]), &tol), Err(GeometryError::InvalidInput { .. })));
-        assert!(matches!(forward(&spec(8, 0.0, &[1.0, 2.0]), &tol), Err(GeometryError::InvalidInput { .. })));
-        assert!(matches!(forward(&spec(8, 180.0, &[1.0, 2.0]), &tol), Err(GeometryError::InvalidInput { .. })));
+        assert!(matches!(
+            forward(&spec(2, 90.0, &[1.0, 2.0]), &tol),
+            Err(GeometryError::InvalidInput { .. })
+        ));
+        assert!(matches!(
+            forward(&spec(8, 0.0, &[1.0, 2.0]), &tol),
+            Err(GeometryError::InvalidInput { .. })
+        ));
+        assert!(matches!(
+            forward(&spec(8, 180.0, &[1.0, 2.0]), &tol),
+            Err(GeometryError::InvalidInput { .. })
+        ));
         assert!(matches!(
             forward(&spec(8, 90.0, &[10.0, 12.0, 9.0]), &tol),
             Err(GeometryError::InvalidInput { index: Some(3), .. })
         ));
-        assert!(matches!(forward(&spec(8, 90.0, &[-1.0, 2.0]), &tol), Err(GeometryError::InvalidInput { .. })));
+        assert!(matches!(
+            forward(&spec(8, 90.0, &[-1.0, 2.0]), &tol),
+            Err(GeometryError::InvalidInput { .. })
+        ));
     }
 
     #[test]
@@ -251,7 +346,10 @@ mod tests {
         let rho1 = 50.0;
         let rho2 = rho1 / frame.theta().cos();
         let s = spec(8, 90.0, &[rho1, rho2, 90.0, 110.0]);
-        assert_eq!(forward(&s, &tol), Err(GeometryError::UnderdeterminedStep { vertex: 3 }));
+        assert_eq!(
+            forward(&s, &tol),
+            Err(GeometryError::UnderdeterminedStep { vertex: 3 })
+        );
         let mut s2 = s.clone();
         s2.free_angles.insert(3, 150f64.to_radians());
         let strip = forward(&s2, &tol).unwrap();

@@ -24,7 +24,11 @@ pub enum Parity {
 impl Parity {
     /// The parity of strip vertex `i` (`P_0` lies on both; it is reported as even).
     pub fn of(i: usize) -> Parity {
-        if i % 2 == 1 { Parity::Odd } else { Parity::Even }
+        if i % 2 == 1 {
+            Parity::Odd
+        } else {
+            Parity::Even
+        }
     }
 
     /// The CP line's name as region ids print it: `B` (odd) or `R` (even).
@@ -47,7 +51,10 @@ impl Frame {
     /// A frame for rotational order `order` (`N >= 3`, checked by the caller).
     pub fn new(order: usize) -> Frame {
         debug_assert!(order >= 3, "order of symmetry must be at least 3");
-        Frame { order, theta: PI / order as f64 }
+        Frame {
+            order,
+            theta: PI / order as f64,
+        }
     }
 
     /// N, the order of rotational symmetry.
@@ -109,13 +116,21 @@ impl Frame {
 
     /// Copy `(k, mirrored)` of the half-wedge in the CP: `Rot(2 k theta) o M_B^m`.
     pub fn copy2(&self, k: usize, mirrored: bool, x: DVec2) -> DVec2 {
-        let x = if mirrored { self.mirror2(Parity::Odd, x) } else { x };
+        let x = if mirrored {
+            self.mirror2(Parity::Odd, x)
+        } else {
+            x
+        };
         DVec2::from_angle(2.0 * k as f64 * self.theta).rotate(x)
     }
 
     /// Copy `(k, mirrored)` of the half-wedge in 3D: `Rz(2 k theta) o M_odd^m`.
     pub fn copy3(&self, k: usize, mirrored: bool, x: DVec3) -> DVec3 {
-        let x = if mirrored { self.mirror3(Parity::Odd, x) } else { x };
+        let x = if mirrored {
+            self.mirror3(Parity::Odd, x)
+        } else {
+            x
+        };
         rotate_z(x, 2.0 * k as f64 * self.theta)
     }
 }
@@ -135,7 +150,11 @@ pub fn cross2(a: DVec2, b: DVec2) -> f64 {
 /// CP seen from the front (S2): even `i`: `(i-2, i-1, i)`, odd `i`: `(i-2, i, i-1)`.
 pub fn ccw_triangle(i: usize) -> [usize; 3] {
     debug_assert!(i >= 2);
-    if i % 2 == 0 { [i - 2, i - 1, i] } else { [i - 2, i, i - 1] }
+    if i.is_multiple_of(2) {
+        [i - 2, i - 1, i]
+    } else {
+        [i - 2, i, i - 1]
+    }
 }
 
 #[cfg(test)]

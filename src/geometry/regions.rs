@@ -87,7 +87,10 @@ pub fn find_regions(strip: &Strip, tol: &Tolerances) -> Vec<Region> {
     for parity in [Parity::Odd, Parity::Even] {
         let m = frame.m(parity);
         let chain = chain(parity, n);
-        let sigma: Vec<f64> = chain.iter().map(|&i| if i == 0 { 0.0 } else { strip.cp[i].dot(m) }).collect();
+        let sigma: Vec<f64> = chain
+            .iter()
+            .map(|&i| if i == 0 { 0.0 } else { strip.cp[i].dot(m) })
+            .collect();
         let mut pos = 0;
         while pos < chain.len() {
             if sigma[pos].abs() <= on_line {
@@ -118,7 +121,16 @@ pub fn find_regions(strip: &Strip, tol: &Tolerances) -> Vec<Region> {
             }
             polygon.extend(q.iter().rev().map(|&i| frame.mirror2(parity, strip.cp[i])));
             let area = polygon_area(&polygon).abs();
-            regions.push(Region { line: parity, kind, a, b, q, offsets, polygon, area });
+            regions.push(Region {
+                line: parity,
+                kind,
+                a,
+                b,
+                q,
+                offsets,
+                polygon,
+                area,
+            });
         }
     }
     regions

@@ -32,18 +32,36 @@ pub struct StepFailure {
     pub value: f64,
 }
 
-/// Candidates for `P_i` in the plane of parity `i`: at distance `ra` from `prev2 = P_{i-2}`
-/// and `rb3` from `prev1 = P_{i-1}` (both CP distances). `scale` is `L`.
+/// One step of S3.3: place `P_i` at CP distance `r_prev2` from `prev2 = P_{i-2}` and `r_prev1`
+/// from `prev1 = P_{i-1}`, in the plane of parity `i`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Step {
+    /// The vertex `i` to place.
+    pub i: usize,
+    /// `P_{i-2}` (in the same plane).
+    pub prev2: DVec3,
+    /// `P_{i-1}` (in the other plane).
+    pub prev1: DVec3,
+    /// `|p_i - p_{i-2}|`.
+    pub r_prev2: f64,
+    /// `|p_i - p_{i-1}|`.
+    pub r_prev1: f64,
+}
+
+/// Candidates for `P_i` (S3.3); `scale` is `L`.
 pub fn candidates(
     frame: &Frame,
-    i: usize,
-    prev2: DVec3,
-    prev1: DVec3,
-    ra: f64,
-    rb3: f64,
+    step: &Step,
     scale: f64,
     tol: &Tolerances,
 ) -> Result<StepRoots, StepFailure> {
+    let Step {
+        i,
+        prev2,
+        prev1,
+        r_prev2: ra,
+        r_prev1: rb3,
+    } = *step;
     let parity = Parity::of(i);
     let h = frame.h(parity);
     let n = frame.n(parity);
@@ -52,7 +70,10 @@ pub fn candidates(
     let w = prev1.dot(n).abs();
     let mut rb2 = rb3 * rb3 - w * w;
     if rb2 < -tol.root_rel * rb3 * rb3 {
-        return Err(StepFailure { reason: NoRootReason::SphereMissesPlane, value: rb2 });
+        return Err(StepFailure {
+            reason: NoRootReason::SphereMissesPlane,
+            value: rb2,
+        });
     }
     rb2 = rb2.max(0.0);
     let rb = rb2.sqrt();
@@ -60,13 +81,18 @@ pub fn candidates(
     match intersect(a, ra, q, rb, tol.merge_rel * scale, tol.root_rel) {
         CircleMeet::Two(x, y) => Ok(StepRoots::Points(vec![to3(x), to3(y)])),
         CircleMeet::One(x) => Ok(StepRoots::Points(vec![to3(x)])),
-        CircleMeet::Coincident => Ok(StepRoots::Circle { centre: prev2, radius: ra }),
-        CircleMeet::Disjoint { disc } => {
-            Err(StepFailure { reason: NoRootReason::CirclesDisjoint, value: disc })
-        }
-        CircleMeet::Concentric { offset } => {
-            Err(StepFailure { reason: NoRootReason::ConcentricCircles, value: offset })
-        }
+        CircleMeet::Coincident => Ok(StepRoots::Circle {
+            centre: prev2,
+            radius: ra,
+        }),
+        CircleMeet::Disjoint { disc } => Err(StepFailure {
+            reason: NoRootReason::CirclesDisjoint,
+            value: disc,
+        }),
+        CircleMeet::Concentric { offset } => Err(StepFailure {
+            reason: NoRootReason::ConcentricCircles,
+            value: offset,
+        }),
     }
 }
 
@@ -79,7 +105,7 @@ pub fn hinge_fold(frame: &Frame, i: usize, pts: &[DVec3], x: DVec3) -> f64 {
         // F1 = (P0, M(x), P1) contains P1 -> P0; F2 = T2 = (P0, P1, x) contains P0 -> P1.
         return fold_angle(pts[1], pts[0], frame.mirror3(Parity::Odd, x), x);
     }
-    if i % 2 == 0 {
+    if i.is_multiple_of(2) {
         // T_{i-1} (odd) = (i-3, i-1, i-2) contains i-1 -> i-2.
         fold_angle(pts[i - 1], pts[i - 2], pts[i - 3], x)
     } else {
@@ -97,7 +123,11 @@ pub fn pick_branch(frame: &Frame, i: usize, pts: &[DVec3], cands: &[DVec3], bran
     let f0 = hinge_fold(frame, i, pts, cands[0]);
     let f1 = hinge_fold(frame, i, pts, cands[1]);
     let first_is_larger = f0 >= f1;
-    if (branch >= 0) == first_is_larger { cands[0] } else { cands[1] }
+    if (branch >= 0) == first_is_larger {
+        cands[0]
+    } else {
+        cands[1]
+    }
 }
 
 /// The point of the degenerate circle (S3.3) at angle `alpha` from `+z` towards `+h`.
@@ -116,6 +146,10 @@ pub fn circle_point_closest(
     let h = frame.h(Parity::of(i));
     let du = (target - centre).dot(h);
     let dv = target.z - centre.z;
-    let alpha = if du == 0.0 && dv == 0.0 { 0.0 } else { du.atan2(dv) };
+    let alpha = if du == 0.0 && dv == 0.0 {
+        0.0
+    } else {
+        du.atan2(dv)
+    };
     circle_point(frame, i, centre, radius, alpha)
 }

@@ -32,12 +32,20 @@ pub fn place_cp_vertex(
             -cross2(b - a, c - a) * cross2(b - a, cp[i - 3] - a).signum()
         }
     };
-    Ok(if side(roots[0]) >= side(roots[1]) { roots[0] } else { roots[1] })
+    Ok(if side(roots[0]) >= side(roots[1]) {
+        roots[0]
+    } else {
+        roots[1]
+    })
 }
 
 /// `unfold(P)` of S5: `p_0 = 0`, `p_1 = |P_1| b`, then every `p_i` from the 3D edge lengths of
 /// `T_i`. Degenerate 3D triangles are an error.
-pub fn unfold(frame: &Frame, folded: &[DVec3], tol: &Tolerances) -> Result<Vec<DVec2>, GeometryError> {
+pub fn unfold(
+    frame: &Frame,
+    folded: &[DVec3],
+    tol: &Tolerances,
+) -> Result<Vec<DVec2>, GeometryError> {
     let scale = folded.iter().map(|p| p.length()).fold(0.0, f64::max);
     let mut cp = Vec::with_capacity(folded.len());
     cp.push(DVec2::ZERO);

@@ -144,13 +144,19 @@ impl Report {
                 area_mm2: round(r.area),
             })
             .collect();
-        let creases = CreaseKind::ALL.iter().map(|&k| (k.as_str(), model.pattern.count(k))).collect();
+        let creases = CreaseKind::ALL
+            .iter()
+            .map(|&k| (k.as_str(), model.pattern.count(k)))
+            .collect();
         let (lo2, hi2) = model.pattern.bbox_cp();
         let (lo3, hi3) = model.pattern.bbox_3d();
         let mut warnings: Vec<WarningReport> = model
             .warnings
             .iter()
-            .map(|w| WarningReport { kind: "cp_triangle_flipped".into(), message: w.to_string() })
+            .map(|w| WarningReport {
+                kind: "cp_triangle_flipped".into(),
+                message: w.to_string(),
+            })
             .collect();
         if !design.tucks.is_empty() {
             warnings.push(WarningReport {
@@ -192,17 +198,32 @@ impl Report {
     pub fn to_table(&self, model: &Model) -> String {
         let mut o = String::new();
         let n = self.vertices.len() - 1;
-        let _ = writeln!(o, "design {}: N = {}, phi = {} deg, n = {n}", self.name, self.order, self.phi_deg);
+        let _ = writeln!(
+            o,
+            "design {}: N = {}, phi = {} deg, n = {n}",
+            self.name, self.order, self.phi_deg
+        );
         let _ = writeln!(o);
-        let _ = writeln!(o, "{:>4}  {:>30}  {:>20}  {:>16}  {:>12}  class", "i", "P_i (x, y, z) mm", "p_i (x, y) mm", "angle sum deg", "360 - sum");
+        let _ = writeln!(
+            o,
+            "{:>4}  {:>30}  {:>20}  {:>16}  {:>12}  class",
+            "i", "P_i (x, y, z) mm", "p_i (x, y) mm", "angle sum deg", "360 - sum"
+        );
         for v in &self.vertices {
-            let sum = v.angle_sum_deg.map_or("-".to_string(), |s| format!("{s:.7}"));
-            let delta = v.angle_sum_deg.map_or("-".to_string(), |s| format!("{:+.3e}", 360.0 - s));
+            let sum = v
+                .angle_sum_deg
+                .map_or("-".to_string(), |s| format!("{s:.7}"));
+            let delta = v
+                .angle_sum_deg
+                .map_or("-".to_string(), |s| format!("{:+.3e}", 360.0 - s));
             let _ = writeln!(
                 o,
                 "{:>4}  {:>30}  {:>20}  {:>16}  {:>12}  {}",
                 v.index,
-                format!("({:.3}, {:.3}, {:.3})", v.folded[0], v.folded[1], v.folded[2]),
+                format!(
+                    "({:.3}, {:.3}, {:.3})",
+                    v.folded[0], v.folded[1], v.folded[2]
+                ),
                 format!("({:.3}, {:.3})", v.cp[0], v.cp[1]),
                 sum,
                 delta,
@@ -218,21 +239,39 @@ impl Report {
                 let q: Vec<String> = r.q.iter().map(|i| format!("p{i}")).collect();
                 let verdict = match r.kind {
                     RegionKind::Blank => "blank space: can be tucked".to_string(),
-                    RegionKind::OpenBlank => "open blank space: reaches the paper edge, cut away".to_string(),
+                    RegionKind::OpenBlank => {
+                        "open blank space: reaches the paper edge, cut away".to_string()
+                    }
                     RegionKind::Overlap | RegionKind::Crossing => {
                         let ends: Vec<String> = [Some(region.a), region.b]
                             .into_iter()
                             .flatten()
-                            .filter_map(|i| self.vertices[i].angle_sum_deg.map(|s| format!("S{i} = {s:.4}")))
+                            .filter_map(|i| {
+                                self.vertices[i]
+                                    .angle_sum_deg
+                                    .map(|s| format!("S{i} = {s:.4}"))
+                            })
                             .collect();
                         format!(
                             "INVALID: crease lines intersect ({} {})",
-                            if r.kind == RegionKind::Overlap { "faces overlap;" } else { "the chain crosses its line;" },
+                            if r.kind == RegionKind::Overlap {
+                                "faces overlap;"
+                            } else {
+                                "the chain crosses its line;"
+                            },
                             ends.join(", ")
                         )
                     }
                 };
-                let _ = writeln!(o, "  {:<10} {:<10} q = [{}]  area {:.3} mm^2  {}", r.id, r.kind_name(), q.join(", "), r.area_mm2, verdict);
+                let _ = writeln!(
+                    o,
+                    "  {:<10} {:<10} q = [{}]  area {:.3} mm^2  {}",
+                    r.id,
+                    r.kind_name(),
+                    q.join(", "),
+                    r.area_mm2,
+                    verdict
+                );
             }
         }
         let _ = writeln!(o);
@@ -248,19 +287,48 @@ impl Report {
             c["boundary"],
             c["blank_edge"]
         );
-        let _ = writeln!(o, "mesh: {} vertices, {} faces, {} edges", self.mesh.vertices, self.mesh.faces, self.mesh.edges);
+        let _ = writeln!(
+            o,
+            "mesh: {} vertices, {} faces, {} edges",
+            self.mesh.vertices, self.mesh.faces, self.mesh.edges
+        );
         let sheet = self.size_cp_mm;
-        let _ = writeln!(o, "sheet (CP bounding box): {:.1} x {:.1} mm", sheet[0], sheet[1]);
+        let _ = writeln!(
+            o,
+            "sheet (CP bounding box): {:.1} x {:.1} mm",
+            sheet[0], sheet[1]
+        );
         let size = self.size_3d_mm;
-        let _ = writeln!(o, "folded shape: {:.1} x {:.1} mm, {:.1} mm high", size[0], size[1], size[2]);
-        let _ = writeln!(o, "outside: {} ({})", self.outside, if self.outside_detected { "detected" } else { "from the design" });
+        let _ = writeln!(
+            o,
+            "folded shape: {:.1} x {:.1} mm, {:.1} mm high",
+            size[0], size[1], size[2]
+        );
+        let _ = writeln!(
+            o,
+            "outside: {} ({})",
+            self.outside,
+            if self.outside_detected {
+                "detected"
+            } else {
+                "from the design"
+            }
+        );
         for w in &self.warnings {
             let _ = writeln!(o, "warning: {}", w.message);
         }
         if self.cp_face_overlaps > 0 {
-            let _ = writeln!(o, "INVALID: {} pairs of crease-pattern faces overlap (separating-axis test)", self.cp_face_overlaps);
+            let _ = writeln!(
+                o,
+                "INVALID: {} pairs of crease-pattern faces overlap (separating-axis test)",
+                self.cp_face_overlaps
+            );
         }
-        let _ = writeln!(o, "crease pattern: {}", if self.cp_valid { "valid" } else { "INVALID" });
+        let _ = writeln!(
+            o,
+            "crease pattern: {}",
+            if self.cp_valid { "valid" } else { "INVALID" }
+        );
         o
     }
 }

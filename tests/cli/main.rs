@@ -1,0 +1,300 @@
+//! Integration tests: the `tuckplot` binary on every sample and on bad inputs.
+
+mod util;
+
+use serde_json::Value;
+use util::{inspect, path, tomls, tuckplot};
+
+fn report(sample: &str) -> Value {
+    let run = inspect(&path(sample), &["--json"]);
+    serde_json::from_str(run.ok()).expect("the report is JSON")
+}
+
+fn region_ids(r: &Value) -> Vec<(String, String)> {
+    r["regions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| {
+            (
+                x["id"].as_str().unwrap().to_string(),
+                x["kind"].as_str().unwrap().to_string(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn every_sample_inspects_as_table_and_json() {
+    let samples = tomls("samples");
+    assert!(
+        samples.len() >= 5,
+        "samples/ holds the five designs of the geometry issue"
+    );
+    for s in samples {
+        let table = inspect(&s, &[]);
+        assert!(table.ok().contains("crease pattern:"), "{}", s.display());
+        let json: Value = serde_json::from_str(inspect(&s, &["--json"]).ok()).unwrap();
+        for key in [
+            "name",
+            "order",
+            "phi_deg",
+            "vertices",
+            "regions",
+            "fins",
+            "creases",
+            "penetration_free",
+            "outside",
+            "cp_valid",
+            "bbox_cp_mm",
+            "bbox_3d_mm",
+        ] {
+            assert!(
+                json.get(key).is_some(),
+                "{}: report lacks `{key}`",
+                s.display()
+            );
+        }
+    }
+}
+
+#[test]
+fn dome_is_developable_everywhere() {
+    let r = report("samples/dome.toml");
+    assert_eq!(r["cp_valid"], true);
+    assert!(r["regions"].as_array().unwrap().is_empty());
+    let vertices = r["vertices"].as_array().unwrap();
+    let n = vertices.len() - 1;
+    for v in &vertices[..n - 1] {
+        assert_eq!(v["class"], "developable", "{v}");
+        assert!((v["angle_sum_deg"].as_f64().unwrap() - 360.0).abs() <= 1e-7);
+    }
+    for v in &vertices[n - 1..] {
+        assert_eq!(v["class"], "boundary");
+    }
+    assert_eq!(r["creases"]["blank_edge"], 0);
+    assert_eq!(r["creases"]["boundary"], 16);
+}
+
+#[test]
+fn even_edit_opens_a_kite_between_wedges() {
+    let r = report("samples/quad-blank-even.toml");
+    assert_eq!(
+        region_ids(&r),
+        vec![("R:2-6".to_string(), "blank".to_string())]
+    );
+    assert_eq!(r["cp_valid"], true);
+    let v = r["vertices"].as_array().unwrap();
+    assert_eq!(v[2]["class"], "gap");
+    assert_eq!(v[4]["class"], "excess");
+    assert_eq!(v[6]["class"], "gap");
+    let kite: f64 = [2, 4, 6]
+        .iter()
+        .map(|&i| v[i]["angle_sum_deg"].as_f64().unwrap())
+        .sum();
+    assert!((kite - 1080.0).abs() < 1e-6, "kite identity: {kite}");
+    assert_eq!(r["regions"][0]["polygon"].as_array().unwrap().len(), 4);
+}
+
+#[test]
+fn odd_edit_opens_a_kite_along_the_bisector() {
+    let r = report("samples/quad-blank-odd.toml");
+    assert_eq!(
+        region_ids(&r),
+        vec![("B:3-7".to_string(), "blank".to_string())]
+    );
+    assert_eq!(r["cp_valid"], true);
+}
+
+#[test]
+fn overlap_is_reported_invalid() {
+    let run = inspect(&path("samples/invalid-overlap.toml"), &[]);
+    let table = run.ok();
+    assert!(table.contains("INVALID: crease lines intersect"), "{table}");
+    assert!(table.contains("crease pattern: INVALID"), "{table}");
+    let r = report("samples/invalid-overlap.toml");
+    assert_eq!(
+        region_ids(&r),
+        vec![("B:3-7".to_string(), "overlap".to_string())]
+    );
+    assert_eq!(r["cp_valid"], false);
+    assert!(r["cp_face_overlaps"].as_u64().unwrap() > 0);
+    let v = r["vertices"].as_array().unwrap();
+    assert!(v[3]["angle_sum_deg"].as_f64().unwrap() > 360.0);
+    assert!(v[7]["angle_sum_deg"].as_f64().unwrap() > 360.0);
+}
+
+#[test]
+fn stool_is_the_papers_piece() {
+    let r = report("samples/stool.toml");
+    assert_eq!(r["cp_valid"], true);
+    let sheet = &r["size_cp_mm"];
+    assert!(
+        sheet[0].as_f64().unwrap() <= 500.0 && sheet[1].as_f64().unwrap() <= 500.0,
+        "{sheet}"
+    );
+    let size = &r["size_3d_mm"];
+    let within = |x: &Value, target: f64| (x.as_f64().unwrap() - target).abs() <= 0.1 * target;
+    assert!(
+        within(&size[0], 220.0) && within(&size[1], 220.0),
+        "width/depth {size}"
+    );
+    assert!(within(&size[2], 150.0), "height {size}");
+    // A flat seat: P0, P1, P2 at the top, in one plane.
+    let v = r["vertices"].as_array().unwrap();
+    let top = r["bbox_3d_mm"][1][2].as_f64().unwrap();
+    for (i, vertex) in v.iter().take(3).enumerate() {
+        assert!(
+            (vertex["P"][2].as_f64().unwrap() - top).abs() < 1e-9,
+            "P{i} is not on the seat"
+        );
+    }
+    assert_eq!(
+        region_ids(&r),
+        vec![("R:2-8".to_string(), "blank".to_string())]
+    );
+    assert_eq!(
+        r["regions"][0]["polygon"].as_array().unwrap().len(),
+        6,
+        "a hexagonal blank space"
+    );
+}
+
+#[test]
+fn reports_are_deterministic() {
+    let a = inspect(&path("samples/stool.toml"), &["--json"]);
+    let b = inspect(&path("samples/stool.toml"), &["--json"]);
+    assert_eq!(a.ok(), b.ok());
+}
+
+#[test]
+fn flat_threshold_is_configurable() {
+    let strict = report("samples/dome.toml");
+    let run = inspect(&path("samples/dome.toml"), &["--json", "--flat-deg", "0"]);
+    let none: Value = serde_json::from_str(run.ok()).unwrap();
+    assert_eq!(none["creases"]["F"], 0);
+    let total = |r: &Value| {
+        ["M", "V", "F"]
+            .iter()
+            .map(|k| r["creases"][k].as_u64().unwrap())
+            .sum::<u64>()
+    };
+    assert_eq!(total(&strict), total(&none));
+    assert!(
+        inspect(&path("samples/dome.toml"), &["--flat-deg", "nan"])
+            .user_error()
+            .contains("--flat-deg")
+    );
+}
+
+/// (file in tests/bad, substrings the message must contain).
+const BAD: &[(&str, &[&str])] = &[
+    ("malformed.toml", &["malformed.toml:6", "toml_syntax"]),
+    ("unknown-key.toml", &["unknown-key.toml:6", "radius_mm"]),
+    (
+        "unknown-table-key.toml",
+        &["unknown-table-key.toml:9", "du"],
+    ),
+    (
+        "format-2.toml",
+        &["format-2.toml:2", "unsupported_format", "format = 2"],
+    ),
+    ("format-missing.toml", &["unsupported_format", "format = 1"]),
+    (
+        "order-2.toml",
+        &["order-2.toml:4", "shape.order", "invalid_input"],
+    ),
+    (
+        "phi-0.toml",
+        &["phi-0.toml:4", "shape.phi_deg", "invalid_input"],
+    ),
+    ("phi-180.toml", &["phi-180.toml:4", "shape.phi_deg"]),
+    ("phi-nan.toml", &["shape.phi_deg", "finite"]),
+    (
+        "radius-negative.toml",
+        &["radius-negative.toml:5", "rho_2", "positive"],
+    ),
+    (
+        "radius-not-increasing.toml",
+        &["radius-not-increasing.toml:6", "rho_3", "rho_1"],
+    ),
+    ("radius-nan.toml", &["rho_2", "finite"]),
+    ("radius-inf.toml", &["rho_3", "finite"]),
+    ("one-radius.toml", &["shape.radii_mm", "between 2"]),
+    (
+        "edit-vertex-1.toml",
+        &[
+            "edit-vertex-1.toml:8",
+            "edit[1].vertex",
+            "invalid_edit",
+            "P_2..P_4",
+        ],
+    ),
+    (
+        "edit-vertex-n-plus-1.toml",
+        &["edit-vertex-n-plus-1.toml:8", "invalid_edit", "vertex 5"],
+    ),
+    ("edit-bad-mode.toml", &["stretch", "propagate"]),
+    ("branch-length.toml", &["shape.branch", "n - 1 = 2"]),
+    ("branch-value.toml", &["shape.branch[1]", "+1 or -1"]),
+    (
+        "underdetermined.toml",
+        &["underdetermined_step", "P3", "free_angles_deg.3"],
+    ),
+    ("behind-axis.toml", &["behind_axis", "P3"]),
+    (
+        "propagation-no-solution.toml",
+        &[
+            "propagation_no_solution",
+            "P7",
+            "circles_disjoint",
+            "edit[1] (vertex 5)",
+        ],
+    ),
+    ("flat-centre-wrong-rho2.toml", &["rho_2", "54.1196"]),
+    ("wrong-type.toml", &["wrong-type.toml:3", "string"]),
+    ("missing-shape.toml", &["shape"]),
+    ("tuck-bad-s.toml", &["tuck[1].s[1]", "invalid_tuck"]),
+    ("tuck-bad-region-id.toml", &["tuck[1].region", "Q:2-6"]),
+    ("sheet-zero.toml", &["fabrication.sheet_mm[0]"]),
+];
+
+#[test]
+fn bad_inputs_exit_2_with_a_message_naming_the_problem() {
+    for (file, needles) in BAD {
+        let p = path(&format!("tests/bad/{file}"));
+        for extra in [&[][..], &["--json"][..]] {
+            let run = inspect(&p, extra);
+            let err = run.user_error();
+            assert!(
+                err.contains(file),
+                "{file}: message does not name the file:\n{err}"
+            );
+            for n in *needles {
+                assert!(err.contains(n), "{file}: message lacks `{n}`:\n{err}");
+            }
+        }
+    }
+}
+
+#[test]
+fn every_bad_file_is_in_the_table() {
+    // A file added to tests/bad without an entry above would go untested.
+    for p in tomls("tests/bad") {
+        let name = p.file_name().unwrap().to_str().unwrap();
+        assert!(
+            BAD.iter().any(|(f, _)| *f == name),
+            "tests/bad/{name} has no expectation"
+        );
+    }
+}
+
+#[test]
+fn missing_file_and_bad_arguments() {
+    let run = inspect(&path("samples/no-such-file.toml"), &[]);
+    assert!(run.user_error().contains("no-such-file.toml"));
+    let run = tuckplot(["inspect"]);
+    assert_eq!(run.code, Some(2));
+    let run = tuckplot(["--help"]);
+    assert!(run.ok().contains("inspect"));
+}

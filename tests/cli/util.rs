@@ -1,0 +1,97 @@
+//! A small helper to run the `tuckplot` binary from tests (after ripgrep's `tests/util.rs`).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The repository root.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A path relative to the repository root.
+pub fn path(rel: &str) -> PathBuf {
+    root().join(rel)
+}
+
+/// The result of one run of the binary.
+pub struct Run {
+    pub code: Option<i32>,
+    pub stdout: String,
+    pub stderr: String,
+}
+
+impl Run {
+    fn from(out: Output) -> Run {
+        Run {
+            code: out.status.code(),
+            stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+            stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+        }
+    }
+
+    /// Assert success and return stdout.
+    pub fn ok(&self) -> &str {
+        assert_eq!(
+            self.code,
+            Some(0),
+            "expected success\nstdout:\n{}\nstderr:\n{}",
+            self.stdout,
+            self.stderr
+        );
+        &self.stdout
+    }
+
+    /// Assert a user error (exit code 2, no panic) and return stderr.
+    pub fn user_error(&self) -> &str {
+        assert_eq!(
+            self.code,
+            Some(2),
+            "expected exit code 2\nstdout:\n{}\nstderr:\n{}",
+            self.stdout,
+            self.stderr
+        );
+        assert!(
+            !self.stderr.contains("panicked"),
+            "the binary panicked:\n{}",
+            self.stderr
+        );
+        assert!(
+            self.stdout.is_empty(),
+            "a failing run printed a result:\n{}",
+            self.stdout
+        );
+        &self.stderr
+    }
+}
+
+/// Run `tuckplot` with `args` from the repository root.
+pub fn tuckplot<I, S>(args: I) -> Run
+where
+    I: IntoIterator<Item = S>,
+    S: AsRef<std::ffi::OsStr>,
+{
+    let out = Command::new(env!("CARGO_BIN_EXE_tuckplot"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("the tuckplot binary runs");
+    Run::from(out)
+}
+
+/// `tuckplot inspect FILE [extra..]`.
+pub fn inspect(file: &Path, extra: &[&str]) -> Run {
+    let mut args: Vec<std::ffi::OsString> = vec!["inspect".into(), file.into()];
+    args.extend(extra.iter().map(|s| s.into()));
+    tuckplot(args)
+}
+
+/// Every `*.toml` in a folder of the repository, sorted.
+pub fn tomls(dir: &str) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(path(dir))
+        .expect("folder exists")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    v.sort();
+    v
+}
