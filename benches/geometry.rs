@@ -1,1 +1,71 @@
-fn main() {}
+//! Benchmarks of the geometry core (run with `cargo bench`; figures go in the notes, never in
+//! tests). Plain `Instant` timing, minimum and median over repetitions:
+//!
+//! * `inspect` of a design with N = 64 and 200 radii, two edits included: parse, build (forward,
+//!   edits, sums, regions, full mesh of 25 472 faces, overlap test, orientation), report, JSON.
+//! * one propagate edit plus re-classification (angle sums, classes, regions) of that design:
+//!   what an interactive editor does per mouse move.
+
+use std::hint::black_box;
+use std::path::Path;
+use std::time::{Duration, Instant};
+use tuckplot::geometry::{Edit, EditMode, angle_sums, apply_edit, classify, find_regions};
+use tuckplot::{ModelOptions, Report, Tolerances};
+
+fn design_text() -> String {
+    let radii: Vec<String> = (1..=200)
+        .map(|i| format!("{:.3}", 20.0 + 1.5 * i as f64 + if i % 2 == 1 { 0.6 } else { 0.0 }))
+        .collect();
+    let branch = vec!["1"; 199].join(", ");
+    format!(
+        "format = 1\nname = \"bench-64x200\"\n[shape]\norder = 64\nphi_deg = 120.0\nradii_mm = [{}]\nbranch = [{branch}]\n\
+         [[edit]]\nvertex = 60\ndu_mm = -0.4\n[[edit]]\nvertex = 121\ndv_mm = 0.3\n",
+        radii.join(", ")
+    )
+}
+
+fn measure<F: FnMut()>(reps: usize, mut f: F) -> (Duration, Duration) {
+    let mut times: Vec<Duration> = (0..reps)
+        .map(|_| {
+            let t = Instant::now();
+            f();
+            t.elapsed()
+        })
+        .collect();
+    times.sort();
+    (times[0], times[reps / 2])
+}
+
+fn main() {
+    let text = design_text();
+    let options = ModelOptions::default();
+    let path = Path::new("bench-64x200.toml");
+    let design = tuckplot::design::parse(path, &text).expect("bench design parses");
+    let model = tuckplot::build(&design, &options).expect("bench design builds");
+    println!(
+        "design: N = 64, n = {}, {} faces, {} edges, regions {:?}",
+        model.strip.last(),
+        model.pattern.faces.len(),
+        model.pattern.creases.len(),
+        model.regions.iter().map(|r| r.id()).collect::<Vec<_>>()
+    );
+    let (min, med) = measure(30, || {
+        let design = tuckplot::design::parse(path, black_box(&text)).unwrap();
+        let model = tuckplot::build(&design, &options).unwrap();
+        let report = Report::new(&design, &model);
+        black_box(serde_json::to_string(&report).unwrap());
+    });
+    println!("inspect (parse + build + report + JSON): min {min:?}, median {med:?}");
+
+    let tol = Tolerances::default();
+    let strip = model.strip.clone();
+    let edit = Edit { vertex: 100, du: -0.3, dv: 0.2, mode: EditMode::Propagate };
+    let (min, med) = measure(2000, || {
+        let (edited, warnings) = apply_edit(black_box(&strip), &edit, &tol).unwrap();
+        let sums = angle_sums(&edited.folded, edited.frame().order());
+        let classes: Vec<_> = sums.iter().map(|&s| classify(s, &tol)).collect();
+        let regions = find_regions(&edited, &tol);
+        black_box((classes, regions, warnings));
+    });
+    println!("one propagate edit + re-classification: min {min:?}, median {med:?}");
+}
