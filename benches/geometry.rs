@@ -14,7 +14,12 @@ use tuckplot::{ModelOptions, Report, Tolerances};
 
 fn design_text() -> String {
     let radii: Vec<String> = (1..=200)
-        .map(|i| format!("{:.3}", 20.0 + 1.5 * i as f64 + if i % 2 == 1 { 0.6 } else { 0.0 }))
+        .map(|i| {
+            format!(
+                "{:.3}",
+                20.0 + 1.5 * i as f64 + if i % 2 == 1 { 0.6 } else { 0.0 }
+            )
+        })
         .collect();
     let branch = vec!["1"; 199].join(", ");
     format!(
@@ -59,7 +64,12 @@ fn main() {
 
     let tol = Tolerances::default();
     let strip = model.strip.clone();
-    let edit = Edit { vertex: 100, du: -0.3, dv: 0.2, mode: EditMode::Propagate };
+    let edit = Edit {
+        vertex: 100,
+        du: -0.3,
+        dv: 0.2,
+        mode: EditMode::Propagate,
+    };
     let (min, med) = measure(2000, || {
         let (edited, warnings) = apply_edit(black_box(&strip), &edit, &tol).unwrap();
         let sums = angle_sums(&edited.folded, edited.frame().order());
