@@ -7,8 +7,8 @@ use tuckplot::crease::{self, CreaseKind, CreasePattern};
 use tuckplot::geometry::fold::{fold_angle, fold_angle_alt};
 use tuckplot::geometry::frame::ccw_triangle;
 use tuckplot::geometry::{
-    Edit, EditMode, ForwardSpec, GeometryError, Parity, RegionKind, Strip, VertexClass, angle_sums,
-    apply_edit, classify, find_regions, forward, unfold,
+    Edit, EditMode, EditWarning, ForwardSpec, GeometryError, Parity, RegionKind, Strip,
+    VertexClass, angle_sums, apply_edit, classify, find_regions, forward, unfold,
 };
 use tuckplot::tolerance::Tolerances;
 
@@ -253,15 +253,25 @@ proptest! {
         let (edited, warnings) = build_or_reject!(apply_edit(&strip, &edit, &tol()));
         check_edges(&edited)?;
         check_planes(&edited)?;
-        if warnings.is_empty() {
-            check_unfold(&edited)?;
-        }
         // The CP is the old one with p_k replaced.
         for i in 0..=n {
             if i != k {
                 prop_assert_eq!(edited.cp[i], strip.cp[i]);
             }
         }
+        if let Some(EditWarning::CpTriangleFlipped { triangles, .. }) = warnings.first() {
+            // A flipped triangle: crease lines intersect, the angle-sum pattern of S4 no longer
+            // holds. The warning must name exactly the non-positive triangles next to p_k.
+            for i in k..=(k + 2).min(n) {
+                let flipped = edited.cp_signed_area2(i) <= 0.0;
+                prop_assert_eq!(flipped, triangles.contains(&i), "T{} flip status", i);
+            }
+            return Ok(());
+        }
+        for i in k..=(k + 2).min(n) {
+            prop_assert!(edited.cp_signed_area2(i) > 0.0, "T{} flipped without a warning", i);
+        }
+        check_unfold(&edited)?;
         let t = tol();
         let sums = sums_deg(&edited);
         let sums_cp = sums_cp_deg(&edited);
@@ -307,7 +317,7 @@ proptest! {
                 prop_assert!((mirrored - b).length() <= 1e-9 * edited.scale(), "polygon not symmetric");
             }
         }
-        if warnings.is_empty() {
+        {
             let pattern = full_pattern(&edited);
             check_pattern_symmetry(&edited, &pattern)?;
             check_fold_formulas(&pattern)?;
@@ -372,4 +382,43 @@ fn p0_triangles_follow_the_ccw_rule() {
             ccw_triangle(i)
         );
     }
+}
+
+#[test]
+fn a_propagate_edit_that_flips_a_cp_triangle_is_warned() {
+    // Found by `propagate_edits_open_a_kite`: moving P3 folds T4 over in the crease pattern.
+    let spec = ForwardSpec {
+        order: 7,
+        phi: 0.3901484804916993,
+        radii: vec![
+            58.063794360074084,
+            26.352583944267387,
+            79.85536998829753,
+            34.35258394426739,
+            87.85536998829753,
+            42.35258394426739,
+            95.85536998829753,
+        ],
+        branch: vec![1, -1, -1, -1, -1, -1],
+        free_angles: BTreeMap::new(),
+    };
+    let strip = forward(&spec, &tol()).unwrap();
+    let edit = Edit {
+        vertex: 3,
+        du: 5.352746725147163,
+        dv: -2.37785946104859,
+        mode: EditMode::Propagate,
+    };
+    let (edited, warnings) = apply_edit(&strip, &edit, &tol()).unwrap();
+    let flipped: Vec<usize> = (3..=5)
+        .filter(|&i| edited.cp_signed_area2(i) <= 0.0)
+        .collect();
+    assert!(!flipped.is_empty());
+    assert_eq!(
+        warnings,
+        vec![EditWarning::CpTriangleFlipped {
+            vertex: 3,
+            triangles: flipped
+        }]
+    );
 }
