@@ -12,12 +12,13 @@ use tuckplot::geometry::{
 };
 use tuckplot::tolerance::Tolerances;
 
-/// A random forward design: N, phi, radii increasing along each ray, random branches.
-fn arb_spec() -> impl Strategy<Value = ForwardSpec> {
+/// A random forward design with `min_n..=10` radii: N, phi, radii increasing along each ray,
+/// random branches.
+fn arb_spec(min_n: usize) -> impl Strategy<Value = ForwardSpec> {
     (
         3usize..=24,
         20.0f64..160.0,
-        4usize..=10,
+        min_n..=10,
         20.0f64..60.0,
         20.0f64..60.0,
     )
@@ -212,10 +213,10 @@ fn full_pattern(strip: &Strip) -> CreasePattern {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 192, max_global_rejects: 4096, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 192, max_global_rejects: 1 << 20, ..ProptestConfig::default() })]
 
     #[test]
-    fn forward_designs_are_consistent_and_developable(spec in arb_spec()) {
+    fn forward_designs_are_consistent_and_developable(spec in arb_spec(2)) {
         let strip = build_or_reject!(forward(&spec, &tol()));
         check_edges(&strip)?;
         check_planes(&strip)?;
@@ -238,13 +239,12 @@ proptest! {
 
     #[test]
     fn propagate_edits_open_a_kite(
-        spec in arb_spec(),
+        spec in arb_spec(6),
         k_pick in 0usize..100,
         du in -6.0f64..6.0,
         dv in -6.0f64..6.0,
     ) {
         let n = spec.radii.len();
-        prop_assume!(n >= 6);
         let strip = build_or_reject!(forward(&spec, &tol()));
         // k with k + 2 <= n - 2, so the kite p_{k-2} p_k p_{k+2} p_k* is closed and interior.
         let k = 2 + k_pick % (n - 5);
@@ -333,13 +333,12 @@ proptest! {
 
     #[test]
     fn freeze_edits_keep_triangles_and_break_five_vertices(
-        spec in arb_spec(),
+        spec in arb_spec(6),
         k_pick in 0usize..100,
         du in -6.0f64..6.0,
         dv in -6.0f64..6.0,
     ) {
         let n = spec.radii.len();
-        prop_assume!(n >= 6);
         let strip = build_or_reject!(forward(&spec, &tol()));
         let k = 2 + k_pick % (n - 5);
         prop_assume!(du.abs() + dv.abs() > 0.5);
