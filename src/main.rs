@@ -25,6 +25,10 @@ enum Command {
         /// Print the JSON report instead of the table.
         #[arg(long)]
         json: bool,
+        /// With --json: add every edge of the full crease pattern as
+        /// [x1, y1, x2, y2, kind, fold_deg] under "segments".
+        #[arg(long, requires = "json")]
+        segments: bool,
         /// Creases with |fold angle| below this many degrees count as almost flat (F).
         #[arg(long, default_value_t = 1.0, value_name = "DEG")]
         flat_deg: f64,
@@ -48,6 +52,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Inspect {
             design,
             json,
+            segments,
             flat_deg,
         } => {
             if !(0.0..180.0).contains(&flat_deg) {
@@ -63,7 +68,10 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 },
             };
             let model = tuckplot::build(&design, &options).map_err(|e| UserError(e.to_string()))?;
-            let report = Report::new(&design, &model);
+            let mut report = Report::new(&design, &model);
+            if segments {
+                report = report.with_segments(&model);
+            }
             let text = if json {
                 let mut s =
                     serde_json::to_string_pretty(&report).context("serialising the report")?;

@@ -85,3 +85,108 @@ pub fn wedge0_faces(pattern: &CreasePattern) -> Vec<usize> {
         .map(|(i, _)| i)
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{Edit, EditMode, ForwardSpec, apply_edit, find_regions, forward};
+    use std::collections::BTreeMap;
+
+    fn dome(order: usize) -> Strip {
+        let spec = ForwardSpec {
+            order,
+            phi: 125f64.to_radians(),
+            radii: vec![40.0, 36.0, 81.8, 61.4, 121.6, 105.9, 142.6, 130.0, 179.5],
+            branch: vec![1, 1, 1, 1, 1, -1, 1, -1],
+            free_angles: BTreeMap::new(),
+        };
+        forward(&spec, &Tolerances::default()).unwrap()
+    }
+
+    fn pattern(strip: &Strip) -> (Vec<Region>, CreasePattern) {
+        let tol = Tolerances::default();
+        let regions = find_regions(strip, &tol);
+        let p = build_surface(strip, &regions, &tol, 1f64.to_radians()).unwrap();
+        (regions, p)
+    }
+
+    #[test]
+    fn a_developable_sheet_is_one_disc_for_n_3_to_24() {
+        for order in [3, 8, 24] {
+            let spec = ForwardSpec {
+                order,
+                phi: 120f64.to_radians(),
+                radii: vec![40.0, 45.0, 60.0, 70.0, 80.0, 95.0],
+                branch: vec![],
+                free_angles: BTreeMap::new(),
+            };
+            let strip = forward(&spec, &Tolerances::default()).unwrap();
+            let (_, p) = pattern(&strip);
+            let n = strip.last();
+            assert_eq!(p.faces.len(), 2 * order * (n - 1));
+            // Euler characteristic of a disc.
+            let chi = p.cp.len() as i64 - p.creases.len() as i64 + p.faces.len() as i64;
+            assert_eq!(chi, 1, "N = {order}");
+            assert_eq!(p.count(CreaseKind::Boundary), 2 * order);
+            assert_eq!(p.count(CreaseKind::BlankEdge), 0);
+            let creases = p.count(CreaseKind::Mountain)
+                + p.count(CreaseKind::Valley)
+                + p.count(CreaseKind::Flat);
+            assert_eq!(creases + 2 * order, p.creases.len());
+        }
+    }
+
+    #[test]
+    fn an_interior_kite_is_a_hole_with_blank_edges() {
+        let tol = Tolerances::default();
+        let edit = Edit {
+            vertex: 4,
+            du: -6.0,
+            dv: 0.0,
+            mode: EditMode::Propagate,
+        };
+        let (strip, _) = apply_edit(&dome(8), &edit, &tol).unwrap();
+        let (regions, p) = pattern(&strip);
+        assert_eq!(regions.len(), 1);
+        let chi = p.cp.len() as i64 - p.creases.len() as i64 + p.faces.len() as i64;
+        assert_eq!(chi, 1 - 8, "one hole per pair of neighbouring wedges");
+        assert_eq!(p.count(CreaseKind::BlankEdge), 4 * 8);
+        assert!(face_overlaps(&p, &wedge0_faces(&p), 1e-9 * strip.scale()).is_empty());
+    }
+
+    #[test]
+    fn an_open_blank_is_cut_with_the_outline() {
+        let tol = Tolerances::default();
+        let strip0 = dome(8);
+        let n = strip0.last();
+        let edit = Edit {
+            vertex: n,
+            du: -4.0,
+            dv: 0.0,
+            mode: EditMode::Propagate,
+        };
+        let (strip, _) = apply_edit(&strip0, &edit, &tol).unwrap();
+        let (regions, p) = pattern(&strip);
+        assert_eq!(regions.len(), 1);
+        assert_eq!(regions[0].kind, RegionKind::OpenBlank);
+        assert_eq!(regions[0].id(), format!("B:{}-end", n - 2));
+        // Outline p_{n-1} p_n plus the cut chain edge p_{n-2} p_n, in each of the 2N halves.
+        assert_eq!(p.count(CreaseKind::Boundary), 4 * 8);
+        assert_eq!(p.count(CreaseKind::BlankEdge), 0);
+    }
+
+    #[test]
+    fn an_overlap_is_found_by_the_face_test() {
+        let tol = Tolerances::default();
+        let edit = Edit {
+            vertex: 5,
+            du: 0.0,
+            dv: -6.0,
+            mode: EditMode::Propagate,
+        };
+        let (strip, _) = apply_edit(&dome(8), &edit, &tol).unwrap();
+        let (regions, p) = pattern(&strip);
+        assert_eq!(regions[0].kind, RegionKind::Overlap);
+        assert!(!face_overlaps(&p, &wedge0_faces(&p), 1e-9 * strip.scale()).is_empty());
+    }
+}

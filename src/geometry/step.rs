@@ -153,3 +153,65 @@ pub fn circle_point_closest(
     };
     circle_point(frame, i, centre, radius, alpha)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::error::NoRootReason;
+
+    fn frame() -> Frame {
+        Frame::new(8)
+    }
+
+    #[test]
+    fn a_sphere_that_misses_the_plane_is_reported() {
+        // P_{i-1} = (0, 100, 0) is 100 sin(22.5 deg) = 38.3 mm from Pi2; a 10 mm edge cannot reach.
+        let step = Step {
+            i: 2,
+            prev2: DVec3::ZERO,
+            prev1: DVec3::new(0.0, 100.0, 0.0),
+            r_prev2: 50.0,
+            r_prev1: 10.0,
+        };
+        let e = candidates(&frame(), &step, 100.0, &Tolerances::default()).unwrap_err();
+        assert_eq!(e.reason, NoRootReason::SphereMissesPlane);
+        assert!(e.value < 0.0);
+    }
+
+    #[test]
+    fn disjoint_circles_are_reported() {
+        let step = Step {
+            i: 2,
+            prev2: DVec3::ZERO,
+            prev1: DVec3::new(0.0, 100.0, 0.0),
+            r_prev2: 5.0,
+            r_prev1: 40.0,
+        };
+        let e = candidates(&frame(), &step, 100.0, &Tolerances::default()).unwrap_err();
+        assert_eq!(e.reason, NoRootReason::CirclesDisjoint);
+    }
+
+    #[test]
+    fn candidates_satisfy_both_distances() {
+        let f = frame();
+        let prev2 = f.plane_point(Parity::Even, 30.0, -5.0);
+        let prev1 = f.plane_point(Parity::Odd, 45.0, -12.0);
+        let step = Step {
+            i: 4,
+            prev2,
+            prev1,
+            r_prev2: 25.0,
+            r_prev1: 30.0,
+        };
+        let StepRoots::Points(c) = candidates(&f, &step, 100.0, &Tolerances::default()).unwrap()
+        else {
+            panic!("degenerate");
+        };
+        assert_eq!(c.len(), 2);
+        for x in c {
+            assert!(((x - prev2).length() - 25.0).abs() < 1e-9);
+            assert!(((x - prev1).length() - 30.0).abs() < 1e-9);
+            assert!(x.dot(f.n(Parity::Even)).abs() < 1e-12);
+        }
+    }
+}

@@ -97,7 +97,14 @@ pub struct Report {
     pub flat_deg: f64,
     /// Faces and vertices of the full mesh.
     pub mesh: MeshSize,
+    /// With `inspect --segments`: every edge of the full crease pattern as
+    /// `[x1, y1, x2, y2, kind, fold_deg]` (S9), mm and degrees.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub segments: Option<Vec<Segment>>,
 }
+
+/// One edge of the full crease pattern: `[x1, y1, x2, y2, kind, fold_deg]`.
+pub type Segment = (f64, f64, f64, f64, &'static str, f64);
 
 /// Size of the full mesh.
 #[derive(Debug, Clone, Serialize)]
@@ -191,7 +198,31 @@ impl Report {
                 faces: model.pattern.faces.len(),
                 edges: model.pattern.creases.len(),
             },
+            segments: None,
         }
+    }
+
+    /// Add the segment list of the full crease pattern (`inspect --segments`).
+    pub fn with_segments(mut self, model: &Model) -> Report {
+        let p = &model.pattern;
+        let segments = p
+            .creases
+            .iter()
+            .map(|c| {
+                let a = p.cp[c.v[0]];
+                let b = p.cp[c.v[1]];
+                (
+                    round(a.x),
+                    round(a.y),
+                    round(b.x),
+                    round(b.y),
+                    c.kind.as_str(),
+                    round(c.fold.to_degrees()),
+                )
+            })
+            .collect();
+        self.segments = Some(segments);
+        self
     }
 
     /// The readable table of `inspect`.

@@ -161,6 +161,36 @@ fn stool_is_the_papers_piece() {
 }
 
 #[test]
+fn segments_list_every_edge_with_kind_and_fold() {
+    let run = inspect(
+        &path("samples/quad-blank-even.toml"),
+        &["--json", "--segments"],
+    );
+    let r: Value = serde_json::from_str(run.ok()).unwrap();
+    let segs = r["segments"].as_array().unwrap();
+    assert_eq!(segs.len() as u64, r["mesh"]["edges"].as_u64().unwrap());
+    for kind in ["M", "V", "F", "boundary", "blank_edge"] {
+        let n = segs.iter().filter(|s| s[4] == kind).count() as u64;
+        assert_eq!(n, r["creases"][kind].as_u64().unwrap(), "{kind}");
+    }
+    for s in segs {
+        let fold = s[5].as_f64().unwrap();
+        match s[4].as_str().unwrap() {
+            "M" => assert!(fold <= -1.0),
+            "V" => assert!(fold >= 1.0),
+            "F" => assert!(fold.abs() < 1.0),
+            _ => assert_eq!(fold, 0.0),
+        }
+    }
+    // Without --segments the list is absent.
+    assert!(
+        report("samples/quad-blank-even.toml")
+            .get("segments")
+            .is_none()
+    );
+}
+
+#[test]
 fn reports_are_deterministic() {
     let a = inspect(&path("samples/stool.toml"), &["--json"]);
     let b = inspect(&path("samples/stool.toml"), &["--json"]);
