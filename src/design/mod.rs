@@ -255,7 +255,11 @@ pub fn load(file: &Path) -> Result<Design, DesignError> {
 pub fn parse(file: &Path, source: &str) -> Result<Design, DesignError> {
     let ck = Checker { file, source };
     let toml_error = |e: toml::de::Error, kind: &'static str| {
-        let field = String::new();
+        // A missing key is reported at its table, whose first line names some other key.
+        let field = match e.span() {
+            Some(s) if !e.message().starts_with("missing field") => key_at(source, s.start),
+            _ => String::new(),
+        };
         ck.error(e.span(), field, kind, e.message().trim().to_string())
     };
     // The format comes first: a future format must not be judged by this one's rules.
@@ -510,6 +514,21 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
         branch,
         free_angles,
     })
+}
+
+/// The key of the `key = value` line holding byte `offset` (empty if the line has none), so
+/// that serde's type errors name the field as well as the place.
+fn key_at(source: &str, offset: usize) -> String {
+    let offset = source.floor_char_boundary(offset.min(source.len()));
+    let start = source[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let end = source[offset..]
+        .find('\n')
+        .map_or(source.len(), |i| offset + i);
+    let line = &source[start..end];
+    match line.split_once('=') {
+        Some((key, _)) if !key.trim_start().starts_with(['#', '[']) => key.trim().to_string(),
+        _ => String::new(),
+    }
 }
 
 /// Whether `id` has the form of a region id: `B:a-b`, `R:a-b` or `X:a-end`.

@@ -282,7 +282,10 @@ const BAD: &[(&str, &[&str])] = &[
         ],
     ),
     ("flat-centre-wrong-rho2.toml", &["rho_2", "54.1196"]),
-    ("wrong-type.toml", &["wrong-type.toml:3", "string"]),
+    (
+        "wrong-type.toml",
+        &["wrong-type.toml:3", ": order:", "string"],
+    ),
     ("missing-shape.toml", &["shape"]),
     ("tuck-bad-s.toml", &["tuck[1].s[1]", "invalid_tuck"]),
     ("tuck-bad-region-id.toml", &["tuck[1].region", "Q:2-6"]),
