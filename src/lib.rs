@@ -37,6 +37,6 @@ pub mod report;
 pub mod tolerance;
 
 pub use design::{Design, DesignError};
-pub use model::{BuildError, Model, ModelOptions, build};
+pub use model::{BuildError, Model, ModelOptions, Warning, build};
 pub use report::Report;
 pub use tolerance::Tolerances;

@@ -81,8 +81,11 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 report.to_table(&model)
             };
             write_stdout(&text)?;
-            for w in &report.warnings {
-                eprintln!("warning: {}", w.message);
+            if json {
+                // The table lists its warnings; with --json they also go to stderr for people.
+                for w in &report.warnings {
+                    eprintln!("warning: {}", w.message);
+                }
             }
         }
     }

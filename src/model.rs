@@ -5,7 +5,7 @@ use crate::crease::{self, CreasePattern, FaceOverlap, Side};
 use crate::design::{Design, OutsideChoice};
 use crate::geometry::{
     EditWarning, GeometryError, Region, Strip, VertexClass, angle_sums, apply_edit, classify,
-    find_regions, forward,
+    find_regions, forward_traced,
 };
 use crate::tolerance::Tolerances;
 use glam::DVec3;
@@ -24,6 +24,45 @@ pub struct BuildError {
     /// The geometry error, with its S13 kind.
     #[source]
     pub source: GeometryError,
+}
+
+/// A finding that does not stop the build.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Warning {
+    /// From an edit (S4.3).
+    Edit(EditWarning),
+    /// `free_angles_deg` names a step that was not degenerate, so the angle was not used.
+    FreeAngleUnused {
+        /// The step's vertex.
+        vertex: usize,
+    },
+}
+
+impl Warning {
+    /// The kind as reports print it.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Warning::Edit(EditWarning::CpTriangleFlipped { .. }) => "cp_triangle_flipped",
+            Warning::FreeAngleUnused { .. } => "free_angle_unused",
+        }
+    }
+
+    /// Whether the warning makes the crease pattern invalid.
+    pub fn invalidates_cp(&self) -> bool {
+        matches!(self, Warning::Edit(EditWarning::CpTriangleFlipped { .. }))
+    }
+}
+
+impl std::fmt::Display for Warning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Warning::Edit(w) => w.fmt(f),
+            Warning::FreeAngleUnused { vertex } => write!(
+                f,
+                "free_angle_unused: shape.free_angles_deg.{vertex} is ignored, because step {vertex} is not degenerate (its circles meet in isolated points)"
+            ),
+        }
+    }
 }
 
 /// Options of the geometry pipeline.
@@ -50,8 +89,8 @@ pub struct Model {
     pub pattern: CreasePattern,
     /// Overlapping CP face pairs (wedge-0 probe, other).
     pub overlaps: Vec<FaceOverlap>,
-    /// Warnings of the edits.
-    pub warnings: Vec<EditWarning>,
+    /// Warnings of the forward design and the edits.
+    pub warnings: Vec<Warning>,
     /// Which side of the sheet is the outside.
     pub outside: Side,
     /// Whether `outside` was detected (true) or given by the design.
@@ -66,7 +105,7 @@ impl Model {
     pub fn cp_valid(&self) -> bool {
         self.regions.iter().all(|r| !r.kind.is_invalid())
             && self.overlaps.is_empty()
-            && self.warnings.is_empty()
+            && !self.warnings.iter().any(Warning::invalidates_cp)
     }
 
     /// The model scale L.
@@ -88,14 +127,20 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
             source,
         }
     };
-    let mut strip =
-        forward(&design.shape, &tol).map_err(fail(design.shape_line, "shape".into()))?;
-    let mut warnings = Vec::new();
+    let (mut strip, degenerate) =
+        forward_traced(&design.shape, &tol).map_err(fail(design.shape_line, "shape".into()))?;
+    let mut warnings: Vec<Warning> = design
+        .shape
+        .free_angles
+        .keys()
+        .filter(|i| !degenerate.contains(i))
+        .map(|&vertex| Warning::FreeAngleUnused { vertex })
+        .collect();
     for (e, spec) in design.edits.iter().enumerate() {
         let place = format!("edit[{}] (vertex {})", e + 1, spec.edit.vertex);
         let (next, w) = apply_edit(&strip, &spec.edit, &tol).map_err(fail(spec.line, place))?;
         strip = next;
-        warnings.extend(w);
+        warnings.extend(w.into_iter().map(Warning::Edit));
     }
     let n = strip.last();
     let sums = angle_sums(&strip.folded, strip.frame().order());

@@ -22,6 +22,10 @@ pub const MAX_ORDER: usize = 360;
 pub const MAX_RADII: usize = 2000;
 /// With `flat_centre = true`, `rho_2` within this distance of `rho_1 / cos theta` is snapped.
 pub const FLAT_CENTRE_SNAP_MM: f64 = 0.01;
+/// Largest radius accepted, mm (1 km).
+pub const MAX_RADIUS_MM: f64 = 1e6;
+/// Smallest radius accepted, relative to the largest one.
+pub const MIN_RADIUS_RATIO: f64 = 1e-6;
 /// Largest sheet side accepted, mm.
 pub const MAX_SHEET_MM: f64 = 10_000.0;
 
@@ -156,16 +160,7 @@ struct RawEdit {
     vertex: Spanned<i64>,
     du_mm: Option<Spanned<f64>>,
     dv_mm: Option<Spanned<f64>>,
-    #[serde(default)]
-    mode: EditModeName,
-}
-
-#[derive(Deserialize, Default, Clone, Copy)]
-#[serde(rename_all = "snake_case")]
-enum EditModeName {
-    #[default]
-    Propagate,
-    Freeze,
+    mode: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize)]
@@ -330,9 +325,19 @@ pub fn parse(file: &Path, source: &str) -> Result<Design, DesignError> {
             .map(|v| ck.finite(v, &format!("{field}.dv_mm")))
             .transpose()?
             .unwrap_or(0.0);
-        let mode = match r.mode {
-            EditModeName::Propagate => EditMode::Propagate,
-            EditModeName::Freeze => EditMode::Freeze,
+        let mode = match r.mode.as_ref().map(|m| (m.get_ref().as_str(), m.span())) {
+            None | Some(("propagate", _)) => EditMode::Propagate,
+            Some(("freeze", _)) => EditMode::Freeze,
+            Some((other, span)) => {
+                return Err(ck.error(
+                    Some(span),
+                    format!("{field}.mode"),
+                    "invalid_edit",
+                    format!(
+                        "mode = \"{other}\" is unknown; use \"propagate\" (default) or \"freeze\""
+                    ),
+                ));
+            }
         };
         edits.push(EditSpec {
             edit: Edit {
@@ -422,7 +427,30 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
                 format!("rho_{i} = {v} mm must be greater than rho_{} = {} mm (radii along each ray increase)", i - 2, radii[k - 2]),
             ));
         }
+        if v > MAX_RADIUS_MM {
+            return Err(ck.error(
+                Some(r.span()),
+                field,
+                "invalid_input",
+                format!("rho_{i} = {v} mm exceeds {MAX_RADIUS_MM} mm"),
+            ));
+        }
         radii.push(v);
+    }
+    // Every tolerance is relative to the largest radius (S1): a radius below
+    // MIN_RADIUS_RATIO of it is lost in the tolerances and would give a misleading error.
+    let largest = radii.iter().copied().fold(0.0, f64::max);
+    if let Some(k) = radii.iter().position(|&v| v < MIN_RADIUS_RATIO * largest) {
+        return Err(ck.error(
+            Some(radii_raw[k].span()),
+            format!("shape.radii_mm[{k}] (rho_{})", k + 1),
+            "invalid_input",
+            format!(
+                "rho_{} = {} mm is below {MIN_RADIUS_RATIO:e} of the largest radius ({largest} mm); the geometry's tolerances cannot resolve it",
+                k + 1,
+                radii[k]
+            ),
+        ));
     }
     if raw.flat_centre {
         // S3 flat centre: the step for P3 is degenerate only if rho_2 = rho_1 / cos(theta)

@@ -124,7 +124,17 @@ pub fn ray_cp(frame: &Frame, radii: &[f64]) -> Vec<DVec2> {
 
 /// Build the strip of a forward design (S3).
 pub fn forward(spec: &ForwardSpec, tol: &Tolerances) -> Result<Strip, GeometryError> {
+    forward_traced(spec, tol).map(|(strip, _)| strip)
+}
+
+/// [`forward`], also returning the steps that were degenerate (coincident circles), where a
+/// free angle placed the vertex. A free angle given for any other step is not used.
+pub fn forward_traced(
+    spec: &ForwardSpec,
+    tol: &Tolerances,
+) -> Result<(Strip, Vec<usize>), GeometryError> {
     spec.validate()?;
+    let mut degenerate = Vec::new();
     let frame = Frame::new(spec.order);
     let cp = ray_cp(&frame, &spec.radii);
     let n = cp.len() - 1;
@@ -155,14 +165,17 @@ pub fn forward(spec: &ForwardSpec, tol: &Tolerances) -> Result<Strip, GeometryEr
         let x = match roots {
             StepRoots::Points(c) => pick_branch(&frame, i, &folded, &c, spec.branch_of(i)),
             StepRoots::Circle { centre, radius } => match spec.free_angles.get(&i) {
-                Some(&alpha) => circle_point(&frame, i, centre, radius, alpha),
+                Some(&alpha) => {
+                    degenerate.push(i);
+                    circle_point(&frame, i, centre, radius, alpha)
+                }
                 None => return Err(GeometryError::UnderdeterminedStep { vertex: i }),
             },
         };
         check_not_behind_axis(&frame, i, x, scale, tol)?;
         folded.push(x);
     }
-    Ok(Strip::new(frame, folded, cp))
+    Ok((Strip::new(frame, folded, cp), degenerate))
 }
 
 /// S3.5: a vertex `i >= 2` with `u_i <= merge_rel L` lies beyond the z axis.
@@ -352,7 +365,8 @@ mod tests {
         );
         let mut s2 = s.clone();
         s2.free_angles.insert(3, 150f64.to_radians());
-        let strip = forward(&s2, &tol).unwrap();
+        let (strip, degenerate) = forward_traced(&s2, &tol).unwrap();
+        assert_eq!(degenerate, vec![3]);
         // The centre (P0, P1, P2) is flat, P3 tilts down.
         for i in 0..3 {
             assert!(strip.folded[i].z.abs() < 1e-9);

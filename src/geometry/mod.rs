@@ -18,7 +18,7 @@ pub mod unfold;
 pub use angles::{VertexClass, angle_sums, classify};
 pub use edit::{Edit, EditMode, EditWarning, apply_edit};
 pub use error::{GeometryError, NoRootReason};
-pub use forward::{ForwardSpec, forward};
+pub use forward::{ForwardSpec, forward, forward_traced};
 pub use frame::{Frame, Parity};
 pub use regions::{Region, RegionKind, find_regions};
 pub use strip::Strip;

@@ -33,6 +33,8 @@ pub struct RegionReport {
     pub id: String,
     /// `B` or `R`.
     pub line: &'static str,
+    /// `odd` (chain on B) or `even` (chain on R).
+    pub parity: &'static str,
     /// `blank`, `open_blank`, `overlap` or `crossing`.
     pub kind: RegionKind,
     /// The on-line vertex before the run.
@@ -143,6 +145,10 @@ impl Report {
             .map(|r| RegionReport {
                 id: r.id(),
                 line: r.line.line_name(),
+                parity: match r.line {
+                    crate::geometry::Parity::Odd => "odd",
+                    crate::geometry::Parity::Even => "even",
+                },
                 kind: r.kind,
                 a: r.a,
                 b: r.b,
@@ -161,7 +167,7 @@ impl Report {
             .warnings
             .iter()
             .map(|w| WarningReport {
-                kind: "cp_triangle_flipped".into(),
+                kind: w.kind().into(),
                 message: w.to_string(),
             })
             .collect();

@@ -264,7 +264,18 @@ const BAD: &[(&str, &[&str])] = &[
         "edit-vertex-n-plus-1.toml",
         &["edit-vertex-n-plus-1.toml:8", "invalid_edit", "vertex 5"],
     ),
-    ("edit-bad-mode.toml", &["stretch", "propagate"]),
+    (
+        "edit-bad-mode.toml",
+        &[
+            "edit-bad-mode.toml:9",
+            "edit[1].mode",
+            "invalid_edit",
+            "stretch",
+            "propagate",
+        ],
+    ),
+    ("radius-huge.toml", &["rho_2", "exceeds"]),
+    ("radius-tiny.toml", &["rho_1", "largest radius"]),
     ("branch-length.toml", &["shape.branch", "n - 1 = 2"]),
     ("branch-value.toml", &["shape.branch[1]", "+1 or -1"]),
     (
@@ -330,4 +341,45 @@ fn missing_file_and_bad_arguments() {
     assert_eq!(run.code, Some(2));
     let run = tuckplot(["--help"]);
     assert!(run.ok().contains("inspect"));
+}
+
+#[test]
+fn an_unused_free_angle_is_a_warning() {
+    let run = inspect(&path("tests/designs/free-angle-unused.toml"), &["--json"]);
+    let r: Value = serde_json::from_str(run.ok()).unwrap();
+    assert_eq!(r["warnings"][0]["kind"], "free_angle_unused");
+    assert!(
+        run.stderr.contains("free_angles_deg.3 is ignored"),
+        "{}",
+        run.stderr
+    );
+    assert_eq!(r["cp_valid"], true);
+    let table = inspect(&path("tests/designs/free-angle-unused.toml"), &[]);
+    assert!(table.ok().contains("warning: free_angle_unused"));
+    assert!(
+        table.stderr.is_empty(),
+        "the table carries its warnings: {}",
+        table.stderr
+    );
+}
+
+#[test]
+fn a_freeze_edit_breaks_five_vertices() {
+    let r = report("tests/designs/freeze-edit.toml");
+    let v = r["vertices"].as_array().unwrap();
+    let broken: Vec<u64> = v
+        .iter()
+        .filter(|x| x["class"] == "gap" || x["class"] == "excess")
+        .map(|x| x["index"].as_u64().unwrap())
+        .collect();
+    assert_eq!(broken, vec![2, 3, 4, 5, 6]);
+    // The rest of the strip beyond T6 is a rigid motion of the old CP: the even chain leaves R.
+    let kinds: Vec<&str> = r["regions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x["kind"].as_str().unwrap())
+        .collect();
+    assert!(!kinds.is_empty());
+    assert!(kinds.iter().all(|k| *k != "blank"), "{kinds:?}");
 }
