@@ -45,6 +45,27 @@ fn arb_spec(min_n: usize) -> impl Strategy<Value = ForwardSpec> {
         })
 }
 
+/// A random design with `n >= 6` and an edit of a vertex `k` with `k + 2 <= n - 2`, so that the
+/// kite `p_{k-2} p_k p_{k+2} p_k*` is closed and interior; the move is at least 0.5 mm.
+fn arb_edit(mode: EditMode) -> impl Strategy<Value = (ForwardSpec, Edit)> {
+    (arb_spec(6), 0usize..100, -6.0f64..6.0, -6.0f64..6.0)
+        .prop_filter("a move of at least 0.5 mm", |(_, _, du, dv)| {
+            du.abs() + dv.abs() > 0.5
+        })
+        .prop_map(move |(spec, k_pick, du, dv)| {
+            let vertex = 2 + k_pick % (spec.radii.len() - 5);
+            (
+                spec,
+                Edit {
+                    vertex,
+                    du,
+                    dv,
+                    mode,
+                },
+            )
+        })
+}
+
 /// Errors a random design may legitimately produce (S13): such cases are rejected, not passed.
 fn is_design_limit(e: &GeometryError) -> bool {
     matches!(
@@ -238,18 +259,10 @@ proptest! {
     }
 
     #[test]
-    fn propagate_edits_open_a_kite(
-        spec in arb_spec(6),
-        k_pick in 0usize..100,
-        du in -6.0f64..6.0,
-        dv in -6.0f64..6.0,
-    ) {
+    fn propagate_edits_open_a_kite((spec, edit) in arb_edit(EditMode::Propagate)) {
         let n = spec.radii.len();
+        let k = edit.vertex;
         let strip = build_or_reject!(forward(&spec, &tol()));
-        // k with k + 2 <= n - 2, so the kite p_{k-2} p_k p_{k+2} p_k* is closed and interior.
-        let k = 2 + k_pick % (n - 5);
-        prop_assume!(du.abs() + dv.abs() > 0.5);
-        let edit = Edit { vertex: k, du, dv, mode: EditMode::Propagate };
         let (edited, warnings) = build_or_reject!(apply_edit(&strip, &edit, &tol()));
         check_edges(&edited)?;
         check_planes(&edited)?;
@@ -332,17 +345,10 @@ proptest! {
     }
 
     #[test]
-    fn freeze_edits_keep_triangles_and_break_five_vertices(
-        spec in arb_spec(6),
-        k_pick in 0usize..100,
-        du in -6.0f64..6.0,
-        dv in -6.0f64..6.0,
-    ) {
+    fn freeze_edits_keep_triangles_and_break_five_vertices((spec, edit) in arb_edit(EditMode::Freeze)) {
         let n = spec.radii.len();
+        let k = edit.vertex;
         let strip = build_or_reject!(forward(&spec, &tol()));
-        let k = 2 + k_pick % (n - 5);
-        prop_assume!(du.abs() + dv.abs() > 0.5);
-        let edit = Edit { vertex: k, du, dv, mode: EditMode::Freeze };
         let (edited, _) = build_or_reject!(apply_edit(&strip, &edit, &tol()));
         check_edges(&edited)?;
         check_planes(&edited)?;
