@@ -35,6 +35,7 @@ pub mod geometry;
 pub mod model;
 pub mod report;
 pub mod tolerance;
+pub mod tuck;
 
 pub use design::{Design, DesignError};
 pub use model::{BuildError, Model, ModelOptions, Warning, build};

@@ -1,29 +1,54 @@
-//! The geometry pipeline of one design: forward design, edits, angle sums, regions and the
-//! full crease pattern (S16 up to the tucking stage).
+//! The geometry pipeline of one design (S16): forward design, edits, angle sums, regions,
+//! tucks (fins, penetration, search) and the full crease pattern.
 
 use crate::crease::{self, CreasePattern, FaceOverlap, Side};
-use crate::design::{Design, OutsideChoice};
+use crate::design::{Design, OutsideChoice, Prefer, TMode, TuckSpec};
+use crate::geometry::orientation::outside_sign;
 use crate::geometry::{
     EditWarning, GeometryError, Region, Strip, VertexClass, angle_sums, apply_edit, classify,
     find_regions, forward_traced,
 };
 use crate::tolerance::Tolerances;
+use crate::tuck::{
+    self, Contact, Fin, FinClass, Hit, Placement, PreferClass, SearchResult, SurfaceSet, TuckError,
+};
 use glam::DVec3;
 use thiserror::Error;
 
-/// A design that cannot be built: where (shape or which edit) and the S13 error.
+/// The S13 error behind a failed build.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum Failure {
+    /// Forward design, edits, unfolding, mesh assembly.
+    #[error(transparent)]
+    Geometry(#[from] GeometryError),
+    /// Tucking.
+    #[error(transparent)]
+    Tuck(#[from] TuckError),
+}
+
+impl Failure {
+    /// The S13 kind.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Failure::Geometry(e) => e.kind(),
+            Failure::Tuck(e) => e.kind(),
+        }
+    }
+}
+
+/// A design that cannot be built: where (shape, which edit or tuck) and the S13 error.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[error("{file}:{line}: {place}: {source}")]
 pub struct BuildError {
     /// The design file.
     pub file: String,
-    /// The line of the table that failed (`[shape]` or the edit).
+    /// The line of the table that failed (`[shape]`, the edit or the tuck).
     pub line: usize,
-    /// `shape`, `edit[2] (vertex 5)` or `crease pattern`.
+    /// `shape`, `edit[2] (vertex 5)`, `tuck[1] (region R:2-6)` or `crease pattern`.
     pub place: String,
-    /// The geometry error, with its S13 kind.
+    /// The error, with its S13 kind.
     #[source]
-    pub source: GeometryError,
+    pub source: Box<Failure>,
 }
 
 /// A finding that does not stop the build.
@@ -36,6 +61,11 @@ pub enum Warning {
         /// The step's vertex.
         vertex: usize,
     },
+    /// The stacking rule disagrees between the seams of a fin (a mixed fin).
+    InconsistentTip {
+        /// Region id.
+        region: String,
+    },
 }
 
 impl Warning {
@@ -44,6 +74,7 @@ impl Warning {
         match self {
             Warning::Edit(EditWarning::CpTriangleFlipped { .. }) => "cp_triangle_flipped",
             Warning::FreeAngleUnused { .. } => "free_angle_unused",
+            Warning::InconsistentTip { .. } => "inconsistent_tip",
         }
     }
 
@@ -61,6 +92,10 @@ impl std::fmt::Display for Warning {
                 f,
                 "free_angle_unused: shape.free_angles_deg.{vertex} is ignored, because step {vertex} is not degenerate (its circles meet in isolated points)"
             ),
+            Warning::InconsistentTip { region } => write!(
+                f,
+                "inconsistent_tip: the stacking rule disagrees between the seams of the fin of {region} (a mixed fin, which passes through the surface)"
+            ),
         }
     }
 }
@@ -72,12 +107,34 @@ pub struct ModelOptions {
     pub tol: Tolerances,
 }
 
+/// The other root combinations of a fin with the same t-points (reported beside the choice).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Alternative {
+    /// The roots.
+    pub roots: Vec<i8>,
+    /// The `T_j` and class, or the S13 kind of the failure.
+    pub outcome: Result<(Vec<DVec3>, FinClass), &'static str>,
+}
+
+/// A fin of the model, with how it was chosen.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TuckedFin {
+    /// The fin.
+    pub fin: Fin,
+    /// Index of its `[[tuck]]` table.
+    pub spec: usize,
+    /// The search table, with `search = true`.
+    pub search: Option<SearchResult>,
+    /// The other root combinations for the chosen t-points.
+    pub alternatives: Vec<Alternative>,
+}
+
 /// Everything the geometry core knows about a design.
 #[derive(Debug, Clone)]
 pub struct Model {
     /// The strip after all edits.
     pub strip: Strip,
-    /// Angle sums (radians) of the interior vertices `0..=n-2`, from 3D.
+    /// Angle sums (radians) of the interior vertices `0..=n-2`, from 3D (before tucking).
     pub sums: Vec<f64>,
     /// The same sums measured in the crease pattern.
     pub sums_cp: Vec<f64>,
@@ -85,11 +142,19 @@ pub struct Model {
     pub classes: Vec<VertexClass>,
     /// Blank spaces and overlaps of wedge 0.
     pub regions: Vec<Region>,
-    /// The full crease pattern and folded mesh.
+    /// Fins, one per `[[tuck]]` table.
+    pub fins: Vec<TuckedFin>,
+    /// The full crease pattern and folded mesh (fins included).
     pub pattern: CreasePattern,
     /// Overlapping CP face pairs (wedge-0 probe, other).
     pub overlaps: Vec<FaceOverlap>,
-    /// Warnings of the forward design and the edits.
+    /// Contacts of fin faces (S11).
+    pub fin_hits: Vec<Hit>,
+    /// Contacts among surface faces (S11 `surface_self`).
+    pub surface_hits: Vec<Hit>,
+    /// Largest `|360 - sum|` (degrees, CP and 3D) over the interior vertices of the final mesh.
+    pub max_defect_deg: f64,
+    /// Warnings.
     pub warnings: Vec<Warning>,
     /// Which side of the sheet is the outside.
     pub outside: Side,
@@ -108,27 +173,33 @@ impl Model {
             && !self.warnings.iter().any(Warning::invalidates_cp)
     }
 
+    /// No fin crosses the surface or another fin, and no fin is mixed (S11).
+    pub fn penetration_free(&self) -> bool {
+        let fins: Vec<&Fin> = self.fins.iter().map(|f| &f.fin).collect();
+        tuck::penetration_free(&fins, &self.fin_hits)
+    }
+
+    /// No two surface faces cross (S11 `surface_ok`).
+    pub fn surface_ok(&self) -> bool {
+        self.surface_hits
+            .iter()
+            .all(|h| h.contact != Contact::Cross)
+    }
+
     /// The model scale L.
     pub fn scale(&self) -> f64 {
         self.strip.scale()
     }
 }
 
-/// Build the model of a design (S3-S7, S9, S10).
-pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildError> {
-    let tol = options.tol;
-    let file = design.file.display().to_string();
-    let fail = |line: usize, place: String| {
-        let file = file.clone();
-        move |source: GeometryError| BuildError {
-            file,
-            line,
-            place,
-            source,
-        }
-    };
-    let (mut strip, degenerate) =
-        forward_traced(&design.shape, &tol).map_err(fail(design.shape_line, "shape".into()))?;
+/// The strip after the forward design and all edits, with warnings.
+fn shaped_strip(
+    design: &Design,
+    tol: &Tolerances,
+    fail: &dyn Fn(usize, String, Failure) -> BuildError,
+) -> Result<(Strip, Vec<Warning>), BuildError> {
+    let (mut strip, degenerate) = forward_traced(&design.shape, tol)
+        .map_err(|e| fail(design.shape_line, "shape".into(), e.into()))?;
     let mut warnings: Vec<Warning> = design
         .shape
         .free_angles
@@ -138,10 +209,142 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
         .collect();
     for (e, spec) in design.edits.iter().enumerate() {
         let place = format!("edit[{}] (vertex {})", e + 1, spec.edit.vertex);
-        let (next, w) = apply_edit(&strip, &spec.edit, &tol).map_err(fail(spec.line, place))?;
+        let (next, w) = apply_edit(&strip, &spec.edit, tol)
+            .map_err(|err| fail(spec.line, place, err.into()))?;
         strip = next;
         warnings.extend(w.into_iter().map(Warning::Edit));
     }
+    Ok((strip, warnings))
+}
+
+fn placement_of(spec: &TuckSpec) -> Placement {
+    match spec.t_mode {
+        TMode::Extend => Placement::Extend,
+        TMode::S => Placement::S(spec.s.clone()),
+    }
+}
+
+/// Build (or search for) the fin of one `[[tuck]]` table.
+fn tucked_fin(
+    strip: &Strip,
+    regions: &[Region],
+    spec: &TuckSpec,
+    index: usize,
+    surface: &SurfaceSet,
+    sigma_out: f64,
+    tol: &Tolerances,
+) -> Result<TuckedFin, TuckError> {
+    let region = regions
+        .iter()
+        .find(|r| r.id() == spec.region)
+        .ok_or_else(|| {
+            let known: Vec<String> = regions
+                .iter()
+                .map(|r| format!("{} ({})", r.id(), r.kind.as_str()))
+                .collect();
+            TuckError::InvalidTuck {
+                region: spec.region.clone(),
+                reason: if known.is_empty() {
+                    "the design has no blank region (every chain vertex is on its line)".into()
+                } else {
+                    format!("no such region; the design has {}", known.join(", "))
+                },
+            }
+        })?;
+    if region.kind != crate::geometry::RegionKind::Blank {
+        return Err(TuckError::NotAClosedBlankPolygon {
+            region: region.id(),
+            region_kind: region.kind.as_str(),
+        });
+    }
+    let (fin, search) = if spec.search {
+        let prefer = spec.prefer.map(|p| match p {
+            Prefer::Tuck => PreferClass::Tuck,
+            Prefer::Flap => PreferClass::Flap,
+        });
+        let result = tuck::search(
+            strip,
+            region,
+            spec.t_mode == TMode::Extend,
+            surface,
+            sigma_out,
+            prefer,
+            tol,
+        );
+        let Some(best) = result.best else {
+            return Err(TuckError::SearchNoSolution {
+                region: region.id(),
+                tried: result.tried,
+                counts: format!(
+                    "flap {}, tuck {}, on_surface {}, mixed {}, not buildable {}",
+                    result.flap,
+                    result.tuck,
+                    result.on_surface,
+                    result.mixed,
+                    result.tried - result.flap - result.tuck - result.on_surface - result.mixed
+                ),
+            });
+        };
+        let entry = &result.entries[best];
+        let placement = if spec.t_mode == TMode::Extend {
+            Placement::Extend
+        } else {
+            Placement::S(entry.s.clone())
+        };
+        let fin = tuck::build_fin(strip, region, &placement, &entry.roots, sigma_out, tol)?;
+        (fin, Some(result))
+    } else {
+        (
+            tuck::build_fin(
+                strip,
+                region,
+                &placement_of(spec),
+                &spec.roots,
+                sigma_out,
+                tol,
+            )?,
+            None,
+        )
+    };
+    let m = fin.m();
+    let placement = if spec.t_mode == TMode::Extend {
+        Placement::Extend
+    } else {
+        Placement::S(fin.s.clone())
+    };
+    let alternatives = (0..1usize << m)
+        .map(|bits| {
+            (0..m)
+                .map(|j| if bits >> (m - 1 - j) & 1 == 0 { 1 } else { -1 })
+                .collect::<Vec<i8>>()
+        })
+        .filter(|r| *r != fin.roots)
+        .map(|roots| {
+            let outcome = tuck::build_fin(strip, region, &placement, &roots, sigma_out, tol)
+                .map(|f| (f.big_t.clone(), f.class))
+                .map_err(|e| e.kind());
+            Alternative { roots, outcome }
+        })
+        .collect();
+    Ok(TuckedFin {
+        fin,
+        spec: index,
+        search,
+        alternatives,
+    })
+}
+
+/// Build the model of a design (S3-S12).
+pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildError> {
+    let tol = options.tol;
+    let file = design.file.display().to_string();
+    let fail = |line: usize, place: String, source: Failure| BuildError {
+        file: file.clone(),
+        line,
+        place,
+        source: Box::new(source),
+    };
+    let (strip, mut warnings) = shaped_strip(design, &tol, &fail)?;
     let n = strip.last();
     let sums = angle_sums(&strip.folded, strip.frame().order());
     let lifted: Vec<DVec3> = strip.cp.iter().map(|p| p.extend(0.0)).collect();
@@ -149,23 +352,81 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
     let mut classes: Vec<VertexClass> = sums.iter().map(|&s| classify(s, &tol)).collect();
     classes.resize(n + 1, VertexClass::Boundary);
     let regions = find_regions(&strip, &tol);
-    let pattern = crease::build_surface(&strip, &regions, &tol, tol.flat_deg.to_radians())
-        .map_err(fail(design.shape_line, "crease pattern".into()))?;
-    let probes = crease::wedge0_faces(&pattern);
-    let overlaps = crease::face_overlaps(&pattern, &probes, tol.tri_rel * strip.scale());
     let (outside, outside_detected) = match design.outside {
-        OutsideChoice::Auto => (crease::outside_side(&pattern, strip.scale()), true),
+        OutsideChoice::Auto => (
+            if outside_sign(&strip) > 0.0 {
+                Side::Front
+            } else {
+                Side::Back
+            },
+            true,
+        ),
         OutsideChoice::Front => (Side::Front, false),
         OutsideChoice::Back => (Side::Back, false),
     };
+    let sigma_out = if outside == Side::Front { 1.0 } else { -1.0 };
+    // Tucks.
+    let surface = SurfaceSet::new(&strip, &tol);
+    let mut fins: Vec<TuckedFin> = Vec::with_capacity(design.tucks.len());
+    for (k, spec) in design.tucks.iter().enumerate() {
+        let place = format!("tuck[{}] (region {})", k + 1, spec.region);
+        if let Some(first) = design.tucks[..k]
+            .iter()
+            .position(|t| t.region == spec.region)
+        {
+            let e = TuckError::InvalidTuck {
+                region: spec.region.clone(),
+                reason: format!("region already tucked by tuck[{}]", first + 1),
+            };
+            return Err(fail(spec.line, place, e.into()));
+        }
+        let tf = tucked_fin(&strip, &regions, spec, k, &surface, sigma_out, &tol)
+            .map_err(|e| fail(spec.line, place, e.into()))?;
+        if !tf.fin.tip_consistent {
+            warnings.push(Warning::InconsistentTip {
+                region: tf.fin.region.clone(),
+            });
+        }
+        fins.push(tf);
+    }
+    let fin_refs: Vec<&Fin> = fins.iter().map(|f| &f.fin).collect();
+    // The full crease pattern.
+    let mesh_fail = |e: GeometryError| fail(design.shape_line, "crease pattern".into(), e.into());
+    let mut builder = crease::surface_builder(&strip, &tol).map_err(mesh_fail)?;
+    for (k, fin) in fin_refs.iter().enumerate() {
+        crease::add_fin(&mut builder, &strip, k, fin).map_err(mesh_fail)?;
+    }
+    let mut pattern = builder
+        .finish(
+            &crease::edge_context(&strip, &regions),
+            tol.flat_deg.to_radians(),
+        )
+        .map_err(mesh_fail)?;
+    crease::apply_fin_folds(&mut pattern, &fin_refs, sigma_out);
+    let probes = crease::wedge0_faces(&pattern);
+    let overlaps = crease::face_overlaps(&pattern, &probes, tol.tri_rel * strip.scale());
+    let fin_hits = tuck::fin_hits(&strip, &surface, &fin_refs);
+    let surface_hits = surface.self_hits();
+    let max_defect_deg = crease::interior_vertex_sums(&pattern)
+        .iter()
+        .map(|&(_, a, b)| {
+            (360.0 - a.to_degrees())
+                .abs()
+                .max((360.0 - b.to_degrees()).abs())
+        })
+        .fold(0.0, f64::max);
     Ok(Model {
         strip,
         sums,
         sums_cp,
         classes,
         regions,
+        fins,
         pattern,
         overlaps,
+        fin_hits,
+        surface_hits,
+        max_defect_deg,
         warnings,
         outside,
         outside_detected,

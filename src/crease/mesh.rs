@@ -20,14 +20,29 @@ pub enum FaceOrigin {
         /// Whether the copy is mirrored (`M_B` before the rotation).
         mirrored: bool,
     },
+    /// Face `face` of fin `fin`, rotation `copy`; `mirrored` is the half across the
+    /// symmetry line (same 3D points, reversed order).
+    Fin {
+        /// Index of the fin in the model.
+        fin: usize,
+        /// Face index within the fin's half.
+        face: usize,
+        /// Rotation index.
+        copy: usize,
+        /// The mirrored half.
+        mirrored: bool,
+    },
 }
+
+/// The `strip` entry of a fin's t-point (t-points are not strip vertices).
+pub const T_POINT: usize = usize::MAX;
 
 /// A face: three mesh vertices in CP-ccw order, and the strip indices they come from.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Face {
     /// Mesh vertex ids, counter-clockwise in the CP.
     pub v: [usize; 3],
-    /// The strip index (`i` of `p_i`) of each vertex.
+    /// The strip index (`i` of `p_i`) of each vertex; [`T_POINT`] for a fin's t-points.
     pub strip: [usize; 3],
     /// Where it comes from.
     pub origin: FaceOrigin,

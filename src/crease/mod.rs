@@ -8,13 +8,18 @@ pub mod mesh;
 pub mod orientation;
 pub mod overlap;
 
-pub use mesh::{Crease, CreaseKind, CreasePattern, EdgeContext, Face, FaceOrigin, MeshBuilder};
-pub use orientation::{Side, outside_side};
+pub use mesh::{
+    Crease, CreaseKind, CreasePattern, EdgeContext, Face, FaceOrigin, MeshBuilder, T_POINT,
+};
+pub use orientation::Side;
 pub use overlap::{FaceOverlap, face_overlaps};
 
-use crate::geometry::frame::ccw_triangle;
+use crate::geometry::angles::angle_at;
+use crate::geometry::frame::{ccw_triangle, rotate_z};
 use crate::geometry::{GeometryError, Region, RegionKind, Strip};
 use crate::tolerance::Tolerances;
+use crate::tuck::{Fin, FinClass, FinVertex, SeamSide};
+use glam::DVec2;
 
 /// A builder pre-filled with the 2N copies of every strip triangle (S9): copy `(k, m)` is
 /// `Rot(2 k theta) o M_B^m` in the CP and `Rz(2 k theta) o M_odd^m` in 3D; mirrored copies
@@ -75,14 +80,170 @@ pub fn build_surface(
     surface_builder(strip, tol)?.finish(&edge_context(strip, regions), flat)
 }
 
-/// The faces of wedge 0 (copy `k = 0`, both halves): the probes of the overlap test.
+/// The faces of wedge 0 (copy `k = 0`, both halves, fins included): the probes of the overlap
+/// test.
 pub fn wedge0_faces(pattern: &CreasePattern) -> Vec<usize> {
     pattern
         .faces
         .iter()
         .enumerate()
-        .filter(|(_, f)| matches!(f.origin, FaceOrigin::Surface { copy: 0, .. }))
+        .filter(|(_, f)| {
+            matches!(
+                f.origin,
+                FaceOrigin::Surface { copy: 0, .. } | FaceOrigin::Fin { copy: 0, .. }
+            )
+        })
         .map(|(i, _)| i)
+        .collect()
+}
+
+/// Add the 2 halves x N rotations of a fin to the mesh (S9).
+pub fn add_fin(
+    builder: &mut MeshBuilder,
+    strip: &Strip,
+    index: usize,
+    fin: &Fin,
+) -> Result<(), GeometryError> {
+    let frame = strip.frame();
+    for copy in 0..frame.order() {
+        let angle = 2.0 * copy as f64 * frame.theta();
+        let rot = DVec2::from_angle(angle);
+        for (face, f) in fin.faces.iter().enumerate() {
+            let strip_idx = f.vertices.map(|v| match v {
+                FinVertex::Strip(i) => i,
+                FinVertex::T(_) => T_POINT,
+            });
+            let folded = f.folded.map(|x| rotate_z(x, angle));
+            builder.add_face(
+                f.cp.map(|p| rot.rotate(p)),
+                folded,
+                strip_idx,
+                FaceOrigin::Fin {
+                    fin: index,
+                    face,
+                    copy,
+                    mirrored: false,
+                },
+            )?;
+            // The mirrored half: CP mirrored in the line, the same 3D points, reversed order.
+            let mut cp = f.cp.map(|p| rot.rotate(frame.mirror2(fin.line, p)));
+            let mut folded = folded;
+            let mut strip_idx = strip_idx;
+            cp.reverse();
+            folded.reverse();
+            strip_idx.reverse();
+            builder.add_face(
+                cp,
+                folded,
+                strip_idx,
+                FaceOrigin::Fin {
+                    fin: index,
+                    face,
+                    copy,
+                    mirrored: true,
+                },
+            )?;
+        }
+    }
+    Ok(())
+}
+
+/// The folds that the dihedral cannot give (S10): the tip crease on the symmetry line (the two
+/// halves coincide) takes the fin's stacking-rule value, and a seam whose fin face lies flat on
+/// the surface (wedge test `on`) is +-180 by the side it lies against: valley against the front
+/// of the surface face, mountain against its back. `sigma_out > 0`: the front is the outside.
+pub fn apply_fin_folds(pattern: &mut CreasePattern, fins: &[&Fin], sigma_out: f64) {
+    let faces = &pattern.faces;
+    for c in pattern.creases.iter_mut() {
+        if c.faces[0] == c.faces[1] {
+            continue;
+        }
+        let (a, b) = (faces[c.faces[0]], faces[c.faces[1]]);
+        let fold = match (a.origin, b.origin) {
+            (
+                FaceOrigin::Fin {
+                    fin: fa,
+                    copy: ka,
+                    mirrored: ma,
+                    ..
+                },
+                FaceOrigin::Fin {
+                    fin: fb,
+                    copy: kb,
+                    mirrored: mb,
+                    ..
+                },
+            ) if fa == fb && ka == kb && ma != mb => Some(fins[fa].tip.fold()),
+            (FaceOrigin::Surface { .. }, FaceOrigin::Fin { fin, .. }) => {
+                on_seam_fold(&a, c.v, fins[fin], sigma_out)
+            }
+            (FaceOrigin::Fin { fin, .. }, FaceOrigin::Surface { .. }) => {
+                on_seam_fold(&b, c.v, fins[fin], sigma_out)
+            }
+            _ => None,
+        };
+        if let Some(fold) = fold {
+            c.fold = fold;
+            c.kind = if fold > 0.0 {
+                CreaseKind::Valley
+            } else {
+                CreaseKind::Mountain
+            };
+        }
+    }
+}
+
+fn on_seam_fold(surface: &Face, v: [usize; 2], fin: &Fin, sigma_out: f64) -> Option<f64> {
+    let strip_of = |m: usize| {
+        surface
+            .v
+            .iter()
+            .position(|&x| x == m)
+            .map(|k| surface.strip[k])
+    };
+    let (u, w) = (strip_of(v[0])?, strip_of(v[1])?);
+    let seam = fin
+        .seams
+        .iter()
+        .find(|s| (s.from, s.to) == (u, w) || (s.from, s.to) == (w, u))?;
+    if seam.side != SeamSide::On {
+        return None;
+    }
+    let against_outside = fin.class != FinClass::Tuck;
+    let against_front = against_outside == (sigma_out > 0.0);
+    Some(if against_front {
+        std::f64::consts::PI
+    } else {
+        -std::f64::consts::PI
+    })
+}
+
+/// Angle sums (CP, 3D; radians) at every interior vertex of the mesh: a vertex none of whose
+/// edges is a boundary or blank edge.
+pub fn interior_vertex_sums(pattern: &CreasePattern) -> Vec<(usize, f64, f64)> {
+    let nv = pattern.cp.len();
+    let mut open = vec![false; nv];
+    for c in &pattern.creases {
+        if c.faces[0] == c.faces[1] {
+            open[c.v[0]] = true;
+            open[c.v[1]] = true;
+        }
+    }
+    let mut cp_sum = vec![0.0; nv];
+    let mut sum3 = vec![0.0; nv];
+    for f in 0..pattern.faces.len() {
+        let v = pattern.faces[f].v;
+        let t2 = pattern.face2(f).map(|p| p.extend(0.0));
+        let t3 = pattern.face3(f);
+        for k in 0..3 {
+            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+            cp_sum[v[k]] += angle_at(t2[k], t2[i], t2[j]);
+            sum3[v[k]] += angle_at(t3[k], t3[i], t3[j]);
+        }
+    }
+    (0..nv)
+        .filter(|&v| !open[v])
+        .map(|v| (v, cp_sum[v], sum3[v]))
         .collect()
 }
 

@@ -10,6 +10,7 @@ pub mod error;
 pub mod fold;
 pub mod forward;
 pub mod frame;
+pub mod orientation;
 pub mod regions;
 pub mod step;
 pub mod strip;

@@ -5,6 +5,7 @@ use crate::crease::CreaseKind;
 use crate::design::Design;
 use crate::geometry::{RegionKind, VertexClass};
 use crate::model::Model;
+use crate::tuck::{Contact, FinClass, Seam, SeamSide, Tip};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -71,12 +72,19 @@ pub struct Report {
     pub vertices: Vec<VertexReport>,
     /// Regions of wedge 0.
     pub regions: Vec<RegionReport>,
-    /// Tucked fins (the tucking stage fills this; empty until then).
-    pub fins: Vec<serde_json::Value>,
+    /// Tucked fins, one per `[[tuck]]` table (S8).
+    pub fins: Vec<FinReport>,
     /// Edge counts over the full crease pattern, by kind.
     pub creases: BTreeMap<&'static str, usize>,
-    /// No fin penetrates the surface or another fin (trivially true without fins).
+    /// No fin crosses the surface or another fin and no fin is mixed (S11; true without fins).
     pub penetration_free: bool,
+    /// No two surface faces cross (S11 `surface_self`).
+    pub surface_ok: bool,
+    /// Crossings of fin faces (penetrations) and coplanar contacts (allowed), S11.
+    pub contacts: ContactCounts,
+    /// Largest `|360 - angle sum|` in degrees over the interior vertices of the final mesh
+    /// (t-points included; CP and 3D).
+    pub max_interior_defect_deg: f64,
     /// `front` or `back`.
     pub outside: &'static str,
     /// Whether `outside` was auto-detected.
@@ -108,6 +116,78 @@ pub struct Report {
 /// One edge of the full crease pattern: `[x1, y1, x2, y2, kind, fold_deg]`.
 pub type Segment = (f64, f64, f64, f64, &'static str, f64);
 
+/// Contact counts of S11.
+#[derive(Debug, Clone, Serialize)]
+pub struct ContactCounts {
+    /// Fin faces crossing the surface or another fin (penetrations).
+    pub fin_cross: usize,
+    /// Fin faces lying on the surface or another fin (allowed).
+    pub fin_coplanar: usize,
+    /// Surface faces crossing surface faces.
+    pub surface_cross: usize,
+}
+
+/// One root combination other than the chosen one.
+#[derive(Debug, Clone, Serialize)]
+pub struct AlternativeReport {
+    /// The roots.
+    pub roots: Vec<i8>,
+    /// `T_j`, if the fin could be built.
+    #[serde(rename = "T")]
+    pub big_t: Option<Vec<[f64; 3]>>,
+    /// Its class, if built.
+    pub class: Option<FinClass>,
+    /// The S13 kind of the failure, if not.
+    pub error: Option<&'static str>,
+}
+
+/// Summary of an automatic search (S12).
+#[derive(Debug, Clone, Serialize)]
+pub struct SearchSummary {
+    /// Entries tried.
+    pub tried: usize,
+    /// Penetration-free entries.
+    pub penetration_free: usize,
+    /// Entries per class.
+    pub flap: usize,
+    /// Tucks.
+    pub tuck: usize,
+    /// On the surface.
+    pub on_surface: usize,
+    /// Mixed.
+    pub mixed: usize,
+}
+
+/// One fin of the report (S8, S15 names).
+#[derive(Debug, Clone, Serialize)]
+pub struct FinReport {
+    /// Region id.
+    pub region: String,
+    /// Parameters of the t-points on `p_a p_b`.
+    pub s: Vec<f64>,
+    /// The chosen roots.
+    pub roots: Vec<i8>,
+    /// `t_j` (CP, wedge 0).
+    pub t: Vec<[f64; 2]>,
+    /// `T_j` (3D, wedge 0).
+    #[serde(rename = "T")]
+    pub big_t: Vec<[f64; 3]>,
+    /// `flap`, `tuck`, `on_surface` or `mixed`.
+    pub class: FinClass,
+    /// Mountain or valley of the tip crease on the symmetry line.
+    pub tip: Tip,
+    /// Whether every seam gave the same tip.
+    pub tip_consistent: bool,
+    /// The wedge test of every seam, in chain order.
+    pub seams: Vec<Seam>,
+    /// Some seam lies in the surface.
+    pub touches_surface: bool,
+    /// The other root combinations for the same t-points.
+    pub alternatives: Vec<AlternativeReport>,
+    /// With `search = true`: how the choice was made.
+    pub search: Option<SearchSummary>,
+}
+
 /// Size of the full mesh.
 #[derive(Debug, Clone, Serialize)]
 pub struct MeshSize {
@@ -117,6 +197,49 @@ pub struct MeshSize {
     pub faces: usize,
     /// Edges (creases, boundary and blank edges).
     pub edges: usize,
+}
+
+fn fin_report(tf: &crate::model::TuckedFin) -> FinReport {
+    let f = &tf.fin;
+    let r3 = |v: &glam::DVec3| v.to_array().map(round);
+    FinReport {
+        region: f.region.clone(),
+        s: f.s.iter().map(|&x| round(x)).collect(),
+        roots: f.roots.clone(),
+        t: f.t.iter().map(|p| p.to_array().map(round)).collect(),
+        big_t: f.big_t.iter().map(r3).collect(),
+        class: f.class,
+        tip: f.tip,
+        tip_consistent: f.tip_consistent,
+        seams: f.seams.clone(),
+        touches_surface: f.touches_surface(),
+        alternatives: tf
+            .alternatives
+            .iter()
+            .map(|a| match &a.outcome {
+                Ok((t, class)) => AlternativeReport {
+                    roots: a.roots.clone(),
+                    big_t: Some(t.iter().map(r3).collect()),
+                    class: Some(*class),
+                    error: None,
+                },
+                Err(kind) => AlternativeReport {
+                    roots: a.roots.clone(),
+                    big_t: None,
+                    class: None,
+                    error: Some(kind),
+                },
+            })
+            .collect(),
+        search: tf.search.as_ref().map(|r| SearchSummary {
+            tried: r.tried,
+            penetration_free: r.free,
+            flap: r.flap,
+            tuck: r.tuck,
+            on_surface: r.on_surface,
+            mixed: r.mixed,
+        }),
+    }
 }
 
 fn round(x: f64) -> f64 {
@@ -163,7 +286,7 @@ impl Report {
             .collect();
         let (lo2, hi2) = model.pattern.bbox_cp();
         let (lo3, hi3) = model.pattern.bbox_3d();
-        let mut warnings: Vec<WarningReport> = model
+        let warnings: Vec<WarningReport> = model
             .warnings
             .iter()
             .map(|w| WarningReport {
@@ -171,24 +294,34 @@ impl Report {
                 message: w.to_string(),
             })
             .collect();
-        if !design.tucks.is_empty() {
-            warnings.push(WarningReport {
-                kind: "tucks_not_applied".into(),
-                message: format!(
-                    "{} [[tuck]] table(s) read but not applied: this build has no tucking stage yet, so fins are missing",
-                    design.tucks.len()
-                ),
-            });
-        }
         Report {
             name: design.name.clone(),
             order: model.strip.frame().order(),
             phi_deg: round(design.shape.phi.to_degrees()),
             vertices,
             regions,
-            fins: vec![],
+            fins: model.fins.iter().map(fin_report).collect(),
             creases,
-            penetration_free: true,
+            penetration_free: model.penetration_free(),
+            surface_ok: model.surface_ok(),
+            contacts: ContactCounts {
+                fin_cross: model
+                    .fin_hits
+                    .iter()
+                    .filter(|h| h.contact == Contact::Cross)
+                    .count(),
+                fin_coplanar: model
+                    .fin_hits
+                    .iter()
+                    .filter(|h| h.contact == Contact::Coplanar)
+                    .count(),
+                surface_cross: model
+                    .surface_hits
+                    .iter()
+                    .filter(|h| h.contact == Contact::Cross)
+                    .count(),
+            },
+            max_interior_defect_deg: model.max_defect_deg,
             outside: model.outside.as_str(),
             outside_detected: model.outside_detected,
             cp_valid: model.cp_valid(),
@@ -310,6 +443,87 @@ impl Report {
                     verdict
                 );
             }
+        }
+        if !self.fins.is_empty() {
+            let _ = writeln!(o);
+            let _ = writeln!(o, "fins ({} copies of each):", self.order);
+            for f in &self.fins {
+                let seams: Vec<String> = f
+                    .seams
+                    .iter()
+                    .map(|s| {
+                        let side = match s.side {
+                            SeamSide::Outside => "out",
+                            SeamSide::Inside => "in",
+                            SeamSide::On => "on",
+                        };
+                        format!("p{}p{} {side}", s.from, s.to)
+                    })
+                    .collect();
+                let tip = match f.tip {
+                    Tip::Mountain => "M",
+                    Tip::Valley => "V",
+                };
+                let _ = writeln!(
+                    o,
+                    "  {:<10} {:<10} s = {:?}  roots = {:?}  tip {tip}  seams [{}]{}",
+                    f.region,
+                    f.class.as_str(),
+                    f.s,
+                    f.roots,
+                    seams.join(", "),
+                    if f.tip_consistent {
+                        ""
+                    } else {
+                        "  INCONSISTENT TIP"
+                    }
+                );
+                for (j, (t, big)) in f.t.iter().zip(&f.big_t).enumerate() {
+                    let _ = writeln!(
+                        o,
+                        "             t{} = ({:.3}, {:.3})  T{} = ({:.3}, {:.3}, {:.3})",
+                        j + 1,
+                        t[0],
+                        t[1],
+                        j + 1,
+                        big[0],
+                        big[1],
+                        big[2]
+                    );
+                }
+                for a in &f.alternatives {
+                    let what = match (a.class, a.error) {
+                        (Some(c), _) => c.as_str(),
+                        (_, Some(e)) => e,
+                        _ => "-",
+                    };
+                    let _ = writeln!(o, "             alternative roots {:?}: {what}", a.roots);
+                }
+                if let Some(sr) = &f.search {
+                    let _ = writeln!(
+                        o,
+                        "             search: {} tried, {} penetration-free (flap {}, tuck {}, on_surface {}, mixed {})",
+                        sr.tried, sr.penetration_free, sr.flap, sr.tuck, sr.on_surface, sr.mixed
+                    );
+                }
+            }
+            let _ = writeln!(
+                o,
+                "penetration: {} (fin crossings {}, coplanar contacts {}); surface self-crossings {}",
+                if self.penetration_free {
+                    "none"
+                } else {
+                    "PENETRATES"
+                },
+                self.contacts.fin_cross,
+                self.contacts.fin_coplanar,
+                self.contacts.surface_cross
+            );
+            let _ = writeln!(
+                o,
+                "interior vertices after tucking: max |360 - sum| = {:.3e} deg",
+                self.max_interior_defect_deg
+            );
         }
         let _ = writeln!(o);
         let c = &self.creases;

@@ -1,0 +1,183 @@
+//! The penetration test of geometry S11: fin faces against the surface and against fins.
+
+use super::contact::{Contact, triangle_contact};
+use super::fin::{Fin, FinClass};
+use crate::geometry::Strip;
+use crate::geometry::frame::{ccw_triangle, rotate_z};
+use crate::tolerance::Tolerances;
+use glam::DVec3;
+use serde::Serialize;
+
+/// A triangle with its bounding box.
+#[derive(Debug, Clone, Copy)]
+struct Boxed {
+    tri: [DVec3; 3],
+    lo: DVec3,
+    hi: DVec3,
+}
+
+impl Boxed {
+    fn new(tri: [DVec3; 3]) -> Boxed {
+        Boxed {
+            tri,
+            lo: tri[0].min(tri[1]).min(tri[2]),
+            hi: tri[0].max(tri[1]).max(tri[2]),
+        }
+    }
+
+    fn near(&self, other: &Boxed, tol: f64) -> bool {
+        self.lo.cmple(other.hi + tol).all() && other.lo.cmple(self.hi + tol).all()
+    }
+}
+
+/// What a triangle of the test set is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Piece {
+    /// Surface triangle `T_triangle` of copy `(copy, mirrored)`.
+    Surface {
+        /// `i` of `T_i`.
+        triangle: usize,
+        /// Rotation index.
+        copy: usize,
+        /// Mirrored half.
+        mirrored: bool,
+    },
+    /// Face `face` of fin `fin` (one layer), rotation `copy`.
+    Fin {
+        /// Index of the fin.
+        fin: usize,
+        /// Face index within the fin's half.
+        face: usize,
+        /// Rotation index.
+        copy: usize,
+    },
+}
+
+/// One contact found.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Hit {
+    /// The probe (a wedge-0 face).
+    pub probe: Piece,
+    /// The other triangle.
+    pub other: Piece,
+    /// `cross` (penetration) or `coplanar` (contact).
+    pub contact: Contact,
+}
+
+/// The surface triangles (all 2N copies), prepared once for many fin tests.
+#[derive(Debug, Clone)]
+pub struct SurfaceSet {
+    items: Vec<(Piece, Boxed)>,
+    tol: f64,
+}
+
+impl SurfaceSet {
+    /// All surface triangles of a strip (S9 copies, 3D).
+    pub fn new(strip: &Strip, tol: &Tolerances) -> SurfaceSet {
+        let frame = strip.frame();
+        let mut items = Vec::new();
+        for copy in 0..frame.order() {
+            for mirrored in [false, true] {
+                for i in 2..=strip.last() {
+                    let tri = ccw_triangle(i).map(|j| frame.copy3(copy, mirrored, strip.folded[j]));
+                    items.push((
+                        Piece::Surface {
+                            triangle: i,
+                            copy,
+                            mirrored,
+                        },
+                        Boxed::new(tri),
+                    ));
+                }
+            }
+        }
+        SurfaceSet {
+            items,
+            tol: tol.tri_rel * strip.scale(),
+        }
+    }
+
+    /// S11 `surface_self`: every surface face of wedge 0 against all surface faces.
+    pub fn self_hits(&self) -> Vec<Hit> {
+        let mut hits = Vec::new();
+        for (probe, pb) in self
+            .items
+            .iter()
+            .filter(|(p, _)| matches!(p, Piece::Surface { copy: 0, .. }))
+        {
+            for (other, ob) in &self.items {
+                if other == probe || !pb.near(ob, self.tol) {
+                    continue;
+                }
+                let c = triangle_contact(&pb.tri, &ob.tri, self.tol);
+                if c != Contact::None {
+                    hits.push(Hit {
+                        probe: *probe,
+                        other: *other,
+                        contact: c,
+                    });
+                }
+            }
+        }
+        hits
+    }
+}
+
+/// The N rotated copies of one layer of a fin.
+fn fin_pieces(strip: &Strip, index: usize, fin: &Fin) -> Vec<(Piece, Boxed)> {
+    let frame = strip.frame();
+    let mut out = Vec::new();
+    for copy in 0..frame.order() {
+        let angle = 2.0 * copy as f64 * frame.theta();
+        for (face, f) in fin.faces.iter().enumerate() {
+            let tri = f.folded.map(|x| rotate_z(x, angle));
+            out.push((
+                Piece::Fin {
+                    fin: index,
+                    face,
+                    copy,
+                },
+                Boxed::new(tri),
+            ));
+        }
+    }
+    out
+}
+
+/// Every contact of a wedge-0 fin face with the surface or with any fin face (S11).
+pub fn fin_hits(strip: &Strip, surface: &SurfaceSet, fins: &[&Fin]) -> Vec<Hit> {
+    let tol = surface.tol;
+    let pieces: Vec<(Piece, Boxed)> = fins
+        .iter()
+        .enumerate()
+        .flat_map(|(k, f)| fin_pieces(strip, k, f))
+        .collect();
+    let mut hits = Vec::new();
+    for (probe, pb) in pieces
+        .iter()
+        .filter(|(p, _)| matches!(p, Piece::Fin { copy: 0, .. }))
+    {
+        for (other, ob) in surface.items.iter().chain(pieces.iter()) {
+            if other == probe || !pb.near(ob, tol) {
+                continue;
+            }
+            let c = triangle_contact(&pb.tri, &ob.tri, tol);
+            if c != Contact::None {
+                hits.push(Hit {
+                    probe: *probe,
+                    other: *other,
+                    contact: c,
+                });
+            }
+        }
+    }
+    hits
+}
+
+/// A fin set is penetration-free if no contact is a crossing and no fin is `mixed` (a mixed
+/// fin must pass through the surface).
+pub fn penetration_free(fins: &[&Fin], hits: &[Hit]) -> bool {
+    hits.iter().all(|h| h.contact != Contact::Cross)
+        && fins.iter().all(|f| f.class != FinClass::Mixed)
+}

@@ -1,0 +1,214 @@
+//! The automatic search of geometry S12: every s-tuple on a grid and every root combination,
+//! classified and tested for penetration; the best penetration-free entry is chosen.
+
+use super::fin::{Fin, FinClass, Placement, build_fin};
+use super::penetration::{SurfaceSet, fin_hits, penetration_free};
+use crate::geometry::{Region, Strip};
+use crate::tolerance::Tolerances;
+use serde::Serialize;
+use std::cmp::Ordering;
+
+/// Which class the search ranks first.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PreferClass {
+    /// Tucks inside first.
+    Tuck,
+    /// Flaps outside first.
+    Flap,
+}
+
+/// One entry of the search table.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SearchEntry {
+    /// The s-tuple (empty for `extend`).
+    pub s: Vec<f64>,
+    /// The roots.
+    pub roots: Vec<i8>,
+    /// `ok`, `penetrates`, or the S13 error kind.
+    pub status: String,
+    /// The class, when the fin could be built.
+    pub class: Option<FinClass>,
+    /// Number of crossings (penetrations) found.
+    pub hits: usize,
+}
+
+/// The whole search.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SearchResult {
+    /// Region id.
+    pub region: String,
+    /// Every entry, in grid order.
+    pub entries: Vec<SearchEntry>,
+    /// Index of the chosen entry.
+    pub best: Option<usize>,
+    /// Entries tried.
+    pub tried: usize,
+    /// Penetration-free entries (status `ok`).
+    pub free: usize,
+    /// Entries per class (fins that could be built).
+    pub flap: usize,
+    /// Tucks.
+    pub tuck: usize,
+    /// On the surface.
+    pub on_surface: usize,
+    /// Mixed.
+    pub mixed: usize,
+}
+
+/// Strictly increasing m-tuples of `k / denominator`, `k = 1..denominator-1` (S12 grid).
+fn s_grid(m: usize) -> Vec<Vec<f64>> {
+    let denominator: usize = if m == 1 { 20 } else { 10 };
+    fn rec(
+        start: usize,
+        end: usize,
+        left: usize,
+        denominator: usize,
+        cur: &mut Vec<f64>,
+        out: &mut Vec<Vec<f64>>,
+    ) {
+        if left == 0 {
+            out.push(cur.clone());
+            return;
+        }
+        for k in start..end {
+            cur.push(k as f64 / denominator as f64);
+            rec(k + 1, end, left - 1, denominator, cur, out);
+            cur.pop();
+        }
+    }
+    let mut out = Vec::new();
+    rec(1, denominator, m, denominator, &mut Vec::new(), &mut out);
+    out
+}
+
+/// All `{+1, -1}^m`, `+1` first.
+fn root_combos(m: usize) -> Vec<Vec<i8>> {
+    (0..1usize << m)
+        .map(|bits| {
+            (0..m)
+                .map(|j| if bits >> (m - 1 - j) & 1 == 0 { 1 } else { -1 })
+                .collect()
+        })
+        .collect()
+}
+
+/// Run the S12 search on one region; with `extend`, only the roots vary.
+pub fn search(
+    strip: &Strip,
+    region: &Region,
+    extend: bool,
+    surface: &SurfaceSet,
+    sigma_out: f64,
+    prefer: Option<PreferClass>,
+    tol: &Tolerances,
+) -> SearchResult {
+    let m = region.q.len();
+    let placements: Vec<Placement> = if extend {
+        vec![Placement::Extend]
+    } else {
+        s_grid(m).into_iter().map(Placement::S).collect()
+    };
+    let mut entries = Vec::new();
+    let mut fins: Vec<Option<Fin>> = Vec::new();
+    for placement in &placements {
+        for roots in root_combos(m) {
+            let s_label = match placement {
+                Placement::S(s) => s.clone(),
+                Placement::Extend => vec![],
+            };
+            match build_fin(strip, region, placement, &roots, sigma_out, tol) {
+                Ok(fin) => {
+                    let hits = fin_hits(strip, surface, &[&fin]);
+                    let crossings = hits
+                        .iter()
+                        .filter(|h| h.contact == super::contact::Contact::Cross)
+                        .count();
+                    let free = penetration_free(&[&fin], &hits);
+                    entries.push(SearchEntry {
+                        s: fin.s.clone(),
+                        roots,
+                        status: if free {
+                            "ok".into()
+                        } else {
+                            "penetrates".into()
+                        },
+                        class: Some(fin.class),
+                        hits: crossings,
+                    });
+                    fins.push(Some(fin));
+                }
+                Err(e) => {
+                    entries.push(SearchEntry {
+                        s: s_label,
+                        roots,
+                        status: e.kind().into(),
+                        class: None,
+                        hits: 0,
+                    });
+                    fins.push(None);
+                }
+            }
+        }
+    }
+    let centre = |s: &[f64]| {
+        s.iter()
+            .enumerate()
+            .map(|(j, v)| (v - (j + 1) as f64 / (m + 1) as f64).abs())
+            .sum::<f64>()
+    };
+    let class_rank = |c: Option<FinClass>| match (prefer, c) {
+        (_, Some(FinClass::Mixed)) => 2,
+        (Some(PreferClass::Tuck), Some(FinClass::Tuck))
+        | (Some(PreferClass::Flap), Some(FinClass::Flap)) => 0,
+        (Some(_), _) => 1,
+        (None, _) => 0,
+    };
+    let best = (0..entries.len())
+        .filter(|&k| entries[k].status == "ok")
+        .min_by(|&a, &b| {
+            let (ea, eb) = (&entries[a], &entries[b]);
+            class_rank(ea.class)
+                .cmp(&class_rank(eb.class))
+                .then(
+                    centre(&ea.s)
+                        .partial_cmp(&centre(&eb.s))
+                        .unwrap_or(Ordering::Equal),
+                )
+                .then_with(|| {
+                    let na: Vec<i8> = ea.roots.iter().map(|r| -r).collect();
+                    let nb: Vec<i8> = eb.roots.iter().map(|r| -r).collect();
+                    na.cmp(&nb)
+                })
+                .then(ea.s.partial_cmp(&eb.s).unwrap_or(Ordering::Equal))
+        });
+    let count = |c: FinClass| entries.iter().filter(|e| e.class == Some(c)).count();
+    SearchResult {
+        region: region.id(),
+        tried: entries.len(),
+        free: entries.iter().filter(|e| e.status == "ok").count(),
+        flap: count(FinClass::Flap),
+        tuck: count(FinClass::Tuck),
+        on_surface: count(FinClass::OnSurface),
+        mixed: count(FinClass::Mixed),
+        best,
+        entries,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_sizes_match_the_specification() {
+        assert_eq!(s_grid(1).len(), 19);
+        assert_eq!(s_grid(2).len(), 36);
+        assert_eq!(s_grid(2).len() * root_combos(2).len(), 144);
+        assert_eq!(s_grid(3).len(), 84);
+        assert!(s_grid(2).iter().all(|s| s[0] < s[1]));
+        assert_eq!(
+            root_combos(2),
+            vec![vec![1, 1], vec![1, -1], vec![-1, 1], vec![-1, -1]]
+        );
+    }
+}
