@@ -33,6 +33,8 @@ pub mod crease;
 pub mod design;
 pub mod geometry;
 pub mod model;
+pub mod output;
+pub mod preview;
 pub mod report;
 pub mod tolerance;
 pub mod tuck;

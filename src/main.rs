@@ -6,6 +6,7 @@ use clap::{Parser, Subcommand};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use tuckplot::tuck::PreferClass;
 use tuckplot::{ModelOptions, Report, Tolerances};
 
 /// Fabrication pipeline for tucked axisymmetric origami on cutting plotters.
@@ -29,6 +30,19 @@ enum Command {
         /// [x1, y1, x2, y2, kind, fold_deg] under "segments".
         #[arg(long, requires = "json")]
         segments: bool,
+        /// Run the automatic search (S12) on this region and print its table (with --json: the
+        /// search as JSON) instead of the report.
+        #[arg(long, value_name = "REGION")]
+        search: Option<String>,
+        /// With --search: rank this class first ("tuck" or "flap").
+        #[arg(long, value_name = "CLASS", requires = "search", value_parser = ["tuck", "flap"])]
+        prefer: Option<String>,
+        /// With --search: place the t-points by `extend` (only the roots vary).
+        #[arg(long, requires = "search")]
+        extend: bool,
+        /// Write the folded mesh (surface and fins; creases grouped by kind) as Wavefront OBJ.
+        #[arg(long, value_name = "FILE")]
+        obj: Option<PathBuf>,
         /// Creases with |fold angle| below this many degrees count as almost flat (F).
         #[arg(long, default_value_t = 1.0, value_name = "DEG")]
         flat_deg: f64,
@@ -53,6 +67,10 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             design,
             json,
             segments,
+            search,
+            prefer,
+            extend,
+            obj,
             flat_deg,
         } => {
             if !(0.0..180.0).contains(&flat_deg) {
@@ -68,6 +86,34 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 },
             };
             let model = tuckplot::build(&design, &options).map_err(|e| UserError(e.to_string()))?;
+            if let Some(region) = search {
+                let prefer = prefer.as_deref().map(|p| {
+                    if p == "tuck" {
+                        PreferClass::Tuck
+                    } else {
+                        PreferClass::Flap
+                    }
+                });
+                let result = tuckplot::model::search_region(&model, &region, extend, prefer)
+                    .map_err(|e| {
+                        UserError(format!("{}: --search {region}: {e}", design.file.display()))
+                    })?;
+                let text = if json {
+                    let mut s =
+                        serde_json::to_string_pretty(&result).context("serialising the search")?;
+                    s.push('\n');
+                    s
+                } else {
+                    tuckplot::report::search_table(&result)
+                };
+                write_stdout(&text)?;
+                return Ok(());
+            }
+            if let Some(path) = &obj {
+                let text = tuckplot::preview::obj(&model.pattern, &design.name);
+                tuckplot::output::write_atomic(path, text.as_bytes())
+                    .with_context(|| format!("writing {}", path.display()))?;
+            }
             let mut report = Report::new(&design, &model);
             if segments {
                 report = report.with_segments(&model);

@@ -209,8 +209,17 @@ fn shaped_strip(
         .collect();
     for (e, spec) in design.edits.iter().enumerate() {
         let place = format!("edit[{}] (vertex {})", e + 1, spec.edit.vertex);
-        let (next, w) = apply_edit(&strip, &spec.edit, tol)
-            .map_err(|err| fail(spec.line, place, err.into()))?;
+        let mut edit = spec.edit;
+        if spec.to_midpoint {
+            // The midpoint of P_{k-1} and its mirror in P_k's plane is its projection onto it.
+            let k = edit.vertex;
+            let parity = crate::geometry::Parity::of(k);
+            let h = strip.frame().h(parity);
+            edit.du = strip.folded[k - 1].dot(h) - strip.folded[k].dot(h);
+            edit.dv = strip.folded[k - 1].z - strip.folded[k].z;
+        }
+        let (next, w) =
+            apply_edit(&strip, &edit, tol).map_err(|err| fail(spec.line, place, err.into()))?;
         strip = next;
         warnings.extend(w.into_iter().map(Warning::Edit));
     }
@@ -432,4 +441,55 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
         outside_detected,
         tol,
     })
+}
+
+/// Run the S12 search on one region of a built model (`inspect --search REGION`); other fins
+/// are ignored, as in the search itself.
+pub fn search_region(
+    model: &Model,
+    region_id: &str,
+    extend: bool,
+    prefer: Option<PreferClass>,
+) -> Result<SearchResult, TuckError> {
+    let region = model
+        .regions
+        .iter()
+        .find(|r| r.id() == region_id)
+        .ok_or_else(|| TuckError::InvalidTuck {
+            region: region_id.to_string(),
+            reason: format!(
+                "no such region; the design has {}",
+                if model.regions.is_empty() {
+                    "none".to_string()
+                } else {
+                    model
+                        .regions
+                        .iter()
+                        .map(|r| format!("{} ({})", r.id(), r.kind.as_str()))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                }
+            ),
+        })?;
+    if region.kind != crate::geometry::RegionKind::Blank {
+        return Err(TuckError::NotAClosedBlankPolygon {
+            region: region.id(),
+            region_kind: region.kind.as_str(),
+        });
+    }
+    let surface = SurfaceSet::new(&model.strip, &model.tol);
+    let sigma_out = if model.outside == Side::Front {
+        1.0
+    } else {
+        -1.0
+    };
+    Ok(tuck::search(
+        &model.strip,
+        region,
+        extend,
+        &surface,
+        sigma_out,
+        prefer,
+        &model.tol,
+    ))
 }

@@ -89,6 +89,9 @@ pub struct EditSpec {
     pub edit: Edit,
     /// Line of the `[[edit]]` table's `vertex` key.
     pub line: usize,
+    /// `to = "midpoint"`: move `P_k` exactly to the midpoint of `P_{k-1}` and its mirror image
+    /// in `P_k`'s plane (the paper's Sec. 3.2 special case); `du_mm` / `dv_mm` are then not given.
+    pub to_midpoint: bool,
 }
 
 /// Defaults for the plot command.
@@ -161,6 +164,7 @@ struct RawEdit {
     du_mm: Option<Spanned<f64>>,
     dv_mm: Option<Spanned<f64>>,
     mode: Option<Spanned<String>>,
+    to: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize)]
@@ -339,6 +343,31 @@ pub fn parse(file: &Path, source: &str) -> Result<Design, DesignError> {
                 ));
             }
         };
+        let to_midpoint = match r.to.as_ref() {
+            None => false,
+            Some(t) if t.get_ref() == "midpoint" => {
+                if r.du_mm.is_some() || r.dv_mm.is_some() {
+                    return Err(ck.error(
+                        Some(t.span()),
+                        format!("{field}.to"),
+                        "invalid_edit",
+                        "to = \"midpoint\" sets the move itself; remove du_mm and dv_mm",
+                    ));
+                }
+                true
+            }
+            Some(t) => {
+                return Err(ck.error(
+                    Some(t.span()),
+                    format!("{field}.to"),
+                    "invalid_edit",
+                    format!(
+                        "to = \"{}\" is unknown; the only target is \"midpoint\"",
+                        t.get_ref()
+                    ),
+                ));
+            }
+        };
         edits.push(EditSpec {
             edit: Edit {
                 vertex: k as usize,
@@ -347,6 +376,7 @@ pub fn parse(file: &Path, source: &str) -> Result<Design, DesignError> {
                 mode,
             },
             line: ck.line_of(&r.vertex.span()),
+            to_midpoint,
         });
     }
     let tucks = raw

@@ -589,3 +589,54 @@ impl RegionReport {
         self.kind.as_str()
     }
 }
+
+/// The table of `inspect --search REGION`: every entry, the chosen one marked `*`.
+pub fn search_table(result: &crate::tuck::SearchResult) -> String {
+    let mut o = String::new();
+    let _ = writeln!(
+        o,
+        "search of region {}: {} entries, {} penetration-free (flap {}, tuck {}, on_surface {}, mixed {})",
+        result.region,
+        result.tried,
+        result.free,
+        result.flap,
+        result.tuck,
+        result.on_surface,
+        result.mixed
+    );
+    let _ = writeln!(
+        o,
+        "{:>2} {:<22} {:<14} {:<28} {:<11} {:>4}",
+        "", "s", "roots", "status", "class", "hits"
+    );
+    for (k, e) in result.entries.iter().enumerate() {
+        let mark = if result.best == Some(k) { "*" } else { "" };
+        let s: Vec<String> = e.s.iter().map(|x| format!("{x:.2}")).collect();
+        let roots: Vec<String> = e.roots.iter().map(|r| format!("{r:+}")).collect();
+        let _ = writeln!(
+            o,
+            "{mark:>2} {:<22} {:<14} {:<28} {:<11} {:>4}",
+            s.join(", "),
+            roots.join(", "),
+            e.status,
+            e.class.map_or("-", |c| c.as_str()),
+            e.hits
+        );
+    }
+    match result.best {
+        Some(k) => {
+            let e = &result.entries[k];
+            let _ = writeln!(
+                o,
+                "best: s = {:?}, roots = {:?} ({})",
+                e.s,
+                e.roots,
+                e.class.map_or("-", |c| c.as_str())
+            );
+        }
+        None => {
+            let _ = writeln!(o, "best: none (search_no_solution)");
+        }
+    }
+    o
+}

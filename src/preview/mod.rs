@@ -1,0 +1,63 @@
+//! A 3D preview of the folded result as Wavefront OBJ (`inspect --obj FILE`): the folded mesh
+//! with the surface and each fin as groups, and every crease as a line element grouped by
+//! kind (mountain, valley, flat, boundary, blank_edge), so a viewer can colour them.
+
+use crate::crease::{CreaseKind, CreasePattern, FaceOrigin};
+use std::fmt::Write as _;
+
+/// The OBJ text of the folded mesh. Numbers have a fixed format, so the bytes are
+/// deterministic.
+pub fn obj(pattern: &CreasePattern, name: &str) -> String {
+    let mut o = String::new();
+    let _ = writeln!(o, "# tuckplot folded preview: {name}");
+    let _ = writeln!(
+        o,
+        "# {} vertices, {} faces, {} edges; units mm",
+        pattern.folded.len(),
+        pattern.faces.len(),
+        pattern.creases.len()
+    );
+    let _ = writeln!(o, "o {name}");
+    for p in &pattern.folded {
+        let _ = writeln!(o, "v {:.6} {:.6} {:.6}", clean(p.x), clean(p.y), clean(p.z));
+    }
+    let mut groups: Vec<(String, Vec<usize>)> = vec![("surface".into(), vec![])];
+    for (f, face) in pattern.faces.iter().enumerate() {
+        match face.origin {
+            FaceOrigin::Surface { .. } => groups[0].1.push(f),
+            FaceOrigin::Fin { fin, .. } => {
+                let g = format!("fin{}", fin + 1);
+                match groups.iter_mut().find(|(n, _)| *n == g) {
+                    Some((_, v)) => v.push(f),
+                    None => groups.push((g, vec![f])),
+                }
+            }
+        }
+    }
+    for (group, faces) in &groups {
+        let _ = writeln!(o, "g {group}");
+        for &f in faces {
+            let v = pattern.faces[f].v;
+            let _ = writeln!(o, "f {} {} {}", v[0] + 1, v[1] + 1, v[2] + 1);
+        }
+    }
+    for kind in CreaseKind::ALL {
+        let name = match kind {
+            CreaseKind::Mountain => "mountain",
+            CreaseKind::Valley => "valley",
+            CreaseKind::Flat => "flat",
+            CreaseKind::Boundary => "boundary",
+            CreaseKind::BlankEdge => "blank_edge",
+        };
+        let _ = writeln!(o, "g {name}");
+        for c in pattern.creases.iter().filter(|c| c.kind == kind) {
+            let _ = writeln!(o, "l {} {}", c.v[0] + 1, c.v[1] + 1);
+        }
+    }
+    o
+}
+
+/// `-0.000000` prints as `0.000000`.
+fn clean(x: f64) -> f64 {
+    if x.abs() < 5e-7 { 0.0 } else { x }
+}
