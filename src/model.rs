@@ -61,6 +61,13 @@ pub enum Warning {
         /// The step's vertex.
         vertex: usize,
     },
+    /// `search = true` replaced the design's own s / roots.
+    TuckReplaced {
+        /// Region id.
+        region: String,
+        /// Why, and what was chosen.
+        why: String,
+    },
     /// The stacking rule disagrees between the seams of a fin (a mixed fin).
     InconsistentTip {
         /// Region id.
@@ -75,6 +82,7 @@ impl Warning {
             Warning::Edit(EditWarning::CpTriangleFlipped { .. }) => "cp_triangle_flipped",
             Warning::FreeAngleUnused { .. } => "free_angle_unused",
             Warning::InconsistentTip { .. } => "inconsistent_tip",
+            Warning::TuckReplaced { .. } => "tuck_replaced_by_search",
         }
     }
 
@@ -92,6 +100,9 @@ impl std::fmt::Display for Warning {
                 f,
                 "free_angle_unused: shape.free_angles_deg.{vertex} is ignored, because step {vertex} is not degenerate (its circles meet in isolated points)"
             ),
+            Warning::TuckReplaced { region, why } => {
+                write!(f, "tuck_replaced_by_search for {region}: {why}")
+            }
             Warning::InconsistentTip { region } => write!(
                 f,
                 "inconsistent_tip: the stacking rule disagrees between the seams of the fin of {region} (a mixed fin, which passes through the surface)"
@@ -127,6 +138,8 @@ pub struct TuckedFin {
     pub search: Option<SearchResult>,
     /// The other root combinations for the chosen t-points.
     pub alternatives: Vec<Alternative>,
+    /// With `search = true` and an explicit choice that did not work: why it was replaced.
+    pub replaced: Option<String>,
 }
 
 /// Everything the geometry core knows about a design.
@@ -266,6 +279,39 @@ fn tucked_fin(
             region_kind: region.kind.as_str(),
         });
     }
+    // With `search = true` and an explicit choice, the choice is kept when it is buildable,
+    // penetration-free and not mixed; otherwise the search replaces it (and says why).
+    let mut replaced = None;
+    if spec.search && (!spec.s.is_empty() || !spec.roots.is_empty() || spec.t_mode == TMode::Extend)
+    {
+        match tuck::build_fin(
+            strip,
+            region,
+            &placement_of(spec),
+            &spec.roots,
+            sigma_out,
+            tol,
+        ) {
+            Ok(fin) => {
+                let hits = tuck::fin_hits(strip, surface, &[&fin]);
+                if tuck::penetration_free(&[&fin], &hits) {
+                    let alternatives = alternatives_of(strip, region, &fin, spec, sigma_out, tol);
+                    return Ok(TuckedFin {
+                        fin,
+                        spec: index,
+                        search: None,
+                        alternatives,
+                        replaced: None,
+                    });
+                }
+                replaced = Some(format!(
+                    "the given choice is a {} fin that penetrates",
+                    fin.class.as_str()
+                ));
+            }
+            Err(e) => replaced = Some(format!("the given choice fails: {e}")),
+        }
+    }
     let (fin, search) = if spec.search {
         let prefer = spec.prefer.map(|p| match p {
             Prefer::Tuck => PreferClass::Tuck,
@@ -315,13 +361,40 @@ fn tucked_fin(
             None,
         )
     };
+    let alternatives = alternatives_of(strip, region, &fin, spec, sigma_out, tol);
+    let replaced = replaced.map(|why| {
+        format!(
+            "{why}; the search chose s = {:?}, roots = {:?} ({})",
+            fin.s,
+            fin.roots,
+            fin.class.as_str()
+        )
+    });
+    Ok(TuckedFin {
+        fin,
+        spec: index,
+        search,
+        alternatives,
+        replaced,
+    })
+}
+
+/// The other root combinations for the t-points of `fin`.
+fn alternatives_of(
+    strip: &Strip,
+    region: &Region,
+    fin: &Fin,
+    spec: &TuckSpec,
+    sigma_out: f64,
+    tol: &Tolerances,
+) -> Vec<Alternative> {
     let m = fin.m();
     let placement = if spec.t_mode == TMode::Extend {
         Placement::Extend
     } else {
         Placement::S(fin.s.clone())
     };
-    let alternatives = (0..1usize << m)
+    (0..1usize << m)
         .map(|bits| {
             (0..m)
                 .map(|j| if bits >> (m - 1 - j) & 1 == 0 { 1 } else { -1 })
@@ -334,13 +407,7 @@ fn tucked_fin(
                 .map_err(|e| e.kind());
             Alternative { roots, outcome }
         })
-        .collect();
-    Ok(TuckedFin {
-        fin,
-        spec: index,
-        search,
-        alternatives,
-    })
+        .collect()
 }
 
 /// Build the model of a design (S3-S12).
@@ -391,6 +458,12 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
         }
         let tf = tucked_fin(&strip, &regions, spec, k, &surface, sigma_out, &tol)
             .map_err(|e| fail(spec.line, place, e.into()))?;
+        if let Some(why) = &tf.replaced {
+            warnings.push(Warning::TuckReplaced {
+                region: tf.fin.region.clone(),
+                why: why.clone(),
+            });
+        }
         if !tf.fin.tip_consistent {
             warnings.push(Warning::InconsistentTip {
                 region: tf.fin.region.clone(),
