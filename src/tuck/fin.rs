@@ -563,3 +563,54 @@ fn tip_fold(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Frame;
+
+    #[test]
+    fn extend_outside_the_segment_is_invalid() {
+        // p4 off the ray R; p3 chosen so that the line p3 p4 meets R beyond p6.
+        let frame = Frame::new(8);
+        let d = frame.ray(Parity::Even);
+        let m = frame.m(Parity::Even);
+        let p4 = d * 45.0 + m * 3.0;
+        let beyond = d * 80.0;
+        let p3 = p4 + (p4 - beyond) * 0.5;
+        let mut cp = vec![DVec2::ZERO; 7];
+        cp[1] = frame.ray(Parity::Odd) * 15.0;
+        cp[2] = d * 30.0;
+        cp[3] = p3;
+        cp[4] = p4;
+        cp[5] = frame.ray(Parity::Odd) * 70.0;
+        cp[6] = d * 60.0;
+        let folded = cp.iter().map(|p| p.extend(0.0)).collect();
+        let strip = Strip::new(frame, folded, cp.clone());
+        let region = Region {
+            line: Parity::Even,
+            kind: RegionKind::Blank,
+            a: 2,
+            b: Some(6),
+            q: vec![4],
+            offsets: vec![3.0],
+            polygon: vec![cp[2], cp[4], cp[6], frame.mirror2(Parity::Even, cp[4])],
+            area: 1.0,
+        };
+        let e = build_fin(
+            &strip,
+            &region,
+            &Placement::Extend,
+            &[],
+            1.0,
+            &Tolerances::default(),
+        )
+        .unwrap_err();
+        match e {
+            TuckError::InvalidTuck { reason, .. } => {
+                assert!(reason.contains("outside p2p6"), "{reason}")
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+}

@@ -301,6 +301,44 @@ const BAD: &[(&str, &[&str])] = &[
     ("tuck-bad-s.toml", &["tuck[1].s[1]", "invalid_tuck"]),
     ("tuck-bad-region-id.toml", &["tuck[1].region", "Q:2-6"]),
     ("sheet-zero.toml", &["fabrication.sheet_mm[0]"]),
+    (
+        "tuck-overlap.toml",
+        &[
+            "tuck-overlap.toml:12",
+            "tuck[1] (region B:3-7)",
+            "not_a_closed_blank_polygon",
+            "overlap",
+        ],
+    ),
+    (
+        "tuck-open.toml",
+        &["not_a_closed_blank_polygon", "open_blank"],
+    ),
+    (
+        "tuck-crossing.toml",
+        &["not_a_closed_blank_polygon", "B:3-end"],
+    ),
+    ("tuck-no-region.toml", &["invalid_tuck", "no blank region"]),
+    (
+        "tuck-wrong-region.toml",
+        &["invalid_tuck", "R:4-8", "R:2-6 (blank)"],
+    ),
+    (
+        "tuck-no-solution.toml",
+        &["trilateration_no_solution", "t1 of region R:2-6", "z^2 = -"],
+    ),
+    ("tuck-s-zero.toml", &["invalid_tuck", "zero area"]),
+    ("tuck-s-count.toml", &["invalid_tuck", "m = 1"]),
+    (
+        "tuck-search-none.toml",
+        &["search_no_solution", "38 entries tried", "mixed 4"],
+    ),
+    ("tuck-twice.toml", &["tuck[2]", "already tucked by tuck[1]"]),
+    ("tuck-bad-root.toml", &["tuck[1].roots[0]", "+1 or -1"]),
+    (
+        "edit-midpoint-with-du.toml",
+        &["edit[1].to", "invalid_edit", "du_mm"],
+    ),
 ];
 
 #[test]
@@ -382,4 +420,162 @@ fn a_freeze_edit_breaks_five_vertices() {
         .collect();
     assert!(!kinds.is_empty());
     assert!(kinds.iter().all(|k| *k != "blank"), "{kinds:?}");
+}
+
+fn fin(r: &Value) -> &Value {
+    &r["fins"][0]
+}
+
+#[test]
+fn stool_tucks_inside_without_penetration() {
+    let r = report("samples/stool.toml");
+    let f = fin(&r);
+    assert_eq!(f["region"], "R:2-8");
+    assert_eq!(f["class"], "tuck");
+    assert_eq!(r["outside"], "front");
+    assert_eq!(
+        f["tip"], "V",
+        "front outside: a tuck's tip is a valley (S10)"
+    );
+    assert_eq!(r["penetration_free"], true);
+    assert_eq!(r["surface_ok"], true);
+    assert_eq!(
+        r["creases"]["blank_edge"], 0,
+        "the fins close every blank edge"
+    );
+    assert!(r["max_interior_defect_deg"].as_f64().unwrap() <= 1e-7);
+    assert_eq!(f["T"].as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn quadrilateral_flap_outside_with_mirror_roots() {
+    let r = report("samples/flap-quad.toml");
+    let f = fin(&r);
+    assert_eq!(f["class"], "flap");
+    assert_eq!(
+        f["tip"], "M",
+        "front outside: a flap's tip is a mountain (S10)"
+    );
+    assert_eq!(r["penetration_free"], true);
+    // m = 1: the other root is the mirror image of T in Pi2, of the same class.
+    let alt = &f["alternatives"][0];
+    assert_eq!(alt["class"], "flap");
+    let t: Vec<f64> = f["T"][0]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let a: Vec<f64> = alt["T"][0]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let theta = std::f64::consts::PI / 8.0;
+    let n = [theta.cos(), theta.sin(), 0.0];
+    let dot = t[0] * n[0] + t[1] * n[1];
+    let mirrored = [t[0] - 2.0 * dot * n[0], t[1] - 2.0 * dot * n[1], t[2]];
+    for k in 0..3 {
+        assert!((mirrored[k] - a[k]).abs() < 1e-6, "{mirrored:?} vs {a:?}");
+    }
+}
+
+#[test]
+fn hexagonal_tuck_and_on_surface_flap() {
+    let r = report("samples/hexagon-tuck.toml");
+    assert_eq!(fin(&r)["class"], "tuck");
+    assert_eq!(fin(&r)["T"].as_array().unwrap().len(), 2);
+    assert_eq!(r["penetration_free"], true);
+    let r = report("samples/on-surface.toml");
+    let f = fin(&r);
+    let sides: Vec<&str> = f["seams"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["side"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        sides,
+        vec!["on", "on", "outside"],
+        "the faces next to p5 lie in the surface"
+    );
+    assert_eq!(f["touches_surface"], true);
+    assert_eq!(r["penetration_free"], true);
+    assert!(
+        r["contacts"]["fin_coplanar"].as_u64().unwrap() > 0,
+        "coplanar contacts are reported"
+    );
+}
+
+#[test]
+fn search_rescues_a_design_whose_s_has_no_solution() {
+    let run = inspect(&path("samples/search-rescue.toml"), &["--json"]);
+    let r: Value = serde_json::from_str(run.ok()).unwrap();
+    assert_eq!(r["penetration_free"], true);
+    assert_eq!(fin(&r)["search"]["tried"], 38);
+    assert_eq!(r["warnings"][0]["kind"], "tuck_replaced_by_search");
+    assert!(run.stderr.contains("trilateration_no_solution"));
+    // Without search the same s is an error.
+    let text = std::fs::read_to_string(path("samples/search-rescue.toml")).unwrap();
+    let dir = std::env::temp_dir().join(format!("tuckplot-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let no_search = dir.join("no-search.toml");
+    std::fs::write(&no_search, text.replace("search = true", "search = false")).unwrap();
+    let err = inspect(&no_search, &[]).user_error().to_string();
+    assert!(err.contains("trilateration_no_solution"), "{err}");
+    // The search table.
+    let table = inspect(&path("samples/search-rescue.toml"), &["--search", "R:2-6"]);
+    let t = table.ok();
+    assert!(t.contains("38 entries"), "{t}");
+    assert!(
+        t.lines().any(|l| l.starts_with(" *") && l.contains("flap")),
+        "{t}"
+    );
+    assert!(
+        inspect(&path("samples/dome.toml"), &["--search", "R:2-6"])
+            .user_error()
+            .contains("invalid_tuck")
+    );
+}
+
+#[test]
+fn obj_preview_has_groups_and_is_written_whole() {
+    let dir = std::env::temp_dir().join(format!("tuckplot-obj-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("stool.obj");
+    inspect(
+        &path("samples/stool.toml"),
+        &["--obj", out.to_str().unwrap()],
+    )
+    .ok();
+    let text = std::fs::read_to_string(&out).unwrap();
+    for group in ["g surface", "g fin1", "g mountain", "g valley"] {
+        assert!(text.lines().any(|l| l == group), "missing {group}");
+    }
+    let r = report("samples/stool.toml");
+    let v = text.lines().filter(|l| l.starts_with("v ")).count() as u64;
+    let f = text.lines().filter(|l| l.starts_with("f ")).count() as u64;
+    assert_eq!(v, r["mesh"]["vertices"].as_u64().unwrap());
+    assert_eq!(f, r["mesh"]["faces"].as_u64().unwrap());
+    // Same input, same bytes; no temporary file left behind.
+    inspect(
+        &path("samples/stool.toml"),
+        &["--obj", out.to_str().unwrap()],
+    )
+    .ok();
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), text);
+    let names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names.len(), 1, "{names:?}");
+    // A failing build writes nothing.
+    let bad = dir.join("bad.obj");
+    inspect(
+        &path("tests/bad/tuck-no-solution.toml"),
+        &["--obj", bad.to_str().unwrap()],
+    )
+    .user_error();
+    assert!(!bad.exists());
 }
