@@ -5,6 +5,8 @@
 //!   edits, sums, regions, full mesh of 25 472 faces, overlap test, orientation), report, JSON.
 //! * one propagate edit plus re-classification (angle sums, classes, regions) of that design:
 //!   what an interactive editor does per mouse move.
+//! * the full S12 search on the stool's hexagonal region R:2-8 (m = 2, 144 entries: every
+//!   entry trilaterated, classified and tested for penetration against the whole surface).
 
 use std::hint::black_box;
 use std::path::Path;
@@ -78,4 +80,18 @@ fn main() {
         black_box((classes, regions, warnings));
     });
     println!("one propagate edit + re-classification: min {min:?}, median {med:?}");
+
+    let stool = tuckplot::design::load(Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/samples/stool.toml"
+    )))
+    .expect("the stool sample parses");
+    let stool_model = tuckplot::build(&stool, &options).expect("the stool builds");
+    let (min, med) = measure(30, || {
+        let result =
+            tuckplot::model::search_region(black_box(&stool_model), "R:2-8", false, None).unwrap();
+        assert_eq!(result.tried, 144);
+        black_box(result);
+    });
+    println!("S12 search of the stool's hexagon R:2-8 (144 entries): min {min:?}, median {med:?}");
 }

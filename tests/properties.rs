@@ -427,3 +427,106 @@ fn a_propagate_edit_that_flips_a_cp_triangle_is_warned() {
         }]
     );
 }
+
+/// A random design with one or two propagate edits of the same parity (`k`, `k + 2`), opening a
+/// closed blank region with m = 1 or 2 off-line vertices, and random t-points.
+fn arb_tuck_case() -> impl Strategy<Value = (ForwardSpec, Vec<Edit>, Vec<f64>)> {
+    (
+        arb_spec(8),
+        0usize..100,
+        prop::bool::ANY,
+        prop::collection::vec(-6.0f64..6.0, 4),
+        0.05f64..0.95,
+        0.05f64..0.95,
+    )
+        .prop_map(|(spec, k_pick, two, d, s1, s2)| {
+            let n = spec.radii.len();
+            let two = two && n >= 9;
+            // The last moved vertex k_last needs k_last + 2 <= n - 2.
+            let span = if two { n - 7 } else { n - 5 };
+            let k = 2 + k_pick % span;
+            let mut edits = vec![Edit {
+                vertex: k,
+                du: d[0],
+                dv: d[1],
+                mode: EditMode::Propagate,
+            }];
+            let mut s = vec![s1.min(s2)];
+            if two {
+                edits.push(Edit {
+                    vertex: k + 2,
+                    du: d[2],
+                    dv: d[3],
+                    mode: EditMode::Propagate,
+                });
+                s.push(s1.max(s2));
+            }
+            (spec, edits, s)
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 128, max_global_rejects: 1 << 20, ..ProptestConfig::default() })]
+
+    #[test]
+    fn tucked_fins_satisfy_the_invariants((spec, edits, s) in arb_tuck_case()) {
+        use tuckplot::geometry::orientation::outside_sign;
+        use tuckplot::tuck::{Placement, TuckError, build_fin};
+        let t = tol();
+        let mut strip = build_or_reject!(forward(&spec, &t));
+        for e in &edits {
+            let (next, warnings) = build_or_reject!(apply_edit(&strip, e, &t));
+            prop_assume!(warnings.is_empty());
+            strip = next;
+        }
+        let regions = find_regions(&strip, &t);
+        prop_assume!(regions.len() == 1 && regions[0].kind == RegionKind::Blank);
+        let region = &regions[0];
+        prop_assume!(region.q.len() == s.len());
+        prop_assume!(s.len() == 1 || s[1] - s[0] > 0.02);
+        let sigma = outside_sign(&strip);
+        let mut fins = Vec::new();
+        for roots in [vec![1i8; s.len()], vec![-1i8; s.len()]] {
+            match build_fin(&strip, region, &Placement::S(s.clone()), &roots, sigma, &t) {
+                Ok(f) => fins.push(f),
+                Err(TuckError::TrilaterationNoSolution { .. } | TuckError::TrilaterationDegenerate { .. } | TuckError::InvalidTuck { .. }) => {
+                    return Err(TestCaseError::reject("fin not buildable"));
+                }
+                Err(e) => return Err(TestCaseError::fail(e.to_string())),
+            }
+        }
+        let l = strip.scale();
+        for fin in &fins {
+            // Every fin edge has its CP length in 3D (S14.1, S14.7).
+            for face in &fin.faces {
+                for e in 0..3 {
+                    let (a, b) = (e, (e + 1) % 3);
+                    let cp = (face.cp[a] - face.cp[b]).length();
+                    let d3 = (face.folded[a] - face.folded[b]).length();
+                    prop_assert!((cp - d3).abs() <= 1e-9 * l, "fin edge {cp} vs {d3}");
+                }
+            }
+        }
+        // T_1 always (and every T for m = 1): the two roots are mirror images in the plane.
+        let frame = *strip.frame();
+        let mirrored = frame.mirror3(region.line, fins[0].big_t[0]);
+        prop_assert!((mirrored - fins[1].big_t[0]).length() <= 1e-9 * l, "T1 roots not mirror images");
+        if s.len() == 1 {
+            prop_assert_eq!(fins[0].class, fins[1].class, "m = 1 roots of different class");
+        }
+        // The tucked mesh: developable interior vertices, no CP overlap, D_N symmetry.
+        let fin = &fins[0];
+        let mut builder = crease::surface_builder(&strip, &t).unwrap();
+        crease::add_fin(&mut builder, &strip, 0, fin).unwrap();
+        let mut pattern = builder.finish(&crease::edge_context(&strip, &regions), 1f64.to_radians()).unwrap();
+        crease::apply_fin_folds(&mut pattern, &[fin], sigma);
+        prop_assert_eq!(pattern.count(CreaseKind::BlankEdge), 0);
+        for (v, cp_sum, sum3) in crease::interior_vertex_sums(&pattern) {
+            prop_assert!((cp_sum.to_degrees() - 360.0).abs() <= 1e-7, "CP sum at {} = {}", v, cp_sum.to_degrees());
+            prop_assert!((sum3.to_degrees() - 360.0).abs() <= 1e-7, "3D sum at {} = {}", v, sum3.to_degrees());
+        }
+        let probes = crease::wedge0_faces(&pattern);
+        prop_assert!(crease::face_overlaps(&pattern, &probes, 1e-9 * l).is_empty(), "CP faces overlap");
+        check_pattern_symmetry(&strip, &pattern)?;
+    }
+}
