@@ -14,18 +14,20 @@
 //!       |  geometry    forward design (S3), edits (S4), unfold (S5),
 //!       v              angle sums (S6), blank / overlap regions (S7)
 //!     Strip (P_i, p_i) + regions
-//!       |  tuck        (next stage: fins for blank regions, S8, S11, S12)
-//!       v
+//!       |  tuck        fins for closed blank regions: trilateration, flap / tuck,
+//!       v              tips, penetration test, search (S8, S10, S11, S12)
+//!     Fins
 //!       |  crease      2N copies as one mesh, creases with fold angle and M / V / F (S9, S10)
 //!       v
-//!  CreasePattern ----> report (inspect table, --json)
+//!  CreasePattern ----> report (inspect table, --json), preview (OBJ)
 //!       |  stage       split / mirror / register / style / tile / order: Job -> Job (later)
 //!       v
 //!      Job  -------->  write (dxf, hpgl, pdf, ...; later)
 //! ```
 //!
-//! `geometry` and `crease` know nothing of files, sheets or plotters; `model` runs the
-//! geometry pipeline of one design; `report` turns a model into the table and the JSON report.
+//! `geometry`, `tuck` and `crease` know nothing of files, sheets or plotters; `model` runs the
+//! geometry pipeline of one design; `report` turns a model into the table and the JSON report,
+//! `preview` into an OBJ file; `output` writes files atomically.
 //! Inside, lengths are millimetres and angles radians; degrees appear only in `design` and
 //! `report`.
 
