@@ -514,6 +514,8 @@ proptest! {
         if s.len() == 1 {
             prop_assert_eq!(fins[0].class, fins[1].class, "m = 1 roots of different class");
         }
+        // The stacking rule (S10) against the wedge test (S8) is checked by the tests below: one
+        // of them shows an open defect (`flap_tips_follow_the_outside_side`, ignored).
         // The tucked mesh: developable interior vertices, no CP overlap, D_N symmetry.
         let fin = &fins[0];
         let mut builder = crease::surface_builder(&strip, &t).unwrap();
@@ -529,4 +531,56 @@ proptest! {
         prop_assert!(crease::face_overlaps(&pattern, &probes, 1e-9 * l).is_empty(), "CP faces overlap");
         check_pattern_symmetry(&strip, &pattern)?;
     }
+}
+
+#[test]
+#[ignore = "open defect: the stacking rule and the wedge test disagree for this flap (see the notes)"]
+fn flap_tips_follow_the_outside_side() {
+    // Found by the tuck property test. The wedge test (S8) calls every seam of this fin
+    // `outside` (a flap) and the back is the outside (sigma_out = -1), so S10 predicts a
+    // consistent valley tip; the stacking rule as implemented gives different tips at the two
+    // seams. Either the implementation of one rule or the S10 "consequence" is wrong here.
+    use tuckplot::geometry::orientation::outside_sign;
+    use tuckplot::tuck::{FinClass, Placement, Tip, build_fin};
+    let spec = ForwardSpec {
+        order: 9,
+        phi: 0.3490658503988659,
+        radii: vec![
+            40.90847766442408,
+            23.63292315947587,
+            59.126762911178254,
+            60.41010843573744,
+            88.62157532304788,
+            94.3882787673557,
+            96.62157532304788,
+            132.63867286773012,
+            104.62157532304788,
+            140.63867286773012,
+        ],
+        branch: vec![-1, 1, -1, -1, -1, -1, -1, -1, -1],
+        free_angles: BTreeMap::new(),
+    };
+    let t = tol();
+    let strip = forward(&spec, &t).unwrap();
+    let edit = Edit {
+        vertex: 3,
+        du: -1.6106465584145282,
+        dv: -4.479359046646025,
+        mode: EditMode::Propagate,
+    };
+    let (strip, _) = apply_edit(&strip, &edit, &t).unwrap();
+    let regions = find_regions(&strip, &t);
+    let sigma = outside_sign(&strip);
+    let fin = build_fin(
+        &strip,
+        &regions[0],
+        &Placement::S(vec![0.5732117684601781]),
+        &[1],
+        sigma,
+        &t,
+    )
+    .unwrap();
+    assert_eq!(fin.class, FinClass::Flap);
+    assert!(fin.tip_consistent, "seams {:?}", fin.seams);
+    assert_eq!(fin.tip == Tip::Valley, sigma < 0.0);
 }

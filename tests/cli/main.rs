@@ -485,6 +485,12 @@ fn quadrilateral_flap_outside_with_mirror_roots() {
 fn hexagonal_tuck_and_on_surface_flap() {
     let r = report("samples/hexagon-tuck.toml");
     assert_eq!(fin(&r)["class"], "tuck");
+    assert_eq!(r["outside"], "back");
+    assert_eq!(
+        fin(&r)["tip"],
+        "M",
+        "back outside: a tuck's tip is a mountain"
+    );
     assert_eq!(fin(&r)["T"].as_array().unwrap().len(), 2);
     assert_eq!(r["penetration_free"], true);
     let r = report("samples/on-surface.toml");
@@ -501,6 +507,9 @@ fn hexagonal_tuck_and_on_surface_flap() {
         "the faces next to p5 lie in the surface"
     );
     assert_eq!(f["touches_surface"], true);
+    assert_eq!(f["class"], "flap");
+    assert_eq!(r["outside"], "back");
+    assert_eq!(f["tip"], "V", "back outside: a flap's tip is a valley");
     assert_eq!(r["penetration_free"], true);
     assert!(
         r["contacts"]["fin_coplanar"].as_u64().unwrap() > 0,
