@@ -30,6 +30,16 @@
 //! `preview` into an OBJ file; `output` writes files atomically.
 //! Inside, lengths are millimetres and angles radians; degrees appear only in `design` and
 //! `report`.
+//!
+//! ```
+//! // Build a design from its text and look at the result.
+//! let text = "format = 1\n[shape]\norder = 8\nphi_deg = 125.0\nradii_mm = [40.0, 36.0, 80.0, 90.0]\n";
+//! let design = tuckplot::design::parse(std::path::Path::new("dome.toml"), text).unwrap();
+//! let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
+//! assert!(model.cp_valid() && model.regions.is_empty());
+//! let report = tuckplot::Report::new(&design, &model);
+//! assert_eq!(report.creases["boundary"], 16); // the outline edge p3 p4 in each of 2N halves
+//! ```
 
 pub mod crease;
 pub mod design;
