@@ -68,6 +68,13 @@ pub enum Warning {
         /// Why, and what was chosen.
         why: String,
     },
+    /// A fin face is a sliver (the blank space is barely open).
+    ThinFinFace {
+        /// Region id.
+        region: String,
+        /// Its smallest CP angle, degrees.
+        angle_deg: f64,
+    },
     /// The stacking rule disagrees between the seams of a fin (a mixed fin).
     InconsistentTip {
         /// Region id.
@@ -83,6 +90,7 @@ impl Warning {
             Warning::FreeAngleUnused { .. } => "free_angle_unused",
             Warning::InconsistentTip { .. } => "inconsistent_tip",
             Warning::TuckReplaced { .. } => "tuck_replaced_by_search",
+            Warning::ThinFinFace { .. } => "thin_fin_face",
         }
     }
 
@@ -100,12 +108,16 @@ impl std::fmt::Display for Warning {
                 f,
                 "free_angle_unused: shape.free_angles_deg.{vertex} is ignored, because step {vertex} is not degenerate (its circles meet in isolated points)"
             ),
+            Warning::ThinFinFace { region, angle_deg } => write!(
+                f,
+                "thin_fin_face: a fin face of {region} has a {angle_deg:.2e} deg angle (the blank space is barely open); its 3D fold angles are ill-conditioned"
+            ),
             Warning::TuckReplaced { region, why } => {
                 write!(f, "tuck_replaced_by_search for {region}: {why}")
             }
             Warning::InconsistentTip { region } => write!(
                 f,
-                "inconsistent_tip: the stacking rule disagrees between the seams of the fin of {region} (a mixed fin, which passes through the surface)"
+                "inconsistent_tip: the stacking rule disagrees between the seams of the fin of {region}: its two layers would cross, so it counts as penetrating"
             ),
         }
     }
@@ -462,6 +474,13 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
             warnings.push(Warning::TuckReplaced {
                 region: tf.fin.region.clone(),
                 why: why.clone(),
+            });
+        }
+        let thinnest = tf.fin.min_face_angle_deg();
+        if thinnest < tuck::fin::THIN_FACE_DEG {
+            warnings.push(Warning::ThinFinFace {
+                region: tf.fin.region.clone(),
+                angle_deg: thinnest,
             });
         }
         if !tf.fin.tip_consistent {

@@ -143,7 +143,23 @@ pub struct Fin {
     pub tip_consistent: bool,
 }
 
+/// Fin faces with a CP angle below this (degrees) are slivers: their 3D angles are
+/// ill-conditioned and the fold will not be accurate (warning `thin_fin_face`).
+pub const THIN_FACE_DEG: f64 = 0.01;
+
 impl Fin {
+    /// The smallest angle (degrees) of any fin face in the CP.
+    pub fn min_face_angle_deg(&self) -> f64 {
+        use crate::geometry::angles::angle_at;
+        self.faces
+            .iter()
+            .flat_map(|f| {
+                let p = f.cp.map(|x| x.extend(0.0));
+                (0..3).map(move |k| angle_at(p[k], p[(k + 1) % 3], p[(k + 2) % 3]).to_degrees())
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// `m`, the number of t-points.
     pub fn m(&self) -> usize {
         self.t.len()
@@ -478,11 +494,12 @@ fn seam_tests(
             let (_, apex) = seam_face(faces, chain, j);
             let f = perp(apex);
             let b_star = beta(e, s, s_star);
+            // The outside wedge is the one next to S on the side its outward normal faces:
+            // (0, beta(s*)) if sigma_out * normal(S) points towards +(e x s), else
+            // (beta(s*), 2 pi). (Testing which wedge the normal *ray* falls in is wrong when S
+            // and S* meet at less than 90 deg on that side: the ray then passes S*.)
             let out_dir = unit_normal(&strip.triangle3(tri)) * sigma_out;
-            let outside_low = {
-                let b = beta(e, s, out_dir);
-                b > 0.0 && b < b_star
-            };
+            let outside_low = e.cross(s).dot(out_dir) > 0.0;
             let bf = beta(e, s, f);
             const ON: f64 = 1e-9;
             let side = if bf < ON || TAU - bf < ON || (bf - b_star).abs() < ON {

@@ -175,9 +175,13 @@ pub fn fin_hits(strip: &Strip, surface: &SurfaceSet, fins: &[&Fin]) -> Vec<Hit> 
     hits
 }
 
-/// A fin set is penetration-free if no contact is a crossing and no fin is `mixed` (a mixed
-/// fin must pass through the surface).
+/// A fin set is penetration-free if no contact is a crossing, no fin is `mixed` (a mixed fin
+/// must pass through the surface) and every fin's tip is consistent: when the stacking rule
+/// puts the mirrored layer on different sides at different seams, the two layers of the fin
+/// would have to cross each other.
 pub fn penetration_free(fins: &[&Fin], hits: &[Hit]) -> bool {
     hits.iter().all(|h| h.contact != Contact::Cross)
-        && fins.iter().all(|f| f.class != FinClass::Mixed)
+        && fins
+            .iter()
+            .all(|f| f.class != FinClass::Mixed && f.tip_consistent)
 }

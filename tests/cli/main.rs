@@ -588,3 +588,23 @@ fn obj_preview_has_groups_and_is_written_whole() {
     .user_error();
     assert!(!bad.exists());
 }
+
+#[test]
+fn a_barely_open_blank_space_warns_of_thin_fin_faces() {
+    let r = report("tests/designs/thin-fin.toml");
+    let kinds: Vec<&str> = r["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w["kind"].as_str().unwrap())
+        .collect();
+    assert_eq!(kinds, vec!["thin_fin_face"]);
+    // The samples' fins are not thin.
+    for s in [
+        "samples/stool.toml",
+        "samples/flap-quad.toml",
+        "samples/hexagon-tuck.toml",
+    ] {
+        assert!(report(s)["warnings"].as_array().unwrap().is_empty(), "{s}");
+    }
+}
