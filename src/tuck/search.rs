@@ -92,6 +92,43 @@ fn root_combos(m: usize) -> Vec<Vec<i8>> {
         .collect()
 }
 
+/// The S12 ranking: among `ok` entries, the preferred class first (a `mixed` fin never
+/// counts as `ok`, and ranks last anyway), then the smallest `sum |s_j - j/(m+1)|`, then roots
+/// with more `+1` first (lexicographic on `-roots`), then `s`.
+pub fn best_entry(entries: &[SearchEntry], m: usize, prefer: Option<PreferClass>) -> Option<usize> {
+    let centre = |s: &[f64]| {
+        s.iter()
+            .enumerate()
+            .map(|(j, v)| (v - (j + 1) as f64 / (m + 1) as f64).abs())
+            .sum::<f64>()
+    };
+    let class_rank = |c: Option<FinClass>| match (prefer, c) {
+        (_, Some(FinClass::Mixed)) => 2,
+        (Some(PreferClass::Tuck), Some(FinClass::Tuck))
+        | (Some(PreferClass::Flap), Some(FinClass::Flap)) => 0,
+        (Some(_), _) => 1,
+        (None, _) => 0,
+    };
+    (0..entries.len())
+        .filter(|&k| entries[k].status == "ok")
+        .min_by(|&a, &b| {
+            let (ea, eb) = (&entries[a], &entries[b]);
+            class_rank(ea.class)
+                .cmp(&class_rank(eb.class))
+                .then(
+                    centre(&ea.s)
+                        .partial_cmp(&centre(&eb.s))
+                        .unwrap_or(Ordering::Equal),
+                )
+                .then_with(|| {
+                    let na: Vec<i8> = ea.roots.iter().map(|r| -r).collect();
+                    let nb: Vec<i8> = eb.roots.iter().map(|r| -r).collect();
+                    na.cmp(&nb)
+                })
+                .then(ea.s.partial_cmp(&eb.s).unwrap_or(Ordering::Equal))
+        })
+}
+
 /// Run the S12 search on one region; with `extend`, only the roots vary.
 pub fn search(
     strip: &Strip,
@@ -150,37 +187,7 @@ pub fn search(
             }
         }
     }
-    let centre = |s: &[f64]| {
-        s.iter()
-            .enumerate()
-            .map(|(j, v)| (v - (j + 1) as f64 / (m + 1) as f64).abs())
-            .sum::<f64>()
-    };
-    let class_rank = |c: Option<FinClass>| match (prefer, c) {
-        (_, Some(FinClass::Mixed)) => 2,
-        (Some(PreferClass::Tuck), Some(FinClass::Tuck))
-        | (Some(PreferClass::Flap), Some(FinClass::Flap)) => 0,
-        (Some(_), _) => 1,
-        (None, _) => 0,
-    };
-    let best = (0..entries.len())
-        .filter(|&k| entries[k].status == "ok")
-        .min_by(|&a, &b| {
-            let (ea, eb) = (&entries[a], &entries[b]);
-            class_rank(ea.class)
-                .cmp(&class_rank(eb.class))
-                .then(
-                    centre(&ea.s)
-                        .partial_cmp(&centre(&eb.s))
-                        .unwrap_or(Ordering::Equal),
-                )
-                .then_with(|| {
-                    let na: Vec<i8> = ea.roots.iter().map(|r| -r).collect();
-                    let nb: Vec<i8> = eb.roots.iter().map(|r| -r).collect();
-                    na.cmp(&nb)
-                })
-                .then(ea.s.partial_cmp(&eb.s).unwrap_or(Ordering::Equal))
-        });
+    let best = best_entry(&entries, m, prefer);
     let count = |c: FinClass| entries.iter().filter(|e| e.class == Some(c)).count();
     SearchResult {
         region: region.id(),
@@ -198,6 +205,47 @@ pub fn search(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn entry(s: &[f64], roots: &[i8], status: &str, class: FinClass) -> SearchEntry {
+        SearchEntry {
+            s: s.to_vec(),
+            roots: roots.to_vec(),
+            status: status.into(),
+            class: Some(class),
+            hits: 0,
+        }
+    }
+
+    #[test]
+    fn ranking_follows_s12() {
+        let entries = vec![
+            entry(&[0.5], &[1], "penetrates", FinClass::Flap), // centred but not free
+            entry(&[0.4], &[-1], "ok", FinClass::Flap),
+            entry(&[0.4], &[1], "ok", FinClass::Flap), // same s, more +1: wins
+            entry(&[0.7], &[1], "ok", FinClass::Tuck),
+            entry(&[0.45], &[1], "penetrates", FinClass::Mixed),
+        ];
+        assert_eq!(best_entry(&entries, 1, None), Some(2));
+        assert_eq!(best_entry(&entries, 1, Some(PreferClass::Flap)), Some(2));
+        assert_eq!(
+            best_entry(&entries, 1, Some(PreferClass::Tuck)),
+            Some(3),
+            "prefer puts the class first"
+        );
+        let none: Vec<SearchEntry> = vec![entry(
+            &[0.5],
+            &[1],
+            "trilateration_no_solution",
+            FinClass::Flap,
+        )];
+        assert_eq!(best_entry(&none, 1, None), None);
+        // m = 2: distance from (1/3, 2/3).
+        let two = vec![
+            entry(&[0.1, 0.9], &[1, 1], "ok", FinClass::Tuck),
+            entry(&[0.3, 0.7], &[-1, -1], "ok", FinClass::Tuck),
+        ];
+        assert_eq!(best_entry(&two, 2, None), Some(1));
+    }
 
     #[test]
     fn grid_sizes_match_the_specification() {
