@@ -133,6 +133,21 @@ fn check_unfold(strip: &Strip) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// How closely angle sums from 3D and from the CP can agree (S14.4 says 1e-9 deg). A root in the
+/// S1 tangency band is snapped, which moves a point by up to `sqrt(root_rel) r` and changes edge
+/// lengths by up to `root_rel r / 2`; an angle then changes by up to about that over the shortest
+/// edge. Without snapping they agree to ~1e-13 deg (`tangency_snapping_bounds_...` below).
+fn sum_agreement_deg(strip: &Strip) -> f64 {
+    let t = tol();
+    let shortest = (2..=strip.last())
+        .flat_map(|i| [(i - 2, i - 1), (i - 1, i), (i - 2, i)])
+        .map(|(u, w)| (strip.cp[u] - strip.cp[w]).length())
+        .fold(f64::INFINITY, f64::min);
+    // Each vertex sum has at most 6 angles, each of two triangle corners moved.
+    let bound = 12.0 * t.root_rel * strip.scale() / shortest;
+    bound.to_degrees().max(1e-9)
+}
+
 fn sums_deg(strip: &Strip) -> Vec<f64> {
     angle_sums(&strip.folded, strip.frame().order())
         .iter()
@@ -246,7 +261,7 @@ proptest! {
         let sums_cp = sums_cp_deg(&strip);
         for (j, (s, c)) in sums.iter().zip(&sums_cp).enumerate() {
             prop_assert!((s - 360.0).abs() <= 1e-7, "S{j} = {s}");
-            prop_assert!((s - c).abs() <= 1e-9, "S{j}: 3D {s} vs CP {c}");
+            prop_assert!((s - c).abs() <= sum_agreement_deg(&strip), "S{j}: 3D {s} vs CP {c}");
         }
         prop_assert!(find_regions(&strip, &tol()).is_empty());
         let pattern = full_pattern(&strip);
@@ -289,14 +304,22 @@ proptest! {
         let sums = sums_deg(&edited);
         let sums_cp = sums_cp_deg(&edited);
         for (j, (s, c)) in sums.iter().zip(&sums_cp).enumerate() {
-            prop_assert!((s - c).abs() <= 1e-9, "S{j}: 3D {s} vs CP {c}");
+            prop_assert!((s - c).abs() <= sum_agreement_deg(&edited), "S{j}: 3D {s} vs CP {c}");
             if j != k && j + 2 != k && j != k + 2 {
                 prop_assert!((s - 360.0).abs() <= t.dev_deg, "S{j} = {s} outside the kite");
             }
         }
+        // The kite identity: exact in the CP (planar geometry) to 1e-9 deg, and from 3D within
+        // the snapping bound of the three sums (see `sum_agreement_deg`).
+        let kite_of = |v: &[f64]| {
+            let s0 = if k == 2 { 360.0 + (v[0] - 360.0) / spec.order as f64 } else { v[k - 2] };
+            s0 + v[k] + v[k + 2]
+        };
+        let kite_cp = kite_of(&sums_cp);
+        prop_assert!((kite_cp - 1080.0).abs() <= 1e-9, "kite identity (CP): {kite_cp}");
+        let kite = kite_of(&sums);
+        prop_assert!((kite - 1080.0).abs() <= 1e-9 + 3.0 * sum_agreement_deg(&edited), "kite identity: {kite}");
         let s0 = if k == 2 { 360.0 + (sums[0] - 360.0) / spec.order as f64 } else { sums[k - 2] };
-        let kite = s0 + sums[k] + sums[k + 2];
-        prop_assert!((kite - 1080.0).abs() <= 1e-9, "kite identity: {kite}");
         // Sign pattern (S4) and the region it opens.
         let parity = Parity::of(k);
         let sigma = edited.cp[k].dot(edited.frame().m(parity));
@@ -602,4 +625,53 @@ fn a_sharp_fold_at_a_seam_gives_the_outside_wedge_next_to_s() {
     assert_eq!(fin.class, FinClass::Mixed);
     assert!(!fin.tip_consistent);
     assert!(!penetration_free(&[&fin], &[]));
+}
+
+#[test]
+fn tangency_snapping_bounds_the_3d_cp_sum_agreement() {
+    // Found by `propagate_edits_open_a_kite` (100 000 cases): a re-derived vertex whose step is
+    // a near-tangent is snapped (S1), and S1 of the edited strip differs between 3D and CP by
+    // 3.8e-9 deg, above the 1e-9 deg of S14.4. With root_rel = 0 (no snapping) the difference is
+    // 3e-13 deg, so it is the band, not an error; the property tests use the derived bound.
+    let spec = ForwardSpec {
+        order: 23,
+        phi: 0.49525710597081346,
+        radii: vec![
+            45.484810394705285,
+            46.41536248756672,
+            53.484810394705285,
+            54.41536248756672,
+            61.484810394705285,
+            62.41536248756672,
+        ],
+        branch: vec![1, -1, -1, -1, -1],
+        free_angles: BTreeMap::new(),
+    };
+    let edit = Edit {
+        vertex: 2,
+        du: 4.056692947527533,
+        dv: -4.953544091174809,
+        mode: EditMode::Propagate,
+    };
+    let difference = |root_rel: f64| {
+        let t = Tolerances {
+            root_rel,
+            ..Tolerances::default()
+        };
+        let strip = forward(&spec, &t).unwrap();
+        let (e, _) = apply_edit(&strip, &edit, &t).unwrap();
+        let (a, b) = (sums_deg(&e), sums_cp_deg(&e));
+        (a[1] - b[1]).abs()
+    };
+    let banded = difference(1e-10);
+    assert!(banded > 1e-9, "{banded}");
+    let strip = apply_edit(&forward(&spec, &tol()).unwrap(), &edit, &tol())
+        .unwrap()
+        .0;
+    assert!(
+        banded <= sum_agreement_deg(&strip),
+        "{banded} vs bound {}",
+        sum_agreement_deg(&strip)
+    );
+    assert!(difference(0.0) < 1e-11);
 }
