@@ -44,12 +44,17 @@
 pub mod crease;
 pub mod design;
 pub mod geometry;
+pub mod job;
 pub mod model;
 pub mod output;
+pub mod plot;
 pub mod preview;
+pub mod profile;
 pub mod report;
+pub mod stage;
 pub mod tolerance;
 pub mod tuck;
+pub mod write;
 
 pub use design::{Design, DesignError};
 pub use model::{BuildError, Model, ModelOptions, Warning, build};

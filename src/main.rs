@@ -6,6 +6,8 @@ use clap::{Parser, Subcommand};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use tuckplot::job::FlipAxis;
+use tuckplot::plot::{Format, Manifest, PlotOptions};
 use tuckplot::tuck::PreferClass;
 use tuckplot::{ModelOptions, Report, Tolerances};
 
@@ -19,6 +21,54 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Turn a tucked design into plotter jobs: front (mountain scores, outline cut last) and
+    /// mirrored back (valley scores), as DXF, HPGL and PDF, with a manifest.
+    Plot {
+        /// The design file.
+        design: PathBuf,
+        /// Material profile: a built-in name (see `tuckplot profiles`) or a TOML file.
+        #[arg(long)]
+        profile: Option<String>,
+        /// Device profile: a built-in name or a TOML file.
+        #[arg(long)]
+        device: Option<String>,
+        /// Stock sheet as WxH in mm, e.g. 500x500.
+        #[arg(long, value_name = "WxH")]
+        sheet: Option<String>,
+        /// The line the sheet is turned over for the back.
+        #[arg(long, value_enum, default_value_t = FlipArg::Vertical)]
+        flip_axis: FlipArg,
+        /// Formats to write, comma-separated.
+        #[arg(long, value_delimiter = ',', default_value = "dxf,hpgl,pdf")]
+        format: Vec<FormatArg>,
+        /// Output folder (default out/<name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Margin on every side of the sheet, mm.
+        #[arg(long, default_value_t = 12.0)]
+        margin_mm: f64,
+    },
+    /// List the built-in material and device profiles, or show one.
+    Profiles {
+        #[command(subcommand)]
+        what: Option<ProfilesCommand>,
+    },
+    /// Score a small calibration pattern (a cut square with mountain and valley scores and a
+    /// perforated line) for tuning a profile.
+    Testcut {
+        /// Material profile to tune.
+        #[arg(long, default_value = "polypropylene-0.75mm")]
+        profile: String,
+        /// Device profile.
+        #[arg(long, default_value = "generic-hpgl")]
+        device: String,
+        /// Formats to write.
+        #[arg(long, value_delimiter = ',', default_value = "dxf,hpgl,pdf")]
+        format: Vec<FormatArg>,
+        /// Output folder (default out/testcut-<profile>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// Build a design and print its vertices, regions, creases and sizes.
     Inspect {
         /// The design file (TOML, format = 1).
@@ -49,6 +99,38 @@ enum Command {
     },
 }
 
+#[derive(Subcommand)]
+enum ProfilesCommand {
+    /// Print the settings of a profile (material or device; built-in name or file).
+    Show {
+        /// The profile.
+        name: String,
+    },
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum FlipArg {
+    Vertical,
+    Horizontal,
+}
+
+#[derive(Clone, Copy, PartialEq, clap::ValueEnum)]
+enum FormatArg {
+    Dxf,
+    Hpgl,
+    Pdf,
+}
+
+impl FormatArg {
+    fn format(self) -> Format {
+        match self {
+            FormatArg::Dxf => Format::Dxf,
+            FormatArg::Hpgl => Format::Hpgl,
+            FormatArg::Pdf => Format::Pdf,
+        }
+    }
+}
+
 /// A mistake in the user's input: exit code 2.
 #[derive(Debug)]
 struct UserError(String);
@@ -61,8 +143,146 @@ impl std::fmt::Display for UserError {
 
 impl std::error::Error for UserError {}
 
+fn user<E: std::fmt::Display>(e: E) -> anyhow::Error {
+    UserError(e.to_string()).into()
+}
+
+fn parse_sheet(s: &str) -> anyhow::Result<(f64, f64)> {
+    let bad = || user(format!("--sheet {s}: expected WxH in mm, e.g. 500x500, each side in (0, 10000]"));
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let (w, h): (f64, f64) = (w.trim().parse().map_err(|_| bad())?, h.trim().parse().map_err(|_| bad())?);
+    if !(w > 0.0 && h > 0.0 && w <= 10_000.0 && h <= 10_000.0) {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+/// Write the files of a plot into `out` (each through a temporary file) with its manifest, and
+/// print a summary line per job.
+fn write_plot(out: &std::path::Path, files: &[tuckplot::plot::OutputFile], manifest: &Manifest) -> anyhow::Result<()> {
+    std::fs::create_dir_all(out).map_err(|e| user(format!("cannot create the output folder {}: {e}", out.display())))?;
+    for f in files {
+        let path = out.join(&f.name);
+        tuckplot::output::write_atomic(&path, &f.bytes).map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
+    }
+    let mut json = serde_json::to_string_pretty(manifest).context("serialising the manifest")?;
+    json.push('\n');
+    let path = out.join("manifest.json");
+    tuckplot::output::write_atomic(&path, json.as_bytes()).map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
+    let mut text = String::new();
+    let mut seen = std::collections::BTreeSet::new();
+    for e in &manifest.files {
+        let Some(s) = &e.summary else { continue };
+        let stem = e.file.rsplit_once('.').map_or(e.file.as_str(), |(a, _)| a).to_string();
+        if !seen.insert(stem.clone()) {
+            continue;
+        }
+        text.push_str(&format!(
+            "{stem}: {} strokes, scored {:.1} mm, travel {:.1} mm, {} tool lifts, about {:.0} s\n",
+            s.strokes, s.scored_mm, s.travel_mm, s.tool_lifts, s.estimated_s
+        ));
+    }
+    text.push_str(&format!("{} files and manifest.json in {}\n", files.len(), out.display()));
+    write_stdout(&text)
+}
+
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
+        Command::Plot { design, profile, device, sheet, flip_axis, format, out, margin_mm } => {
+            let design = tuckplot::design::load(&design).map_err(user)?;
+            let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
+            tuckplot::plot::check_plottable(&model).map_err(|e| user(format!("{}: {e}", design.file.display())))?;
+            let fab = design.fabrication.clone();
+            let profile_name = profile.or_else(|| fab.as_ref().and_then(|f| f.profile.clone())).unwrap_or_else(|| "polypropylene-0.75mm".into());
+            let device_name = device.unwrap_or_else(|| "generic-hpgl".into());
+            let material = tuckplot::profile::material(&profile_name).map_err(user)?;
+            let device = tuckplot::profile::device(&device_name).map_err(user)?;
+            let (w, h) = match sheet {
+                Some(s) => parse_sheet(&s)?,
+                None => fab.and_then(|f| f.sheet_mm).unwrap_or((500.0, 500.0)),
+            };
+            if !(margin_mm.is_finite() && margin_mm >= 3.0) {
+                return Err(user(format!("--margin-mm {margin_mm}: at least 3 mm (the pin holes live in it)")));
+            }
+            let options = PlotOptions {
+                material,
+                device,
+                sheet_mm: glam::DVec2::new(w, h),
+                flip_axis: match flip_axis {
+                    FlipArg::Vertical => FlipAxis::Vertical,
+                    FlipArg::Horizontal => FlipAxis::Horizontal,
+                },
+                margin_mm,
+                overlap_mm: 15.0,
+            };
+            let formats: Vec<Format> = format.iter().map(|f| f.format()).collect();
+            let segs = tuckplot::plot::segments(&model);
+            let plan = tuckplot::plot::plan(&segs, &design.name, &options).map_err(user)?;
+            let files = tuckplot::plot::render(&plan, &design.name, &formats, &options).map_err(user)?;
+            let manifest = Manifest {
+                name: design.name.clone(),
+                profile: options.material.name.clone(),
+                device: options.device.name.clone(),
+                sheet_mm: [w, h],
+                flip_axis: options.flip_axis,
+                tiles: [plan.grid.0, plan.grid.1],
+                files: files.iter().map(|f| f.entry.clone()).collect(),
+            };
+            let out = out.unwrap_or_else(|| PathBuf::from("out").join(&design.name));
+            write_plot(&out, &files, &manifest)?;
+        }
+        Command::Profiles { what } => match what {
+            None => {
+                let mut text = String::from("material profiles:\n");
+                for (n, _) in tuckplot::profile::MATERIALS {
+                    let m = tuckplot::profile::material(n).map_err(user)?;
+                    text.push_str(&format!("  {n:<24} {}\n", m.description));
+                }
+                text.push_str("device profiles:\n");
+                for (n, _) in tuckplot::profile::DEVICES {
+                    let d = tuckplot::profile::device(n).map_err(user)?;
+                    text.push_str(&format!("  {n:<24} {}\n", d.description));
+                }
+                write_stdout(&text)?;
+            }
+            Some(ProfilesCommand::Show { name }) => {
+                let text = match tuckplot::profile::material(&name) {
+                    Ok(m) => toml::to_string_pretty(&m).context("formatting")?,
+                    Err(tuckplot::profile::ProfileError::Unknown { .. }) => {
+                        toml::to_string_pretty(&tuckplot::profile::device(&name).map_err(user)?).context("formatting")?
+                    }
+                    Err(e) => return Err(user(e)),
+                };
+                write_stdout(&text)?;
+            }
+        },
+        Command::Testcut { profile, device, format, out } => {
+            let material = tuckplot::profile::material(&profile).map_err(user)?;
+            let device = tuckplot::profile::device(&device).map_err(user)?;
+            let name = format!("testcut-{}", material.name);
+            let options = PlotOptions {
+                material,
+                device,
+                sheet_mm: glam::DVec2::new(120.0, 120.0),
+                flip_axis: FlipAxis::Vertical,
+                margin_mm: 12.0,
+                overlap_mm: 15.0,
+            };
+            let formats: Vec<Format> = format.iter().map(|f| f.format()).collect();
+            let plan = tuckplot::plot::plan(&tuckplot::plot::testcut_segments(), &name, &options).map_err(user)?;
+            let files = tuckplot::plot::render(&plan, &name, &formats, &options).map_err(user)?;
+            let manifest = Manifest {
+                name: name.clone(),
+                profile: options.material.name.clone(),
+                device: options.device.name.clone(),
+                sheet_mm: [120.0, 120.0],
+                flip_axis: options.flip_axis,
+                tiles: [1, 1],
+                files: files.iter().map(|f| f.entry.clone()).collect(),
+            };
+            let out = out.unwrap_or_else(|| PathBuf::from("out").join(&name));
+            write_plot(&out, &files, &manifest)?;
+        }
         Command::Inspect {
             design,
             json,

@@ -1,0 +1,223 @@
+//! The job model: what a writer sees. A job is one file for one side of one sheet: the sheet
+//! size, the side, and layers of polylines in millimetres (sheet frame: origin at the lower
+//! left, Y up), each layer with its tool settings already resolved.
+//!
+//! Writers import this module and nothing above it.
+
+use glam::DVec2;
+use serde::Serialize;
+
+/// Which side of the stock sheet a job works on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SheetSide {
+    /// The side the crease pattern is drawn on (seen from +z).
+    Front,
+    /// The reverse, after turning the sheet over the flip axis.
+    Back,
+}
+
+impl SheetSide {
+    /// `front` or `back`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SheetSide::Front => "front",
+            SheetSide::Back => "back",
+        }
+    }
+}
+
+/// The line the sheet is turned over for the back job.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FlipAxis {
+    /// The vertical centre line `x = W/2` (default).
+    Vertical,
+    /// The horizontal centre line `y = H/2`.
+    Horizontal,
+}
+
+/// What a layer is for; writers map roles to file conventions (DXF layer names, colours).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Role {
+    /// Mountain scores.
+    Mountain,
+    /// Valley scores.
+    Valley,
+    /// Almost flat creases scored lightly.
+    Flat,
+    /// Registration marks (pin holes on the front are cut; check marks on the back are drawn).
+    Registration,
+    /// Through cuts: the paper outline, run last.
+    Cut,
+    /// Not for the cutter: the 100 mm reference square, labels, alignment ticks.
+    Reference,
+}
+
+/// Resolved tool settings of a layer.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Tool {
+    /// Tool / pen number (HPGL `SP`).
+    pub pen: u32,
+    /// Force in device units (grams or levels, see `force_unit`).
+    pub force: f64,
+    /// `g` or `level`.
+    pub force_unit: String,
+    /// Speed, mm/s.
+    pub speed_mm_s: f64,
+    /// How many times each path is run.
+    pub passes: u32,
+}
+
+/// A polyline in sheet millimetres.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Path {
+    /// The points, at least two.
+    pub points: Vec<DVec2>,
+    /// Whether the last point joins the first.
+    pub closed: bool,
+}
+
+impl Path {
+    /// An open polyline.
+    pub fn open(points: Vec<DVec2>) -> Path {
+        Path { points, closed: false }
+    }
+
+    /// A closed polygon.
+    pub fn closed(points: Vec<DVec2>) -> Path {
+        Path { points, closed: true }
+    }
+
+    /// Drawn length (mm), closing segment included.
+    pub fn length(&self) -> f64 {
+        let mut l: f64 = self.points.windows(2).map(|w| (w[1] - w[0]).length()).sum();
+        if self.closed && self.points.len() > 2 {
+            l += (self.points[0] - self.points[self.points.len() - 1]).length();
+        }
+        l
+    }
+
+    /// Start and end point (the end of a closed path is its start).
+    pub fn ends(&self) -> (DVec2, DVec2) {
+        let first = self.points[0];
+        (first, if self.closed { first } else { *self.points.last().unwrap() })
+    }
+
+    /// The points in drawing order, closing point repeated for closed paths.
+    pub fn drawn_points(&self) -> Vec<DVec2> {
+        let mut v = self.points.clone();
+        if self.closed {
+            v.push(self.points[0]);
+        }
+        v
+    }
+}
+
+/// A text label (tile names, notes); only for readers that show text.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Label {
+    /// Lower-left corner of the text, mm.
+    pub at: DVec2,
+    /// Cap height, mm.
+    pub height: f64,
+    /// The text (ASCII).
+    pub text: String,
+}
+
+/// One layer of a job.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Layer {
+    /// Layer name (DXF layer, PDF group).
+    pub name: String,
+    /// What it is.
+    pub role: Role,
+    /// Whether the cutter runs it (false for reference geometry).
+    pub cut_by_device: bool,
+    /// Tool settings (for `cut_by_device` layers).
+    pub tool: Tool,
+    /// Display colour (RGB 0-255) for PDF, and the DXF colour index.
+    pub rgb: [u8; 3],
+    /// DXF ACI colour.
+    pub aci: u8,
+    /// Dash pattern for display (mm on, mm off), e.g. perforated lines in the PDF.
+    pub dash_mm: Option<[f64; 2]>,
+    /// The geometry.
+    pub paths: Vec<Path>,
+    /// Texts.
+    pub labels: Vec<Label>,
+}
+
+impl Layer {
+    /// Total drawn length of the layer's paths, mm (one pass).
+    pub fn length(&self) -> f64 {
+        self.paths.iter().map(Path::length).sum()
+    }
+}
+
+/// Which tile of a tiled pattern a job is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct TileId {
+    /// Row from the bottom, 0-based.
+    pub row: usize,
+    /// Column from the left, 0-based.
+    pub col: usize,
+}
+
+impl TileId {
+    /// `A1`-style name: row letter (from the bottom), column number.
+    pub fn name(&self) -> String {
+        let letter = (b'A' + (self.row % 26) as u8) as char;
+        format!("{letter}{}", self.col + 1)
+    }
+}
+
+/// One file's worth of work: a side of a sheet.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Job {
+    /// Design name.
+    pub name: String,
+    /// Sheet width and height, mm.
+    pub sheet_mm: DVec2,
+    /// Which side.
+    pub side: SheetSide,
+    /// The flip axis the back is mirrored about.
+    pub flip_axis: FlipAxis,
+    /// The tile, when the pattern was split over several sheets.
+    pub tile: Option<TileId>,
+    /// Material thickness, mm (for notes).
+    pub thickness_mm: f64,
+    /// Layers in run order (cut last).
+    pub layers: Vec<Layer>,
+}
+
+impl Job {
+    /// A file-name stem: `name-front`, `name-back-A2`, ...
+    pub fn stem(&self) -> String {
+        match self.tile {
+            Some(t) => format!("{}-{}-{}", self.name, self.side.as_str(), t.name()),
+            None => format!("{}-{}", self.name, self.side.as_str()),
+        }
+    }
+
+    /// Apply `f` to every point of every layer (paths and label anchors).
+    pub fn map_points(mut self, f: impl Fn(DVec2) -> DVec2) -> Job {
+        for layer in &mut self.layers {
+            for p in &mut layer.paths {
+                for q in &mut p.points {
+                    *q = f(*q);
+                }
+            }
+            for l in &mut layer.labels {
+                l.at = f(l.at);
+            }
+        }
+        self
+    }
+
+    /// Every point of the job's device layers and reference layers.
+    pub fn points(&self) -> impl Iterator<Item = DVec2> + '_ {
+        self.layers.iter().flat_map(|l| l.paths.iter().flat_map(|p| p.points.iter().copied()))
+    }
+}

@@ -1,0 +1,300 @@
+//! Material and device profiles (TOML, `format = 1`, unknown keys rejected).
+//!
+//! Built-in profiles are the files of `profiles/`, compiled in so the binary works anywhere;
+//! `--profile` / `--device` take a built-in name or a path to a TOML file. Settings layer as
+//! built-in or file, then the command line (sheet size, flip axis).
+
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+use thiserror::Error;
+
+/// The built-in material profiles: (name, TOML text).
+pub const MATERIALS: &[(&str, &str)] = &[
+    ("paper-160gsm", include_str!("../../profiles/paper-160gsm.toml")),
+    ("cardstock-300gsm", include_str!("../../profiles/cardstock-300gsm.toml")),
+    ("polypropylene-0.5mm", include_str!("../../profiles/polypropylene-0.5mm.toml")),
+    ("polypropylene-0.75mm", include_str!("../../profiles/polypropylene-0.75mm.toml")),
+];
+
+/// The built-in device profiles: (name, TOML text).
+pub const DEVICES: &[(&str, &str)] = &[
+    ("generic-hpgl", include_str!("../../profiles/device-generic-hpgl.toml")),
+    ("graphtec-style", include_str!("../../profiles/device-graphtec-style.toml")),
+    ("roland-style", include_str!("../../profiles/device-roland-style.toml")),
+];
+
+/// A profile that cannot be used.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ProfileError {
+    /// No built-in of that name and no such file.
+    #[error("unknown {what} `{name}`: built-in ones are {known}; or give a path to a .toml file")]
+    Unknown {
+        /// `profile` or `device`.
+        what: &'static str,
+        /// The name asked for.
+        name: String,
+        /// The built-in names.
+        known: String,
+    },
+    /// The file is not valid (syntax, unknown key, bad value).
+    #[error("{source_name}{place}: {message}")]
+    Invalid {
+        /// The file or built-in name.
+        source_name: String,
+        /// `:line:column` where known.
+        place: String,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+/// How a perforated score is dashed: `on_mm` cut, `off_mm` left.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Perforation {
+    /// Cut length, mm.
+    pub on_mm: f64,
+    /// Gap length, mm.
+    pub off_mm: f64,
+}
+
+/// Settings of one operation (mountain score, valley score, light score, cut).
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Operation {
+    /// Tool / pen number.
+    pub tool: u32,
+    /// Force, in grams.
+    pub force_g: f64,
+    /// Speed, mm/s.
+    pub speed_mm_s: f64,
+    /// Passes.
+    #[serde(default = "one")]
+    pub passes: u32,
+    /// Dashed scoring (perforation), or continuous when absent.
+    pub perforation: Option<Perforation>,
+    /// Stop this far short of vertices where `stop_short_min_creases` or more creases meet, mm.
+    #[serde(default)]
+    pub stop_short_mm: f64,
+}
+
+fn one() -> u32 {
+    1
+}
+
+/// Which side a crease is scored from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ScoringSide {
+    /// On its convex side: mountains on the front, valleys on the back (default).
+    Convex,
+    /// On its concave side (packaging practice): mountains on the back, valleys on the front.
+    Concave,
+}
+
+/// What happens to almost flat (F) creases.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FlatCreases {
+    /// Not scored.
+    Skip,
+    /// Scored lightly on the front with the `[flat]` operation.
+    Light,
+}
+
+/// A material profile.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Material {
+    /// Must be 1.
+    pub format: u32,
+    /// Profile name.
+    pub name: String,
+    /// A line for people.
+    #[serde(default)]
+    pub description: String,
+    /// Sheet thickness, mm.
+    pub thickness_mm: f64,
+    /// Where creases are scored from.
+    pub scoring_side: ScoringSide,
+    /// Almost flat creases.
+    pub flat_creases: FlatCreases,
+    /// Creases folded beyond this (degrees) get two parallel scores one thickness apart.
+    pub double_score_above_deg: f64,
+    /// Vertices where at least this many creases meet get `stop_short_mm`.
+    #[serde(default = "six")]
+    pub stop_short_min_creases: usize,
+    /// Mountain scores.
+    pub mountain: Operation,
+    /// Valley scores.
+    pub valley: Operation,
+    /// Light scores of flat creases.
+    pub flat: Operation,
+    /// Through cuts (outline, pin holes).
+    pub cut: Operation,
+}
+
+fn six() -> usize {
+    6
+}
+
+/// Where the device's origin is on the sheet.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Origin {
+    /// Lower left corner, Y up (HPGL convention).
+    LowerLeft,
+    /// Upper left corner, Y down (some vinyl cutters).
+    UpperLeft,
+}
+
+/// A device (HPGL cutter) profile.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Device {
+    /// Must be 1.
+    pub format: u32,
+    /// Profile name.
+    pub name: String,
+    /// A line for people.
+    #[serde(default)]
+    pub description: String,
+    /// Plotter units per millimetre (40 for HPGL).
+    pub units_per_mm: f64,
+    /// Where the origin is.
+    pub origin: Origin,
+    /// Largest area the device reaches, mm.
+    pub range_mm: [f64; 2],
+    /// Accepts `FS` (force).
+    pub force_command: bool,
+    /// Force in levels instead of grams: grams per level (`FS` takes `round(g / this)`).
+    pub grams_per_force_level: Option<f64>,
+    /// Largest force level.
+    pub max_force_level: Option<u32>,
+    /// Accepts `VS` (speed, in cm/s).
+    pub speed_command: bool,
+    /// Accepts `SP` (tool select).
+    pub pen_command: bool,
+    /// Absolute (`PA`) or relative (`PR`) coordinates.
+    pub absolute: bool,
+    /// Pen-up travel speed used for time estimates, mm/s.
+    pub travel_speed_mm_s: f64,
+}
+
+fn invalid(source_name: &str, text: &str, e: toml::de::Error) -> ProfileError {
+    let place = match e.span() {
+        Some(s) => {
+            let (l, c) = crate::design::error::line_column(text, s.start);
+            format!(":{l}:{c}")
+        }
+        None => String::new(),
+    };
+    ProfileError::Invalid { source_name: source_name.into(), place, message: e.message().trim().to_string() }
+}
+
+fn bad(source_name: &str, message: String) -> ProfileError {
+    ProfileError::Invalid { source_name: source_name.into(), place: String::new(), message }
+}
+
+fn text_of(what: &'static str, name_or_path: &str, builtins: &[(&str, &str)]) -> Result<(String, String), ProfileError> {
+    if let Some((n, t)) = builtins.iter().find(|(n, _)| *n == name_or_path) {
+        return Ok((format!("built-in {what} {n}"), t.to_string()));
+    }
+    let path = Path::new(name_or_path);
+    if path.extension().is_some_and(|e| e == "toml") || name_or_path.contains('/') {
+        let text = std::fs::read_to_string(path).map_err(|e| bad(name_or_path, format!("cannot read: {e}")))?;
+        return Ok((name_or_path.to_string(), text));
+    }
+    Err(ProfileError::Unknown {
+        what,
+        name: name_or_path.into(),
+        known: builtins.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", "),
+    })
+}
+
+fn check_operation(src: &str, label: &str, op: &Operation) -> Result<(), ProfileError> {
+    if !(op.force_g.is_finite() && op.force_g > 0.0 && op.force_g <= 10_000.0) {
+        return Err(bad(src, format!("{label}.force_g = {} must be in (0, 10000] g", op.force_g)));
+    }
+    if !(op.speed_mm_s.is_finite() && op.speed_mm_s > 0.0 && op.speed_mm_s <= 2000.0) {
+        return Err(bad(src, format!("{label}.speed_mm_s = {} must be in (0, 2000]", op.speed_mm_s)));
+    }
+    if op.passes == 0 || op.passes > 20 {
+        return Err(bad(src, format!("{label}.passes = {} must be 1..20", op.passes)));
+    }
+    if !(op.stop_short_mm.is_finite() && (0.0..=20.0).contains(&op.stop_short_mm)) {
+        return Err(bad(src, format!("{label}.stop_short_mm = {} must be in [0, 20]", op.stop_short_mm)));
+    }
+    if let Some(p) = op.perforation
+        && !(p.on_mm.is_finite() && p.off_mm.is_finite() && p.on_mm > 0.0 && p.off_mm > 0.0 && p.on_mm + p.off_mm >= 0.1)
+    {
+        return Err(bad(src, format!("{label}.perforation needs positive on_mm and off_mm, got {} / {}", p.on_mm, p.off_mm)));
+    }
+    Ok(())
+}
+
+/// Load a material profile by built-in name or path.
+pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
+    let (src, text) = text_of("profile", name_or_path, MATERIALS)?;
+    let m: Material = toml::from_str(&text).map_err(|e| invalid(&src, &text, e))?;
+    if m.format != 1 {
+        return Err(bad(&src, format!("format = {} is not supported (1)", m.format)));
+    }
+    if !(m.thickness_mm.is_finite() && m.thickness_mm > 0.0 && m.thickness_mm <= 10.0) {
+        return Err(bad(&src, format!("thickness_mm = {} must be in (0, 10]", m.thickness_mm)));
+    }
+    if !(m.double_score_above_deg.is_finite() && (0.0..=180.0).contains(&m.double_score_above_deg)) {
+        return Err(bad(&src, format!("double_score_above_deg = {} must be in [0, 180]", m.double_score_above_deg)));
+    }
+    for (label, op) in [("mountain", &m.mountain), ("valley", &m.valley), ("flat", &m.flat), ("cut", &m.cut)] {
+        check_operation(&src, label, op)?;
+    }
+    Ok(m)
+}
+
+/// Load a device profile by built-in name or path.
+pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
+    let (src, text) = text_of("device", name_or_path, DEVICES)?;
+    let d: Device = toml::from_str(&text).map_err(|e| invalid(&src, &text, e))?;
+    if d.format != 1 {
+        return Err(bad(&src, format!("format = {} is not supported (1)", d.format)));
+    }
+    if !(d.units_per_mm.is_finite() && d.units_per_mm > 0.0 && d.units_per_mm <= 1000.0) {
+        return Err(bad(&src, format!("units_per_mm = {} must be in (0, 1000]", d.units_per_mm)));
+    }
+    if d.range_mm.iter().any(|r| !(r.is_finite() && *r > 0.0)) {
+        return Err(bad(&src, "range_mm must be two positive lengths".into()));
+    }
+    if let Some(g) = d.grams_per_force_level
+        && !(g.is_finite() && g > 0.0)
+    {
+        return Err(bad(&src, "grams_per_force_level must be positive".into()));
+    }
+    if !(d.travel_speed_mm_s.is_finite() && d.travel_speed_mm_s > 0.0) {
+        return Err(bad(&src, "travel_speed_mm_s must be positive".into()));
+    }
+    Ok(d)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_builtin_profile_loads() {
+        for (n, _) in MATERIALS {
+            let m = material(n).unwrap();
+            assert_eq!(&m.name, n);
+        }
+        for (n, _) in DEVICES {
+            let d = device(n).unwrap();
+            assert_eq!(&d.name, n);
+        }
+    }
+
+    #[test]
+    fn unknown_names_list_the_builtins() {
+        let e = material("balsa").unwrap_err().to_string();
+        assert!(e.contains("polypropylene-0.75mm"), "{e}");
+    }
+}

@@ -1,0 +1,136 @@
+//! Split the crease pattern into the front and the back job (scoring side from the profile),
+//! with stop-short at busy vertices and double scores for creases folded beyond the profile's
+//! angle (thickness accommodation). The outline is the cut layer of the front, run last.
+
+use crate::job::{FlipAxis, Job, Layer, Path, Role, SheetSide, Tool};
+use crate::profile::{FlatCreases, Material, Operation, ScoringSide};
+use glam::DVec2;
+use std::collections::HashMap;
+
+/// The kind of a crease-pattern segment, as the crease stage classifies it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SegmentKind {
+    /// Mountain (fold < -flat).
+    Mountain,
+    /// Valley (fold > flat).
+    Valley,
+    /// Almost flat; `fold` keeps its sign.
+    Flat,
+    /// Paper outline.
+    Boundary,
+    /// Untucked blank edge (a design that should not be plotted).
+    BlankEdge,
+}
+
+/// One segment of the full crease pattern (CP mm; fold in radians, valley > 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    /// Start.
+    pub a: DVec2,
+    /// End.
+    pub b: DVec2,
+    /// Kind.
+    pub kind: SegmentKind,
+    /// Signed fold angle, radians.
+    pub fold: f64,
+}
+
+/// Resolve an operation's tool settings (force in grams; the HPGL writer converts to levels).
+pub fn tool_of(op: &Operation) -> Tool {
+    Tool { pen: op.tool, force: op.force_g, force_unit: "g".into(), speed_mm_s: op.speed_mm_s, passes: op.passes }
+}
+
+/// A layer with the conventional name and colour of its role.
+pub fn layer(role: Role, tool: Tool) -> Layer {
+    let (name, rgb, aci) = match role {
+        Role::Mountain => ("MountainLine", [255, 0, 0], 1),
+        Role::Valley => ("ValleyLine", [0, 0, 255], 5),
+        Role::Flat => ("FlatLine", [0, 160, 0], 3),
+        Role::Registration => ("Registration", [255, 0, 255], 6),
+        Role::Cut => ("CutLine", [0, 0, 0], 7),
+        Role::Reference => ("Reference", [128, 128, 128], 8),
+    };
+    Layer {
+        name: name.into(),
+        role,
+        cut_by_device: role != Role::Reference,
+        tool,
+        rgb,
+        aci,
+        dash_mm: None,
+        paths: Vec::new(),
+        labels: Vec::new(),
+    }
+}
+
+fn key(p: DVec2) -> (i64, i64) {
+    ((p.x * 1e4).round() as i64, (p.y * 1e4).round() as i64)
+}
+
+/// Shorten `a -> b` by `cut` at the ends where the vertex is busy; `None` if nothing is left.
+fn shortened(a: DVec2, b: DVec2, cut_a: f64, cut_b: f64) -> Option<(DVec2, DVec2)> {
+    let len = (b - a).length();
+    if len <= cut_a + cut_b + 1e-6 {
+        return None;
+    }
+    let d = (b - a) / len;
+    Some((a + d * cut_a, b - d * cut_b))
+}
+
+/// Split segments into (front, back) jobs in the CP frame (mm, unplaced).
+pub fn split(segments: &[Segment], material: &Material, name: &str, sheet_mm: DVec2, flip_axis: FlipAxis) -> (Job, Job) {
+    // Crease count per vertex, for stop-short.
+    let mut degree: HashMap<(i64, i64), usize> = HashMap::new();
+    for s in segments.iter().filter(|s| matches!(s.kind, SegmentKind::Mountain | SegmentKind::Valley | SegmentKind::Flat)) {
+        *degree.entry(key(s.a)).or_default() += 1;
+        *degree.entry(key(s.b)).or_default() += 1;
+    }
+    let busy = |p: DVec2| degree.get(&key(p)).copied().unwrap_or(0) >= material.stop_short_min_creases;
+    let mountains_in_front = material.scoring_side == ScoringSide::Convex;
+    let mut mountain = layer(Role::Mountain, tool_of(&material.mountain));
+    let mut valley = layer(Role::Valley, tool_of(&material.valley));
+    let mut flat = layer(Role::Flat, tool_of(&material.flat));
+    flat.dash_mm = material.flat.perforation.map(|p| [p.on_mm, p.off_mm]);
+    mountain.dash_mm = material.mountain.perforation.map(|p| [p.on_mm, p.off_mm]);
+    valley.dash_mm = material.valley.perforation.map(|p| [p.on_mm, p.off_mm]);
+    let mut cut = layer(Role::Cut, tool_of(&material.cut));
+    let double_above = material.double_score_above_deg.to_radians();
+    for s in segments {
+        let (target, op) = match s.kind {
+            SegmentKind::Mountain => (&mut mountain, &material.mountain),
+            SegmentKind::Valley => (&mut valley, &material.valley),
+            SegmentKind::Flat => match material.flat_creases {
+                FlatCreases::Skip => continue,
+                FlatCreases::Light => (&mut flat, &material.flat),
+            },
+            SegmentKind::Boundary | SegmentKind::BlankEdge => {
+                cut.paths.push(Path::open(vec![s.a, s.b]));
+                continue;
+            }
+        };
+        let cut_a = if busy(s.a) { op.stop_short_mm } else { 0.0 };
+        let cut_b = if busy(s.b) { op.stop_short_mm } else { 0.0 };
+        let Some((a, b)) = shortened(s.a, s.b, cut_a, cut_b) else { continue };
+        if s.fold.abs() > double_above && s.kind != SegmentKind::Flat {
+            // Thickness accommodation: two scores one material thickness apart.
+            let n = (b - a).perp().normalize() * (0.5 * material.thickness_mm);
+            target.paths.push(Path::open(vec![a + n, b + n]));
+            target.paths.push(Path::open(vec![a - n, b - n]));
+        } else {
+            target.paths.push(Path::open(vec![a, b]));
+        }
+    }
+    let (front_scores, back_scores) = if mountains_in_front { (mountain, valley) } else { (valley, mountain) };
+    let job = |side, layers| Job {
+        name: name.to_string(),
+        sheet_mm,
+        side,
+        flip_axis,
+        tile: None,
+        thickness_mm: material.thickness_mm,
+        layers,
+    };
+    let front = job(SheetSide::Front, vec![front_scores, flat, cut]);
+    let back = job(SheetSide::Back, vec![back_scores]);
+    (front, back)
+}

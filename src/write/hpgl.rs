@@ -1,0 +1,161 @@
+//! HPGL for cutting plotters (conventions.md): `IN;`, per layer `PU;` then `SP`, `VS`, `FS`
+//! where the device takes them, one `PU x,y;` and one `PD ...;` run per stroke (passes expanded),
+//! `PU;SP0;` and the park position at the end. Integer plotter units, lower-left origin.
+
+use super::{WriteError, check_finite};
+use crate::job::{Job, Layer};
+use crate::profile::{Device, Origin};
+use glam::DVec2;
+use std::fmt::Write as _;
+
+/// Map a sheet point (mm, lower-left origin, Y up) to device units.
+pub fn to_device(p: DVec2, sheet: DVec2, device: &Device) -> (i64, i64) {
+    let y = match device.origin {
+        Origin::LowerLeft => p.y,
+        Origin::UpperLeft => sheet.y - p.y,
+    };
+    ((p.x * device.units_per_mm).round() as i64, (y * device.units_per_mm).round() as i64)
+}
+
+/// The `FS` argument: grams, or force levels for devices that count in levels.
+pub fn force_arg(force_g: f64, device: &Device) -> String {
+    match device.grams_per_force_level {
+        Some(g) => {
+            let max = device.max_force_level.unwrap_or(31) as f64;
+            format!("{}", (force_g / g).round().clamp(1.0, max) as i64)
+        }
+        None => format!("{}", force_g.round() as i64),
+    }
+}
+
+fn layer_header(out: &mut String, layer: &Layer, device: &Device) {
+    out.push_str("PU;");
+    if device.pen_command {
+        let _ = write!(out, "SP{};", layer.tool.pen);
+    }
+    if device.speed_command {
+        // VS takes cm/s.
+        let cm_s = (layer.tool.speed_mm_s / 10.0).max(1.0);
+        let _ = write!(out, "VS{};", cm_s.round() as i64);
+    }
+    if device.force_command {
+        let _ = write!(out, "FS{};", force_arg(layer.tool.force, device));
+    }
+    out.push('\n');
+}
+
+/// Write a job as HPGL. Points outside the device range are an error.
+pub fn write(job: &Job, device: &Device) -> Result<String, WriteError> {
+    check_finite(job)?;
+    let [rw, rh] = device.range_mm;
+    for p in job.layers.iter().filter(|l| l.cut_by_device).flat_map(|l| l.paths.iter().flat_map(|p| p.points.iter())) {
+        if p.x < -1e-9 || p.y < -1e-9 || p.x > rw + 1e-9 || p.y > rh + 1e-9 {
+            return Err(WriteError::OutOfRange { job: job.stem(), x: p.x, y: p.y, w: rw, h: rh });
+        }
+    }
+    let mut out = String::from("IN;");
+    out.push_str(if device.absolute { "PA;\n" } else { "\n" });
+    let mut at = (0i64, 0i64);
+    let coord = |out: &mut String, (x, y): (i64, i64), at: &mut (i64, i64)| {
+        if device.absolute {
+            let _ = write!(out, "{x},{y}");
+        } else {
+            let _ = write!(out, "{},{}", x - at.0, y - at.1);
+        }
+        *at = (x, y);
+    };
+    for layer in job.layers.iter().filter(|l| l.cut_by_device && !l.paths.is_empty()) {
+        layer_header(&mut out, layer, device);
+        for path in &layer.paths {
+            let pts: Vec<(i64, i64)> = path.drawn_points().iter().map(|&p| to_device(p, job.sheet_mm, device)).collect();
+            for _ in 0..layer.tool.passes {
+                out.push_str(if device.absolute { "PU" } else { "PR;PU" });
+                coord(&mut out, pts[0], &mut at);
+                out.push_str(";PD");
+                for (k, &p) in pts[1..].iter().enumerate() {
+                    if k > 0 {
+                        out.push(',');
+                    }
+                    coord(&mut out, p, &mut at);
+                }
+                out.push_str(";\n");
+            }
+        }
+    }
+    out.push_str("PU;SP0;");
+    out.push_str(if device.absolute { "PU0,0;\n" } else { "PA;PU0,0;\n" });
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::job::{FlipAxis, Path, Role, SheetSide, Tool};
+    use crate::stage::split::layer;
+
+    fn unit_device() -> Device {
+        // One plotter unit per mm, so every number below can be checked by hand.
+        Device {
+            format: 1,
+            name: "unit".into(),
+            description: String::new(),
+            units_per_mm: 1.0,
+            origin: Origin::LowerLeft,
+            range_mm: [100.0, 100.0],
+            force_command: true,
+            grams_per_force_level: None,
+            max_force_level: None,
+            speed_command: true,
+            pen_command: true,
+            absolute: true,
+            travel_speed_mm_s: 100.0,
+        }
+    }
+
+    fn job(passes: u32) -> Job {
+        let mut l = layer(Role::Mountain, Tool { pen: 2, force: 150.0, force_unit: "g".into(), speed_mm_s: 100.0, passes });
+        l.paths.push(Path::open(vec![DVec2::new(10.0, 20.0), DVec2::new(30.0, 20.0), DVec2::new(30.0, 50.0)]));
+        Job {
+            name: "t".into(),
+            sheet_mm: DVec2::new(100.0, 100.0),
+            side: SheetSide::Front,
+            flip_axis: FlipAxis::Vertical,
+            tile: None,
+            thickness_mm: 0.5,
+            layers: vec![l],
+        }
+    }
+
+    /// (device change, passes, expected output): a table in the style of vpype's HPGL tests.
+    #[test]
+    fn hand_checked_outputs() {
+        let cases: Vec<(fn(&mut Device), u32, &str)> = vec![
+            (|_| {}, 1, "IN;PA;\nPU;SP2;VS10;FS150;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n"),
+            (|_| {}, 2, "IN;PA;\nPU;SP2;VS10;FS150;\nPU10,20;PD30,20,30,50;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n"),
+            (|d| d.force_command = false, 1, "IN;PA;\nPU;SP2;VS10;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n"),
+            (
+                |d| {
+                    d.grams_per_force_level = Some(7.0);
+                    d.max_force_level = Some(31);
+                },
+                1,
+                "IN;PA;\nPU;SP2;VS10;FS21;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n",
+            ),
+            (|d| d.absolute = false, 1, "IN;\nPU;SP2;VS10;FS150;\nPR;PU10,20;PD20,0,0,30;\nPU;SP0;PA;PU0,0;\n"),
+            (|d| d.units_per_mm = 40.0, 1, "IN;PA;\nPU;SP2;VS10;FS150;\nPU400,800;PD1200,800,1200,2000;\nPU;SP0;PU0,0;\n"),
+        ];
+        for (k, (change, passes, expected)) in cases.into_iter().enumerate() {
+            let mut d = unit_device();
+            change(&mut d);
+            assert_eq!(write(&job(passes), &d).unwrap(), expected, "case {k}");
+        }
+    }
+
+    #[test]
+    fn the_comparator_can_fail_and_range_is_an_error() {
+        assert_ne!(write(&job(1), &unit_device()).unwrap(), "IN;PA;\nPU;SP0;PU0,0;\n");
+        let mut d = unit_device();
+        d.range_mm = [40.0, 40.0];
+        assert!(matches!(write(&job(1), &d), Err(WriteError::OutOfRange { .. })));
+    }
+}
