@@ -148,9 +148,16 @@ fn user<E: std::fmt::Display>(e: E) -> anyhow::Error {
 }
 
 fn parse_sheet(s: &str) -> anyhow::Result<(f64, f64)> {
-    let bad = || user(format!("--sheet {s}: expected WxH in mm, e.g. 500x500, each side in (0, 10000]"));
+    let bad = || {
+        user(format!(
+            "--sheet {s}: expected WxH in mm, e.g. 500x500, each side in (0, 10000]"
+        ))
+    };
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
-    let (w, h): (f64, f64) = (w.trim().parse().map_err(|_| bad())?, h.trim().parse().map_err(|_| bad())?);
+    let (w, h): (f64, f64) = (
+        w.trim().parse().map_err(|_| bad())?,
+        h.trim().parse().map_err(|_| bad())?,
+    );
     if !(w > 0.0 && h > 0.0 && w <= 10_000.0 && h <= 10_000.0) {
         return Err(bad());
     }
@@ -159,21 +166,36 @@ fn parse_sheet(s: &str) -> anyhow::Result<(f64, f64)> {
 
 /// Write the files of a plot into `out` (each through a temporary file) with its manifest, and
 /// print a summary line per job.
-fn write_plot(out: &std::path::Path, files: &[tuckplot::plot::OutputFile], manifest: &Manifest) -> anyhow::Result<()> {
-    std::fs::create_dir_all(out).map_err(|e| user(format!("cannot create the output folder {}: {e}", out.display())))?;
+fn write_plot(
+    out: &std::path::Path,
+    files: &[tuckplot::plot::OutputFile],
+    manifest: &Manifest,
+) -> anyhow::Result<()> {
+    std::fs::create_dir_all(out).map_err(|e| {
+        user(format!(
+            "cannot create the output folder {}: {e}",
+            out.display()
+        ))
+    })?;
     for f in files {
         let path = out.join(&f.name);
-        tuckplot::output::write_atomic(&path, &f.bytes).map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
+        tuckplot::output::write_atomic(&path, &f.bytes)
+            .map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
     }
     let mut json = serde_json::to_string_pretty(manifest).context("serialising the manifest")?;
     json.push('\n');
     let path = out.join("manifest.json");
-    tuckplot::output::write_atomic(&path, json.as_bytes()).map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
+    tuckplot::output::write_atomic(&path, json.as_bytes())
+        .map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
     let mut text = String::new();
     let mut seen = std::collections::BTreeSet::new();
     for e in &manifest.files {
         let Some(s) = &e.summary else { continue };
-        let stem = e.file.rsplit_once('.').map_or(e.file.as_str(), |(a, _)| a).to_string();
+        let stem = e
+            .file
+            .rsplit_once('.')
+            .map_or(e.file.as_str(), |(a, _)| a)
+            .to_string();
         if !seen.insert(stem.clone()) {
             continue;
         }
@@ -182,18 +204,34 @@ fn write_plot(out: &std::path::Path, files: &[tuckplot::plot::OutputFile], manif
             s.strokes, s.scored_mm, s.travel_mm, s.tool_lifts, s.estimated_s
         ));
     }
-    text.push_str(&format!("{} files and manifest.json in {}\n", files.len(), out.display()));
+    text.push_str(&format!(
+        "{} files and manifest.json in {}\n",
+        files.len(),
+        out.display()
+    ));
     write_stdout(&text)
 }
 
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
-        Command::Plot { design, profile, device, sheet, flip_axis, format, out, margin_mm } => {
+        Command::Plot {
+            design,
+            profile,
+            device,
+            sheet,
+            flip_axis,
+            format,
+            out,
+            margin_mm,
+        } => {
             let design = tuckplot::design::load(&design).map_err(user)?;
             let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
-            tuckplot::plot::check_plottable(&model).map_err(|e| user(format!("{}: {e}", design.file.display())))?;
+            tuckplot::plot::check_plottable(&model)
+                .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
             let fab = design.fabrication.clone();
-            let profile_name = profile.or_else(|| fab.as_ref().and_then(|f| f.profile.clone())).unwrap_or_else(|| "polypropylene-0.75mm".into());
+            let profile_name = profile
+                .or_else(|| fab.as_ref().and_then(|f| f.profile.clone()))
+                .unwrap_or_else(|| "polypropylene-0.75mm".into());
             let device_name = device.unwrap_or_else(|| "generic-hpgl".into());
             let material = tuckplot::profile::material(&profile_name).map_err(user)?;
             let device = tuckplot::profile::device(&device_name).map_err(user)?;
@@ -202,7 +240,9 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 None => fab.and_then(|f| f.sheet_mm).unwrap_or((500.0, 500.0)),
             };
             if !(margin_mm.is_finite() && margin_mm >= 3.0) {
-                return Err(user(format!("--margin-mm {margin_mm}: at least 3 mm (the pin holes live in it)")));
+                return Err(user(format!(
+                    "--margin-mm {margin_mm}: at least 3 mm (the pin holes live in it)"
+                )));
             }
             let options = PlotOptions {
                 material,
@@ -218,7 +258,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             let formats: Vec<Format> = format.iter().map(|f| f.format()).collect();
             let segs = tuckplot::plot::segments(&model);
             let plan = tuckplot::plot::plan(&segs, &design.name, &options).map_err(user)?;
-            let files = tuckplot::plot::render(&plan, &design.name, &formats, &options).map_err(user)?;
+            let files =
+                tuckplot::plot::render(&plan, &design.name, &formats, &options).map_err(user)?;
             let manifest = Manifest {
                 name: design.name.clone(),
                 profile: options.material.name.clone(),
@@ -249,14 +290,20 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 let text = match tuckplot::profile::material(&name) {
                     Ok(m) => toml::to_string_pretty(&m).context("formatting")?,
                     Err(tuckplot::profile::ProfileError::Unknown { .. }) => {
-                        toml::to_string_pretty(&tuckplot::profile::device(&name).map_err(user)?).context("formatting")?
+                        toml::to_string_pretty(&tuckplot::profile::device(&name).map_err(user)?)
+                            .context("formatting")?
                     }
                     Err(e) => return Err(user(e)),
                 };
                 write_stdout(&text)?;
             }
         },
-        Command::Testcut { profile, device, format, out } => {
+        Command::Testcut {
+            profile,
+            device,
+            format,
+            out,
+        } => {
             let material = tuckplot::profile::material(&profile).map_err(user)?;
             let device = tuckplot::profile::device(&device).map_err(user)?;
             let name = format!("testcut-{}", material.name);
@@ -269,7 +316,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 overlap_mm: 15.0,
             };
             let formats: Vec<Format> = format.iter().map(|f| f.format()).collect();
-            let plan = tuckplot::plot::plan(&tuckplot::plot::testcut_segments(), &name, &options).map_err(user)?;
+            let plan = tuckplot::plot::plan(&tuckplot::plot::testcut_segments(), &name, &options)
+                .map_err(user)?;
             let files = tuckplot::plot::render(&plan, &name, &formats, &options).map_err(user)?;
             let manifest = Manifest {
                 name: name.clone(),

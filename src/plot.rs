@@ -44,13 +44,19 @@ pub struct PlotOptions {
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum PlotError {
     /// The crease pattern is invalid (overlaps, crossings, flipped triangles).
-    #[error("invalid_crease_pattern: the crease pattern is INVALID (see `tuckplot inspect`); nothing to plot")]
+    #[error(
+        "invalid_crease_pattern: the crease pattern is INVALID (see `tuckplot inspect`); nothing to plot"
+    )]
     InvalidPattern,
     /// Blank regions are not tucked.
-    #[error("untucked_blank: region {0} is a blank space without a [[tuck]]; tuck it before plotting")]
+    #[error(
+        "untucked_blank: region {0} is a blank space without a [[tuck]]; tuck it before plotting"
+    )]
     Untucked(String),
     /// A fin penetrates.
-    #[error("penetrating_fin: a fin passes through the surface or another fin; choose other s / roots or search = true")]
+    #[error(
+        "penetrating_fin: a fin passes through the surface or another fin; choose other s / roots or search = true"
+    )]
     Penetrates,
     /// The sheet is too small for its margins.
     #[error("sheet {w} x {h} mm is too small for the {margin} mm margins")]
@@ -104,7 +110,9 @@ pub fn check_plottable(model: &Model) -> Result<(), PlotError> {
         return Err(PlotError::InvalidPattern);
     }
     let tucked: Vec<&str> = model.fins.iter().map(|f| f.fin.region.as_str()).collect();
-    if let Some(r) = model.regions.iter().find(|r| r.kind == crate::geometry::RegionKind::Blank && !tucked.contains(&r.id().as_str())) {
+    if let Some(r) = model.regions.iter().find(|r| {
+        r.kind == crate::geometry::RegionKind::Blank && !tucked.contains(&r.id().as_str())
+    }) {
         return Err(PlotError::Untucked(r.id()));
     }
     if !model.penetration_free() {
@@ -118,15 +126,26 @@ pub fn plan(segs: &[Segment], name: &str, options: &PlotOptions) -> Result<Plan,
     let sheet = options.sheet_mm;
     let m = options.margin_mm;
     if sheet.x <= 2.0 * m + options.overlap_mm || sheet.y <= 2.0 * m + options.overlap_mm {
-        return Err(PlotError::SheetTooSmall { w: sheet.x, h: sheet.y, margin: m });
+        return Err(PlotError::SheetTooSmall {
+            w: sheet.x,
+            h: sheet.y,
+            margin: m,
+        });
     }
     let (front, back) = stage::split(segs, &options.material, name, sheet, options.flip_axis);
-    let (lo, hi) = segs.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), s| (lo.min(s.a).min(s.b), hi.max(s.a).max(s.b)));
+    let (lo, hi) = segs
+        .iter()
+        .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), s| {
+            (lo.min(s.a).min(s.b), hi.max(s.a).max(s.b))
+        });
     let usable = sheet - DVec2::splat(2.0 * m);
     let fits = (hi - lo).cmple(usable).all();
     let (placed, grid): (Vec<(Job, Job)>, (usize, usize)) = if fits {
         let offset = stage::place::centring(lo, hi, sheet);
-        (vec![(stage::place(front, offset), stage::place(back, offset))], (1, 1))
+        (
+            vec![(stage::place(front, offset), stage::place(back, offset))],
+            (1, 1),
+        )
     } else {
         let (cols, rows, _) = stage::tile::grid(lo, hi, usable, options.overlap_mm);
         let f = stage::tile(&front, lo, hi, m, options.overlap_mm);
@@ -190,14 +209,22 @@ pub struct ManifestEntry {
 }
 
 /// Render every job in every asked format.
-pub fn render(plan: &Plan, name: &str, formats: &[Format], options: &PlotOptions) -> Result<Vec<OutputFile>, PlotError> {
+pub fn render(
+    plan: &Plan,
+    name: &str,
+    formats: &[Format],
+    options: &PlotOptions,
+) -> Result<Vec<OutputFile>, PlotError> {
     let mut files = Vec::new();
     for job in &plan.jobs {
         let summary = stage::summarize(job, options.device.travel_speed_mm_s);
         for &format in formats {
             let (ext, bytes) = match format {
                 Format::Dxf => ("dxf", write::dxf::write_cutting(job)?),
-                Format::Hpgl => ("hpgl", write::hpgl::write(job, &options.device)?.into_bytes()),
+                Format::Hpgl => (
+                    "hpgl",
+                    write::hpgl::write(job, &options.device)?.into_bytes(),
+                ),
                 Format::Pdf => ("pdf", write::pdf::write(&[job], &job.stem())?),
             };
             let file = format!("{}.{ext}", job.stem());
@@ -219,7 +246,14 @@ pub fn render(plan: &Plan, name: &str, formats: &[Format], options: &PlotOptions
         let bytes = write::dxf::write_interchange(&plan.lines, name)?;
         let file = format!("{name}-crease-pattern.dxf");
         files.push(OutputFile {
-            entry: ManifestEntry { file: file.clone(), format: Format::Dxf, side: "crease_pattern".into(), tile: None, bytes: bytes.len(), summary: None },
+            entry: ManifestEntry {
+                file: file.clone(),
+                format: Format::Dxf,
+                side: "crease_pattern".into(),
+                tile: None,
+                bytes: bytes.len(),
+                summary: None,
+            },
             name: file,
             bytes,
         });
@@ -256,12 +290,34 @@ pub fn side_name(side: SheetSide) -> &'static str {
 /// the flat operation's settings), plus one crease folded to 180 deg (a double score).
 pub fn testcut_segments() -> Vec<Segment> {
     let v = |x: f64, y: f64| DVec2::new(x, y);
-    let s = |a: DVec2, b: DVec2, kind: SegmentKind, fold_deg: f64| Segment { a, b, kind, fold: fold_deg.to_radians() };
-    let c = [v(-30.0, -30.0), v(30.0, -30.0), v(30.0, 30.0), v(-30.0, 30.0)];
-    let mut out: Vec<Segment> = (0..4).map(|k| s(c[k], c[(k + 1) % 4], SegmentKind::Boundary, 0.0)).collect();
-    out.push(s(v(-30.0, -15.0), v(30.0, -15.0), SegmentKind::Mountain, -90.0));
+    let s = |a: DVec2, b: DVec2, kind: SegmentKind, fold_deg: f64| Segment {
+        a,
+        b,
+        kind,
+        fold: fold_deg.to_radians(),
+    };
+    let c = [
+        v(-30.0, -30.0),
+        v(30.0, -30.0),
+        v(30.0, 30.0),
+        v(-30.0, 30.0),
+    ];
+    let mut out: Vec<Segment> = (0..4)
+        .map(|k| s(c[k], c[(k + 1) % 4], SegmentKind::Boundary, 0.0))
+        .collect();
+    out.push(s(
+        v(-30.0, -15.0),
+        v(30.0, -15.0),
+        SegmentKind::Mountain,
+        -90.0,
+    ));
     out.push(s(v(-30.0, 0.0), v(30.0, 0.0), SegmentKind::Valley, 90.0));
     out.push(s(v(-30.0, 15.0), v(30.0, 15.0), SegmentKind::Flat, 0.5));
-    out.push(s(v(0.0, -30.0), v(0.0, -15.0), SegmentKind::Mountain, -180.0));
+    out.push(s(
+        v(0.0, -30.0),
+        v(0.0, -15.0),
+        SegmentKind::Mountain,
+        -180.0,
+    ));
     out
 }

@@ -82,12 +82,18 @@ pub struct Path {
 impl Path {
     /// An open polyline.
     pub fn open(points: Vec<DVec2>) -> Path {
-        Path { points, closed: false }
+        Path {
+            points,
+            closed: false,
+        }
     }
 
     /// A closed polygon.
     pub fn closed(points: Vec<DVec2>) -> Path {
-        Path { points, closed: true }
+        Path {
+            points,
+            closed: true,
+        }
     }
 
     /// Drawn length (mm), closing segment included.
@@ -102,7 +108,14 @@ impl Path {
     /// Start and end point (the end of a closed path is its start).
     pub fn ends(&self) -> (DVec2, DVec2) {
         let first = self.points[0];
-        (first, if self.closed { first } else { *self.points.last().unwrap() })
+        (
+            first,
+            if self.closed {
+                first
+            } else {
+                *self.points.last().unwrap()
+            },
+        )
     }
 
     /// The points in drawing order, closing point repeated for closed paths.
@@ -218,6 +231,8 @@ impl Job {
 
     /// Every point of the job's device layers and reference layers.
     pub fn points(&self) -> impl Iterator<Item = DVec2> + '_ {
-        self.layers.iter().flat_map(|l| l.paths.iter().flat_map(|p| p.points.iter().copied()))
+        self.layers
+            .iter()
+            .flat_map(|l| l.paths.iter().flat_map(|p| p.points.iter().copied()))
     }
 }

@@ -10,17 +10,38 @@ use thiserror::Error;
 
 /// The built-in material profiles: (name, TOML text).
 pub const MATERIALS: &[(&str, &str)] = &[
-    ("paper-160gsm", include_str!("../../profiles/paper-160gsm.toml")),
-    ("cardstock-300gsm", include_str!("../../profiles/cardstock-300gsm.toml")),
-    ("polypropylene-0.5mm", include_str!("../../profiles/polypropylene-0.5mm.toml")),
-    ("polypropylene-0.75mm", include_str!("../../profiles/polypropylene-0.75mm.toml")),
+    (
+        "paper-160gsm",
+        include_str!("../../profiles/paper-160gsm.toml"),
+    ),
+    (
+        "cardstock-300gsm",
+        include_str!("../../profiles/cardstock-300gsm.toml"),
+    ),
+    (
+        "polypropylene-0.5mm",
+        include_str!("../../profiles/polypropylene-0.5mm.toml"),
+    ),
+    (
+        "polypropylene-0.75mm",
+        include_str!("../../profiles/polypropylene-0.75mm.toml"),
+    ),
 ];
 
 /// The built-in device profiles: (name, TOML text).
 pub const DEVICES: &[(&str, &str)] = &[
-    ("generic-hpgl", include_str!("../../profiles/device-generic-hpgl.toml")),
-    ("graphtec-style", include_str!("../../profiles/device-graphtec-style.toml")),
-    ("roland-style", include_str!("../../profiles/device-roland-style.toml")),
+    (
+        "generic-hpgl",
+        include_str!("../../profiles/device-generic-hpgl.toml"),
+    ),
+    (
+        "graphtec-style",
+        include_str!("../../profiles/device-graphtec-style.toml"),
+    ),
+    (
+        "roland-style",
+        include_str!("../../profiles/device-roland-style.toml"),
+    ),
 ];
 
 /// A profile that cannot be used.
@@ -189,46 +210,91 @@ fn invalid(source_name: &str, text: &str, e: toml::de::Error) -> ProfileError {
         }
         None => String::new(),
     };
-    ProfileError::Invalid { source_name: source_name.into(), place, message: e.message().trim().to_string() }
+    ProfileError::Invalid {
+        source_name: source_name.into(),
+        place,
+        message: e.message().trim().to_string(),
+    }
 }
 
 fn bad(source_name: &str, message: String) -> ProfileError {
-    ProfileError::Invalid { source_name: source_name.into(), place: String::new(), message }
+    ProfileError::Invalid {
+        source_name: source_name.into(),
+        place: String::new(),
+        message,
+    }
 }
 
-fn text_of(what: &'static str, name_or_path: &str, builtins: &[(&str, &str)]) -> Result<(String, String), ProfileError> {
+fn text_of(
+    what: &'static str,
+    name_or_path: &str,
+    builtins: &[(&str, &str)],
+) -> Result<(String, String), ProfileError> {
     if let Some((n, t)) = builtins.iter().find(|(n, _)| *n == name_or_path) {
         return Ok((format!("built-in {what} {n}"), t.to_string()));
     }
     let path = Path::new(name_or_path);
     if path.extension().is_some_and(|e| e == "toml") || name_or_path.contains('/') {
-        let text = std::fs::read_to_string(path).map_err(|e| bad(name_or_path, format!("cannot read: {e}")))?;
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| bad(name_or_path, format!("cannot read: {e}")))?;
         return Ok((name_or_path.to_string(), text));
     }
     Err(ProfileError::Unknown {
         what,
         name: name_or_path.into(),
-        known: builtins.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", "),
+        known: builtins
+            .iter()
+            .map(|(n, _)| *n)
+            .collect::<Vec<_>>()
+            .join(", "),
     })
 }
 
 fn check_operation(src: &str, label: &str, op: &Operation) -> Result<(), ProfileError> {
     if !(op.force_g.is_finite() && op.force_g > 0.0 && op.force_g <= 10_000.0) {
-        return Err(bad(src, format!("{label}.force_g = {} must be in (0, 10000] g", op.force_g)));
+        return Err(bad(
+            src,
+            format!("{label}.force_g = {} must be in (0, 10000] g", op.force_g),
+        ));
     }
     if !(op.speed_mm_s.is_finite() && op.speed_mm_s > 0.0 && op.speed_mm_s <= 2000.0) {
-        return Err(bad(src, format!("{label}.speed_mm_s = {} must be in (0, 2000]", op.speed_mm_s)));
+        return Err(bad(
+            src,
+            format!(
+                "{label}.speed_mm_s = {} must be in (0, 2000]",
+                op.speed_mm_s
+            ),
+        ));
     }
     if op.passes == 0 || op.passes > 20 {
-        return Err(bad(src, format!("{label}.passes = {} must be 1..20", op.passes)));
+        return Err(bad(
+            src,
+            format!("{label}.passes = {} must be 1..20", op.passes),
+        ));
     }
     if !(op.stop_short_mm.is_finite() && (0.0..=20.0).contains(&op.stop_short_mm)) {
-        return Err(bad(src, format!("{label}.stop_short_mm = {} must be in [0, 20]", op.stop_short_mm)));
+        return Err(bad(
+            src,
+            format!(
+                "{label}.stop_short_mm = {} must be in [0, 20]",
+                op.stop_short_mm
+            ),
+        ));
     }
     if let Some(p) = op.perforation
-        && !(p.on_mm.is_finite() && p.off_mm.is_finite() && p.on_mm > 0.0 && p.off_mm > 0.0 && p.on_mm + p.off_mm >= 0.1)
+        && !(p.on_mm.is_finite()
+            && p.off_mm.is_finite()
+            && p.on_mm > 0.0
+            && p.off_mm > 0.0
+            && p.on_mm + p.off_mm >= 0.1)
     {
-        return Err(bad(src, format!("{label}.perforation needs positive on_mm and off_mm, got {} / {}", p.on_mm, p.off_mm)));
+        return Err(bad(
+            src,
+            format!(
+                "{label}.perforation needs positive on_mm and off_mm, got {} / {}",
+                p.on_mm, p.off_mm
+            ),
+        ));
     }
     Ok(())
 }
@@ -238,15 +304,33 @@ pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
     let (src, text) = text_of("profile", name_or_path, MATERIALS)?;
     let m: Material = toml::from_str(&text).map_err(|e| invalid(&src, &text, e))?;
     if m.format != 1 {
-        return Err(bad(&src, format!("format = {} is not supported (1)", m.format)));
+        return Err(bad(
+            &src,
+            format!("format = {} is not supported (1)", m.format),
+        ));
     }
     if !(m.thickness_mm.is_finite() && m.thickness_mm > 0.0 && m.thickness_mm <= 10.0) {
-        return Err(bad(&src, format!("thickness_mm = {} must be in (0, 10]", m.thickness_mm)));
+        return Err(bad(
+            &src,
+            format!("thickness_mm = {} must be in (0, 10]", m.thickness_mm),
+        ));
     }
-    if !(m.double_score_above_deg.is_finite() && (0.0..=180.0).contains(&m.double_score_above_deg)) {
-        return Err(bad(&src, format!("double_score_above_deg = {} must be in [0, 180]", m.double_score_above_deg)));
+    if !(m.double_score_above_deg.is_finite() && (0.0..=180.0).contains(&m.double_score_above_deg))
+    {
+        return Err(bad(
+            &src,
+            format!(
+                "double_score_above_deg = {} must be in [0, 180]",
+                m.double_score_above_deg
+            ),
+        ));
     }
-    for (label, op) in [("mountain", &m.mountain), ("valley", &m.valley), ("flat", &m.flat), ("cut", &m.cut)] {
+    for (label, op) in [
+        ("mountain", &m.mountain),
+        ("valley", &m.valley),
+        ("flat", &m.flat),
+        ("cut", &m.cut),
+    ] {
         check_operation(&src, label, op)?;
     }
     Ok(m)
@@ -257,10 +341,16 @@ pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
     let (src, text) = text_of("device", name_or_path, DEVICES)?;
     let d: Device = toml::from_str(&text).map_err(|e| invalid(&src, &text, e))?;
     if d.format != 1 {
-        return Err(bad(&src, format!("format = {} is not supported (1)", d.format)));
+        return Err(bad(
+            &src,
+            format!("format = {} is not supported (1)", d.format),
+        ));
     }
     if !(d.units_per_mm.is_finite() && d.units_per_mm > 0.0 && d.units_per_mm <= 1000.0) {
-        return Err(bad(&src, format!("units_per_mm = {} must be in (0, 1000]", d.units_per_mm)));
+        return Err(bad(
+            &src,
+            format!("units_per_mm = {} must be in (0, 1000]", d.units_per_mm),
+        ));
     }
     if d.range_mm.iter().any(|r| !(r.is_finite() && *r > 0.0)) {
         return Err(bad(&src, "range_mm must be two positive lengths".into()));

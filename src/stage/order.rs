@@ -18,7 +18,9 @@ pub fn join_collinear(paths: Vec<Path>) -> Vec<Path> {
     let mut out: Vec<Path> = Vec::with_capacity(paths.len());
     let mut pool: Vec<Option<Path>> = paths.into_iter().map(Some).collect();
     for i in 0..pool.len() {
-        let Some(mut p) = pool[i].take() else { continue };
+        let Some(mut p) = pool[i].take() else {
+            continue;
+        };
         if p.closed {
             out.push(p);
             continue;
@@ -31,12 +33,17 @@ pub fn join_collinear(paths: Vec<Path>) -> Vec<Path> {
                     !q.closed
                         && q.points.len() == 2
                         && ((q.points[0] - b).length() <= JOIN_MM && collinear(a, b, q.points[1])
-                            || (q.points[1] - b).length() <= JOIN_MM && collinear(a, b, q.points[0]))
+                            || (q.points[1] - b).length() <= JOIN_MM
+                                && collinear(a, b, q.points[0]))
                 })
             });
             let Some(k) = next else { break };
             let q = pool[k].take().unwrap();
-            let far = if (q.points[0] - b).length() <= JOIN_MM { q.points[1] } else { q.points[0] };
+            let far = if (q.points[0] - b).length() <= JOIN_MM {
+                q.points[1]
+            } else {
+                q.points[0]
+            };
             *p.points.last_mut().unwrap() = far;
         }
         out.push(p);

@@ -9,9 +9,15 @@ use lyon::path::math::point;
 
 /// The point at arc length `d` along `pts`.
 fn at(pts: &[DVec2], cumulative: &[f64], d: f64) -> (usize, DVec2) {
-    let k = cumulative.partition_point(|&c| c <= d).clamp(1, pts.len() - 1);
+    let k = cumulative
+        .partition_point(|&c| c <= d)
+        .clamp(1, pts.len() - 1);
     let seg = cumulative[k] - cumulative[k - 1];
-    let t = if seg > 0.0 { ((d - cumulative[k - 1]) / seg).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if seg > 0.0 {
+        ((d - cumulative[k - 1]) / seg).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     (k, pts[k - 1] + (pts[k] - pts[k - 1]) * t)
 }
 
@@ -42,15 +48,16 @@ pub fn dash(path: &Path, on: f64, off: f64) -> Vec<Path> {
         index: 0,
     };
     walk_along_path(lyon_path.iter(), 0.0, 1e-3, &mut pattern);
-    // Rebuild the boundaries from the pattern in f64 (lyon's f32 distances only drive the walk,
-    // so the on/off lengths stay exact).
-    let count = boundaries.len();
+    // lyon reports the boundaries on, off, on, ... as arc lengths (f32, so to about 1e-4 mm on
+    // a sheet-sized path); the dash ends are placed on the exact f64 polyline.
     let mut dashes = Vec::new();
-    let mut d = 0.0;
-    let mut k = 0;
-    while d < total - 1e-9 && k <= count + 1 {
-        let end = (d + on).min(total);
-        let (i0, p0) = at(&pts, &cumulative, d);
+    for pair in boundaries.chunks(2) {
+        let start = pair[0];
+        let end = pair.get(1).copied().unwrap_or(total).min(total);
+        if start >= total - 1e-9 || end <= start {
+            continue;
+        }
+        let (i0, p0) = at(&pts, &cumulative, start);
         let (i1, p1) = at(&pts, &cumulative, end);
         let mut points = vec![p0];
         points.extend((i0..i1).map(|i| pts[i]));
@@ -59,8 +66,6 @@ pub fn dash(path: &Path, on: f64, off: f64) -> Vec<Path> {
         if points.len() >= 2 {
             dashes.push(Path::open(points));
         }
-        d += on + off;
-        k += 2;
     }
     dashes
 }
@@ -68,7 +73,9 @@ pub fn dash(path: &Path, on: f64, off: f64) -> Vec<Path> {
 /// Replace every path of each dashed device layer by its dashes.
 pub fn perforate(mut job: Job) -> Job {
     for layer in &mut job.layers {
-        let Some([on, off]) = layer.dash_mm else { continue };
+        let Some([on, off]) = layer.dash_mm else {
+            continue;
+        };
         if !layer.cut_by_device {
             continue;
         }
@@ -83,15 +90,20 @@ mod tests {
 
     #[test]
     fn dashes_keep_their_lengths() {
-        let p = Path::open(vec![DVec2::ZERO, DVec2::new(10.0, 0.0), DVec2::new(10.0, 7.0)]);
-        let d = dash(&p, 3.0, 2.0);
-        // 17 mm: dashes start at 0, 5, 10, 15; the last is cut short at 2 mm.
-        assert_eq!(d.len(), 4);
-        for x in &d[..3] {
-            assert!((x.length() - 3.0).abs() < 1e-9, "{}", x.length());
+        let p = Path::open(vec![
+            DVec2::ZERO,
+            DVec2::new(10.0, 0.0),
+            DVec2::new(10.0, 7.0),
+        ]);
+        let d = dash(&p, 3.0, 1.0);
+        // 17 mm: dashes start at 0, 4, 8, 12, 16; the last is cut short at 1 mm.
+        assert_eq!(d.len(), 5);
+        for x in &d[..4] {
+            assert!((x.length() - 3.0).abs() < 1e-4, "{}", x.length());
         }
-        assert!((d[3].length() - 2.0).abs() < 1e-9);
-        // The dash over the corner follows it.
+        assert!((d[4].length() - 1.0).abs() < 1e-4);
+        // The dash from 8 to 11 mm follows the corner at 10 mm.
         assert_eq!(d[2].points.len(), 3);
+        assert!((d[2].points[1] - DVec2::new(10.0, 0.0)).length() < 1e-12);
     }
 }

@@ -15,17 +15,29 @@ pub const CHECK_MM: f64 = 3.0;
 /// Pin positions: the four corners inset by half the margin (symmetric about both centre lines).
 pub fn pin_positions(sheet: DVec2, margin: f64) -> [DVec2; 4] {
     let i = margin / 2.0;
-    [DVec2::new(i, i), DVec2::new(sheet.x - i, i), DVec2::new(i, sheet.y - i), DVec2::new(sheet.x - i, sheet.y - i)]
+    [
+        DVec2::new(i, i),
+        DVec2::new(sheet.x - i, i),
+        DVec2::new(i, sheet.y - i),
+        DVec2::new(sheet.x - i, sheet.y - i),
+    ]
 }
 
 fn circle(c: DVec2, r: f64) -> Path {
-    Path::closed((0..24).map(|k| c + DVec2::from_angle(k as f64 * std::f64::consts::TAU / 24.0) * r).collect())
+    Path::closed(
+        (0..24)
+            .map(|k| c + DVec2::from_angle(k as f64 * std::f64::consts::TAU / 24.0) * r)
+            .collect(),
+    )
 }
 
 /// An "F", 8 mm high and 5 mm wide, with its lower left corner at `at`.
 fn glyph(at: DVec2) -> Vec<Path> {
     let s = |x: f64, y: f64| at + DVec2::new(x, y);
-    vec![Path::open(vec![s(0.0, 0.0), s(0.0, 8.0), s(5.0, 8.0)]), Path::open(vec![s(0.0, 4.0), s(3.5, 4.0)])]
+    vec![
+        Path::open(vec![s(0.0, 0.0), s(0.0, 8.0), s(5.0, 8.0)]),
+        Path::open(vec![s(0.0, 4.0), s(3.5, 4.0)]),
+    ]
 }
 
 /// Add registration to a job in the sheet frame (the back job already mirrored). `cut` and
@@ -33,7 +45,14 @@ fn glyph(at: DVec2) -> Vec<Path> {
 pub fn register(mut job: Job, margin: f64, cut: Tool, mark: Tool) -> Job {
     let sheet = job.sheet_mm;
     let pins = pin_positions(sheet, margin);
-    let mut reg = layer(Role::Registration, if job.side == SheetSide::Front { cut } else { mark.clone() });
+    let mut reg = layer(
+        Role::Registration,
+        if job.side == SheetSide::Front {
+            cut
+        } else {
+            mark.clone()
+        },
+    );
     let mut orient = layer(Role::Registration, mark);
     orient.name = "Orientation".into();
     // The front glyph sits next to the lower-left pin; on the back, the same physical corner is
@@ -41,13 +60,20 @@ pub fn register(mut job: Job, margin: f64, cut: Tool, mark: Tool) -> Job {
     let front_at = DVec2::new(margin + 2.0, margin / 2.0 - 4.0);
     match job.side {
         SheetSide::Front => {
-            reg.paths.extend(pins.iter().map(|&c| circle(c, PIN_RADIUS_MM)));
+            reg.paths
+                .extend(pins.iter().map(|&c| circle(c, PIN_RADIUS_MM)));
             orient.paths.extend(glyph(front_at));
         }
         SheetSide::Back => {
             for c in pins {
-                reg.paths.push(Path::open(vec![c - DVec2::X * CHECK_MM, c + DVec2::X * CHECK_MM]));
-                reg.paths.push(Path::open(vec![c - DVec2::Y * CHECK_MM, c + DVec2::Y * CHECK_MM]));
+                reg.paths.push(Path::open(vec![
+                    c - DVec2::X * CHECK_MM,
+                    c + DVec2::X * CHECK_MM,
+                ]));
+                reg.paths.push(Path::open(vec![
+                    c - DVec2::Y * CHECK_MM,
+                    c + DVec2::Y * CHECK_MM,
+                ]));
             }
             let at = match job.flip_axis {
                 FlipAxis::Vertical => DVec2::new(sheet.x - front_at.x - 5.0, front_at.y),
@@ -56,12 +82,34 @@ pub fn register(mut job: Job, margin: f64, cut: Tool, mark: Tool) -> Job {
             orient.paths.extend(glyph(at));
         }
     }
-    let mut reference = layer(Role::Reference, Tool { pen: 0, force: 0.0, force_unit: "g".into(), speed_mm_s: 1.0, passes: 1 });
+    let mut reference = layer(
+        Role::Reference,
+        Tool {
+            pen: 0,
+            force: 0.0,
+            force_unit: "g".into(),
+            speed_mm_s: 1.0,
+            passes: 1,
+        },
+    );
     let o = DVec2::new(margin, margin);
-    reference.paths.push(Path::closed(vec![o, o + DVec2::X * 100.0, o + DVec2::new(100.0, 100.0), o + DVec2::Y * 100.0]));
-    reference.labels.push(Label { at: o + DVec2::new(2.0, 2.0), height: 3.0, text: "100 mm".into() });
+    reference.paths.push(Path::closed(vec![
+        o,
+        o + DVec2::X * 100.0,
+        o + DVec2::new(100.0, 100.0),
+        o + DVec2::Y * 100.0,
+    ]));
+    reference.labels.push(Label {
+        at: o + DVec2::new(2.0, 2.0),
+        height: 3.0,
+        text: "100 mm".into(),
+    });
     // Registration runs before the outline cut: insert in front of the cut layer.
-    let cut_at = job.layers.iter().position(|l| l.role == Role::Cut).unwrap_or(job.layers.len());
+    let cut_at = job
+        .layers
+        .iter()
+        .position(|l| l.role == Role::Cut)
+        .unwrap_or(job.layers.len());
     job.layers.insert(cut_at, orient);
     job.layers.insert(cut_at, reg);
     job.layers.push(reference);

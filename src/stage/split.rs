@@ -37,7 +37,13 @@ pub struct Segment {
 
 /// Resolve an operation's tool settings (force in grams; the HPGL writer converts to levels).
 pub fn tool_of(op: &Operation) -> Tool {
-    Tool { pen: op.tool, force: op.force_g, force_unit: "g".into(), speed_mm_s: op.speed_mm_s, passes: op.passes }
+    Tool {
+        pen: op.tool,
+        force: op.force_g,
+        force_unit: "g".into(),
+        speed_mm_s: op.speed_mm_s,
+        passes: op.passes,
+    }
 }
 
 /// A layer with the conventional name and colour of its role.
@@ -78,14 +84,26 @@ fn shortened(a: DVec2, b: DVec2, cut_a: f64, cut_b: f64) -> Option<(DVec2, DVec2
 }
 
 /// Split segments into (front, back) jobs in the CP frame (mm, unplaced).
-pub fn split(segments: &[Segment], material: &Material, name: &str, sheet_mm: DVec2, flip_axis: FlipAxis) -> (Job, Job) {
+pub fn split(
+    segments: &[Segment],
+    material: &Material,
+    name: &str,
+    sheet_mm: DVec2,
+    flip_axis: FlipAxis,
+) -> (Job, Job) {
     // Crease count per vertex, for stop-short.
     let mut degree: HashMap<(i64, i64), usize> = HashMap::new();
-    for s in segments.iter().filter(|s| matches!(s.kind, SegmentKind::Mountain | SegmentKind::Valley | SegmentKind::Flat)) {
+    for s in segments.iter().filter(|s| {
+        matches!(
+            s.kind,
+            SegmentKind::Mountain | SegmentKind::Valley | SegmentKind::Flat
+        )
+    }) {
         *degree.entry(key(s.a)).or_default() += 1;
         *degree.entry(key(s.b)).or_default() += 1;
     }
-    let busy = |p: DVec2| degree.get(&key(p)).copied().unwrap_or(0) >= material.stop_short_min_creases;
+    let busy =
+        |p: DVec2| degree.get(&key(p)).copied().unwrap_or(0) >= material.stop_short_min_creases;
     let mountains_in_front = material.scoring_side == ScoringSide::Convex;
     let mut mountain = layer(Role::Mountain, tool_of(&material.mountain));
     let mut valley = layer(Role::Valley, tool_of(&material.valley));
@@ -110,7 +128,9 @@ pub fn split(segments: &[Segment], material: &Material, name: &str, sheet_mm: DV
         };
         let cut_a = if busy(s.a) { op.stop_short_mm } else { 0.0 };
         let cut_b = if busy(s.b) { op.stop_short_mm } else { 0.0 };
-        let Some((a, b)) = shortened(s.a, s.b, cut_a, cut_b) else { continue };
+        let Some((a, b)) = shortened(s.a, s.b, cut_a, cut_b) else {
+            continue;
+        };
         if s.fold.abs() > double_above && s.kind != SegmentKind::Flat {
             // Thickness accommodation: two scores one material thickness apart.
             let n = (b - a).perp().normalize() * (0.5 * material.thickness_mm);
@@ -120,7 +140,11 @@ pub fn split(segments: &[Segment], material: &Material, name: &str, sheet_mm: DV
             target.paths.push(Path::open(vec![a, b]));
         }
     }
-    let (front_scores, back_scores) = if mountains_in_front { (mountain, valley) } else { (valley, mountain) };
+    let (front_scores, back_scores) = if mountains_in_front {
+        (mountain, valley)
+    } else {
+        (valley, mountain)
+    };
     let job = |side, layers| Job {
         name: name.to_string(),
         sheet_mm,

@@ -39,5 +39,11 @@ pub fn summarize(job: &Job, travel_speed: f64) -> JobSummary {
     travel += at.length();
     time += travel / travel_speed;
     let r = |x: f64| (x * 1000.0).round() / 1000.0;
-    JobSummary { strokes, scored_mm: r(scored), travel_mm: r(travel), tool_lifts: strokes, estimated_s: r(time) }
+    JobSummary {
+        strokes,
+        scored_mm: r(scored),
+        travel_mm: r(travel),
+        tool_lifts: strokes,
+        estimated_s: r(time),
+    }
 }

@@ -12,16 +12,29 @@ pub fn grid(lo: DVec2, hi: DVec2, usable: DVec2, overlap: f64) -> (usize, usize,
     let size = hi - lo;
     let step = usable - DVec2::splat(overlap);
     let count = |extent: f64, usable: f64, step: f64| {
-        if extent <= usable { 1 } else { ((extent - overlap) / step).ceil().max(1.0) as usize }
+        if extent <= usable {
+            1
+        } else {
+            ((extent - overlap) / step).ceil().max(1.0) as usize
+        }
     };
-    (count(size.x, usable.x, step.x), count(size.y, usable.y, step.y), step)
+    (
+        count(size.x, usable.x, step.x),
+        count(size.y, usable.y, step.y),
+        step,
+    )
 }
 
 /// Clip the segment `a b` to the rectangle `[lo, hi]` (Liang-Barsky); `None` if outside.
 pub fn clip_segment(a: DVec2, b: DVec2, lo: DVec2, hi: DVec2) -> Option<(DVec2, DVec2)> {
     let d = b - a;
     let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (p, q) in [(-d.x, a.x - lo.x), (d.x, hi.x - a.x), (-d.y, a.y - lo.y), (d.y, hi.y - a.y)] {
+    for (p, q) in [
+        (-d.x, a.x - lo.x),
+        (d.x, hi.x - a.x),
+        (-d.y, a.y - lo.y),
+        (d.y, hi.y - a.y),
+    ] {
         if p == 0.0 {
             if q < 0.0 {
                 return None;
@@ -39,7 +52,11 @@ pub fn clip_segment(a: DVec2, b: DVec2, lo: DVec2, hi: DVec2) -> Option<(DVec2, 
         }
     }
     let (c0, c1) = (a + d * t0, a + d * t1);
-    if (c1 - c0).length() < 1e-9 { None } else { Some((c0, c1)) }
+    if (c1 - c0).length() < 1e-9 {
+        None
+    } else {
+        Some((c0, c1))
+    }
 }
 
 /// Clip every path of a job to `[lo, hi]`, splitting polylines where they leave it.
@@ -74,7 +91,9 @@ pub fn clip(job: &Job, lo: DVec2, hi: DVec2) -> Job {
             }
         }
         layer.paths = paths;
-        layer.labels.retain(|l| l.at.cmpge(lo).all() && l.at.cmple(hi).all());
+        layer
+            .labels
+            .retain(|l| l.at.cmpge(lo).all() && l.at.cmple(hi).all());
     }
     out
 }
@@ -92,19 +111,38 @@ pub fn tile(job: &Job, lo: DVec2, hi: DVec2, margin: f64, overlap: f64) -> Vec<J
             let t_hi = t_lo + usable;
             let mut piece = clip(job, t_lo, t_hi);
             piece.tile = Some(TileId { row, col });
-            let mut marks = layer(Role::Reference, Tool { pen: 0, force: 0.0, force_unit: "g".into(), speed_mm_s: 1.0, passes: 1 });
+            let mut marks = layer(
+                Role::Reference,
+                Tool {
+                    pen: 0,
+                    force: 0.0,
+                    force_unit: "g".into(),
+                    speed_mm_s: 1.0,
+                    passes: 1,
+                },
+            );
             marks.name = "TileMarks".into();
-            marks.labels.push(Label { at: t_lo + DVec2::new(3.0, 3.0), height: 5.0, text: format!("tile {}", TileId { row, col }.name()) });
+            marks.labels.push(Label {
+                at: t_lo + DVec2::new(3.0, 3.0),
+                height: 5.0,
+                text: format!("tile {}", TileId { row, col }.name()),
+            });
             // Alignment ticks across every seam (the band edges of the neighbours).
             let tick = 4.0;
             for x in [t_lo.x + overlap, t_hi.x - overlap] {
                 for y in [t_lo.y + tick, t_hi.y - tick] {
-                    marks.paths.push(Path::open(vec![DVec2::new(x, y - tick), DVec2::new(x, y + tick)]));
+                    marks.paths.push(Path::open(vec![
+                        DVec2::new(x, y - tick),
+                        DVec2::new(x, y + tick),
+                    ]));
                 }
             }
             for y in [t_lo.y + overlap, t_hi.y - overlap] {
                 for x in [t_lo.x + tick, t_hi.x - tick] {
-                    marks.paths.push(Path::open(vec![DVec2::new(x - tick, y), DVec2::new(x + tick, y)]));
+                    marks.paths.push(Path::open(vec![
+                        DVec2::new(x - tick, y),
+                        DVec2::new(x + tick, y),
+                    ]));
                 }
             }
             piece.layers.push(marks);

@@ -46,7 +46,11 @@ fn add_layer(drawing: &mut Drawing, name: &str, aci: u8) {
     if drawing.layers().any(|l| l.name == name) {
         return;
     }
-    drawing.add_layer(DxfLayer { name: name.into(), color: Color::from_index(aci), ..Default::default() });
+    drawing.add_layer(DxfLayer {
+        name: name.into(),
+        color: Color::from_index(aci),
+        ..Default::default()
+    });
 }
 
 fn entity(specific: EntityType, layer: &str, aci: u8) -> Entity {
@@ -58,7 +62,10 @@ fn entity(specific: EntityType, layer: &str, aci: u8) -> Entity {
 
 fn save(drawing: &Drawing, job: &str) -> Result<Vec<u8>, WriteError> {
     let mut bytes = Vec::new();
-    drawing.save(&mut bytes).map_err(|e| WriteError::Dxf { job: job.into(), message: e.to_string() })?;
+    drawing.save(&mut bytes).map_err(|e| WriteError::Dxf {
+        job: job.into(),
+        message: e.to_string(),
+    })?;
     Ok(bytes)
 }
 
@@ -69,16 +76,33 @@ pub fn write_cutting(job: &Job) -> Result<Vec<u8>, WriteError> {
     fixed_header(&mut d, AcadVersion::R2000);
     for layer in &job.layers {
         let (name, aci) = cutting_layer(layer.role);
-        let name = if layer.name == "Orientation" { "ORIENTATION" } else { name };
+        let name = if layer.name == "Orientation" {
+            "ORIENTATION"
+        } else {
+            name
+        };
         add_layer(&mut d, name, aci);
         for path in &layer.paths {
             let mut poly = LwPolyline::default();
             poly.set_is_closed(path.closed);
-            poly.vertices = path.points.iter().map(|p| LwPolylineVertex { x: p.x, y: p.y, ..Default::default() }).collect();
+            poly.vertices = path
+                .points
+                .iter()
+                .map(|p| LwPolylineVertex {
+                    x: p.x,
+                    y: p.y,
+                    ..Default::default()
+                })
+                .collect();
             d.add_entity(entity(EntityType::LwPolyline(poly), name, aci));
         }
         for label in &layer.labels {
-            let text = Text { location: Point::new(label.at.x, label.at.y, 0.0), text_height: label.height, value: label.text.clone(), ..Default::default() };
+            let text = Text {
+                location: Point::new(label.at.x, label.at.y, 0.0),
+                text_height: label.height,
+                value: label.text.clone(),
+                ..Default::default()
+            };
             d.add_entity(entity(EntityType::Text(text), name, aci));
         }
     }
@@ -103,7 +127,12 @@ pub fn write_interchange(lines: &[CpLine], name: &str) -> Result<Vec<u8>, WriteE
     }
     let mut d = Drawing::new();
     fixed_header(&mut d, AcadVersion::R12);
-    for (layer, aci) in [("MountainLine", 1), ("ValleyLine", 5), ("CutLine", 3), ("AuxLine", 4)] {
+    for (layer, aci) in [
+        ("MountainLine", 1),
+        ("ValleyLine", 5),
+        ("CutLine", 3),
+        ("AuxLine", 4),
+    ] {
         add_layer(&mut d, layer, aci);
     }
     for l in lines {
@@ -113,7 +142,11 @@ pub fn write_interchange(lines: &[CpLine], name: &str) -> Result<Vec<u8>, WriteE
             'B' => ("CutLine", 3),
             _ => ("AuxLine", 4),
         };
-        let line = Line { p1: Point::new(l.a.x, l.a.y, 0.0), p2: Point::new(l.b.x, l.b.y, 0.0), ..Default::default() };
+        let line = Line {
+            p1: Point::new(l.a.x, l.a.y, 0.0),
+            p2: Point::new(l.b.x, l.b.y, 0.0),
+            ..Default::default()
+        };
         d.add_entity(entity(EntityType::Line(line), layer, aci));
     }
     Ok(strip_r12(&save(&d, name)?))

@@ -14,7 +14,10 @@ pub fn to_device(p: DVec2, sheet: DVec2, device: &Device) -> (i64, i64) {
         Origin::LowerLeft => p.y,
         Origin::UpperLeft => sheet.y - p.y,
     };
-    ((p.x * device.units_per_mm).round() as i64, (y * device.units_per_mm).round() as i64)
+    (
+        (p.x * device.units_per_mm).round() as i64,
+        (y * device.units_per_mm).round() as i64,
+    )
 }
 
 /// The `FS` argument: grams, or force levels for devices that count in levels.
@@ -48,9 +51,20 @@ fn layer_header(out: &mut String, layer: &Layer, device: &Device) {
 pub fn write(job: &Job, device: &Device) -> Result<String, WriteError> {
     check_finite(job)?;
     let [rw, rh] = device.range_mm;
-    for p in job.layers.iter().filter(|l| l.cut_by_device).flat_map(|l| l.paths.iter().flat_map(|p| p.points.iter())) {
+    for p in job
+        .layers
+        .iter()
+        .filter(|l| l.cut_by_device)
+        .flat_map(|l| l.paths.iter().flat_map(|p| p.points.iter()))
+    {
         if p.x < -1e-9 || p.y < -1e-9 || p.x > rw + 1e-9 || p.y > rh + 1e-9 {
-            return Err(WriteError::OutOfRange { job: job.stem(), x: p.x, y: p.y, w: rw, h: rh });
+            return Err(WriteError::OutOfRange {
+                job: job.stem(),
+                x: p.x,
+                y: p.y,
+                w: rw,
+                h: rh,
+            });
         }
     }
     let mut out = String::from("IN;");
@@ -64,10 +78,18 @@ pub fn write(job: &Job, device: &Device) -> Result<String, WriteError> {
         }
         *at = (x, y);
     };
-    for layer in job.layers.iter().filter(|l| l.cut_by_device && !l.paths.is_empty()) {
+    for layer in job
+        .layers
+        .iter()
+        .filter(|l| l.cut_by_device && !l.paths.is_empty())
+    {
         layer_header(&mut out, layer, device);
         for path in &layer.paths {
-            let pts: Vec<(i64, i64)> = path.drawn_points().iter().map(|&p| to_device(p, job.sheet_mm, device)).collect();
+            let pts: Vec<(i64, i64)> = path
+                .drawn_points()
+                .iter()
+                .map(|&p| to_device(p, job.sheet_mm, device))
+                .collect();
             for _ in 0..layer.tool.passes {
                 out.push_str(if device.absolute { "PU" } else { "PR;PU" });
                 coord(&mut out, pts[0], &mut at);
@@ -83,7 +105,11 @@ pub fn write(job: &Job, device: &Device) -> Result<String, WriteError> {
         }
     }
     out.push_str("PU;SP0;");
-    out.push_str(if device.absolute { "PU0,0;\n" } else { "PA;PU0,0;\n" });
+    out.push_str(if device.absolute {
+        "PU0,0;\n"
+    } else {
+        "PA;PU0,0;\n"
+    });
     Ok(out)
 }
 
@@ -113,8 +139,21 @@ mod tests {
     }
 
     fn job(passes: u32) -> Job {
-        let mut l = layer(Role::Mountain, Tool { pen: 2, force: 150.0, force_unit: "g".into(), speed_mm_s: 100.0, passes });
-        l.paths.push(Path::open(vec![DVec2::new(10.0, 20.0), DVec2::new(30.0, 20.0), DVec2::new(30.0, 50.0)]));
+        let mut l = layer(
+            Role::Mountain,
+            Tool {
+                pen: 2,
+                force: 150.0,
+                force_unit: "g".into(),
+                speed_mm_s: 100.0,
+                passes,
+            },
+        );
+        l.paths.push(Path::open(vec![
+            DVec2::new(10.0, 20.0),
+            DVec2::new(30.0, 20.0),
+            DVec2::new(30.0, 50.0),
+        ]));
         Job {
             name: "t".into(),
             sheet_mm: DVec2::new(100.0, 100.0),
@@ -129,10 +168,23 @@ mod tests {
     /// (device change, passes, expected output): a table in the style of vpype's HPGL tests.
     #[test]
     fn hand_checked_outputs() {
-        let cases: Vec<(fn(&mut Device), u32, &str)> = vec![
-            (|_| {}, 1, "IN;PA;\nPU;SP2;VS10;FS150;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n"),
-            (|_| {}, 2, "IN;PA;\nPU;SP2;VS10;FS150;\nPU10,20;PD30,20,30,50;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n"),
-            (|d| d.force_command = false, 1, "IN;PA;\nPU;SP2;VS10;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n"),
+        type Case = (fn(&mut Device), u32, &'static str);
+        let cases: Vec<Case> = vec![
+            (
+                |_| {},
+                1,
+                "IN;PA;\nPU;SP2;VS10;FS150;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n",
+            ),
+            (
+                |_| {},
+                2,
+                "IN;PA;\nPU;SP2;VS10;FS150;\nPU10,20;PD30,20,30,50;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n",
+            ),
+            (
+                |d| d.force_command = false,
+                1,
+                "IN;PA;\nPU;SP2;VS10;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n",
+            ),
             (
                 |d| {
                     d.grams_per_force_level = Some(7.0);
@@ -141,8 +193,16 @@ mod tests {
                 1,
                 "IN;PA;\nPU;SP2;VS10;FS21;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n",
             ),
-            (|d| d.absolute = false, 1, "IN;\nPU;SP2;VS10;FS150;\nPR;PU10,20;PD20,0,0,30;\nPU;SP0;PA;PU0,0;\n"),
-            (|d| d.units_per_mm = 40.0, 1, "IN;PA;\nPU;SP2;VS10;FS150;\nPU400,800;PD1200,800,1200,2000;\nPU;SP0;PU0,0;\n"),
+            (
+                |d| d.absolute = false,
+                1,
+                "IN;\nPU;SP2;VS10;FS150;\nPR;PU10,20;PD20,0,0,30;\nPU;SP0;PA;PU0,0;\n",
+            ),
+            (
+                |d| d.units_per_mm = 40.0,
+                1,
+                "IN;PA;\nPU;SP2;VS10;FS150;\nPU400,800;PD1200,800,1200,2000;\nPU;SP0;PU0,0;\n",
+            ),
         ];
         for (k, (change, passes, expected)) in cases.into_iter().enumerate() {
             let mut d = unit_device();
@@ -153,9 +213,15 @@ mod tests {
 
     #[test]
     fn the_comparator_can_fail_and_range_is_an_error() {
-        assert_ne!(write(&job(1), &unit_device()).unwrap(), "IN;PA;\nPU;SP0;PU0,0;\n");
+        assert_ne!(
+            write(&job(1), &unit_device()).unwrap(),
+            "IN;PA;\nPU;SP0;PU0,0;\n"
+        );
         let mut d = unit_device();
         d.range_mm = [40.0, 40.0];
-        assert!(matches!(write(&job(1), &d), Err(WriteError::OutOfRange { .. })));
+        assert!(matches!(
+            write(&job(1), &d),
+            Err(WriteError::OutOfRange { .. })
+        ));
     }
 }

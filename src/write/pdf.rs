@@ -8,8 +8,8 @@
 use super::{WriteError, check_finite};
 use crate::job::{Job, Role};
 use printpdf::{
-    BuiltinFont, Color, Layer as PdfLayer, LayerInternalId, Line, LineDashPattern, LinePoint, Mm, Op, PdfDocument,
-    PdfFontHandle, PdfPage, PdfSaveOptions, Point, Pt, Rgb, TextItem,
+    BuiltinFont, Color, Layer as PdfLayer, LayerInternalId, Line, LineDashPattern, LinePoint, Mm,
+    Op, PdfDocument, PdfFontHandle, PdfPage, PdfSaveOptions, Point, Pt, Rgb, TextItem,
 };
 
 fn pt(mm: f64) -> Pt {
@@ -34,62 +34,132 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
         let mut ops = Vec::new();
         for (k, layer) in job.layers.iter().enumerate() {
             let id = LayerInternalId(format!("L{page_index}x{k}"));
-            doc.resources.layers.map.insert(id.clone(), PdfLayer::new(&format!("{} {}", job.stem(), layer.name)));
+            doc.resources.layers.map.insert(
+                id.clone(),
+                PdfLayer::new(&format!("{} {}", job.stem(), layer.name)),
+            );
             ops.push(Op::BeginLayer { layer_id: id });
             let [r, g, b] = layer.rgb;
-            let col = Color::Rgb(Rgb { r: r as f32 / 255.0, g: g as f32 / 255.0, b: b as f32 / 255.0, icc_profile: None });
+            let col = Color::Rgb(Rgb {
+                r: r as f32 / 255.0,
+                g: g as f32 / 255.0,
+                b: b as f32 / 255.0,
+                icc_profile: None,
+            });
             ops.push(Op::SetOutlineColor { col: col.clone() });
-            ops.push(Op::SetOutlineThickness { pt: Pt(if layer.role == Role::Cut { 0.6 } else { 0.4 }) });
-            ops.push(Op::SetLineDashPattern { dash: dash_of(layer.role, layer.dash_mm) });
+            ops.push(Op::SetOutlineThickness {
+                pt: Pt(if layer.role == Role::Cut { 0.6 } else { 0.4 }),
+            });
+            ops.push(Op::SetLineDashPattern {
+                dash: dash_of(layer.role, layer.dash_mm),
+            });
             for path in &layer.paths {
-                let points = path.points.iter().map(|p| LinePoint { p: Point { x: pt(p.x), y: pt(p.y) }, bezier: false }).collect();
-                ops.push(Op::DrawLine { line: Line { points, is_closed: path.closed } });
+                let points = path
+                    .points
+                    .iter()
+                    .map(|p| LinePoint {
+                        p: Point {
+                            x: pt(p.x),
+                            y: pt(p.y),
+                        },
+                        bezier: false,
+                    })
+                    .collect();
+                ops.push(Op::DrawLine {
+                    line: Line {
+                        points,
+                        is_closed: path.closed,
+                    },
+                });
             }
             for label in &layer.labels {
                 ops.push(Op::StartTextSection);
                 ops.push(Op::SetFillColor { col: col.clone() });
-                ops.push(Op::SetFont { font: PdfFontHandle::Builtin(BuiltinFont::Helvetica), size: pt(label.height * 1.4) });
-                ops.push(Op::SetTextCursor { pos: Point { x: pt(label.at.x), y: pt(label.at.y) } });
-                ops.push(Op::ShowText { items: vec![TextItem::Text(label.text.clone())] });
+                ops.push(Op::SetFont {
+                    font: PdfFontHandle::Builtin(BuiltinFont::Helvetica),
+                    size: pt(label.height * 1.4),
+                });
+                ops.push(Op::SetTextCursor {
+                    pos: Point {
+                        x: pt(label.at.x),
+                        y: pt(label.at.y),
+                    },
+                });
+                ops.push(Op::ShowText {
+                    items: vec![TextItem::Text(label.text.clone())],
+                });
                 ops.push(Op::EndTextSection);
             }
             ops.push(Op::EndLayer);
         }
         // A caption in the corner: what the page is and how to print it.
         ops.push(Op::StartTextSection);
-        ops.push(Op::SetFillColor { col: Color::Rgb(Rgb { r: 0.0, g: 0.0, b: 0.0, icc_profile: None }) });
-        ops.push(Op::SetFont { font: PdfFontHandle::Builtin(BuiltinFont::Helvetica), size: Pt(7.0) });
-        ops.push(Op::SetTextCursor { pos: Point { x: pt(2.0), y: pt(2.0) } });
+        ops.push(Op::SetFillColor {
+            col: Color::Rgb(Rgb {
+                r: 0.0,
+                g: 0.0,
+                b: 0.0,
+                icc_profile: None,
+            }),
+        });
+        ops.push(Op::SetFont {
+            font: PdfFontHandle::Builtin(BuiltinFont::Helvetica),
+            size: Pt(7.0),
+        });
+        ops.push(Op::SetTextCursor {
+            pos: Point {
+                x: pt(2.0),
+                y: pt(2.0),
+            },
+        });
         ops.push(Op::ShowText {
             items: vec![TextItem::Text(format!(
                 "{} - {} side{} - 1:1, print at 100 % / actual size - sheet {} x {} mm",
                 job.name,
                 job.side.as_str(),
-                job.tile.map(|t| format!(", tile {}", t.name())).unwrap_or_default(),
+                job.tile
+                    .map(|t| format!(", tile {}", t.name()))
+                    .unwrap_or_default(),
                 job.sheet_mm.x,
                 job.sheet_mm.y
             ))],
         });
         ops.push(Op::EndTextSection);
-        pages.push(PdfPage::new(Mm(job.sheet_mm.x as f32), Mm(job.sheet_mm.y as f32), ops));
+        pages.push(PdfPage::new(
+            Mm(job.sheet_mm.x as f32),
+            Mm(job.sheet_mm.y as f32),
+            ops,
+        ));
     }
     doc.with_pages(pages);
     let mut warnings = Vec::new();
-    let bytes = doc.save(&PdfSaveOptions { optimize: true, subset_fonts: true, secure: true, image_optimization: None }, &mut warnings);
+    let bytes = doc.save(
+        &PdfSaveOptions {
+            optimize: true,
+            subset_fonts: true,
+            secure: true,
+            image_optimization: None,
+        },
+        &mut warnings,
+    );
     Ok(deterministic_id(bytes))
 }
 
 /// Replace the two strings of the trailer's `/ID` (printpdf fills them from a counter) by a
 /// hash of everything before the trailer, keeping their length so no offset moves.
 fn deterministic_id(mut bytes: Vec<u8>) -> Vec<u8> {
-    let Some(at) = find_last(&bytes, b"/ID") else { return bytes };
+    let Some(at) = find_last(&bytes, b"/ID") else {
+        return bytes;
+    };
     let hash = fnv(&bytes[..at]);
     let mut i = at;
     let mut n = 0u64;
     while i < bytes.len() {
         if bytes[i] == b'(' {
             let start = i + 1;
-            let Some(len) = bytes[start..].iter().position(|&c| c == b')') else { break };
+            let Some(len) = bytes[start..].iter().position(|&c| c == b')') else {
+                break;
+            };
             for (k, b) in bytes[start..start + len].iter_mut().enumerate() {
                 let h = hash.wrapping_add(n).rotate_left((k % 61) as u32);
                 *b = b'a' + (h % 26) as u8;
@@ -110,5 +180,7 @@ fn find_last(hay: &[u8], needle: &[u8]) -> Option<usize> {
 }
 
 fn fnv(data: &[u8]) -> u64 {
-    data.iter().fold(0xcbf29ce484222325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x100000001b3))
+    data.iter().fold(0xcbf29ce484222325u64, |h, &b| {
+        (h ^ b as u64).wrapping_mul(0x100000001b3)
+    })
 }

@@ -365,7 +365,7 @@ fn every_bad_file_is_in_the_table() {
     for p in tomls("tests/bad") {
         let name = p.file_name().unwrap().to_str().unwrap();
         assert!(
-            BAD.iter().any(|(f, _)| *f == name),
+            BAD.iter().any(|(f, _)| *f == name) || BAD_PROFILES.iter().any(|(f, _, _)| *f == name),
             "tests/bad/{name} has no expectation"
         );
     }
@@ -607,4 +607,273 @@ fn a_barely_open_blank_space_warns_of_thin_fin_faces() {
     ] {
         assert!(report(s)["warnings"].as_array().unwrap().is_empty(), "{s}");
     }
+}
+
+fn temp_dir(tag: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("tuckplot-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn every_tucked_sample_plots_with_a_manifest() {
+    for sample in [
+        "stool",
+        "flap-quad",
+        "hexagon-tuck",
+        "on-surface",
+        "search-rescue",
+        "dome",
+    ] {
+        let out = temp_dir(&format!("plot-{sample}"));
+        let run = tuckplot([
+            "plot",
+            &format!("samples/{sample}.toml"),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        let text = run.ok().to_string();
+        assert!(
+            text.contains("strokes") && text.contains("manifest.json"),
+            "{text}"
+        );
+        let manifest: Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap())
+                .unwrap();
+        let files = manifest["files"].as_array().unwrap();
+        assert_eq!(
+            files.len(),
+            7,
+            "{sample}: front and back in DXF, HPGL, PDF + interchange DXF"
+        );
+        for f in files {
+            let name = f["file"].as_str().unwrap();
+            let bytes = std::fs::metadata(out.join(name)).unwrap().len();
+            assert_eq!(bytes, f["bytes"].as_u64().unwrap(), "{name}");
+        }
+        let front = files
+            .iter()
+            .find(|f| f["side"] == "front" && f["format"] == "hpgl")
+            .unwrap();
+        assert!(
+            front["strokes"].as_u64().unwrap() > 0 && front["scored_mm"].as_f64().unwrap() > 0.0
+        );
+        assert!(front["estimated_s"].as_f64().unwrap() > 0.0);
+    }
+}
+
+#[test]
+fn plot_is_deterministic() {
+    let (a, b) = (temp_dir("det-a"), temp_dir("det-b"));
+    for d in [&a, &b] {
+        tuckplot(["plot", "samples/stool.toml", "--out", d.to_str().unwrap()]).ok();
+    }
+    for e in std::fs::read_dir(&a).unwrap() {
+        let name = e.unwrap().file_name();
+        assert_eq!(
+            std::fs::read(a.join(&name)).unwrap(),
+            std::fs::read(b.join(&name)).unwrap(),
+            "{name:?}"
+        );
+    }
+}
+
+#[test]
+fn plot_options_change_the_output() {
+    let out = temp_dir("opts");
+    let o = out.to_str().unwrap();
+    tuckplot([
+        "plot",
+        "samples/stool.toml",
+        "--out",
+        o,
+        "--format",
+        "hpgl",
+        "--device",
+        "graphtec-style",
+        "--profile",
+        "cardstock-300gsm",
+    ])
+    .ok();
+    let names: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    assert!(
+        names
+            .iter()
+            .all(|n| n.ends_with(".hpgl") || n == "manifest.json"),
+        "{names:?}"
+    );
+    let hpgl = std::fs::read_to_string(out.join("stool-front.hpgl")).unwrap();
+    assert!(
+        hpgl.contains("FS6;"),
+        "cardstock mountain 40 g / 7 g per level = level 6: {}",
+        &hpgl[..80]
+    );
+    // A sheet too small for the pattern tiles it.
+    let tiled = temp_dir("tiled");
+    tuckplot([
+        "plot",
+        "samples/stool.toml",
+        "--out",
+        tiled.to_str().unwrap(),
+        "--sheet",
+        "300x300",
+    ])
+    .ok();
+    let manifest: Value =
+        serde_json::from_str(&std::fs::read_to_string(tiled.join("manifest.json")).unwrap())
+            .unwrap();
+    assert_eq!(manifest["tiles"], serde_json::json!([2, 2]));
+    assert!(tiled.join("stool-front-A1.hpgl").exists() && tiled.join("stool-back-B2.pdf").exists());
+}
+
+/// (file in tests/bad, which option it is given to, substrings of the message).
+const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
+    (
+        "profile-negative-force.toml",
+        "--profile",
+        &["mountain.force_g = -20"],
+    ),
+    (
+        "profile-zero-speed.toml",
+        "--profile",
+        &["mountain.speed_mm_s = 0"],
+    ),
+    (
+        "profile-unknown-key.toml",
+        "--profile",
+        &["profile-unknown-key.toml:10", "pressure"],
+    ),
+    (
+        "device-small-range.toml",
+        "--device",
+        &["outside the device range 300 x 300 mm"],
+    ),
+];
+
+#[test]
+fn plot_errors_exit_2_and_write_nothing() {
+    for (file, option, needles) in BAD_PROFILES {
+        let out = temp_dir("bad-profile");
+        let p = format!("tests/bad/{file}");
+        let run = tuckplot([
+            "plot",
+            "samples/stool.toml",
+            option,
+            &p,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        let err = run.user_error();
+        for n in *needles {
+            assert!(err.contains(n), "{file}: lacks `{n}`: {err}");
+        }
+        assert_eq!(
+            std::fs::read_dir(&out).unwrap().count(),
+            0,
+            "{file}: files were written"
+        );
+    }
+    let out = temp_dir("bad-misc");
+    let o = out.to_str().unwrap();
+    let cases: &[(&[&str], &str)] = &[
+        (
+            &[
+                "plot",
+                "samples/stool.toml",
+                "--profile",
+                "balsa",
+                "--out",
+                o,
+            ],
+            "unknown profile `balsa`",
+        ),
+        (
+            &[
+                "plot",
+                "samples/stool.toml",
+                "--device",
+                "plotter9000",
+                "--out",
+                o,
+            ],
+            "unknown device `plotter9000`",
+        ),
+        (
+            &["plot", "samples/stool.toml", "--sheet", "20x20", "--out", o],
+            "too small",
+        ),
+        (
+            &["plot", "samples/stool.toml", "--sheet", "0x500", "--out", o],
+            "--sheet 0x500",
+        ),
+        (
+            &["plot", "samples/quad-blank-even.toml", "--out", o],
+            "untucked_blank",
+        ),
+        (
+            &["plot", "samples/invalid-overlap.toml", "--out", o],
+            "invalid_crease_pattern",
+        ),
+    ];
+    for (args, needle) in cases {
+        let run = tuckplot(*args);
+        assert!(
+            run.user_error().contains(needle),
+            "{args:?}: {}",
+            run.stderr
+        );
+    }
+    assert_eq!(std::fs::read_dir(&out).unwrap().count(), 0);
+    // An output folder that cannot be created (a file is in the way).
+    let blocker = out.join("file");
+    std::fs::write(&blocker, "x").unwrap();
+    let target = blocker.join("sub");
+    let run = tuckplot([
+        "plot",
+        "samples/stool.toml",
+        "--out",
+        target.to_str().unwrap(),
+    ]);
+    assert!(run.user_error().contains("cannot create the output folder"));
+}
+
+#[test]
+fn profiles_list_show_and_testcut() {
+    let list = tuckplot(["profiles"]);
+    let text = list.ok();
+    for n in [
+        "paper-160gsm",
+        "cardstock-300gsm",
+        "polypropylene-0.5mm",
+        "polypropylene-0.75mm",
+        "generic-hpgl",
+        "graphtec-style",
+        "roland-style",
+    ] {
+        assert!(text.contains(n), "{n}");
+    }
+    let show = tuckplot(["profiles", "show", "polypropylene-0.75mm"]);
+    assert!(show.ok().contains("thickness_mm = 0.75"));
+    let show = tuckplot(["profiles", "show", "roland-style"]);
+    assert!(show.ok().contains("force_command = false"));
+    assert!(
+        tuckplot(["profiles", "show", "nope"])
+            .user_error()
+            .contains("unknown")
+    );
+    let out = temp_dir("testcut");
+    tuckplot([
+        "testcut",
+        "--profile",
+        "paper-160gsm",
+        "--out",
+        out.to_str().unwrap(),
+    ])
+    .ok();
+    let front = std::fs::read_to_string(out.join("testcut-paper-160gsm-front.hpgl")).unwrap();
+    assert!(front.starts_with("IN;") && front.trim_end().ends_with("PU;SP0;PU0,0;"));
 }

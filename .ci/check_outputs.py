@@ -1,0 +1,81 @@
+#!/usr/bin/env python3
+"""Third-party readers on the bundled samples' plot outputs (CI).
+
+For every file of every manifest in the folders given: DXF through ezdxf (strict read + audit,
+no errors; cutting DXF in mm with $INSUNITS = 4 and every point on the sheet; interchange DXF
+R12, LINE only, a colour on every entity); PDF through qpdf --check, pdfinfo (page size = sheet)
+and pdftoppm (renders); HPGL through hp2xx (parses) and a coordinate check against the sheet.
+Prints 'N passed, N failed' and exits non-zero on any failure.
+"""
+import json, os, re, subprocess, sys, tempfile
+
+import ezdxf
+
+passed, failed = 0, 0
+
+
+def check(ok, what):
+    global passed, failed
+    if ok:
+        passed += 1
+    else:
+        failed += 1
+        print("FAIL:", what)
+
+
+def dxf_points(doc):
+    for e in doc.modelspace():
+        if e.dxftype() == "LWPOLYLINE":
+            for x, y, *_ in e.get_points():
+                yield x, y
+        elif e.dxftype() == "LINE":
+            yield e.dxf.start.x, e.dxf.start.y
+            yield e.dxf.end.x, e.dxf.end.y
+
+
+for folder in sys.argv[1:]:
+    manifest = json.load(open(os.path.join(folder, "manifest.json")))
+    w, h = manifest["sheet_mm"]
+    for entry in manifest["files"]:
+        path = os.path.join(folder, entry["file"])
+        check(os.path.getsize(path) == entry["bytes"], f"{path}: size matches the manifest")
+        if entry["format"] == "dxf":
+            try:
+                doc = ezdxf.readfile(path)
+            except Exception as e:  # strict read
+                check(False, f"{path}: ezdxf strict read: {e}")
+                continue
+            auditor = doc.audit()
+            check(len(auditor.errors) == 0, f"{path}: ezdxf audit errors {[x.message for x in auditor.errors][:3]}")
+            if entry["side"] == "crease_pattern":
+                check(doc.dxfversion == "AC1009", f"{path}: interchange DXF is R12")
+                types = {e.dxftype() for e in doc.modelspace()}
+                check(types == {"LINE"}, f"{path}: LINE entities only, got {types}")
+                check(all(e.dxf.hasattr("color") for e in doc.modelspace()), f"{path}: colour on every entity")
+            else:
+                check(doc.header.get("$INSUNITS") == 4, f"{path}: $INSUNITS = 4 (mm)")
+                pts = list(dxf_points(doc))
+                check(pts and all(-1e-6 <= x <= w + 1e-6 and -1e-6 <= y <= h + 1e-6 for x, y in pts), f"{path}: every point on the {w} x {h} mm sheet")
+                check("REFERENCE" in {l.dxf.name for l in doc.layers}, f"{path}: has the 100 mm reference layer")
+        elif entry["format"] == "pdf":
+            r = subprocess.run(["qpdf", "--check", path], capture_output=True, text=True)
+            check(r.returncode == 0, f"{path}: qpdf --check: {r.stdout[-200:]} {r.stderr[-200:]}")
+            info = subprocess.run(["pdfinfo", path], capture_output=True, text=True).stdout
+            m = re.search(r"Page size:\s+([\d.]+) x ([\d.]+) pts", info)
+            ok = m is not None and abs(float(m.group(1)) - w * 72 / 25.4) < 0.5 and abs(float(m.group(2)) - h * 72 / 25.4) < 0.5
+            check(ok, f"{path}: page size is the sheet {w} x {h} mm: {m.group(0) if m else info}")
+            with tempfile.TemporaryDirectory() as d:
+                r = subprocess.run(["pdftoppm", "-r", "10", "-png", path, os.path.join(d, "p")], capture_output=True)
+                check(r.returncode == 0 and os.listdir(d), f"{path}: pdftoppm renders")
+        elif entry["format"] == "hpgl":
+            text = open(path).read()
+            check(text.startswith("IN;") and text.rstrip().endswith("PU0,0;"), f"{path}: IN; ... PU;SP0; park")
+            with tempfile.TemporaryDirectory() as d:
+                r = subprocess.run(["hp2xx", "-q", "-m", "png", "-f", os.path.join(d, "o.png"), path], capture_output=True)
+                check(r.returncode == 0, f"{path}: hp2xx parses ({r.stderr[-200:]!r})")
+            if manifest["device"] in ("generic-hpgl", "graphtec-style"):
+                nums = [int(v) for v in re.findall(r"-?\d+", " ".join(re.findall(r"P[UD]([-\d,]*);", text))) if v]
+                check(nums and max(nums) <= max(w, h) * 40 and min(nums) >= 0, f"{path}: coordinates within the sheet at 40 units/mm")
+
+print(f"{passed} passed, {failed} failed")
+sys.exit(1 if failed else 0)

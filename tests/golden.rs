@@ -1,0 +1,81 @@
+//! Golden files of the writers: the testcut pattern on a unit-scale device (1 plotter unit per
+//! mm) so every HPGL number can be checked by hand. `UPDATE_GOLDEN=1 cargo test --test golden`
+//! rewrites them; look at the diff (and render the PDF) before committing.
+
+use glam::DVec2;
+use std::path::PathBuf;
+use tuckplot::job::FlipAxis;
+use tuckplot::plot::{Format, PlotOptions, plan, render, testcut_segments};
+use tuckplot::profile::{self, Origin};
+
+fn options() -> PlotOptions {
+    let mut device = profile::device("generic-hpgl").unwrap();
+    device.units_per_mm = 1.0;
+    device.origin = Origin::LowerLeft;
+    PlotOptions {
+        material: profile::material("paper-160gsm").unwrap(),
+        device,
+        sheet_mm: DVec2::new(100.0, 100.0),
+        flip_axis: FlipAxis::Vertical,
+        margin_mm: 12.0,
+        overlap_mm: 15.0,
+    }
+}
+
+fn outputs() -> Vec<(String, Vec<u8>)> {
+    let o = options();
+    let p = plan(&testcut_segments(), "golden", &o).unwrap();
+    render(&p, "golden", &[Format::Dxf, Format::Hpgl, Format::Pdf], &o)
+        .unwrap()
+        .into_iter()
+        .map(|f| (f.name, f.bytes))
+        .collect()
+}
+
+#[test]
+fn writers_match_their_golden_files() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden");
+    let update = std::env::var("UPDATE_GOLDEN").is_ok_and(|v| v == "1");
+    let files = outputs();
+    assert_eq!(
+        files.len(),
+        7,
+        "front and back in three formats, and the interchange DXF"
+    );
+    for (name, bytes) in &files {
+        let path = dir.join(name);
+        if update {
+            std::fs::write(&path, bytes).unwrap();
+            continue;
+        }
+        let golden = std::fs::read(&path)
+            .unwrap_or_else(|_| panic!("missing golden file {name}; run with UPDATE_GOLDEN=1"));
+        assert!(
+            golden == *bytes,
+            "{name} differs from its golden file (UPDATE_GOLDEN=1 to regenerate, then review the diff)"
+        );
+    }
+}
+
+#[test]
+fn the_same_input_gives_the_same_bytes() {
+    assert_eq!(outputs(), outputs());
+}
+
+#[test]
+fn the_golden_comparison_can_fail() {
+    // A changed setting must change the bytes, or the golden test proves nothing.
+    let mut o = options();
+    o.material.mountain.force_g += 1.0;
+    let p = plan(&testcut_segments(), "golden", &o).unwrap();
+    let changed: Vec<(String, Vec<u8>)> = render(&p, "golden", &[Format::Hpgl], &o)
+        .unwrap()
+        .into_iter()
+        .map(|f| (f.name, f.bytes))
+        .collect();
+    let base: Vec<(String, Vec<u8>)> = outputs()
+        .into_iter()
+        .filter(|(n, _)| n.ends_with(".hpgl"))
+        .collect();
+    assert_ne!(changed, base);
+}

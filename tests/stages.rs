@@ -1,0 +1,265 @@
+//! Property tests of the fabrication stages on random crease patterns.
+
+use glam::DVec2;
+use proptest::prelude::*;
+use tuckplot::job::{FlipAxis, Job, Path, Role, SheetSide};
+use tuckplot::plot::{PlotOptions, plan};
+use tuckplot::profile::{self, Material};
+use tuckplot::stage::{self, Segment, SegmentKind};
+
+fn plain_material() -> Material {
+    // No stop-short, no double scores, no perforation: lengths must be kept exactly.
+    let mut m = profile::material("polypropylene-0.75mm").unwrap();
+    m.double_score_above_deg = 180.0;
+    m.mountain.stop_short_mm = 0.0;
+    m.valley.stop_short_mm = 0.0;
+    m.flat.perforation = None;
+    m
+}
+
+fn arb_segments() -> impl Strategy<Value = Vec<Segment>> {
+    prop::collection::vec(
+        (
+            -140.0f64..140.0,
+            -140.0f64..140.0,
+            -140.0f64..140.0,
+            -140.0f64..140.0,
+            0usize..4,
+            1.5f64..179.0,
+        ),
+        1..40,
+    )
+    .prop_map(|v| {
+        v.into_iter()
+            .filter(|(x1, y1, x2, y2, ..)| (x1 - x2).abs() + (y1 - y2).abs() > 0.5)
+            .map(|(x1, y1, x2, y2, k, f)| {
+                let (kind, fold) = match k {
+                    0 => (SegmentKind::Mountain, -f),
+                    1 => (SegmentKind::Valley, f),
+                    2 => (SegmentKind::Flat, 0.3),
+                    _ => (SegmentKind::Boundary, 0.0),
+                };
+                Segment {
+                    a: DVec2::new(x1, y1),
+                    b: DVec2::new(x2, y2),
+                    kind,
+                    fold: fold.to_radians(),
+                }
+            })
+            .collect()
+    })
+}
+
+fn length_of(segs: &[Segment], kind: SegmentKind) -> f64 {
+    segs.iter()
+        .filter(|s| s.kind == kind)
+        .map(|s| (s.b - s.a).length())
+        .sum()
+}
+
+fn layer_length(job: &Job, role: Role) -> f64 {
+    job.layers
+        .iter()
+        .filter(|l| l.role == role)
+        .map(|l| l.length())
+        .sum()
+}
+
+fn options(material: Material, sheet: f64) -> PlotOptions {
+    PlotOptions {
+        material,
+        device: profile::device("generic-hpgl").unwrap(),
+        sheet_mm: DVec2::splat(sheet),
+        flip_axis: FlipAxis::Vertical,
+        margin_mm: 12.0,
+        overlap_mm: 15.0,
+    }
+}
+
+/// Is `p` on one of the segments (within `tol`)?
+fn on_some(p: DVec2, segs: &[(DVec2, DVec2)], tol: f64) -> bool {
+    segs.iter().any(|&(a, b)| {
+        let d = b - a;
+        let t = ((p - a).dot(d) / d.length_squared()).clamp(0.0, 1.0);
+        (a + d * t - p).length() <= tol
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+    #[test]
+    fn split_partitions_the_pattern(segs in arb_segments()) {
+        let m = plain_material();
+        let (front, back) = stage::split(&segs, &m, "t", DVec2::splat(500.0), FlipAxis::Vertical);
+        prop_assert_eq!(front.side, SheetSide::Front);
+        prop_assert!((layer_length(&front, Role::Mountain) - length_of(&segs, SegmentKind::Mountain)).abs() < 1e-9);
+        prop_assert!((layer_length(&back, Role::Valley) - length_of(&segs, SegmentKind::Valley)).abs() < 1e-9);
+        prop_assert!((layer_length(&front, Role::Cut) - length_of(&segs, SegmentKind::Boundary)).abs() < 1e-9);
+        prop_assert!((layer_length(&front, Role::Flat) - length_of(&segs, SegmentKind::Flat)).abs() < 1e-9);
+        prop_assert_eq!(layer_length(&back, Role::Mountain), 0.0);
+        prop_assert_eq!(layer_length(&front, Role::Valley), 0.0);
+        // The cut is the last layer of the front.
+        prop_assert_eq!(front.layers.last().unwrap().role, Role::Cut);
+    }
+
+    #[test]
+    fn mirroring_twice_is_the_identity(segs in arb_segments(), horizontal in prop::bool::ANY) {
+        let axis = if horizontal { FlipAxis::Horizontal } else { FlipAxis::Vertical };
+        let (_, back) = stage::split(&segs, &plain_material(), "t", DVec2::new(500.0, 400.0), axis);
+        let back = stage::place(back, DVec2::new(250.0, 200.0));
+        let twice = stage::mirror(stage::mirror(back.clone()));
+        for (p, q) in back.points().zip(twice.points()) {
+            prop_assert!((p - q).length() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn back_scores_land_on_the_valley_creases_after_the_flip(segs in arb_segments()) {
+        let o = options(plain_material(), 500.0);
+        let p = plan(&segs, "t", &o).unwrap();
+        prop_assume!(p.grid == (1, 1));
+        let (lo, hi) = segs.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), s| (lo.min(s.a).min(s.b), hi.max(s.a).max(s.b)));
+        let offset = stage::place::centring(lo, hi, o.sheet_mm);
+        let valleys: Vec<(DVec2, DVec2)> = segs.iter().filter(|s| s.kind == SegmentKind::Valley).map(|s| (s.a, s.b)).collect();
+        let back = p.jobs.iter().find(|j| j.side == SheetSide::Back).unwrap();
+        // Turn the sheet back over and undo the placement: every score point is on a valley.
+        let flipped = stage::mirror(back.clone());
+        for l in flipped.layers.iter().filter(|l| l.role == Role::Valley) {
+            for path in &l.paths {
+                for q in &path.points {
+                    prop_assert!(on_some(*q - offset, &valleys, 0.01), "back point {} off every valley", q);
+                }
+            }
+        }
+        prop_assert!((layer_length(back, Role::Valley) - length_of(&segs, SegmentKind::Valley)).abs() < 1e-6);
+    }
+
+    #[test]
+    fn tiling_keeps_every_line_and_stays_inside(segs in arb_segments(), sheet in 90.0f64..200.0) {
+        let m = plain_material();
+        let (front, _) = stage::split(&segs, &m, "t", DVec2::splat(sheet), FlipAxis::Vertical);
+        let (lo, hi) = segs.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), s| (lo.min(s.a).min(s.b), hi.max(s.a).max(s.b)));
+        let margin = 12.0;
+        // Without an overlap band the pieces add up to the whole; every piece is on its sheet.
+        let tiles = stage::tile(&front, lo, hi, margin, 0.0);
+        let total: f64 = tiles.iter().map(|t| layer_length(t, Role::Mountain)).sum();
+        prop_assert!((total - length_of(&segs, SegmentKind::Mountain)).abs() < 1e-6, "{} vs {}", total, length_of(&segs, SegmentKind::Mountain));
+        for t in &tiles {
+            for l in t.layers.iter().filter(|l| l.role != Role::Reference) {
+                for q in l.paths.iter().flat_map(|p| p.points.iter()) {
+                    prop_assert!(q.x >= margin - 1e-9 && q.y >= margin - 1e-9 && q.x <= sheet - margin + 1e-9 && q.y <= sheet - margin + 1e-9);
+                }
+            }
+        }
+        // With a band, every line is still covered (content repeated in the overlap).
+        let banded = stage::tile(&front, lo, hi, margin, 15.0);
+        let total_banded: f64 = banded.iter().map(|t| layer_length(t, Role::Mountain)).sum();
+        prop_assert!(total_banded >= length_of(&segs, SegmentKind::Mountain) - 1e-6);
+    }
+
+    #[test]
+    fn perforation_keeps_its_lengths(len in 1.0f64..300.0, on in 0.5f64..8.0, off in 0.5f64..8.0) {
+        let path = Path::open(vec![DVec2::ZERO, DVec2::new(len, 0.0)]);
+        let dashes = stage::perforate::dash(&path, on, off);
+        // lyon walks in f32: lengths hold to 1e-3 mm (the device grid is 0.025 mm).
+        for (k, d) in dashes.iter().enumerate() {
+            let start = d.points[0].x;
+            prop_assert!((start - k as f64 * (on + off)).abs() < 1e-3);
+            let expect = on.min(len - start);
+            prop_assert!((d.length() - expect).abs() < 1e-3, "dash {} of {} mm", k, d.length());
+        }
+        for w in dashes.windows(2) {
+            let gap = w[1].points[0].x - w[0].points.last().unwrap().x;
+            prop_assert!((gap - off).abs() < 1e-3, "gap {}", gap);
+        }
+        let covered: f64 = dashes.iter().map(Path::length).sum();
+        let full = (len / (on + off)).floor();
+        let rest = len - full * (on + off);
+        prop_assert!((covered - (full * on + rest.min(on))).abs() < 1e-2);
+    }
+}
+
+#[test]
+fn registration_coincides_after_the_flip() {
+    let segs = tuckplot::plot::testcut_segments();
+    for axis in [FlipAxis::Vertical, FlipAxis::Horizontal] {
+        let mut o = options(plain_material(), 300.0);
+        o.flip_axis = axis;
+        let p = plan(&segs, "t", &o).unwrap();
+        let centre = |job: &Job| -> Vec<DVec2> {
+            let l = job
+                .layers
+                .iter()
+                .find(|l| l.name == "Registration")
+                .unwrap();
+            let mut pts: Vec<DVec2> = if job.side == SheetSide::Front {
+                l.paths
+                    .iter()
+                    .map(|p| p.points.iter().copied().sum::<DVec2>() / p.points.len() as f64)
+                    .collect()
+            } else {
+                // Each check mark is two strokes through its centre.
+                l.paths
+                    .chunks(2)
+                    .map(|c| (c[0].points[0] + c[0].points[1]) / 2.0)
+                    .collect()
+            };
+            pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+            pts
+        };
+        let front = centre(&p.jobs[0]);
+        let back = centre(&stage::mirror(p.jobs[1].clone()));
+        assert_eq!(front.len(), 4);
+        for (f, b) in front.iter().zip(&back) {
+            assert!((*f - *b).length() < 1e-9, "{axis:?}: {f} vs {b}");
+        }
+    }
+}
+
+#[test]
+fn double_scores_are_one_thickness_apart() {
+    let m = profile::material("polypropylene-0.75mm").unwrap();
+    let segs = vec![Segment {
+        a: DVec2::new(0.0, 0.0),
+        b: DVec2::new(50.0, 0.0),
+        kind: SegmentKind::Mountain,
+        fold: -std::f64::consts::PI,
+    }];
+    let (front, _) = stage::split(&segs, &m, "t", DVec2::splat(200.0), FlipAxis::Vertical);
+    let l = front
+        .layers
+        .iter()
+        .find(|l| l.role == Role::Mountain)
+        .unwrap();
+    assert_eq!(l.paths.len(), 2);
+    let gap = (l.paths[0].points[0] - l.paths[1].points[0]).length();
+    assert!((gap - 0.75).abs() < 1e-12);
+}
+
+#[test]
+fn stop_short_at_busy_vertices_only() {
+    let m = profile::material("polypropylene-0.75mm").unwrap();
+    // Six creases meet at the origin; the far ends are free.
+    let segs: Vec<Segment> = (0..6)
+        .map(|k| {
+            let d = DVec2::from_angle(k as f64);
+            Segment {
+                a: DVec2::ZERO,
+                b: d * 40.0,
+                kind: SegmentKind::Mountain,
+                fold: -1.0,
+            }
+        })
+        .collect();
+    let (front, _) = stage::split(&segs, &m, "t", DVec2::splat(200.0), FlipAxis::Vertical);
+    let l = front
+        .layers
+        .iter()
+        .find(|l| l.role == Role::Mountain)
+        .unwrap();
+    for p in &l.paths {
+        assert!((p.points[0].length() - m.mountain.stop_short_mm).abs() < 1e-12);
+        assert!((p.points[1].length() - 40.0).abs() < 1e-12);
+    }
+}
