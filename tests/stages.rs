@@ -263,3 +263,54 @@ fn stop_short_at_busy_vertices_only() {
         assert!((p.points[1].length() - 40.0).abs() < 1e-12);
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    #[test]
+    fn ordering_keeps_the_strokes(segs in arb_segments()) {
+        let (front, _) = stage::split(&segs, &plain_material(), "t", DVec2::splat(500.0), FlipAxis::Vertical);
+        let placed = stage::place(front, DVec2::splat(250.0));
+        let ordered = stage::order(placed.clone());
+        for (a, b) in placed.layers.iter().zip(&ordered.layers) {
+            prop_assert_eq!(a.role, b.role, "layer order kept");
+            prop_assert!((a.length() - b.length()).abs() < 1e-9, "length kept");
+            // Every original segment lies on an ordered stroke.
+            let strokes: Vec<(DVec2, DVec2)> = b.paths.iter().flat_map(|p| p.drawn_points().windows(2).map(|w| (w[0], w[1])).collect::<Vec<_>>()).collect();
+            for p in &a.paths {
+                for q in &p.points {
+                    prop_assert!(on_some(*q, &strokes, 1e-9));
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn ordering_cuts_the_stools_pen_up_travel() {
+    // Nearest neighbour is a heuristic (it can lose to a lucky input order), so travel is
+    // checked on the real piece, not as a property.
+    let design = tuckplot::design::load(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/samples/stool.toml"
+    )))
+    .unwrap();
+    let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
+    let segs = tuckplot::plot::segments(&model);
+    let (front, back) = stage::split(
+        &segs,
+        &profile::material("polypropylene-0.75mm").unwrap(),
+        "stool",
+        DVec2::splat(500.0),
+        FlipAxis::Vertical,
+    );
+    for job in [front, back] {
+        let placed = stage::place(job, DVec2::splat(250.0));
+        let before = stage::summarize(&placed, 300.0).travel_mm;
+        let after = stage::summarize(&stage::order(placed), 300.0).travel_mm;
+        assert!(
+            after < 0.5 * before,
+            "travel {after} mm after ordering vs {before} mm before"
+        );
+    }
+}

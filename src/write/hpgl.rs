@@ -212,6 +212,24 @@ mod tests {
     }
 
     #[test]
+    fn an_upper_left_origin_turns_y_over() {
+        let mut d = unit_device();
+        d.origin = Origin::UpperLeft;
+        assert_eq!(
+            to_device(DVec2::new(10.0, 20.0), DVec2::new(100.0, 100.0), &d),
+            (10, 80)
+        );
+        assert_eq!(
+            to_device(
+                DVec2::new(10.0, 20.0),
+                DVec2::new(100.0, 100.0),
+                &unit_device()
+            ),
+            (10, 20)
+        );
+    }
+
+    #[test]
     fn the_comparator_can_fail_and_range_is_an_error() {
         assert_ne!(
             write(&job(1), &unit_device()).unwrap(),
