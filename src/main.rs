@@ -48,6 +48,17 @@ enum Command {
         #[arg(long, default_value_t = 12.0)]
         margin_mm: f64,
     },
+    /// Export the crease pattern (FOLD, SVG, ORIPA .cp) or the folded shape (OBJ, STL).
+    Export {
+        /// The design file.
+        design: PathBuf,
+        /// What to write.
+        #[arg(long, value_enum)]
+        format: ExportFormat,
+        /// Output file (default out/<name>/<name>.<ext>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// List the built-in material and device profiles, or show one.
     Profiles {
         #[command(subcommand)]
@@ -106,6 +117,15 @@ enum ProfilesCommand {
         /// The profile.
         name: String,
     },
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum ExportFormat {
+    Fold,
+    Svg,
+    Cp,
+    Obj,
+    Stl,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -271,6 +291,27 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             };
             let out = out.unwrap_or_else(|| PathBuf::from("out").join(&design.name));
             write_plot(&out, &files, &manifest)?;
+        }
+        Command::Export { design, format, out } => {
+            let design = tuckplot::design::load(&design).map_err(user)?;
+            let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
+            let sheet = tuckplot::interchange::Sheet::new(&design.name, &model.pattern);
+            if !sheet.is_finite() {
+                return Err(anyhow::anyhow!("internal error: a coordinate is not finite; nothing written"));
+            }
+            let (ext, text) = match format {
+                ExportFormat::Fold => ("fold", tuckplot::interchange::fold(&sheet)),
+                ExportFormat::Svg => ("svg", tuckplot::interchange::svg(&sheet)),
+                ExportFormat::Cp => ("cp", tuckplot::interchange::cp(&sheet)),
+                ExportFormat::Obj => ("obj", tuckplot::preview::obj(&model.pattern, &design.name)),
+                ExportFormat::Stl => ("stl", tuckplot::interchange::stl(&sheet)),
+            };
+            let path = out.unwrap_or_else(|| PathBuf::from("out").join(&design.name).join(format!("{}.{ext}", design.name)));
+            if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+                std::fs::create_dir_all(dir).map_err(|e| user(format!("cannot create the output folder {}: {e}", dir.display())))?;
+            }
+            tuckplot::output::write_atomic(&path, text.as_bytes()).map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
+            write_stdout(&format!("wrote {}\n", path.display()))?;
         }
         Command::Profiles { what } => match what {
             None => {

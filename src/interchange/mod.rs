@@ -1,0 +1,189 @@
+//! Interchange formats for origami tools and 3D viewers (conventions.md): FOLD 1.2, SVG for
+//! Origami Simulator / Rabbit Ear, ORIPA `.cp`, OBJ and STL of the folded shape.
+//!
+//! The exporters see only [`Sheet`], a plain copy of the full crease pattern.
+
+use crate::crease::{CreaseKind, CreasePattern, FaceOrigin};
+use serde_json::json;
+use std::fmt::Write as _;
+
+/// The full crease pattern as plain data (mm, degrees).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sheet {
+    /// Design name.
+    pub name: String,
+    /// CP coordinates of every vertex.
+    pub cp: Vec<[f64; 2]>,
+    /// Folded 3D coordinates of every vertex.
+    pub folded: Vec<[f64; 3]>,
+    /// Edges: vertex pairs.
+    pub edges: Vec<[usize; 2]>,
+    /// `M`, `V`, `F` or `B` per edge.
+    pub assignment: Vec<char>,
+    /// Signed fold angle per edge, degrees (valley > 0); 0 for boundaries.
+    pub fold_deg: Vec<f64>,
+    /// Faces, counter-clockwise in the CP.
+    pub faces: Vec<[usize; 3]>,
+    /// 0 for surface faces, `k + 1` for fin `k`.
+    pub face_group: Vec<usize>,
+}
+
+impl Sheet {
+    /// Copy a crease pattern.
+    pub fn new(name: &str, p: &CreasePattern) -> Sheet {
+        Sheet {
+            name: name.into(),
+            cp: p.cp.iter().map(|v| v.to_array()).collect(),
+            folded: p.folded.iter().map(|v| v.to_array()).collect(),
+            edges: p.creases.iter().map(|c| c.v).collect(),
+            assignment: p
+                .creases
+                .iter()
+                .map(|c| match c.kind {
+                    CreaseKind::Mountain => 'M',
+                    CreaseKind::Valley => 'V',
+                    CreaseKind::Flat => 'F',
+                    CreaseKind::Boundary | CreaseKind::BlankEdge => 'B',
+                })
+                .collect(),
+            fold_deg: p.creases.iter().map(|c| c.fold.to_degrees()).collect(),
+            faces: p.faces.iter().map(|f| f.v).collect(),
+            face_group: p
+                .faces
+                .iter()
+                .map(|f| match f.origin {
+                    FaceOrigin::Surface { .. } => 0,
+                    FaceOrigin::Fin { fin, .. } => fin + 1,
+                })
+                .collect(),
+        }
+    }
+
+    /// `[min, max]` of the CP.
+    pub fn bbox(&self) -> ([f64; 2], [f64; 2]) {
+        self.cp.iter().fold(([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]), |(lo, hi), p| {
+            ([lo[0].min(p[0]), lo[1].min(p[1])], [hi[0].max(p[0]), hi[1].max(p[1])])
+        })
+    }
+
+    /// All coordinates finite (never write NaN).
+    pub fn is_finite(&self) -> bool {
+        self.cp.iter().flatten().chain(self.folded.iter().flatten()).chain(&self.fold_deg).all(|x| x.is_finite())
+    }
+}
+
+/// Six decimals, no `-0`.
+fn num(x: f64) -> f64 {
+    let r = (x * 1e6).round() / 1e6;
+    if r == 0.0 { 0.0 } else { r }
+}
+
+/// FOLD 1.2: the crease pattern frame (mm, M/V/F/B, fold angles, faces) and a second frame with
+/// the folded 3D coordinates.
+pub fn fold(sheet: &Sheet) -> String {
+    let cp: Vec<[f64; 2]> = sheet.cp.iter().map(|p| [num(p[0]), num(p[1])]).collect();
+    let folded: Vec<[f64; 3]> = sheet.folded.iter().map(|p| [num(p[0]), num(p[1]), num(p[2])]).collect();
+    let assignment: Vec<String> = sheet.assignment.iter().map(|c| c.to_string()).collect();
+    let angles: Vec<f64> = sheet.fold_deg.iter().map(|&a| num(a)).collect();
+    let v = json!({
+        "file_spec": 1.2,
+        "file_creator": "tuckplot",
+        "file_title": sheet.name,
+        "file_classes": ["singleModel"],
+        "frame_title": "crease pattern",
+        "frame_classes": ["creasePattern"],
+        "frame_attributes": ["2D"],
+        "frame_unit": "mm",
+        "vertices_coords": cp,
+        "edges_vertices": sheet.edges,
+        "edges_assignment": assignment,
+        "edges_foldAngle": angles,
+        "faces_vertices": sheet.faces,
+        "tuckplot:faces_group": sheet.face_group,
+        "file_frames": [{
+            "frame_title": "folded form",
+            "frame_classes": ["foldedForm"],
+            "frame_attributes": ["3D"],
+            "frame_unit": "mm",
+            "frame_parent": 0,
+            "frame_inherit": true,
+            "vertices_coords": folded,
+        }],
+    });
+    let mut s = serde_json::to_string_pretty(&v).expect("JSON of plain data");
+    s.push('\n');
+    s
+}
+
+/// SVG for Origami Simulator and Rabbit Ear: mm units with a matching viewBox, flat `<line>`
+/// elements, stroke `#ff0000` (M), `#0000ff` (V), `#000000` (B), `#00ff00` (F), with
+/// `data-assignment` and `data-foldAngle`. Y is turned over so the drawing reads as the CP
+/// seen from the front.
+pub fn svg(sheet: &Sheet) -> String {
+    let (lo, hi) = sheet.bbox();
+    let (w, h) = (hi[0] - lo[0], hi[1] - lo[1]);
+    let mut o = String::new();
+    let _ = writeln!(o, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>");
+    let _ = writeln!(
+        o,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.3}mm\" height=\"{:.3}mm\" viewBox=\"0 0 {:.3} {:.3}\">",
+        w, h, w, h
+    );
+    let _ = writeln!(o, "<title>{} crease pattern</title>", sheet.name);
+    for (k, e) in sheet.edges.iter().enumerate() {
+        let (a, b) = (sheet.cp[e[0]], sheet.cp[e[1]]);
+        let stroke = match sheet.assignment[k] {
+            'M' => "#ff0000",
+            'V' => "#0000ff",
+            'F' => "#00ff00",
+            _ => "#000000",
+        };
+        let _ = writeln!(
+            o,
+            "<line x1=\"{:.6}\" y1=\"{:.6}\" x2=\"{:.6}\" y2=\"{:.6}\" stroke=\"{stroke}\" stroke-width=\"0.3\" data-assignment=\"{}\" data-foldAngle=\"{}\"/>",
+            num(a[0] - lo[0]),
+            num(hi[1] - a[1]),
+            num(b[0] - lo[0]),
+            num(hi[1] - b[1]),
+            sheet.assignment[k],
+            num(sheet.fold_deg[k])
+        );
+    }
+    o.push_str("</svg>\n");
+    o
+}
+
+/// ORIPA `.cp`: one line per segment, `type x0 y0 x1 y1` (1 cut/boundary, 2 mountain,
+/// 3 valley). ORIPA has no almost-flat type: an F crease is written by the sign of its fold.
+pub fn cp(sheet: &Sheet) -> String {
+    let mut o = String::new();
+    for (k, e) in sheet.edges.iter().enumerate() {
+        let (a, b) = (sheet.cp[e[0]], sheet.cp[e[1]]);
+        let t = match sheet.assignment[k] {
+            'M' => 2,
+            'V' => 3,
+            'F' if sheet.fold_deg[k] < 0.0 => 2,
+            'F' => 3,
+            _ => 1,
+        };
+        let _ = writeln!(o, "{t} {} {} {} {}", num(a[0]), num(a[1]), num(b[0]), num(b[1]));
+    }
+    o
+}
+
+/// ASCII STL of the folded shape (surface and fins), one facet per face with its normal.
+pub fn stl(sheet: &Sheet) -> String {
+    let mut o = format!("solid {}\n", sheet.name.replace(char::is_whitespace, "_"));
+    for f in &sheet.faces {
+        let p = f.map(|i| glam::DVec3::from_array(sheet.folded[i]));
+        let n = (p[1] - p[0]).cross(p[2] - p[0]).normalize_or_zero();
+        let _ = writeln!(o, "  facet normal {:.6} {:.6} {:.6}", num(n.x), num(n.y), num(n.z));
+        o.push_str("    outer loop\n");
+        for q in p {
+            let _ = writeln!(o, "      vertex {:.6} {:.6} {:.6}", num(q.x), num(q.y), num(q.z));
+        }
+        o.push_str("    endloop\n  endfacet\n");
+    }
+    let _ = writeln!(o, "endsolid {}", sheet.name.replace(char::is_whitespace, "_"));
+    o
+}
