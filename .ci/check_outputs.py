@@ -57,6 +57,21 @@ for folder in sys.argv[1:]:
                 pts = list(dxf_points(doc))
                 check(pts and all(-1e-6 <= x <= w + 1e-6 and -1e-6 <= y <= h + 1e-6 for x, y in pts), f"{path}: every point on the {w} x {h} mm sheet")
                 check("REFERENCE" in {l.dxf.name for l in doc.layers}, f"{path}: has the 100 mm reference layer")
+        elif entry["format"] == "pdf" and entry["side"] == "guide":
+            r = subprocess.run(["qpdf", "--check", path], capture_output=True, text=True)
+            check(r.returncode == 0, f"{path}: qpdf --check")
+            info = subprocess.run(["pdfinfo", path], capture_output=True, text=True).stdout
+            check("595.276 x 841.89 pts (A4)" in info, f"{path}: A4 pages")
+            with tempfile.TemporaryDirectory() as d:
+                q = os.path.join(d, "q.pdf")
+                subprocess.run(["qpdf", "--qdf", "--object-streams=disable", path, q], check=True)
+                data = open(q, "rb").read().decode("latin-1")
+                segs = re.findall(r"([\d.]+) ([\d.]+) m\s+([\d.]+) ([\d.]+) l", data)
+                bar = [s for s in segs if abs(float(s[1]) - float(s[3])) < 1e-3 and abs(abs(float(s[2]) - float(s[0])) - 100 * 72 / 25.4) < 0.01]
+                check(len(bar) >= 1, f"{path}: a horizontal 100 mm (283.46 pt) scale bar in the content stream")
+                check("NOT TO SCALE" in data and "print at 100 %" in data, f"{path}: print notes present")
+                r = subprocess.run(["pdftoppm", "-r", "10", "-png", path, os.path.join(d, "p")], capture_output=True)
+                check(r.returncode == 0 and len([f for f in os.listdir(d) if f.endswith(".png")]) >= 4, f"{path}: pdftoppm renders every page")
         elif entry["format"] == "pdf":
             r = subprocess.run(["qpdf", "--check", path], capture_output=True, text=True)
             check(r.returncode == 0, f"{path}: qpdf --check: {r.stdout[-200:]} {r.stderr[-200:]}")

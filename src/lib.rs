@@ -44,6 +44,7 @@
 pub mod crease;
 pub mod design;
 pub mod geometry;
+pub mod guide;
 pub mod interchange;
 pub mod job;
 pub mod model;

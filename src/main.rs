@@ -47,6 +47,21 @@ enum Command {
         /// Margin on every side of the sheet, mm.
         #[arg(long, default_value_t = 12.0)]
         margin_mm: f64,
+        /// Also write the fold guide PDF (A4) beside the jobs.
+        #[arg(long)]
+        guide: bool,
+    },
+    /// A printable fold guide (PDF): cover with views and notes, the crease pattern at 1:1
+    /// tiled over the paper (front, then the back mirrored), and an overview.
+    Guide {
+        /// The design file.
+        design: PathBuf,
+        /// Paper: a4, letter, a3 or WxH in mm.
+        #[arg(long, default_value = "a4")]
+        paper: String,
+        /// Output file (default out/<name>/<name>-guide.pdf).
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
     /// Export the crease pattern (FOLD, SVG, ORIPA .cp) or the folded shape (OBJ, STL).
     Export {
@@ -232,6 +247,33 @@ fn write_plot(
     write_stdout(&text)
 }
 
+/// The fold guide PDF of a built model.
+fn guide_pdf(
+    design: &tuckplot::Design,
+    model: &tuckplot::Model,
+    paper: (f64, f64),
+    material: &str,
+    sheet: (f64, f64),
+    flip_axis: FlipAxis,
+) -> anyhow::Result<Vec<u8>> {
+    let info = tuckplot::guide::GuideInfo {
+        name: design.name.clone(),
+        paper_mm: glam::DVec2::new(paper.0, paper.1),
+        material: material.to_string(),
+        sheet_mm: glam::DVec2::new(sheet.0, sheet.1),
+        flip_axis,
+        fins: model
+            .fins
+            .iter()
+            .map(|f| (f.fin.region.clone(), f.fin.class.as_str().to_string()))
+            .collect(),
+        outside: model.outside.as_str().to_string(),
+    };
+    let pages = tuckplot::guide::pages(&model.pattern, &info);
+    let refs: Vec<&tuckplot::job::Job> = pages.iter().collect();
+    tuckplot::write::pdf::write(&refs, &format!("{} fold guide", design.name)).map_err(user)
+}
+
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Plot {
@@ -243,6 +285,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             format,
             out,
             margin_mm,
+            guide,
         } => {
             let design = tuckplot::design::load(&design).map_err(user)?;
             let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
@@ -290,14 +333,83 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 files: files.iter().map(|f| f.entry.clone()).collect(),
             };
             let out = out.unwrap_or_else(|| PathBuf::from("out").join(&design.name));
+            let mut files = files;
+            let mut manifest = manifest;
+            if guide {
+                let bytes = guide_pdf(
+                    &design,
+                    &model,
+                    (210.0, 297.0),
+                    &options.material.name,
+                    (w, h),
+                    options.flip_axis,
+                )?;
+                let name = format!("{}-guide.pdf", design.name);
+                let entry = tuckplot::plot::ManifestEntry {
+                    file: name.clone(),
+                    format: Format::Pdf,
+                    side: "guide".into(),
+                    tile: None,
+                    bytes: bytes.len(),
+                    summary: None,
+                };
+                manifest.files.push(entry.clone());
+                files.push(tuckplot::plot::OutputFile { name, bytes, entry });
+            }
             write_plot(&out, &files, &manifest)?;
         }
-        Command::Export { design, format, out } => {
+        Command::Guide { design, paper, out } => {
+            let paper = match paper.to_ascii_lowercase().as_str() {
+                "a4" => (210.0, 297.0),
+                "a3" => (297.0, 420.0),
+                "letter" => (215.9, 279.4),
+                other => parse_sheet(other)
+                    .map_err(|_| user(format!("--paper {paper}: a4, letter, a3 or WxH in mm")))?,
+            };
+            if paper.0 < 100.0 || paper.1 < 140.0 {
+                return Err(user(format!(
+                    "--paper {} x {} mm: a guide page needs at least 100 x 140 mm",
+                    paper.0, paper.1
+                )));
+            }
+            let design = tuckplot::design::load(&design).map_err(user)?;
+            let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
+            let fab = design.fabrication.clone();
+            let material = fab
+                .as_ref()
+                .and_then(|f| f.profile.clone())
+                .unwrap_or_else(|| "polypropylene-0.75mm".into());
+            let sheet = fab.and_then(|f| f.sheet_mm).unwrap_or((500.0, 500.0));
+            let bytes = guide_pdf(&design, &model, paper, &material, sheet, FlipAxis::Vertical)?;
+            let path = out.unwrap_or_else(|| {
+                PathBuf::from("out")
+                    .join(&design.name)
+                    .join(format!("{}-guide.pdf", design.name))
+            });
+            if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+                std::fs::create_dir_all(dir).map_err(|e| {
+                    user(format!(
+                        "cannot create the output folder {}: {e}",
+                        dir.display()
+                    ))
+                })?;
+            }
+            tuckplot::output::write_atomic(&path, &bytes)
+                .map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
+            write_stdout(&format!("wrote {}\n", path.display()))?;
+        }
+        Command::Export {
+            design,
+            format,
+            out,
+        } => {
             let design = tuckplot::design::load(&design).map_err(user)?;
             let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
             let sheet = tuckplot::interchange::Sheet::new(&design.name, &model.pattern);
             if !sheet.is_finite() {
-                return Err(anyhow::anyhow!("internal error: a coordinate is not finite; nothing written"));
+                return Err(anyhow::anyhow!(
+                    "internal error: a coordinate is not finite; nothing written"
+                ));
             }
             let (ext, text) = match format {
                 ExportFormat::Fold => ("fold", tuckplot::interchange::fold(&sheet)),
@@ -306,11 +418,21 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 ExportFormat::Obj => ("obj", tuckplot::preview::obj(&model.pattern, &design.name)),
                 ExportFormat::Stl => ("stl", tuckplot::interchange::stl(&sheet)),
             };
-            let path = out.unwrap_or_else(|| PathBuf::from("out").join(&design.name).join(format!("{}.{ext}", design.name)));
+            let path = out.unwrap_or_else(|| {
+                PathBuf::from("out")
+                    .join(&design.name)
+                    .join(format!("{}.{ext}", design.name))
+            });
             if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-                std::fs::create_dir_all(dir).map_err(|e| user(format!("cannot create the output folder {}: {e}", dir.display())))?;
+                std::fs::create_dir_all(dir).map_err(|e| {
+                    user(format!(
+                        "cannot create the output folder {}: {e}",
+                        dir.display()
+                    ))
+                })?;
             }
-            tuckplot::output::write_atomic(&path, text.as_bytes()).map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
+            tuckplot::output::write_atomic(&path, text.as_bytes())
+                .map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
             write_stdout(&format!("wrote {}\n", path.display()))?;
         }
         Command::Profiles { what } => match what {

@@ -79,3 +79,33 @@ fn the_golden_comparison_can_fail() {
         .collect();
     assert_ne!(changed, base);
 }
+
+#[test]
+fn exporters_match_their_golden_files() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden");
+    let update = std::env::var("UPDATE_GOLDEN").is_ok_and(|v| v == "1");
+    let design = tuckplot::design::load(
+        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("samples/flap-quad.toml"),
+    )
+    .unwrap();
+    let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
+    let sheet = tuckplot::interchange::Sheet::new(&design.name, &model.pattern);
+    let files = [
+        ("flap-quad.fold", tuckplot::interchange::fold(&sheet)),
+        ("flap-quad.svg", tuckplot::interchange::svg(&sheet)),
+        ("flap-quad.cp", tuckplot::interchange::cp(&sheet)),
+    ];
+    for (name, text) in files {
+        let path = dir.join(name);
+        if update {
+            std::fs::write(&path, &text).unwrap();
+            continue;
+        }
+        let golden =
+            std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("missing golden file {name}"));
+        assert!(
+            golden == text,
+            "{name} differs from its golden file (UPDATE_GOLDEN=1 to regenerate)"
+        );
+    }
+}

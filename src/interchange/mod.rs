@@ -61,14 +61,25 @@ impl Sheet {
 
     /// `[min, max]` of the CP.
     pub fn bbox(&self) -> ([f64; 2], [f64; 2]) {
-        self.cp.iter().fold(([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]), |(lo, hi), p| {
-            ([lo[0].min(p[0]), lo[1].min(p[1])], [hi[0].max(p[0]), hi[1].max(p[1])])
-        })
+        self.cp.iter().fold(
+            ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+            |(lo, hi), p| {
+                (
+                    [lo[0].min(p[0]), lo[1].min(p[1])],
+                    [hi[0].max(p[0]), hi[1].max(p[1])],
+                )
+            },
+        )
     }
 
     /// All coordinates finite (never write NaN).
     pub fn is_finite(&self) -> bool {
-        self.cp.iter().flatten().chain(self.folded.iter().flatten()).chain(&self.fold_deg).all(|x| x.is_finite())
+        self.cp
+            .iter()
+            .flatten()
+            .chain(self.folded.iter().flatten())
+            .chain(&self.fold_deg)
+            .all(|x| x.is_finite())
     }
 }
 
@@ -82,7 +93,11 @@ fn num(x: f64) -> f64 {
 /// the folded 3D coordinates.
 pub fn fold(sheet: &Sheet) -> String {
     let cp: Vec<[f64; 2]> = sheet.cp.iter().map(|p| [num(p[0]), num(p[1])]).collect();
-    let folded: Vec<[f64; 3]> = sheet.folded.iter().map(|p| [num(p[0]), num(p[1]), num(p[2])]).collect();
+    let folded: Vec<[f64; 3]> = sheet
+        .folded
+        .iter()
+        .map(|p| [num(p[0]), num(p[1]), num(p[2])])
+        .collect();
     let assignment: Vec<String> = sheet.assignment.iter().map(|c| c.to_string()).collect();
     let angles: Vec<f64> = sheet.fold_deg.iter().map(|&a| num(a)).collect();
     let v = json!({
@@ -166,7 +181,14 @@ pub fn cp(sheet: &Sheet) -> String {
             'F' => 3,
             _ => 1,
         };
-        let _ = writeln!(o, "{t} {} {} {} {}", num(a[0]), num(a[1]), num(b[0]), num(b[1]));
+        let _ = writeln!(
+            o,
+            "{t} {} {} {} {}",
+            num(a[0]),
+            num(a[1]),
+            num(b[0]),
+            num(b[1])
+        );
     }
     o
 }
@@ -177,13 +199,29 @@ pub fn stl(sheet: &Sheet) -> String {
     for f in &sheet.faces {
         let p = f.map(|i| glam::DVec3::from_array(sheet.folded[i]));
         let n = (p[1] - p[0]).cross(p[2] - p[0]).normalize_or_zero();
-        let _ = writeln!(o, "  facet normal {:.6} {:.6} {:.6}", num(n.x), num(n.y), num(n.z));
+        let _ = writeln!(
+            o,
+            "  facet normal {:.6} {:.6} {:.6}",
+            num(n.x),
+            num(n.y),
+            num(n.z)
+        );
         o.push_str("    outer loop\n");
         for q in p {
-            let _ = writeln!(o, "      vertex {:.6} {:.6} {:.6}", num(q.x), num(q.y), num(q.z));
+            let _ = writeln!(
+                o,
+                "      vertex {:.6} {:.6} {:.6}",
+                num(q.x),
+                num(q.y),
+                num(q.z)
+            );
         }
         o.push_str("    endloop\n  endfacet\n");
     }
-    let _ = writeln!(o, "endsolid {}", sheet.name.replace(char::is_whitespace, "_"));
+    let _ = writeln!(
+        o,
+        "endsolid {}",
+        sheet.name.replace(char::is_whitespace, "_")
+    );
     o
 }

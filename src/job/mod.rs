@@ -156,6 +156,8 @@ pub struct Layer {
     pub aci: u8,
     /// Dash pattern for display (mm on, mm off), e.g. perforated lines in the PDF.
     pub dash_mm: Option<[f64; 2]>,
+    /// Fill colour of closed paths in displays (PDF), e.g. shaded fins in a guide's views.
+    pub fill_rgb: Option<[u8; 3]>,
     /// The geometry.
     pub paths: Vec<Path>,
     /// Texts.
@@ -201,6 +203,9 @@ pub struct Job {
     pub tile: Option<TileId>,
     /// Material thickness, mm (for notes).
     pub thickness_mm: f64,
+    /// The one-line caption displays print on the page (PDF); `None`: name, side, tile, "1:1,
+    /// print at 100 %" and the sheet size; `Some("")`: none.
+    pub caption: Option<String>,
     /// Layers in run order (cut last).
     pub layers: Vec<Layer>,
 }

@@ -64,6 +64,7 @@ pub fn layer(role: Role, tool: Tool) -> Layer {
         rgb,
         aci,
         dash_mm: None,
+        fill_rgb: None,
         paths: Vec::new(),
         labels: Vec::new(),
     }
@@ -152,6 +153,7 @@ pub fn split(
         flip_axis,
         tile: None,
         thickness_mm: material.thickness_mm,
+        caption: None,
         layers,
     };
     let front = job(SheetSide::Front, vec![front_scores, flat, cut]);

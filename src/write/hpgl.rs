@@ -161,6 +161,7 @@ mod tests {
             flip_axis: FlipAxis::Vertical,
             tile: None,
             thickness_mm: 0.5,
+            caption: None,
             layers: vec![l],
         }
     }

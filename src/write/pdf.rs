@@ -9,7 +9,8 @@ use super::{WriteError, check_finite};
 use crate::job::{Job, Role};
 use printpdf::{
     BuiltinFont, Color, Layer as PdfLayer, LayerInternalId, Line, LineDashPattern, LinePoint, Mm,
-    Op, PdfDocument, PdfFontHandle, PdfPage, PdfSaveOptions, Point, Pt, Rgb, TextItem,
+    Op, PaintMode, PdfDocument, PdfFontHandle, PdfPage, PdfSaveOptions, Point, Polygon,
+    PolygonRing, Pt, Rgb, TextItem, WindingOrder,
 };
 
 fn pt(mm: f64) -> Pt {
@@ -53,8 +54,17 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
             ops.push(Op::SetLineDashPattern {
                 dash: dash_of(layer.role, layer.dash_mm),
             });
+            if let Some([fr, fg, fb]) = layer.fill_rgb {
+                let fill = Color::Rgb(Rgb {
+                    r: fr as f32 / 255.0,
+                    g: fg as f32 / 255.0,
+                    b: fb as f32 / 255.0,
+                    icc_profile: None,
+                });
+                ops.push(Op::SetFillColor { col: fill });
+            }
             for path in &layer.paths {
-                let points = path
+                let points: Vec<LinePoint> = path
                     .points
                     .iter()
                     .map(|p| LinePoint {
@@ -65,12 +75,22 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
                         bezier: false,
                     })
                     .collect();
-                ops.push(Op::DrawLine {
-                    line: Line {
-                        points,
-                        is_closed: path.closed,
-                    },
-                });
+                if layer.fill_rgb.is_some() && path.closed {
+                    ops.push(Op::DrawPolygon {
+                        polygon: Polygon {
+                            rings: vec![PolygonRing { points }],
+                            mode: PaintMode::FillStroke,
+                            winding_order: WindingOrder::NonZero,
+                        },
+                    });
+                } else {
+                    ops.push(Op::DrawLine {
+                        line: Line {
+                            points,
+                            is_closed: path.closed,
+                        },
+                    });
+                }
             }
             for label in &layer.labels {
                 ops.push(Op::StartTextSection);
@@ -93,27 +113,8 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
             ops.push(Op::EndLayer);
         }
         // A caption in the corner: what the page is and how to print it.
-        ops.push(Op::StartTextSection);
-        ops.push(Op::SetFillColor {
-            col: Color::Rgb(Rgb {
-                r: 0.0,
-                g: 0.0,
-                b: 0.0,
-                icc_profile: None,
-            }),
-        });
-        ops.push(Op::SetFont {
-            font: PdfFontHandle::Builtin(BuiltinFont::Helvetica),
-            size: Pt(7.0),
-        });
-        ops.push(Op::SetTextCursor {
-            pos: Point {
-                x: pt(2.0),
-                y: pt(2.0),
-            },
-        });
-        ops.push(Op::ShowText {
-            items: vec![TextItem::Text(format!(
+        let caption = job.caption.clone().unwrap_or_else(|| {
+            format!(
                 "{} - {} side{} - 1:1, print at 100 % / actual size - sheet {} x {} mm",
                 job.name,
                 job.side.as_str(),
@@ -122,9 +123,33 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
                     .unwrap_or_default(),
                 job.sheet_mm.x,
                 job.sheet_mm.y
-            ))],
+            )
         });
-        ops.push(Op::EndTextSection);
+        if !caption.is_empty() {
+            ops.push(Op::StartTextSection);
+            ops.push(Op::SetFillColor {
+                col: Color::Rgb(Rgb {
+                    r: 0.0,
+                    g: 0.0,
+                    b: 0.0,
+                    icc_profile: None,
+                }),
+            });
+            ops.push(Op::SetFont {
+                font: PdfFontHandle::Builtin(BuiltinFont::Helvetica),
+                size: Pt(7.0),
+            });
+            ops.push(Op::SetTextCursor {
+                pos: Point {
+                    x: pt(2.0),
+                    y: pt(2.0),
+                },
+            });
+            ops.push(Op::ShowText {
+                items: vec![TextItem::Text(caption)],
+            });
+            ops.push(Op::EndTextSection);
+        }
         pages.push(PdfPage::new(
             Mm(job.sheet_mm.x as f32),
             Mm(job.sheet_mm.y as f32),

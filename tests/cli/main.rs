@@ -877,3 +877,102 @@ fn profiles_list_show_and_testcut() {
     let front = std::fs::read_to_string(out.join("testcut-paper-160gsm-front.hpgl")).unwrap();
     assert!(front.starts_with("IN;") && front.trim_end().ends_with("PU;SP0;PU0,0;"));
 }
+
+#[test]
+fn every_sample_exports_and_has_a_guide() {
+    for sample in tomls("samples") {
+        let stem = sample.file_stem().unwrap().to_str().unwrap().to_string();
+        let out = temp_dir(&format!("export-{stem}"));
+        for format in ["fold", "svg", "cp", "obj", "stl"] {
+            let file = out.join(format!("{stem}.{format}"));
+            tuckplot([
+                "export",
+                sample.to_str().unwrap(),
+                "--format",
+                format,
+                "--out",
+                file.to_str().unwrap(),
+            ])
+            .ok();
+            let text = std::fs::read_to_string(&file).unwrap();
+            assert!(
+                !text.is_empty() && !text.contains("NaN") && !text.contains("inf"),
+                "{stem}.{format}"
+            );
+        }
+        let fold: Value = serde_json::from_str(
+            &std::fs::read_to_string(out.join(format!("{stem}.fold"))).unwrap(),
+        )
+        .unwrap();
+        let r = report(sample.to_str().unwrap());
+        assert_eq!(
+            fold["vertices_coords"].as_array().unwrap().len() as u64,
+            r["mesh"]["vertices"].as_u64().unwrap()
+        );
+        assert_eq!(
+            fold["file_frames"][0]["vertices_coords"][0]
+                .as_array()
+                .unwrap()
+                .len(),
+            3
+        );
+        let cp = std::fs::read_to_string(out.join(format!("{stem}.cp"))).unwrap();
+        assert_eq!(
+            cp.lines().count() as u64,
+            r["mesh"]["edges"].as_u64().unwrap()
+        );
+        let stl = std::fs::read_to_string(out.join(format!("{stem}.stl"))).unwrap();
+        assert_eq!(
+            stl.matches("facet normal").count() as u64,
+            r["mesh"]["faces"].as_u64().unwrap()
+        );
+        let guide = out.join(format!("{stem}-guide.pdf"));
+        tuckplot([
+            "guide",
+            sample.to_str().unwrap(),
+            "--out",
+            guide.to_str().unwrap(),
+        ])
+        .ok();
+        assert!(std::fs::read(&guide).unwrap().starts_with(b"%PDF"));
+    }
+}
+
+#[test]
+fn guide_papers_and_plot_guide() {
+    let out = temp_dir("guide");
+    for paper in ["a4", "letter", "a3", "300x400"] {
+        let f = out.join(format!("g-{paper}.pdf"));
+        tuckplot([
+            "guide",
+            "samples/flap-quad.toml",
+            "--paper",
+            paper,
+            "--out",
+            f.to_str().unwrap(),
+        ])
+        .ok();
+    }
+    assert!(
+        tuckplot(["guide", "samples/flap-quad.toml", "--paper", "b5"])
+            .user_error()
+            .contains("--paper b5")
+    );
+    assert!(
+        tuckplot(["guide", "samples/flap-quad.toml", "--paper", "50x50"])
+            .user_error()
+            .contains("at least")
+    );
+    let plot = out.join("plot");
+    tuckplot([
+        "plot",
+        "samples/flap-quad.toml",
+        "--guide",
+        "--out",
+        plot.to_str().unwrap(),
+    ])
+    .ok();
+    assert!(plot.join("flap-quad-guide.pdf").exists());
+    let manifest = std::fs::read_to_string(plot.join("manifest.json")).unwrap();
+    assert!(manifest.contains("flap-quad-guide.pdf"));
+}

@@ -1,0 +1,525 @@
+//! The printable fold guide (one PDF): a cover page (three views of the folded shape, legend,
+//! material and sheet, page map, "print at 100 %", a 100 mm scale bar and a test square, folding
+//! notes), the crease pattern at 1:1 tiled over the paper (front, then the back mirrored about
+//! the flip axis), and a reduced overview marked "NOT TO SCALE".
+//!
+//! Pages are plain [`Job`]s (paper-sized sheets with layers), written by the PDF writer.
+
+use crate::crease::{CreaseKind, CreasePattern, FaceOrigin};
+use crate::job::{FlipAxis, Job, Label, Layer, Path, Role, SheetSide, Tool};
+use crate::stage::{self, split::layer};
+use glam::{DVec2, DVec3};
+
+/// What the guide needs to know besides the crease pattern.
+#[derive(Debug, Clone)]
+pub struct GuideInfo {
+    /// Design name.
+    pub name: String,
+    /// Paper size, mm.
+    pub paper_mm: DVec2,
+    /// Material profile name and thickness.
+    pub material: String,
+    /// Stock sheet for the cutter, mm.
+    pub sheet_mm: DVec2,
+    /// Flip axis for the back.
+    pub flip_axis: FlipAxis,
+    /// "flap" / "tuck" / ... per fin, with its region.
+    pub fins: Vec<(String, String)>,
+    /// Which side is the outside.
+    pub outside: String,
+}
+
+/// Margin of guide pages, mm.
+pub const PAGE_MARGIN_MM: f64 = 10.0;
+/// Overlap band between tiled pages, mm.
+pub const PAGE_OVERLAP_MM: f64 = 12.0;
+
+fn no_tool() -> Tool {
+    Tool {
+        pen: 0,
+        force: 0.0,
+        force_unit: "g".into(),
+        speed_mm_s: 1.0,
+        passes: 1,
+    }
+}
+
+fn role_of(kind: CreaseKind) -> Role {
+    match kind {
+        CreaseKind::Mountain => Role::Mountain,
+        CreaseKind::Valley => Role::Valley,
+        CreaseKind::Flat => Role::Flat,
+        CreaseKind::Boundary | CreaseKind::BlankEdge => Role::Cut,
+    }
+}
+
+fn kind_layers() -> Vec<Layer> {
+    let mut v: Vec<Layer> = [Role::Flat, Role::Valley, Role::Mountain, Role::Cut]
+        .into_iter()
+        .map(|r| layer(r, no_tool()))
+        .collect();
+    v[0].dash_mm = Some([2.0, 1.5]);
+    v
+}
+
+fn text(at: DVec2, height: f64, s: impl Into<String>) -> Label {
+    Label {
+        at,
+        height,
+        text: s.into(),
+    }
+}
+
+fn page(info: &GuideInfo, side: SheetSide, layers: Vec<Layer>) -> Job {
+    Job {
+        name: info.name.clone(),
+        sheet_mm: info.paper_mm,
+        side,
+        flip_axis: info.flip_axis,
+        tile: None,
+        thickness_mm: 0.0,
+        caption: None,
+        layers,
+    }
+}
+
+/// The crease pattern as a CP-frame job with one layer per kind.
+fn cp_job(pattern: &CreasePattern, info: &GuideInfo, mirror_x: Option<f64>) -> Job {
+    let mut layers = kind_layers();
+    for c in &pattern.creases {
+        let (mut a, mut b) = (pattern.cp[c.v[0]], pattern.cp[c.v[1]]);
+        if let Some(cx) = mirror_x {
+            a.x = 2.0 * cx - a.x;
+            b.x = 2.0 * cx - b.x;
+        }
+        let role = role_of(c.kind);
+        layers
+            .iter_mut()
+            .find(|l| l.role == role)
+            .unwrap()
+            .paths
+            .push(Path::open(vec![a, b]));
+    }
+    page(
+        info,
+        if mirror_x.is_some() {
+            SheetSide::Back
+        } else {
+            SheetSide::Front
+        },
+        layers,
+    )
+}
+
+/// A projection of the folded shape into a box: `project` maps 3D to 2D, the result is scaled
+/// to fit `(lo, size)` with the fins' faces shaded.
+fn view(
+    pattern: &CreasePattern,
+    project: impl Fn(DVec3) -> DVec2,
+    lo: DVec2,
+    size: DVec2,
+    title: &str,
+) -> Vec<Layer> {
+    let pts: Vec<DVec2> = pattern.folded.iter().map(|&p| project(p)).collect();
+    let (a, b) = pts
+        .iter()
+        .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(a, b), p| {
+            (a.min(*p), b.max(*p))
+        });
+    let scale =
+        ((size.x - 4.0) / (b.x - a.x).max(1e-9)).min((size.y - 10.0) / (b.y - a.y).max(1e-9));
+    let centre = (a + b) / 2.0;
+    let place =
+        |p: DVec2| lo + DVec2::new(size.x / 2.0, (size.y - 6.0) / 2.0) + (p - centre) * scale;
+    let mut fins = layer(Role::Reference, no_tool());
+    fins.name = "Fins".into();
+    fins.fill_rgb = Some([200, 200, 200]);
+    for (f, face) in pattern.faces.iter().enumerate() {
+        if matches!(
+            face.origin,
+            FaceOrigin::Fin {
+                mirrored: false,
+                ..
+            }
+        ) {
+            fins.paths.push(Path::closed(
+                pattern.face3(f).map(|p| place(project(p))).to_vec(),
+            ));
+        }
+    }
+    let mut layers = vec![fins];
+    layers.extend(kind_layers());
+    for c in &pattern.creases {
+        let role = role_of(c.kind);
+        let seg = vec![place(pts[c.v[0]]), place(pts[c.v[1]])];
+        layers
+            .iter_mut()
+            .find(|l| l.role == role && l.name != "Fins")
+            .unwrap()
+            .paths
+            .push(Path::open(seg));
+    }
+    let mut frame = layer(Role::Reference, no_tool());
+    frame.name = "Frame".into();
+    frame.paths.push(Path::closed(vec![
+        lo,
+        lo + DVec2::X * size.x,
+        lo + size,
+        lo + DVec2::Y * size.y,
+    ]));
+    frame
+        .labels
+        .push(text(lo + DVec2::new(2.0, size.y - 5.0), 3.0, title));
+    layers.push(frame);
+    layers
+}
+
+/// The pages of the guide.
+pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Job> {
+    let paper = info.paper_mm;
+    let (lo, hi) = pattern.bbox_cp();
+    let cx = (lo.x + hi.x) / 2.0;
+    let usable = paper - DVec2::splat(2.0 * PAGE_MARGIN_MM);
+    let (cols, rows, _) = stage::tile::grid(lo, hi, usable, PAGE_OVERLAP_MM);
+    let mut out = vec![cover(pattern, info, (cols, rows))];
+    for (side, mirror) in [(SheetSide::Front, None), (SheetSide::Back, Some(cx))] {
+        let cp = cp_job(pattern, info, mirror);
+        let (blo, bhi) = match mirror {
+            None => (lo, hi),
+            Some(cx) => (
+                DVec2::new(2.0 * cx - hi.x, lo.y),
+                DVec2::new(2.0 * cx - lo.x, hi.y),
+            ),
+        };
+        for mut tile in stage::tile(&cp, blo, bhi, PAGE_MARGIN_MM, PAGE_OVERLAP_MM) {
+            tile.side = side;
+            let t = tile.tile.unwrap();
+            let mut notes = layer(Role::Reference, no_tool());
+            notes.name = "PageNotes".into();
+            let what = match side {
+                SheetSide::Front => "FRONT (crease pattern as drawn)",
+                SheetSide::Back => "BACK - mirrored about the flip axis: lay it on the reverse",
+            };
+            notes.labels.push(text(
+                DVec2::new(PAGE_MARGIN_MM, paper.y - 7.0),
+                3.5,
+                format!(
+                    "{} - page {} of {} x {} - {what}",
+                    info.name,
+                    t.name(),
+                    rows,
+                    cols
+                ),
+            ));
+            notes.labels.push(text(
+                DVec2::new(PAGE_MARGIN_MM, 3.0),
+                2.5,
+                "1:1 - print at 100 % / actual size; glue the overlap bands, matching the ticks",
+            ));
+            // The orientation glyph next to the pattern's lower-left corner; on the back it is
+            // at the mirrored corner and reads right only when the sheet was turned correctly.
+            if t.row == 0
+                && ((side == SheetSide::Front && t.col == 0)
+                    || (side == SheetSide::Back && t.col + 1 == cols))
+            {
+                let at = DVec2::new(
+                    if side == SheetSide::Front {
+                        PAGE_MARGIN_MM + 4.0
+                    } else {
+                        paper.x - PAGE_MARGIN_MM - 10.0
+                    },
+                    PAGE_MARGIN_MM + 4.0,
+                );
+                notes.paths.push(Path::open(vec![
+                    at,
+                    at + DVec2::Y * 8.0,
+                    at + DVec2::new(5.0, 8.0),
+                ]));
+                notes.paths.push(Path::open(vec![
+                    at + DVec2::Y * 4.0,
+                    at + DVec2::new(3.5, 4.0),
+                ]));
+            }
+            tile.layers.push(notes);
+            out.push(tile);
+        }
+    }
+    out.push(overview(pattern, info));
+    out
+}
+
+fn legend(at: DVec2) -> Vec<Layer> {
+    let mut layers = kind_layers();
+    let names = [
+        "almost flat (F): light score",
+        "valley (V): scored on the back",
+        "mountain (M): scored on the front",
+        "cut (outline)",
+    ];
+    for (k, l) in layers.iter_mut().enumerate() {
+        let y = at.y - k as f64 * 6.0;
+        l.paths.push(Path::open(vec![
+            DVec2::new(at.x, y),
+            DVec2::new(at.x + 18.0, y),
+        ]));
+        l.labels
+            .push(text(DVec2::new(at.x + 21.0, y - 1.2), 3.0, names[k]));
+    }
+    layers
+}
+
+fn cover(pattern: &CreasePattern, info: &GuideInfo, (cols, rows): (usize, usize)) -> Job {
+    let paper = info.paper_mm;
+    let w = (paper.x - 2.0 * PAGE_MARGIN_MM - 10.0) / 3.0;
+    let top = paper.y - 25.0 - w;
+    let mut layers = Vec::new();
+    let views: [(&str, Box<dyn Fn(DVec3) -> DVec2>); 3] = [
+        ("top", Box::new(|p: DVec3| DVec2::new(p.x, p.y))),
+        ("side", Box::new(|p: DVec3| DVec2::new(p.x, p.z))),
+        (
+            "oblique",
+            Box::new(|p: DVec3| {
+                let (s, c) = 35f64.to_radians().sin_cos();
+                let (x, y) = (c * p.x - s * p.y, s * p.x + c * p.y);
+                let el = 30f64.to_radians();
+                DVec2::new(x, p.z * el.cos() + y * el.sin())
+            }),
+        ),
+    ];
+    for (k, (title, project)) in views.iter().enumerate() {
+        let lo = DVec2::new(PAGE_MARGIN_MM + k as f64 * (w + 5.0), top);
+        layers.extend(view(pattern, project, lo, DVec2::splat(w), title));
+    }
+    let mut notes = layer(Role::Reference, no_tool());
+    notes.name = "Cover".into();
+    notes.labels.push(text(
+        DVec2::new(PAGE_MARGIN_MM, paper.y - 17.0),
+        7.0,
+        format!("{} - fold guide", info.name),
+    ));
+    let mut y = top - 10.0;
+    layers.extend(legend(DVec2::new(PAGE_MARGIN_MM, y)));
+    y -= 30.0;
+    let mut line = |s: String| {
+        notes
+            .labels
+            .push(text(DVec2::new(PAGE_MARGIN_MM, y), 3.0, s));
+        y -= 5.0;
+    };
+    line(format!(
+        "material: {}; cutter sheet {} x {} mm; outside of the shape: {} side",
+        info.material, info.sheet_mm.x, info.sheet_mm.y, info.outside
+    ));
+    line(format!(
+        "crease pattern pages: {rows} row(s) x {cols} column(s) (map below), then the back mirrored, then an overview"
+    ));
+    line(
+        "PRINT AT 100 % / ACTUAL SIZE - check the 100 mm bar and the 40 mm test square below"
+            .into(),
+    );
+    line(String::new());
+    line(
+        "folding: 1. score mountains on the front and valleys on the back (tuckplot plot);".into(),
+    );
+    line(
+        "2. pre-fold every crease, mountains first; 3. collapse the shape from the centre out;"
+            .into(),
+    );
+    if info.fins.is_empty() {
+        line("4. no fins to tuck.".into());
+    } else {
+        line("4. fold the fins last:".into());
+        for (region, class) in &info.fins {
+            let what = match class.as_str() {
+                "tuck" => "tuck inside the shape",
+                "flap" => "flap outside the shape",
+                "on_surface" => "flap lying on the surface",
+                _ => "mixed (passes through the surface!)",
+            };
+            line(format!("   region {region}: {what}"));
+        }
+    }
+    // Page map.
+    let mut map = layer(Role::Reference, no_tool());
+    map.name = "PageMap".into();
+    let cell = 12.0;
+    let origin = DVec2::new(paper.x - PAGE_MARGIN_MM - cols as f64 * cell, 70.0);
+    for r in 0..rows {
+        for c in 0..cols {
+            let lo = origin + DVec2::new(c as f64 * cell, r as f64 * cell);
+            map.paths.push(Path::closed(vec![
+                lo,
+                lo + DVec2::X * cell,
+                lo + DVec2::splat(cell),
+                lo + DVec2::Y * cell,
+            ]));
+            map.labels.push(text(
+                lo + DVec2::new(2.5, 4.0),
+                3.5,
+                crate::job::TileId { row: r, col: c }.name(),
+            ));
+        }
+    }
+    map.labels.push(text(
+        origin + DVec2::new(0.0, rows as f64 * cell + 3.0),
+        3.0,
+        "page map",
+    ));
+    // 100 mm scale bar with 10 mm ticks, and a 40 mm test square.
+    let mut scale = layer(Role::Cut, no_tool());
+    scale.name = "ScaleBar".into();
+    let bar = DVec2::new(PAGE_MARGIN_MM, 25.0);
+    scale
+        .paths
+        .push(Path::open(vec![bar, bar + DVec2::X * 100.0]));
+    for k in 0..=10 {
+        let x = bar + DVec2::X * (10.0 * k as f64);
+        scale.paths.push(Path::open(vec![
+            x,
+            x + DVec2::Y * if k % 5 == 0 { 4.0 } else { 2.0 },
+        ]));
+    }
+    scale
+        .labels
+        .push(text(bar + DVec2::new(0.0, -6.0), 3.0, "100 mm"));
+    let sq = DVec2::new(PAGE_MARGIN_MM + 115.0, 15.0);
+    scale.paths.push(Path::closed(vec![
+        sq,
+        sq + DVec2::X * 40.0,
+        sq + DVec2::splat(40.0),
+        sq + DVec2::Y * 40.0,
+    ]));
+    scale
+        .labels
+        .push(text(sq + DVec2::new(2.0, 2.0), 3.0, "40 mm test square"));
+    layers.push(notes);
+    layers.push(map);
+    layers.push(scale);
+    let mut cover = page(info, SheetSide::Front, layers);
+    cover.caption = Some(format!(
+        "{} fold guide - print at 100 % / actual size",
+        info.name
+    ));
+    cover
+}
+
+fn overview(pattern: &CreasePattern, info: &GuideInfo) -> Job {
+    let paper = info.paper_mm;
+    let (lo, hi) = pattern.bbox_cp();
+    let box_size = paper - DVec2::new(2.0 * PAGE_MARGIN_MM, 2.0 * PAGE_MARGIN_MM + 20.0);
+    let scale = (box_size.x / (hi.x - lo.x)).min(box_size.y / (hi.y - lo.y));
+    let centre = (lo + hi) / 2.0;
+    let mut job = cp_job(pattern, info, None).map_points(|p| paper / 2.0 + (p - centre) * scale);
+    let mut notes = layer(Role::Reference, no_tool());
+    notes.name = "Overview".into();
+    notes.labels.push(text(
+        DVec2::new(PAGE_MARGIN_MM, paper.y - 12.0),
+        6.0,
+        format!(
+            "{} - overview - NOT TO SCALE ({:.0} %)",
+            info.name,
+            scale * 100.0
+        ),
+    ));
+    job.layers.push(notes);
+    job.caption = Some(format!("{} overview - NOT TO SCALE", info.name));
+    job
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{ModelOptions, build};
+
+    fn stool() -> CreasePattern {
+        let design = crate::design::load(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/samples/stool.toml"
+        )))
+        .unwrap();
+        build(&design, &ModelOptions::default()).unwrap().pattern
+    }
+
+    fn info() -> GuideInfo {
+        GuideInfo {
+            name: "stool".into(),
+            paper_mm: DVec2::new(210.0, 297.0),
+            material: "polypropylene-0.75mm".into(),
+            sheet_mm: DVec2::splat(500.0),
+            flip_axis: FlipAxis::Vertical,
+            fins: vec![("R:2-8".into(), "tuck".into())],
+            outside: "front".into(),
+        }
+    }
+
+    #[test]
+    fn every_crease_appears_whole_on_the_pages_it_crosses() {
+        let pattern = stool();
+        let info = info();
+        let pages = pages(&pattern, &info);
+        let (lo, hi) = pattern.bbox_cp();
+        let usable = info.paper_mm - DVec2::splat(2.0 * PAGE_MARGIN_MM);
+        let (cols, rows, step) = stage::tile::grid(lo, hi, usable, PAGE_OVERLAP_MM);
+        assert!(cols * rows > 1, "the stool does not fit one A4 page");
+        // Front tile pages back in the CP frame: page (r, c) shows [t_lo, t_lo + usable].
+        let front: Vec<&Job> = pages
+            .iter()
+            .filter(|p| p.tile.is_some() && p.side == SheetSide::Front)
+            .collect();
+        assert_eq!(front.len(), cols * rows);
+        let mut covered = 0.0;
+        let mut total = 0.0;
+        for c in &pattern.creases {
+            let (a, b) = (pattern.cp[c.v[0]], pattern.cp[c.v[1]]);
+            total += (b - a).length();
+            // Its length on each page, summed over the pages, is at least the whole (overlaps repeat).
+            let mut on_pages = 0.0;
+            for page in &front {
+                let t = page.tile.unwrap();
+                let t_lo = lo + DVec2::new(t.col as f64 * step.x, t.row as f64 * step.y);
+                let back = DVec2::splat(PAGE_MARGIN_MM) - t_lo;
+                let role = role_of(c.kind);
+                let shown: f64 = page
+                    .layers
+                    .iter()
+                    .filter(|l| l.role == role && l.name != "PageNotes")
+                    .flat_map(|l| l.paths.iter())
+                    .filter(|p| {
+                        // Pieces of this crease: both ends on the segment a-b.
+                        p.points.iter().all(|q| {
+                            let q = *q - back;
+                            let d = b - a;
+                            let t = ((q - a).dot(d) / d.length_squared()).clamp(0.0, 1.0);
+                            (a + d * t - q).length() < 1e-6
+                        })
+                    })
+                    .map(|p| p.length())
+                    .sum();
+                on_pages += shown;
+            }
+            assert!(
+                on_pages >= (b - a).length() - 1e-6,
+                "crease {a}-{b}: {on_pages} of {} shown",
+                (b - a).length()
+            );
+            covered += on_pages;
+        }
+        assert!(covered > total, "the overlap bands repeat content");
+    }
+
+    #[test]
+    fn the_cover_has_a_100_mm_bar_and_the_overview_says_not_to_scale() {
+        let pages = pages(&stool(), &info());
+        let cover = &pages[0];
+        let bar = cover.layers.iter().find(|l| l.name == "ScaleBar").unwrap();
+        assert!((bar.paths[0].length() - 100.0).abs() < 1e-12);
+        let last = pages.last().unwrap();
+        assert!(last.caption.as_deref().unwrap().contains("NOT TO SCALE"));
+        let back = pages.iter().filter(|p| p.side == SheetSide::Back).count();
+        let front = pages
+            .iter()
+            .filter(|p| p.side == SheetSide::Front && p.tile.is_some())
+            .count();
+        assert_eq!(back, front, "the back is tiled like the front");
+    }
+}
