@@ -29,6 +29,9 @@ pub struct GuideInfo {
     pub outside: String,
 }
 
+/// A map from the folded 3D shape to a drawing plane.
+type Projection = Box<dyn Fn(DVec3) -> DVec2>;
+
 /// Margin of guide pages, mm.
 pub const PAGE_MARGIN_MM: f64 = 10.0;
 /// Overlap band between tiled pages, mm.
@@ -273,7 +276,7 @@ fn cover(pattern: &CreasePattern, info: &GuideInfo, (cols, rows): (usize, usize)
     let w = (paper.x - 2.0 * PAGE_MARGIN_MM - 10.0) / 3.0;
     let top = paper.y - 25.0 - w;
     let mut layers = Vec::new();
-    let views: [(&str, Box<dyn Fn(DVec3) -> DVec2>); 3] = [
+    let views: [(&str, Projection); 3] = [
         ("top", Box::new(|p: DVec3| DVec2::new(p.x, p.y))),
         ("side", Box::new(|p: DVec3| DVec2::new(p.x, p.z))),
         (
