@@ -159,7 +159,12 @@ pub fn plan(segs: &[Segment], name: &str, options: &PlotOptions) -> Result<Plan,
         let b = stage::mirror(b);
         for job in [f, b] {
             let job = stage::register(job, m, cut.clone(), mark.clone());
-            jobs.push(stage::order(stage::perforate(job)));
+            let order = stage::order::OrderOptions {
+                max_join_turn_deg: options.device.max_join_turn_deg,
+                park: DVec2::from_array(options.device.park_mm),
+                ..stage::order::OrderOptions::default()
+            };
+            jobs.push(stage::order::order_with(stage::perforate(job), &order));
         }
     }
     let lines = segs
@@ -217,7 +222,12 @@ pub fn render(
 ) -> Result<Vec<OutputFile>, PlotError> {
     let mut files = Vec::new();
     for job in &plan.jobs {
-        let summary = stage::summarize(job, options.device.travel_speed_mm_s);
+        let summary = stage::summary::summarize_with(
+            job,
+            options.device.travel_speed_mm_s,
+            DVec2::ZERO,
+            DVec2::from_array(options.device.park_mm),
+        );
         for &format in formats {
             let (ext, bytes) = match format {
                 Format::Dxf => ("dxf", write::dxf::write_cutting(job)?),

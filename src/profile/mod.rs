@@ -200,6 +200,13 @@ pub struct Device {
     pub absolute: bool,
     /// Pen-up travel speed used for time estimates, mm/s.
     pub travel_speed_mm_s: f64,
+    /// Largest turn (degrees) at which strokes meeting end to end are joined into one: 0 for drag
+    /// blades (they must not turn mid-stroke), larger for pens.
+    #[serde(default)]
+    pub max_join_turn_deg: f64,
+    /// Where the head parks after a job, mm (default the origin).
+    #[serde(default)]
+    pub park_mm: [f64; 2],
 }
 
 fn invalid(source_name: &str, text: &str, e: toml::de::Error) -> ProfileError {
@@ -359,6 +366,12 @@ pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
         && !(g.is_finite() && g > 0.0)
     {
         return Err(bad(&src, "grams_per_force_level must be positive".into()));
+    }
+    if !(d.max_join_turn_deg.is_finite() && (0.0..=180.0).contains(&d.max_join_turn_deg)) {
+        return Err(bad(&src, "max_join_turn_deg must be in [0, 180]".into()));
+    }
+    if d.park_mm.iter().any(|p| !p.is_finite() || *p < 0.0) {
+        return Err(bad(&src, "park_mm must be two non-negative lengths".into()));
     }
     if !(d.travel_speed_mm_s.is_finite() && d.travel_speed_mm_s > 0.0) {
         return Err(bad(&src, "travel_speed_mm_s must be positive".into()));

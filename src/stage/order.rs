@@ -1,87 +1,506 @@
-//! Stroke order: collinear segments that meet end to end are joined into one stroke, then
-//! strokes are ordered nearest-neighbour from the device origin, each reversed when its far end
-//! is closer. Layers keep their order (scores first, cut last).
+//! Stroke order (the plotter-travel stage). For every device layer, in layer order:
+//!
+//! 1. **join** strokes that continue each other end to end (exactly straight for drag blades; up
+//!    to a turn-angle limit for pens), through a hash of end points;
+//! 2. **greedy** nearest neighbour from the pen's position with stroke reversal, through a
+//!    uniform grid of end points;
+//! 3. **improve** with 2-opt (reverse a run of strokes, each stroke reversed too) and Or-opt
+//!    (move a run of 1-3 strokes, either way round) over k-nearest-neighbour candidate lists,
+//!    under an evaluation budget proportional to the number of strokes (a count, not a clock,
+//!    so the output stays byte-for-byte reproducible); the better of the improved and the greedy
+//!    order is kept (moves are only applied when they shorten the pen-up travel).
+//!
+//! The pen starts at the device origin and ends at the park position; both legs count.
+//! Ordering never changes what is scored: the same segments, each once.
 
 use crate::job::{Job, Path};
 use glam::DVec2;
+use std::collections::HashMap;
+
+/// Settings of the ordering stage.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OrderOptions {
+    /// Largest turn (degrees) at which two strokes meeting end to end are joined: 0 joins only
+    /// straight continuations (drag blades must not turn mid-stroke).
+    pub max_join_turn_deg: f64,
+    /// Where the pen starts (device origin), sheet mm.
+    pub origin: DVec2,
+    /// Where it parks at the end, sheet mm.
+    pub park: DVec2,
+    /// Improvement budget: candidate moves evaluated per stroke.
+    pub evaluations_per_stroke: usize,
+    /// Neighbours per end point in the candidate lists.
+    pub neighbours: usize,
+}
+
+impl Default for OrderOptions {
+    fn default() -> Self {
+        OrderOptions {
+            max_join_turn_deg: 0.0,
+            origin: DVec2::ZERO,
+            park: DVec2::ZERO,
+            evaluations_per_stroke: 400,
+            neighbours: 8,
+        }
+    }
+}
 
 const JOIN_MM: f64 = 1e-6;
 
-fn collinear(a: DVec2, b: DVec2, c: DVec2) -> bool {
-    let (u, v) = (b - a, c - b);
-    let cross = u.perp_dot(v).abs();
-    cross <= 1e-9 * u.length() * v.length() && u.dot(v) > 0.0
+fn key(p: DVec2) -> (i64, i64) {
+    (
+        (p.x / JOIN_MM).round() as i64,
+        (p.y / JOIN_MM).round() as i64,
+    )
 }
 
-/// Join open two-point paths that continue each other in a straight line.
-pub fn join_collinear(paths: Vec<Path>) -> Vec<Path> {
-    let mut out: Vec<Path> = Vec::with_capacity(paths.len());
+/// Turn angle (radians) from direction `u` to direction `v`.
+fn turn(u: DVec2, v: DVec2) -> f64 {
+    u.perp_dot(v).atan2(u.dot(v)).abs()
+}
+
+/// Join open strokes that continue each other end to end with a turn of at most `max_turn`
+/// (radians; 0 = straight within 1e-9 rad). Closed paths are kept as they are.
+pub fn join(paths: Vec<Path>, max_turn: f64) -> Vec<Path> {
+    let limit = max_turn.max(1e-9);
     let mut pool: Vec<Option<Path>> = paths.into_iter().map(Some).collect();
+    let mut at: HashMap<(i64, i64), Vec<usize>> = HashMap::new();
+    for (k, p) in pool.iter().enumerate() {
+        let p = p.as_ref().unwrap();
+        if !p.closed {
+            at.entry(key(p.points[0])).or_default().push(k);
+            at.entry(key(*p.points.last().unwrap()))
+                .or_default()
+                .push(k);
+        }
+    }
+    let mut out = Vec::with_capacity(pool.len());
     for i in 0..pool.len() {
         let Some(mut p) = pool[i].take() else {
             continue;
         };
-        if p.closed {
-            out.push(p);
-            continue;
-        }
-        loop {
-            let n = p.points.len();
-            let (a, b) = (p.points[n - 2], p.points[n - 1]);
-            let next = pool.iter().position(|q| {
-                q.as_ref().is_some_and(|q| {
-                    !q.closed
-                        && q.points.len() == 2
-                        && ((q.points[0] - b).length() <= JOIN_MM && collinear(a, b, q.points[1])
-                            || (q.points[1] - b).length() <= JOIN_MM
-                                && collinear(a, b, q.points[0]))
-                })
-            });
-            let Some(k) = next else { break };
-            let q = pool[k].take().unwrap();
-            let far = if (q.points[0] - b).length() <= JOIN_MM {
-                q.points[1]
-            } else {
-                q.points[0]
-            };
-            *p.points.last_mut().unwrap() = far;
+        if !p.closed {
+            for _direction in 0..2 {
+                loop {
+                    let n = p.points.len();
+                    let (a, b) = (p.points[n - 2], p.points[n - 1]);
+                    let dir = b - a;
+                    let mut best: Option<(usize, bool, f64)> = None;
+                    for &k in at.get(&key(b)).map(Vec::as_slice).unwrap_or(&[]) {
+                        let Some(q) = pool[k].as_ref() else { continue };
+                        let starts_here = key(q.points[0]) == key(b);
+                        let next = if starts_here {
+                            q.points[1]
+                        } else {
+                            q.points[q.points.len() - 2]
+                        };
+                        let t = turn(dir, next - b);
+                        if t <= limit && best.is_none_or(|(_, _, bt)| t < bt) {
+                            best = Some((k, starts_here, t));
+                        }
+                    }
+                    let Some((k, starts_here, _)) = best else {
+                        break;
+                    };
+                    let mut q = pool[k].take().unwrap();
+                    if !starts_here {
+                        q.points.reverse();
+                    }
+                    p.points.extend_from_slice(&q.points[1..]);
+                }
+                p.points.reverse();
+            }
+            // Two reversals: the path is back in its original direction.
         }
         out.push(p);
     }
     out
 }
 
-/// Order the strokes of every device layer to cut pen-up travel.
-pub fn order(mut job: Job) -> Job {
-    let mut at = DVec2::ZERO;
-    for layer in &mut job.layers {
-        if !layer.cut_by_device {
+/// A stroke's two ends in its current orientation.
+#[derive(Debug, Clone, Copy)]
+struct Ends {
+    a: DVec2,
+    b: DVec2,
+}
+
+/// A uniform grid over points for nearest-neighbour queries.
+struct Grid {
+    lo: DVec2,
+    cell: f64,
+    cols: i64,
+    rows: i64,
+    cells: Vec<Vec<u32>>,
+}
+
+impl Grid {
+    fn new(points: &[DVec2]) -> Grid {
+        let (lo, hi) = points
+            .iter()
+            .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(*p), hi.max(*p))
+            });
+        let size = (hi - lo).max(DVec2::splat(1e-9));
+        let n = points.len().max(1) as f64;
+        let cell = (size.x * size.y / n)
+            .sqrt()
+            .max(size.x.max(size.y) / 4096.0)
+            .max(1e-6);
+        let cols = ((size.x / cell).floor() as i64 + 1).max(1);
+        let rows = ((size.y / cell).floor() as i64 + 1).max(1);
+        let mut cells = vec![Vec::new(); (cols * rows) as usize];
+        let mut g = Grid {
+            lo,
+            cell,
+            cols,
+            rows,
+            cells: Vec::new(),
+        };
+        for (k, p) in points.iter().enumerate() {
+            let (c, r) = g.cell_of(*p);
+            cells[(r * cols + c) as usize].push(k as u32);
+        }
+        g.cells = cells;
+        g
+    }
+
+    fn cell_of(&self, p: DVec2) -> (i64, i64) {
+        let c = ((p.x - self.lo.x) / self.cell).floor() as i64;
+        let r = ((p.y - self.lo.y) / self.cell).floor() as i64;
+        (c.clamp(0, self.cols - 1), r.clamp(0, self.rows - 1))
+    }
+
+    /// Visit the point ids in rings of cells around `p`: `f(Some(id), _)` for each point,
+    /// `f(None, d)` before each further ring, where `d` bounds how near its points can be;
+    /// returning `true` there stops.
+    fn rings(&self, p: DVec2, mut f: impl FnMut(Option<u32>, f64) -> bool) {
+        let (c0, r0) = self.cell_of(p);
+        let max_ring = self.cols.max(self.rows);
+        let visit = |id: u32, f: &mut dyn FnMut(Option<u32>, f64) -> bool| {
+            f(Some(id), 0.0);
+        };
+        for ring in 0..=max_ring {
+            // The nearest a point in this ring can be.
+            if ring > 0 && f(None, (ring - 1) as f64 * self.cell) {
+                return;
+            }
+            for r in (r0 - ring)..=(r0 + ring) {
+                if r < 0 || r >= self.rows {
+                    continue;
+                }
+                let step = if r == r0 - ring || r == r0 + ring {
+                    1
+                } else {
+                    (2 * ring).max(1)
+                };
+                let mut c = c0 - ring;
+                while c <= c0 + ring {
+                    if c >= 0 && c < self.cols {
+                        for &id in &self.cells[(r * self.cols + c) as usize] {
+                            visit(id, &mut f);
+                        }
+                    }
+                    c += step;
+                }
+            }
+        }
+    }
+}
+
+/// Greedy nearest neighbour with reversal from `start`: the order and the orientation.
+fn greedy(ends: &[Ends], start: DVec2) -> Vec<(usize, bool)> {
+    let n = ends.len();
+    // End point ids: 2k = start of stroke k, 2k+1 = its end.
+    let points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
+    let grid = Grid::new(&points);
+    let mut used = vec![false; n];
+    let mut order = Vec::with_capacity(n);
+    let mut at = start;
+    for _ in 0..n {
+        let mut best: Option<(u32, f64)> = None;
+        grid.rings(at, |event, ring_d| match event {
+            Some(id) => {
+                if !used[(id / 2) as usize] {
+                    let d = points[id as usize].distance_squared(at);
+                    if best.is_none_or(|(bid, bd)| d < bd || (d == bd && id < bid)) {
+                        best = Some((id, d));
+                    }
+                }
+                false
+            }
+            None => best.is_some_and(|(_, bd)| ring_d * ring_d > bd),
+        });
+        let (id, _) = best.expect("a stroke is left");
+        let k = (id / 2) as usize;
+        let reversed = id % 2 == 1;
+        used[k] = true;
+        order.push((k, reversed));
+        at = if reversed { ends[k].a } else { ends[k].b };
+    }
+    order
+}
+
+/// Pen-up travel of an order: origin leg, links, and the park leg when there is one (the last
+/// device layer parks; an earlier layer's end is free).
+fn travel(seq: &[Ends], origin: DVec2, park: Option<DVec2>) -> f64 {
+    if seq.is_empty() {
+        return park.map_or(0.0, |p| origin.distance(p));
+    }
+    let mut t = origin.distance(seq[0].a) + park.map_or(0.0, |p| seq[seq.len() - 1].b.distance(p));
+    for w in seq.windows(2) {
+        t += w[0].b.distance(w[1].a);
+    }
+    t
+}
+
+/// 2-opt and Or-opt over the oriented sequence, within the deadline.
+fn improve(
+    seq: &mut Vec<(usize, bool)>,
+    ends: &[Ends],
+    origin: DVec2,
+    park: Option<DVec2>,
+    options: &OrderOptions,
+) {
+    let mut budget = options.evaluations_per_stroke.saturating_mul(seq.len());
+    let n = seq.len();
+    if n < 3 {
+        return;
+    }
+    let oriented = |s: &(usize, bool)| {
+        if s.1 {
+            Ends {
+                a: ends[s.0].b,
+                b: ends[s.0].a,
+            }
+        } else {
+            ends[s.0]
+        }
+    };
+    // k nearest strokes (by end points) of every stroke: candidate partners.
+    let points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
+    let grid = Grid::new(&points);
+    let k = options.neighbours;
+    let neighbours: Vec<Vec<usize>> = (0..ends.len())
+        .map(|s| {
+            let mut found: Vec<(f64, usize)> = Vec::new();
+            for p in [ends[s].a, ends[s].b] {
+                let mut local: Vec<(f64, usize)> = Vec::new();
+                grid.rings(p, |event, ring_d| match event {
+                    Some(id) => {
+                        let o = (id / 2) as usize;
+                        if o != s {
+                            local.push((points[id as usize].distance_squared(p), o));
+                        }
+                        false
+                    }
+                    None => {
+                        local.len() >= k && {
+                            local.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                            local.truncate(k);
+                            ring_d * ring_d > local[local.len() - 1].0
+                        }
+                    }
+                });
+                found.extend(local);
+            }
+            found.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            let mut v: Vec<usize> = found.into_iter().map(|(_, o)| o).collect();
+            v.dedup();
+            v.truncate(2 * k);
+            v
+        })
+        .collect();
+    let mut pos = vec![0usize; ends.len()];
+    let refresh = |seq: &Vec<(usize, bool)>, pos: &mut Vec<usize>| {
+        for (i, s) in seq.iter().enumerate() {
+            pos[s.0] = i;
+        }
+    };
+    refresh(seq, &mut pos);
+    // end of position i (i = -1: origin), start of position i (i = n: park)
+    let end_at = |seq: &Vec<(usize, bool)>, i: isize| {
+        if i < 0 {
+            origin
+        } else {
+            oriented(&seq[i as usize]).b
+        }
+    };
+    // Past the last stroke: the park position, or, for a free end, the last stroke's own end
+    // (its link costs nothing; moves near the end are then valued conservatively).
+    let start_at = |seq: &Vec<(usize, bool)>, i: usize| {
+        if i < seq.len() {
+            oriented(&seq[i]).a
+        } else {
+            park.unwrap_or_else(|| oriented(&seq[seq.len() - 1]).b)
+        }
+    };
+    let mut improved = true;
+    let mut rounds = 0;
+    while improved && rounds < 50 && budget > 0 {
+        improved = false;
+        rounds += 1;
+        // 2-opt: reverse positions i+1..=j.
+        for i in -1isize..(n as isize - 1) {
+            if budget == 0 {
+                return;
+            }
+            let bi = end_at(seq, i);
+            let a_next = start_at(seq, (i + 1) as usize);
+            let from = if i < 0 { None } else { Some(seq[i as usize].0) };
+            let cands: Vec<usize> = match from {
+                Some(s) => neighbours[s]
+                    .iter()
+                    .map(|&o| pos[o])
+                    .filter(|&j| j as isize > i + 1)
+                    .collect(),
+                None => (1..n.min(1 + 2 * k)).collect(),
+            };
+            for j in cands {
+                budget = budget.saturating_sub(1);
+                let bj = oriented(&seq[j]).b;
+                let a_after = start_at(seq, j + 1);
+                let a_first = oriented(&seq[(i + 1) as usize]).a;
+                let gain = bi.distance(a_next) + bj.distance(a_after)
+                    - bi.distance(bj)
+                    - a_first.distance(a_after);
+                if gain > 1e-9 {
+                    seq[(i + 1) as usize..=j].reverse();
+                    for s in &mut seq[(i + 1) as usize..=j] {
+                        s.1 = !s.1;
+                    }
+                    refresh(seq, &mut pos);
+                    improved = true;
+                    break;
+                }
+            }
+        }
+        // Or-opt: move a run of 1-3 strokes between two others, either way round.
+        for len in 1..=3usize {
+            let mut i = 0;
+            while i + len <= seq.len() {
+                if budget == 0 {
+                    return;
+                }
+                let first = oriented(&seq[i]);
+                let last = oriented(&seq[i + len - 1]);
+                let prev = end_at(seq, i as isize - 1);
+                let next = start_at(seq, i + len);
+                let removal_gain =
+                    prev.distance(first.a) + last.b.distance(next) - prev.distance(next);
+                let mut best: Option<(usize, bool, f64)> = None;
+                for &o in &neighbours[seq[i].0] {
+                    budget = budget.saturating_sub(1);
+                    let j = pos[o];
+                    if j + 1 >= i && j < i + len {
+                        continue;
+                    }
+                    // Insert between position j and j + 1.
+                    let (p, q) = (oriented(&seq[j]).b, start_at(seq, j + 1));
+                    for flip in [false, true] {
+                        let (s, e) = if flip {
+                            (last.b, first.a)
+                        } else {
+                            (first.a, last.b)
+                        };
+                        let cost = p.distance(s) + e.distance(q) - p.distance(q);
+                        let gain = removal_gain - cost;
+                        if gain > 1e-9 && best.is_none_or(|(_, _, g)| gain > g) {
+                            best = Some((j, flip, gain));
+                        }
+                    }
+                }
+                if let Some((j, flip, _)) = best {
+                    let mut block: Vec<(usize, bool)> = seq.drain(i..i + len).collect();
+                    if flip {
+                        block.reverse();
+                        for s in &mut block {
+                            s.1 = !s.1;
+                        }
+                    }
+                    let at = if j > i { j + 1 - len } else { j + 1 };
+                    seq.splice(at..at, block);
+                    refresh(seq, &mut pos);
+                    improved = true;
+                }
+                i += 1;
+            }
+        }
+    }
+}
+
+/// Order the strokes of every device layer of a job.
+pub fn order_with(mut job: Job, options: &OrderOptions) -> Job {
+    let mut at = options.origin;
+    let device_layers: Vec<usize> = (0..job.layers.len())
+        .filter(|&l| job.layers[l].cut_by_device)
+        .collect();
+    for &l in &device_layers {
+        let layer = &mut job.layers[l];
+        let paths = join(
+            std::mem::take(&mut layer.paths),
+            options.max_join_turn_deg.to_radians(),
+        );
+        if paths.is_empty() {
             continue;
         }
-        let mut left: Vec<Path> = join_collinear(std::mem::take(&mut layer.paths));
-        let mut ordered = Vec::with_capacity(left.len());
-        while !left.is_empty() {
-            let (mut best, mut best_d, mut reverse) = (0, f64::INFINITY, false);
-            for (k, p) in left.iter().enumerate() {
-                let (s, e) = p.ends();
-                let (ds, de) = ((s - at).length(), (e - at).length());
-                if ds < best_d {
-                    (best, best_d, reverse) = (k, ds, false);
-                }
-                if !p.closed && de < best_d {
-                    (best, best_d, reverse) = (k, de, true);
-                }
-            }
-            let mut p = left.swap_remove(best);
-            if reverse {
+        let ends: Vec<Ends> = paths
+            .iter()
+            .map(|p| {
+                let (a, b) = p.ends();
+                Ends { a, b }
+            })
+            .collect();
+        // The last device layer parks; an earlier one ends where it likes.
+        let park = if l == *device_layers.last().unwrap() {
+            Some(options.park)
+        } else {
+            None
+        };
+        let greedy_order = greedy(&ends, at);
+        let mut seq = greedy_order.clone();
+        improve(&mut seq, &ends, at, park, options);
+        let cost = |s: &[(usize, bool)]| {
+            let v: Vec<Ends> = s
+                .iter()
+                .map(|&(k, r)| {
+                    if r {
+                        Ends {
+                            a: ends[k].b,
+                            b: ends[k].a,
+                        }
+                    } else {
+                        ends[k]
+                    }
+                })
+                .collect();
+            travel(&v, at, park)
+        };
+        if cost(&seq) > cost(&greedy_order) {
+            seq = greedy_order;
+        }
+        let mut slots: Vec<Option<Path>> = paths.into_iter().map(Some).collect();
+        let mut ordered = Vec::with_capacity(slots.len());
+        for (k, reversed) in seq {
+            let mut p = slots[k].take().expect("each stroke once");
+            if reversed {
                 p.points.reverse();
             }
-            at = p.ends().1;
             ordered.push(p);
         }
+        at = ordered.last().map_or(at, |p| p.ends().1);
         layer.paths = ordered;
     }
     job
+}
+
+/// Order with the default options (straight joins only, origin and park at 0,0).
+pub fn order(job: Job) -> Job {
+    order_with(job, &OrderOptions::default())
+}
+
+/// Join collinear strokes only (the drag-blade rule), kept for callers and tests.
+pub fn join_collinear(paths: Vec<Path>) -> Vec<Path> {
+    join(paths, 0.0)
 }
 
 #[cfg(test)]
@@ -96,8 +515,72 @@ mod tests {
             Path::open(vec![v(2.0, 0.0), v(1.0, 0.0)]),
             Path::open(vec![v(2.0, 0.0), v(2.0, 1.0)]),
         ];
-        let joined = join_collinear(paths);
+        let joined = join_collinear(paths.clone());
         assert_eq!(joined.len(), 2);
-        assert_eq!(joined[0].points, vec![v(0.0, 0.0), v(2.0, 0.0)]);
+        assert_eq!(
+            joined[0].points,
+            vec![v(0.0, 0.0), v(1.0, 0.0), v(2.0, 0.0)]
+        );
+        // A pen may turn the corner.
+        let pen = join(paths, 90f64.to_radians());
+        assert_eq!(pen.len(), 1);
+        assert_eq!(pen[0].points.len(), 4);
+    }
+
+    #[test]
+    fn greedy_picks_the_nearest_end_and_reverses() {
+        let ends = vec![
+            Ends {
+                a: DVec2::new(10.0, 0.0),
+                b: DVec2::new(5.0, 0.0),
+            },
+            Ends {
+                a: DVec2::new(1.0, 0.0),
+                b: DVec2::new(2.0, 0.0),
+            },
+        ];
+        assert_eq!(greedy(&ends, DVec2::ZERO), vec![(1, false), (0, true)]);
+    }
+
+    #[test]
+    fn improvement_never_loses_to_greedy() {
+        // A zig-zag that greedy orders badly.
+        let mut ends = Vec::new();
+        for k in 0..40 {
+            let x = k as f64 * 3.0;
+            ends.push(Ends {
+                a: DVec2::new(x, 0.0),
+                b: DVec2::new(x, 10.0 + (k % 3) as f64),
+            });
+        }
+        let g = greedy(&ends, DVec2::ZERO);
+        let mut s = g.clone();
+        improve(
+            &mut s,
+            &ends,
+            DVec2::ZERO,
+            Some(DVec2::ZERO),
+            &OrderOptions::default(),
+        );
+        let cost = |s: &[(usize, bool)]| {
+            let v: Vec<Ends> = s
+                .iter()
+                .map(|&(k, r)| {
+                    if r {
+                        Ends {
+                            a: ends[k].b,
+                            b: ends[k].a,
+                        }
+                    } else {
+                        ends[k]
+                    }
+                })
+                .collect();
+            travel(&v, DVec2::ZERO, Some(DVec2::ZERO))
+        };
+        assert!(cost(&s) <= cost(&g) + 1e-9);
+        let mut ids: Vec<usize> = s.iter().map(|x| x.0).collect();
+        ids.sort();
+        assert_eq!(ids, (0..40).collect::<Vec<_>>());
     }
 }

@@ -19,10 +19,16 @@ pub struct JobSummary {
     pub estimated_s: f64,
 }
 
-/// Summarise a job for a device with pen-up speed `travel_speed` (mm/s).
+/// Summarise a job for a device with pen-up speed `travel_speed` (mm/s), the pen starting and
+/// parking at the origin.
 pub fn summarize(job: &Job, travel_speed: f64) -> JobSummary {
+    summarize_with(job, travel_speed, DVec2::ZERO, DVec2::ZERO)
+}
+
+/// [`summarize`] with the device's origin and park position (both legs count as travel).
+pub fn summarize_with(job: &Job, travel_speed: f64, origin: DVec2, park: DVec2) -> JobSummary {
     let (mut strokes, mut scored, mut travel, mut time) = (0usize, 0.0, 0.0, 0.0);
-    let mut at = DVec2::ZERO;
+    let mut at = origin;
     for layer in job.layers.iter().filter(|l| l.cut_by_device) {
         for p in &layer.paths {
             for _ in 0..layer.tool.passes {
@@ -36,7 +42,7 @@ pub fn summarize(job: &Job, travel_speed: f64) -> JobSummary {
             }
         }
     }
-    travel += at.length();
+    travel += at.distance(park);
     time += travel / travel_speed;
     let r = |x: f64| (x * 1000.0).round() / 1000.0;
     JobSummary {

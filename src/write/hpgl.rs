@@ -135,6 +135,8 @@ mod tests {
             pen_command: true,
             absolute: true,
             travel_speed_mm_s: 100.0,
+            max_join_turn_deg: 0.0,
+            park_mm: [0.0, 0.0],
         }
     }
 
