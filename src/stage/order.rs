@@ -47,6 +47,10 @@ impl Default for OrderOptions {
 
 const JOIN_MM: f64 = 1e-6;
 
+/// Largest distance in the sequence between the two ends of a 2-opt or Or-opt move: keeps each
+/// move O(span) (the reversal and the index refresh), so improvement stays near-linear.
+const MAX_MOVE_SPAN: usize = 1000;
+
 fn key(p: DVec2) -> (i64, i64) {
     (
         (p.x / JOIN_MM).round() as i64,
@@ -311,12 +315,12 @@ fn improve(
         })
         .collect();
     let mut pos = vec![0usize; ends.len()];
-    let refresh = |seq: &Vec<(usize, bool)>, pos: &mut Vec<usize>| {
-        for (i, s) in seq.iter().enumerate() {
+    let refresh = |seq: &Vec<(usize, bool)>, pos: &mut Vec<usize>, from: usize, to: usize| {
+        for (i, s) in seq.iter().enumerate().take(to.min(seq.len())).skip(from) {
             pos[s.0] = i;
         }
     };
-    refresh(seq, &mut pos);
+    refresh(seq, &mut pos, 0, n);
     // end of position i (i = -1: origin), start of position i (i = n: park)
     let end_at = |seq: &Vec<(usize, bool)>, i: isize| {
         if i < 0 {
@@ -347,14 +351,21 @@ fn improve(
             let bi = end_at(seq, i);
             let a_next = start_at(seq, (i + 1) as usize);
             let from = if i < 0 { None } else { Some(seq[i as usize].0) };
-            let cands: Vec<usize> = match from {
-                Some(s) => neighbours[s]
-                    .iter()
-                    .map(|&o| pos[o])
-                    .filter(|&j| j as isize > i + 1)
-                    .collect(),
+            // Candidates j: the new links are b_i -> b_j and a_{i+1} -> a_{j+1}, so strokes near
+            // the stroke at i, and the strokes before those near the stroke at i + 1.
+            let next = seq[(i + 1) as usize].0;
+            let mut cands: Vec<usize> = match from {
+                Some(s) => neighbours[s].iter().map(|&o| pos[o]).collect(),
                 None => (1..n.min(1 + 2 * k)).collect(),
             };
+            cands.extend(
+                neighbours[next]
+                    .iter()
+                    .filter_map(|&o| pos[o].checked_sub(1)),
+            );
+            cands.retain(|&j| j as isize > i + 1 && j as isize - i <= MAX_MOVE_SPAN as isize);
+            cands.sort_unstable();
+            cands.dedup();
             for j in cands {
                 budget = budget.saturating_sub(1);
                 let bj = oriented(&seq[j]).b;
@@ -368,7 +379,7 @@ fn improve(
                     for s in &mut seq[(i + 1) as usize..=j] {
                         s.1 = !s.1;
                     }
-                    refresh(seq, &mut pos);
+                    refresh(seq, &mut pos, (i + 1) as usize, j + 1);
                     improved = true;
                     break;
                 }
@@ -391,7 +402,7 @@ fn improve(
                 for &o in &neighbours[seq[i].0] {
                     budget = budget.saturating_sub(1);
                     let j = pos[o];
-                    if j + 1 >= i && j < i + len {
+                    if j + 1 >= i && j < i + len || j.abs_diff(i) > MAX_MOVE_SPAN {
                         continue;
                     }
                     // Insert between position j and j + 1.
@@ -410,16 +421,21 @@ fn improve(
                     }
                 }
                 if let Some((j, flip, _)) = best {
-                    let mut block: Vec<(usize, bool)> = seq.drain(i..i + len).collect();
+                    // Rotate the window between the block and its new place: O(span).
+                    let at = if j > i {
+                        seq[i..=j].rotate_left(len);
+                        j + 1 - len
+                    } else {
+                        seq[j + 1..i + len].rotate_right(len);
+                        j + 1
+                    };
                     if flip {
-                        block.reverse();
-                        for s in &mut block {
+                        seq[at..at + len].reverse();
+                        for s in &mut seq[at..at + len] {
                             s.1 = !s.1;
                         }
                     }
-                    let at = if j > i { j + 1 - len } else { j + 1 };
-                    seq.splice(at..at, block);
-                    refresh(seq, &mut pos);
+                    refresh(seq, &mut pos, i.min(at), (i + len).max(at + len));
                     improved = true;
                 }
                 i += 1;
@@ -503,6 +519,43 @@ pub fn join_collinear(paths: Vec<Path>) -> Vec<Path> {
     join(paths, 0.0)
 }
 
+/// A lower bound of the pen-up travel of any order of these strokes from `origin`: every stroke
+/// is entered once, by a leg that ends at one of its two ends and starts at another stroke's end
+/// (or the origin), so the sum over strokes of that nearest distance bounds every order.
+pub fn travel_lower_bound(paths: &[Path], origin: DVec2) -> f64 {
+    if paths.is_empty() {
+        return 0.0;
+    }
+    let ends: Vec<Ends> = paths
+        .iter()
+        .map(|p| {
+            let (a, b) = p.ends();
+            Ends { a, b }
+        })
+        .collect();
+    let mut points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
+    points.push(origin);
+    let origin_id = (points.len() - 1) as u32;
+    let grid = Grid::new(&points);
+    let mut bound = 0.0;
+    for (s, e) in ends.iter().enumerate() {
+        let mut best = f64::INFINITY;
+        for p in [e.a, e.b] {
+            grid.rings(p, |event, ring_d| match event {
+                Some(id) => {
+                    if id == origin_id || (id / 2) as usize != s {
+                        best = best.min(points[id as usize].distance_squared(p));
+                    }
+                    false
+                }
+                None => ring_d * ring_d > best,
+            });
+        }
+        bound += best.sqrt();
+    }
+    bound
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -525,6 +578,42 @@ mod tests {
         let pen = join(paths, 90f64.to_radians());
         assert_eq!(pen.len(), 1);
         assert_eq!(pen[0].points.len(), 4);
+    }
+
+    #[test]
+    fn the_lower_bound_is_below_every_order() {
+        let paths: Vec<Path> = (0..30)
+            .map(|k| {
+                let x = (k * 7 % 13) as f64 * 4.0;
+                let y = (k * 5 % 11) as f64 * 3.0;
+                Path::open(vec![DVec2::new(x, y), DVec2::new(x + 1.0, y + 2.0)])
+            })
+            .collect();
+        let lb = travel_lower_bound(&paths, DVec2::ZERO);
+        let ends: Vec<Ends> = paths
+            .iter()
+            .map(|p| Ends {
+                a: p.points[0],
+                b: p.points[1],
+            })
+            .collect();
+        let identity: Vec<Ends> = ends.clone();
+        assert!(lb > 0.0 && lb <= travel(&identity, DVec2::ZERO, None) + 1e-9);
+        let g = greedy(&ends, DVec2::ZERO);
+        let v: Vec<Ends> = g
+            .iter()
+            .map(|&(k, r)| {
+                if r {
+                    Ends {
+                        a: ends[k].b,
+                        b: ends[k].a,
+                    }
+                } else {
+                    ends[k]
+                }
+            })
+            .collect();
+        assert!(lb <= travel(&v, DVec2::ZERO, None) + 1e-9);
     }
 
     #[test]

@@ -5,6 +5,7 @@
 pub mod dxf;
 pub mod hpgl;
 pub mod pdf;
+pub mod svg;
 
 use thiserror::Error;
 

@@ -1,0 +1,249 @@
+//! Pipeline benchmarks (`cargo bench --bench pipeline`; figures go in the notes, not in tests):
+//!
+//! * every sample: build, plan (split .. order), render (DXF + HPGL + PDF), the whole `plot`;
+//! * a scale sweep of generated designs from about 10^3 to 10^6 crease segments (N and the
+//!   number of rings growing), each size in its own process so its peak memory (VmHWM) is its
+//!   own: time per stage and peak memory;
+//! * with `TUCKPLOT_TRAVEL_DIR=DIR`: the scored strokes of the front jobs of the samples and of
+//!   the generated designs as SVG, unordered and in our order, with our figures as JSON, for
+//!   `benches/vs_vpype.sh`.
+
+use glam::DVec2;
+use std::path::Path;
+use std::time::Instant;
+use tuckplot::job::FlipAxis;
+use tuckplot::plot::{Format, PlotOptions, plan, render, segments};
+use tuckplot::profile;
+use tuckplot::stage;
+
+fn options(sheet: f64) -> PlotOptions {
+    let mut device = profile::device("generic-hpgl").unwrap();
+    device.range_mm = [sheet, sheet];
+    PlotOptions {
+        material: profile::material("polypropylene-0.75mm").unwrap(),
+        device,
+        sheet_mm: DVec2::splat(sheet),
+        flip_axis: FlipAxis::Vertical,
+        margin_mm: 12.0,
+        overlap_mm: 15.0,
+    }
+}
+
+fn generated(order: usize, rings: usize) -> String {
+    let radii: Vec<String> = (1..=rings)
+        .map(|i| {
+            format!(
+                "{:.3}",
+                20.0 + 1.5 * i as f64 + if i % 2 == 1 { 0.6 } else { 0.0 }
+            )
+        })
+        .collect();
+    format!(
+        "format = 1\nname = \"gen-{order}x{rings}\"\n[shape]\norder = {order}\nphi_deg = 120.0\nradii_mm = [{}]\nbranch = [{}]\n",
+        radii.join(", "),
+        vec!["1"; rings - 1].join(", ")
+    )
+}
+
+fn ms(t: Instant) -> f64 {
+    t.elapsed().as_secs_f64() * 1e3
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn peak_rss_mb() -> f64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmHWM:"))
+                .and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
+        })
+        .map_or(f64::NAN, |kb| kb / 1024.0)
+}
+
+/// One size of the sweep, in this process: prints one table row.
+fn child(order: usize, rings: usize) {
+    let text = generated(order, rings);
+    let t = Instant::now();
+    let design = tuckplot::design::parse(Path::new("gen.toml"), &text).unwrap();
+    let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
+    let build = ms(t);
+    let segs = segments(&model);
+    let (lo, hi) = segs
+        .iter()
+        .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), s| {
+            (lo.min(s.a).min(s.b), hi.max(s.a).max(s.b))
+        });
+    let sheet = ((hi - lo).max_element() + 40.0).min(10_000.0);
+    let o = options(sheet);
+    let t = Instant::now();
+    let p = plan(&segs, &design.name, &o).unwrap();
+    let planned = ms(t);
+    let t = Instant::now();
+    let files = render(
+        &p,
+        &design.name,
+        &[Format::Dxf, Format::Hpgl, Format::Pdf],
+        &o,
+    )
+    .unwrap();
+    let rendered = ms(t);
+    // Ordering alone, on the front job's strokes as they come from the earlier stages.
+    let (front, _) = stage::split(&segs, &o.material, "gen", o.sheet_mm, o.flip_axis);
+    let front = stage::place(front, o.sheet_mm / 2.0 - (lo + hi) / 2.0);
+    let strokes: usize = front.layers.iter().map(|l| l.paths.len()).sum();
+    let t = Instant::now();
+    let ordered = stage::order(front);
+    let ordering = ms(t);
+    std::hint::black_box((ordered, files.len()));
+    println!(
+        "{:>9} {:>5} {:>6} {:>10.1} {:>10.1} {:>10.1} {:>12.1} {:>10} {:>9.0}",
+        segs.len(),
+        order,
+        rings,
+        build,
+        planned,
+        rendered,
+        ordering,
+        strokes,
+        peak_rss_mb()
+    );
+}
+
+fn travel_export(dir: &Path) {
+    std::fs::create_dir_all(dir).unwrap();
+    let mut cases: Vec<(String, String)> = Vec::new();
+    for s in ["stool", "flap-quad", "hexagon-tuck", "on-surface", "dome"] {
+        cases.push((
+            s.into(),
+            std::fs::read_to_string(format!("{}/samples/{s}.toml", env!("CARGO_MANIFEST_DIR")))
+                .unwrap(),
+        ));
+    }
+    for (n, r) in [(16usize, 60usize), (32, 120), (64, 200)] {
+        cases.push((format!("gen-{n}x{r}"), generated(n, r)));
+    }
+    for (name, text) in cases {
+        let design = tuckplot::design::parse(Path::new(&format!("{name}.toml")), &text).unwrap();
+        let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
+        let segs = segments(&model);
+        let (lo, hi) = segs
+            .iter()
+            .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), s| {
+                (lo.min(s.a).min(s.b), hi.max(s.a).max(s.b))
+            });
+        let sheet = ((hi - lo).max_element() + 40.0).min(10_000.0);
+        let o = options(sheet);
+        let (front, _) = stage::split(&segs, &o.material, &name, o.sheet_mm, o.flip_axis);
+        let front = stage::perforate(stage::place(front, o.sheet_mm / 2.0 - (lo + hi) / 2.0));
+        // Only the score layers: the same strokes for both tools.
+        let mut scored = front.clone();
+        scored
+            .layers
+            .retain(|l| l.cut_by_device && l.role != tuckplot::job::Role::Cut);
+        let t = Instant::now();
+        let ours = stage::order(scored.clone());
+        let ours_ms = ms(t);
+        let lower: f64 = ours
+            .layers
+            .iter()
+            .map(|l| stage::order::travel_lower_bound(&l.paths, DVec2::ZERO))
+            .sum();
+        std::fs::write(
+            dir.join(format!("{name}.svg")),
+            tuckplot::write::svg::strokes(&scored),
+        )
+        .unwrap();
+        std::fs::write(
+            dir.join(format!("{name}-ours.svg")),
+            tuckplot::write::svg::strokes(&ours),
+        )
+        .unwrap();
+        let s = stage::summarize(&ours, 300.0);
+        std::fs::write(
+            dir.join(format!("{name}.json")),
+            format!(
+                "{{\"case\": \"{name}\", \"ours_ms\": {ours_ms:.3}, \"ours_travel\": {:.3}, \"ours_lifts\": {}, \"lower_bound\": {lower:.3}}}\n",
+                s.travel_mm, s.tool_lifts
+            ),
+        )
+        .unwrap();
+    }
+    println!("travel cases written to {}", dir.display());
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    if let Some(i) = args.iter().position(|a| a == "--child") {
+        child(args[i + 1].parse().unwrap(), args[i + 2].parse().unwrap());
+        return;
+    }
+    if let Ok(dir) = std::env::var("TUCKPLOT_TRAVEL_DIR") {
+        travel_export(Path::new(&dir));
+        return;
+    }
+    println!(
+        "samples (median of 9, ms): build, plan (split..order), render (dxf+hpgl+pdf), whole plot"
+    );
+    for s in [
+        "stool",
+        "flap-quad",
+        "hexagon-tuck",
+        "on-surface",
+        "search-rescue",
+        "dome",
+    ] {
+        let path = format!("{}/samples/{s}.toml", env!("CARGO_MANIFEST_DIR"));
+        let (mut b, mut p, mut r, mut w) = (vec![], vec![], vec![], vec![]);
+        for _ in 0..9 {
+            let t0 = Instant::now();
+            let design = tuckplot::design::load(Path::new(&path)).unwrap();
+            let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
+            b.push(ms(t0));
+            let o = options(500.0);
+            let t = Instant::now();
+            let pl = plan(&segments(&model), &design.name, &o).unwrap();
+            p.push(ms(t));
+            let t = Instant::now();
+            let files = render(
+                &pl,
+                &design.name,
+                &[Format::Dxf, Format::Hpgl, Format::Pdf],
+                &o,
+            )
+            .unwrap();
+            r.push(ms(t));
+            w.push(ms(t0));
+            std::hint::black_box(files);
+        }
+        println!(
+            "  {s:<14} {:>8.2} {:>8.2} {:>8.2} {:>8.2}",
+            median(b),
+            median(p),
+            median(r),
+            median(w)
+        );
+    }
+    println!("scale sweep (one process per size; ms; peak RSS in MB):");
+    println!(
+        "{:>9} {:>5} {:>6} {:>10} {:>10} {:>10} {:>12} {:>10} {:>9}",
+        "segments", "N", "rings", "build", "plan", "render", "order(front)", "strokes", "peak MB"
+    );
+    for (n, r) in [
+        (8usize, 21usize),
+        (16, 105),
+        (64, 261),
+        (128, 420),
+        (256, 652),
+    ] {
+        let status = std::process::Command::new(std::env::current_exe().unwrap())
+            .args(["--child", &n.to_string(), &r.to_string()])
+            .status()
+            .unwrap();
+        assert!(status.success());
+    }
+}
