@@ -39,17 +39,23 @@ impl Default for OrderOptions {
             max_join_turn_deg: 0.0,
             origin: DVec2::ZERO,
             park: DVec2::ZERO,
-            evaluations_per_stroke: 400,
-            neighbours: 8,
+            evaluations_per_stroke: 1000,
+            neighbours: 10,
         }
     }
 }
 
 const JOIN_MM: f64 = 1e-6;
 
-/// Largest distance in the sequence between the two ends of a 2-opt or Or-opt move: keeps each
-/// move O(span) (the reversal and the index refresh), so improvement stays near-linear.
-const MAX_MOVE_SPAN: usize = 1000;
+/// Largest distance in the sequence between the two ends of a 2-opt or Or-opt move: each move
+/// costs O(span) (the reversal and the index refresh). Long moves matter for travel on jobs of
+/// up to a few ten thousand strokes; beyond that a short span keeps the stage near-linear.
+fn max_move_span(strokes: usize) -> usize {
+    if strokes <= LARGE_JOB { 20_000 } else { 1_000 }
+}
+
+/// Jobs with more strokes than this get the fast settings (short moves, smaller budget).
+const LARGE_JOB: usize = 25_000;
 
 fn key(p: DVec2) -> (i64, i64) {
     (
@@ -265,7 +271,13 @@ fn improve(
     park: Option<DVec2>,
     options: &OrderOptions,
 ) {
-    let mut budget = options.evaluations_per_stroke.saturating_mul(seq.len());
+    let per_stroke = if seq.len() <= LARGE_JOB {
+        options.evaluations_per_stroke
+    } else {
+        options.evaluations_per_stroke.min(400)
+    };
+    let mut budget = per_stroke.saturating_mul(seq.len());
+    let span = max_move_span(seq.len());
     let n = seq.len();
     if n < 3 {
         return;
@@ -340,7 +352,7 @@ fn improve(
     };
     let mut improved = true;
     let mut rounds = 0;
-    while improved && rounds < 50 && budget > 0 {
+    while improved && rounds < 200 && budget > 0 {
         improved = false;
         rounds += 1;
         // 2-opt: reverse positions i+1..=j.
@@ -363,7 +375,7 @@ fn improve(
                     .iter()
                     .filter_map(|&o| pos[o].checked_sub(1)),
             );
-            cands.retain(|&j| j as isize > i + 1 && j as isize - i <= MAX_MOVE_SPAN as isize);
+            cands.retain(|&j| j as isize > i + 1 && j as isize - i <= span as isize);
             cands.sort_unstable();
             cands.dedup();
             for j in cands {
@@ -402,7 +414,7 @@ fn improve(
                 for &o in &neighbours[seq[i].0] {
                     budget = budget.saturating_sub(1);
                     let j = pos[o];
-                    if j + 1 >= i && j < i + len || j.abs_diff(i) > MAX_MOVE_SPAN {
+                    if j + 1 >= i && j < i + len || j.abs_diff(i) > span {
                         continue;
                     }
                     // Insert between position j and j + 1.
@@ -519,9 +531,12 @@ pub fn join_collinear(paths: Vec<Path>) -> Vec<Path> {
     join(paths, 0.0)
 }
 
-/// A lower bound of the pen-up travel of any order of these strokes from `origin`: every stroke
-/// is entered once, by a leg that ends at one of its two ends and starts at another stroke's end
-/// (or the origin), so the sum over strokes of that nearest distance bounds every order.
+/// A lower bound of the pen-up travel of any order of these strokes that starts and parks at
+/// `origin`. Let `d(p)` be the distance from a stroke end `p` to the nearest end of another
+/// stroke or to the origin. Every pen-up leg joins the exit end `y` of one stroke to the entry
+/// end `x` of the next (or the origin), so its length is at least `max(d(x), d(y)) >=
+/// (d(x) + d(y)) / 2`; every stroke end is an exit or an entry exactly once, so the travel is at
+/// least half the sum of `d` over all stroke ends.
 pub fn travel_lower_bound(paths: &[Path], origin: DVec2) -> f64 {
     if paths.is_empty() {
         return 0.0;
@@ -537,10 +552,10 @@ pub fn travel_lower_bound(paths: &[Path], origin: DVec2) -> f64 {
     points.push(origin);
     let origin_id = (points.len() - 1) as u32;
     let grid = Grid::new(&points);
-    let mut bound = 0.0;
+    let mut sum = 0.0;
     for (s, e) in ends.iter().enumerate() {
-        let mut best = f64::INFINITY;
         for p in [e.a, e.b] {
+            let mut best = f64::INFINITY;
             grid.rings(p, |event, ring_d| match event {
                 Some(id) => {
                     if id == origin_id || (id / 2) as usize != s {
@@ -550,10 +565,10 @@ pub fn travel_lower_bound(paths: &[Path], origin: DVec2) -> f64 {
                 }
                 None => ring_d * ring_d > best,
             });
+            sum += best.sqrt();
         }
-        bound += best.sqrt();
     }
-    bound
+    0.5 * sum
 }
 
 #[cfg(test)]
@@ -598,7 +613,7 @@ mod tests {
             })
             .collect();
         let identity: Vec<Ends> = ends.clone();
-        assert!(lb > 0.0 && lb <= travel(&identity, DVec2::ZERO, None) + 1e-9);
+        assert!(lb > 0.0 && lb <= travel(&identity, DVec2::ZERO, Some(DVec2::ZERO)) + 1e-9);
         let g = greedy(&ends, DVec2::ZERO);
         let v: Vec<Ends> = g
             .iter()
@@ -613,7 +628,7 @@ mod tests {
                 }
             })
             .collect();
-        assert!(lb <= travel(&v, DVec2::ZERO, None) + 1e-9);
+        assert!(lb <= travel(&v, DVec2::ZERO, Some(DVec2::ZERO)) + 1e-9);
     }
 
     #[test]
