@@ -154,19 +154,26 @@ pub fn plan(segs: &[Segment], name: &str, options: &PlotOptions) -> Result<Plan,
     };
     let cut = stage::split::tool_of(&options.material.cut);
     let mark = stage::split::tool_of(&options.material.flat);
-    let mut jobs = Vec::new();
+    let order = stage::order::OrderOptions {
+        max_join_turn_deg: options.device.max_join_turn_deg,
+        park: DVec2::from_array(options.device.park_mm),
+        ..stage::order::OrderOptions::default()
+    };
+    let mut prepared = Vec::new();
     for (f, b) in placed {
         let b = stage::mirror(b);
         for job in [f, b] {
-            let job = stage::register(job, m, cut.clone(), mark.clone());
-            let order = stage::order::OrderOptions {
-                max_join_turn_deg: options.device.max_join_turn_deg,
-                park: DVec2::from_array(options.device.park_mm),
-                ..stage::order::OrderOptions::default()
-            };
-            jobs.push(stage::order::order_with(stage::perforate(job), &order));
+            prepared.push(stage::perforate(stage::register(
+                job,
+                m,
+                cut.clone(),
+                mark.clone(),
+            )));
         }
     }
+    // Ordering dominates on big jobs: the jobs are independent, so two threads (this machine
+    // has two cores) order them; the result does not depend on the threads.
+    let jobs = parallel_map(prepared, |job| stage::order::order_with(job, &order));
     let lines = segs
         .iter()
         .filter(|s| s.kind != SegmentKind::BlankEdge)
@@ -182,6 +189,40 @@ pub fn plan(segs: &[Segment], name: &str, options: &PlotOptions) -> Result<Plan,
         })
         .collect();
     Ok(Plan { jobs, lines, grid })
+}
+
+/// Map `f` over `items` on up to two threads, keeping the order of the items.
+fn parallel_map<T: Send, U: Send>(items: Vec<T>, f: impl Fn(T) -> U + Sync) -> Vec<U> {
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(2);
+    if threads < 2 || items.len() < 2 {
+        return items.into_iter().map(f).collect();
+    }
+    let mut evens = Vec::new();
+    let mut odds = Vec::new();
+    for (k, item) in items.into_iter().enumerate() {
+        if k % 2 == 0 {
+            evens.push(item)
+        } else {
+            odds.push(item)
+        }
+    }
+    let (a, b) = std::thread::scope(|scope| {
+        let handle = scope.spawn(|| odds.into_iter().map(&f).collect::<Vec<U>>());
+        let a: Vec<U> = evens.into_iter().map(&f).collect();
+        (a, handle.join().expect("ordering thread"))
+    });
+    let mut out = Vec::with_capacity(a.len() + b.len());
+    let mut b = b.into_iter();
+    for x in a {
+        out.push(x);
+        if let Some(y) = b.next() {
+            out.push(y);
+        }
+    }
+    out.extend(b);
+    out
 }
 
 /// One output file, in memory.
@@ -228,15 +269,41 @@ pub fn render(
             DVec2::ZERO,
             DVec2::from_array(options.device.park_mm),
         );
-        for &format in formats {
-            let (ext, bytes) = match format {
-                Format::Dxf => ("dxf", write::dxf::write_cutting(job)?),
-                Format::Hpgl => (
-                    "hpgl",
-                    write::hpgl::write(job, &options.device)?.into_bytes(),
-                ),
-                Format::Pdf => ("pdf", write::pdf::write(&[job], &job.stem())?),
+        // DXF and HPGL on a helper thread while this one writes the PDF (printpdf keeps a
+        // process-wide id counter, so PDFs stay on one thread, in job order).
+        let (text_formats, pdf) = std::thread::scope(|scope| {
+            let handle = scope.spawn(|| {
+                formats
+                    .iter()
+                    .filter(|f| **f != Format::Pdf)
+                    .map(
+                        |&format| -> Result<(Format, &'static str, Vec<u8>), PlotError> {
+                            Ok(match format {
+                                Format::Dxf => (format, "dxf", write::dxf::write_cutting(job)?),
+                                _ => (
+                                    format,
+                                    "hpgl",
+                                    write::hpgl::write(job, &options.device)?.into_bytes(),
+                                ),
+                            })
+                        },
+                    )
+                    .collect::<Result<Vec<_>, PlotError>>()
+            });
+            let pdf = if formats.contains(&Format::Pdf) {
+                Some(write::pdf::write(&[job], &job.stem()))
+            } else {
+                None
             };
+            (handle.join().expect("writer thread"), pdf)
+        });
+        let mut outputs = text_formats?;
+        if let Some(pdf) = pdf {
+            outputs.push((Format::Pdf, "pdf", pdf?));
+        }
+        // Manifest order follows the requested formats.
+        outputs.sort_by_key(|(f, _, _)| formats.iter().position(|x| x == f));
+        for (format, ext, bytes) in outputs {
             let file = format!("{}.{ext}", job.stem());
             files.push(OutputFile {
                 entry: ManifestEntry {

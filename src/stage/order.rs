@@ -274,7 +274,7 @@ fn improve(
     let per_stroke = if seq.len() <= LARGE_JOB {
         options.evaluations_per_stroke
     } else {
-        options.evaluations_per_stroke.min(400)
+        options.evaluations_per_stroke.min(150)
     };
     let mut budget = per_stroke.saturating_mul(seq.len());
     let span = max_move_span(seq.len());
