@@ -114,6 +114,38 @@ fn child(order: usize, rings: usize) {
     );
 }
 
+/// Ordering alone at a given size (the 10^6-segment target), in this process.
+fn order_only(order: usize, rings: usize) {
+    let design = tuckplot::design::parse(Path::new("gen.toml"), &generated(order, rings)).unwrap();
+    let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
+    let segs = segments(&model);
+    let (lo, hi) = segs
+        .iter()
+        .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), s| {
+            (lo.min(s.a).min(s.b), hi.max(s.a).max(s.b))
+        });
+    let o = options(((hi - lo).max_element() + 40.0).min(10_000.0));
+    let (front, back) = stage::split(&segs, &o.material, "gen", o.sheet_mm, o.flip_axis);
+    let offset = o.sheet_mm / 2.0 - (lo + hi) / 2.0;
+    let (front, back) = (stage::place(front, offset), stage::place(back, offset));
+    let strokes: usize = front
+        .layers
+        .iter()
+        .chain(back.layers.iter())
+        .map(|l| l.paths.len())
+        .sum();
+    let t = Instant::now();
+    let a = stage::order(front);
+    let b = stage::order(back);
+    println!(
+        "ordering {} segments ({strokes} strokes, front and back, one thread): {:.2} s, peak {:.0} MB",
+        segs.len(),
+        t.elapsed().as_secs_f64(),
+        peak_rss_mb()
+    );
+    std::hint::black_box((a, b));
+}
+
 fn travel_export(dir: &Path) {
     std::fs::create_dir_all(dir).unwrap();
     let mut cases: Vec<(String, String)> = Vec::new();
@@ -180,6 +212,10 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     if let Some(i) = args.iter().position(|a| a == "--child") {
         child(args[i + 1].parse().unwrap(), args[i + 2].parse().unwrap());
+        return;
+    }
+    if let Some(i) = args.iter().position(|a| a == "--order-only") {
+        order_only(args[i + 1].parse().unwrap(), args[i + 2].parse().unwrap());
         return;
     }
     if let Ok(dir) = std::env::var("TUCKPLOT_TRAVEL_DIR") {
