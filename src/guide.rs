@@ -37,16 +37,6 @@ pub const PAGE_MARGIN_MM: f64 = 10.0;
 /// Overlap band between tiled pages, mm.
 pub const PAGE_OVERLAP_MM: f64 = 12.0;
 
-fn no_tool() -> Tool {
-    Tool {
-        pen: 0,
-        force: 0.0,
-        force_unit: "g".into(),
-        speed_mm_s: 1.0,
-        passes: 1,
-    }
-}
-
 fn role_of(kind: CreaseKind) -> Role {
     match kind {
         CreaseKind::Mountain => Role::Mountain,
@@ -59,7 +49,7 @@ fn role_of(kind: CreaseKind) -> Role {
 fn kind_layers() -> Vec<Layer> {
     let mut v: Vec<Layer> = [Role::Flat, Role::Valley, Role::Mountain, Role::Cut]
         .into_iter()
-        .map(|r| layer(r, no_tool()))
+        .map(|r| layer(r, Tool::none()))
         .collect();
     v[0].dash_mm = Some([2.0, 1.5]);
     v
@@ -134,7 +124,7 @@ fn view(
     let centre = (a + b) / 2.0;
     let place =
         |p: DVec2| lo + DVec2::new(size.x / 2.0, (size.y - 6.0) / 2.0) + (p - centre) * scale;
-    let mut fins = layer(Role::Reference, no_tool());
+    let mut fins = layer(Role::Reference, Tool::none());
     fins.name = "Fins".into();
     fins.fill_rgb = Some([200, 200, 200]);
     for (f, face) in pattern.faces.iter().enumerate() {
@@ -162,7 +152,7 @@ fn view(
             .paths
             .push(Path::open(seg));
     }
-    let mut frame = layer(Role::Reference, no_tool());
+    let mut frame = layer(Role::Reference, Tool::none());
     frame.name = "Frame".into();
     frame.paths.push(Path::closed(vec![
         lo,
@@ -197,7 +187,7 @@ pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Job> {
         for mut tile in stage::tile(&cp, blo, bhi, PAGE_MARGIN_MM, PAGE_OVERLAP_MM) {
             tile.side = side;
             let t = tile.tile.unwrap();
-            let mut notes = layer(Role::Reference, no_tool());
+            let mut notes = layer(Role::Reference, Tool::none());
             notes.name = "PageNotes".into();
             let what = match side {
                 SheetSide::Front => "FRONT (crease pattern as drawn)",
@@ -293,7 +283,7 @@ fn cover(pattern: &CreasePattern, info: &GuideInfo, (cols, rows): (usize, usize)
         let lo = DVec2::new(PAGE_MARGIN_MM + k as f64 * (w + 5.0), top);
         layers.extend(view(pattern, project, lo, DVec2::splat(w), title));
     }
-    let mut notes = layer(Role::Reference, no_tool());
+    let mut notes = layer(Role::Reference, Tool::none());
     notes.name = "Cover".into();
     notes.labels.push(text(
         DVec2::new(PAGE_MARGIN_MM, paper.y - 17.0),
@@ -343,7 +333,7 @@ fn cover(pattern: &CreasePattern, info: &GuideInfo, (cols, rows): (usize, usize)
         }
     }
     // Page map.
-    let mut map = layer(Role::Reference, no_tool());
+    let mut map = layer(Role::Reference, Tool::none());
     map.name = "PageMap".into();
     let cell = 12.0;
     let origin = DVec2::new(paper.x - PAGE_MARGIN_MM - cols as f64 * cell, 70.0);
@@ -369,7 +359,7 @@ fn cover(pattern: &CreasePattern, info: &GuideInfo, (cols, rows): (usize, usize)
         "page map",
     ));
     // 100 mm scale bar with 10 mm ticks, and a 40 mm test square.
-    let mut scale = layer(Role::Cut, no_tool());
+    let mut scale = layer(Role::Cut, Tool::none());
     scale.name = "ScaleBar".into();
     let bar = DVec2::new(PAGE_MARGIN_MM, 25.0);
     scale
@@ -413,7 +403,7 @@ fn overview(pattern: &CreasePattern, info: &GuideInfo) -> Job {
     let scale = (box_size.x / (hi.x - lo.x)).min(box_size.y / (hi.y - lo.y));
     let centre = (lo + hi) / 2.0;
     let mut job = cp_job(pattern, info, None).map_points(|p| paper / 2.0 + (p - centre) * scale);
-    let mut notes = layer(Role::Reference, no_tool());
+    let mut notes = layer(Role::Reference, Tool::none());
     notes.name = "Overview".into();
     notes.labels.push(text(
         DVec2::new(PAGE_MARGIN_MM, paper.y - 12.0),

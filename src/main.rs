@@ -199,6 +199,21 @@ fn parse_sheet(s: &str) -> anyhow::Result<(f64, f64)> {
     Ok((w, h))
 }
 
+/// Write one output file (creating its folder) through a temporary file, and say so.
+fn write_single(path: &std::path::Path, bytes: &[u8]) -> anyhow::Result<()> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| {
+            user(format!(
+                "cannot create the output folder {}: {e}",
+                dir.display()
+            ))
+        })?;
+    }
+    tuckplot::output::write_atomic(path, bytes)
+        .map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
+    write_stdout(&format!("wrote {}\n", path.display()))
+}
+
 /// Write the files of a plot into `out` (each through a temporary file) with its manifest, and
 /// print a summary line per job.
 fn write_plot(
@@ -323,15 +338,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             let plan = tuckplot::plot::plan(&segs, &design.name, &options).map_err(user)?;
             let files =
                 tuckplot::plot::render(&plan, &design.name, &formats, &options).map_err(user)?;
-            let manifest = Manifest {
-                name: design.name.clone(),
-                profile: options.material.name.clone(),
-                device: options.device.name.clone(),
-                sheet_mm: [w, h],
-                flip_axis: options.flip_axis,
-                tiles: [plan.grid.0, plan.grid.1],
-                files: files.iter().map(|f| f.entry.clone()).collect(),
-            };
+            let manifest = Manifest::new(&design.name, &options, &plan, &files);
             let out = out.unwrap_or_else(|| PathBuf::from("out").join(&design.name));
             let mut files = files;
             let mut manifest = manifest;
@@ -386,17 +393,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                     .join(&design.name)
                     .join(format!("{}-guide.pdf", design.name))
             });
-            if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-                std::fs::create_dir_all(dir).map_err(|e| {
-                    user(format!(
-                        "cannot create the output folder {}: {e}",
-                        dir.display()
-                    ))
-                })?;
-            }
-            tuckplot::output::write_atomic(&path, &bytes)
-                .map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
-            write_stdout(&format!("wrote {}\n", path.display()))?;
+            write_single(&path, &bytes)?;
         }
         Command::Export {
             design,
@@ -423,17 +420,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                     .join(&design.name)
                     .join(format!("{}.{ext}", design.name))
             });
-            if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-                std::fs::create_dir_all(dir).map_err(|e| {
-                    user(format!(
-                        "cannot create the output folder {}: {e}",
-                        dir.display()
-                    ))
-                })?;
-            }
-            tuckplot::output::write_atomic(&path, text.as_bytes())
-                .map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
-            write_stdout(&format!("wrote {}\n", path.display()))?;
+            write_single(&path, text.as_bytes())?;
         }
         Command::Profiles { what } => match what {
             None => {
@@ -482,15 +469,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             let plan = tuckplot::plot::plan(&tuckplot::plot::testcut_segments(), &name, &options)
                 .map_err(user)?;
             let files = tuckplot::plot::render(&plan, &name, &formats, &options).map_err(user)?;
-            let manifest = Manifest {
-                name: name.clone(),
-                profile: options.material.name.clone(),
-                device: options.device.name.clone(),
-                sheet_mm: [120.0, 120.0],
-                flip_axis: options.flip_axis,
-                tiles: [1, 1],
-                files: files.iter().map(|f| f.entry.clone()).collect(),
-            };
+            let manifest = Manifest::new(&name, &options, &plan, &files);
             let out = out.unwrap_or_else(|| PathBuf::from("out").join(&name));
             write_plot(&out, &files, &manifest)?;
         }

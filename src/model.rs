@@ -406,12 +406,8 @@ fn alternatives_of(
     } else {
         Placement::S(fin.s.clone())
     };
-    (0..1usize << m)
-        .map(|bits| {
-            (0..m)
-                .map(|j| if bits >> (m - 1 - j) & 1 == 0 { 1 } else { -1 })
-                .collect::<Vec<i8>>()
-        })
+    tuck::search::root_combos(m)
+        .into_iter()
         .filter(|r| *r != fin.roots)
         .map(|roots| {
             let outcome = tuck::build_fin(strip, region, &placement, &roots, sigma_out, tol)

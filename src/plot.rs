@@ -2,7 +2,7 @@
 //! mirror, register, perforate, order) -> files (DXF, HPGL, PDF) with a manifest.
 
 use crate::crease::CreaseKind;
-use crate::job::{FlipAxis, Job, SheetSide};
+use crate::job::{FlipAxis, Job};
 use crate::model::Model;
 use crate::profile::{Device, Material};
 use crate::stage::{self, JobSummary, Segment, SegmentKind};
@@ -357,10 +357,21 @@ pub struct Manifest {
     pub files: Vec<ManifestEntry>,
 }
 
-/// Which side a job is, for summaries.
-pub fn side_name(side: SheetSide) -> &'static str {
-    side.as_str()
+impl Manifest {
+    /// The manifest of rendered files.
+    pub fn new(name: &str, options: &PlotOptions, plan: &Plan, files: &[OutputFile]) -> Manifest {
+        Manifest {
+            name: name.to_string(),
+            profile: options.material.name.clone(),
+            device: options.device.name.clone(),
+            sheet_mm: options.sheet_mm.to_array(),
+            flip_axis: options.flip_axis,
+            tiles: [plan.grid.0, plan.grid.1],
+            files: files.iter().map(|f| f.entry.clone()).collect(),
+        }
+    }
 }
+
 
 /// The calibration pattern of `tuckplot testcut`: a 60 mm square cut out, two mountain scores
 /// and one valley score across it, and an almost flat line (scored lightly, perforated with

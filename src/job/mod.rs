@@ -70,6 +70,19 @@ pub struct Tool {
     pub passes: u32,
 }
 
+impl Tool {
+    /// The settings of a layer the device does not run (reference geometry, display pages).
+    pub fn none() -> Tool {
+        Tool {
+            pen: 0,
+            force: 0.0,
+            force_unit: "g".into(),
+            speed_mm_s: 1.0,
+            passes: 1,
+        }
+    }
+}
+
 /// A polyline in sheet millimetres.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Path {

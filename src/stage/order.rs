@@ -134,6 +134,34 @@ struct Ends {
     b: DVec2,
 }
 
+impl Ends {
+    /// The ends the other way round.
+    fn flipped(self) -> Ends {
+        Ends {
+            a: self.b,
+            b: self.a,
+        }
+    }
+}
+
+/// The ends of every path.
+fn ends_of(paths: &[Path]) -> Vec<Ends> {
+    paths
+        .iter()
+        .map(|p| {
+            let (a, b) = p.ends();
+            Ends { a, b }
+        })
+        .collect()
+}
+
+/// The ends of an oriented sequence.
+fn oriented(seq: &[(usize, bool)], ends: &[Ends]) -> Vec<Ends> {
+    seq.iter()
+        .map(|&(k, r)| if r { ends[k].flipped() } else { ends[k] })
+        .collect()
+}
+
 /// A uniform grid over points for nearest-neighbour queries.
 struct Grid {
     lo: DVec2,
@@ -471,13 +499,7 @@ pub fn order_with(mut job: Job, options: &OrderOptions) -> Job {
         if paths.is_empty() {
             continue;
         }
-        let ends: Vec<Ends> = paths
-            .iter()
-            .map(|p| {
-                let (a, b) = p.ends();
-                Ends { a, b }
-            })
-            .collect();
+        let ends = ends_of(&paths);
         // The last device layer parks; an earlier one ends where it likes.
         let park = if l == *device_layers.last().unwrap() {
             Some(options.park)
@@ -488,19 +510,7 @@ pub fn order_with(mut job: Job, options: &OrderOptions) -> Job {
         let mut seq = greedy_order.clone();
         improve(&mut seq, &ends, at, park, options);
         let cost = |s: &[(usize, bool)]| {
-            let v: Vec<Ends> = s
-                .iter()
-                .map(|&(k, r)| {
-                    if r {
-                        Ends {
-                            a: ends[k].b,
-                            b: ends[k].a,
-                        }
-                    } else {
-                        ends[k]
-                    }
-                })
-                .collect();
+            let v = oriented(s, &ends);
             travel(&v, at, park)
         };
         if cost(&seq) > cost(&greedy_order) {
@@ -541,13 +551,7 @@ pub fn travel_lower_bound(paths: &[Path], origin: DVec2) -> f64 {
     if paths.is_empty() {
         return 0.0;
     }
-    let ends: Vec<Ends> = paths
-        .iter()
-        .map(|p| {
-            let (a, b) = p.ends();
-            Ends { a, b }
-        })
-        .collect();
+    let ends = ends_of(paths);
     let mut points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
     points.push(origin);
     let origin_id = (points.len() - 1) as u32;
@@ -667,19 +671,7 @@ mod tests {
             &OrderOptions::default(),
         );
         let cost = |s: &[(usize, bool)]| {
-            let v: Vec<Ends> = s
-                .iter()
-                .map(|&(k, r)| {
-                    if r {
-                        Ends {
-                            a: ends[k].b,
-                            b: ends[k].a,
-                        }
-                    } else {
-                        ends[k]
-                    }
-                })
-                .collect();
+            let v = oriented(s, &ends);
             travel(&v, DVec2::ZERO, Some(DVec2::ZERO))
         };
         assert!(cost(&s) <= cost(&g) + 1e-9);

@@ -82,16 +82,7 @@ pub fn register(mut job: Job, margin: f64, cut: Tool, mark: Tool) -> Job {
             orient.paths.extend(glyph(at));
         }
     }
-    let mut reference = layer(
-        Role::Reference,
-        Tool {
-            pen: 0,
-            force: 0.0,
-            force_unit: "g".into(),
-            speed_mm_s: 1.0,
-            passes: 1,
-        },
-    );
+    let mut reference = layer(Role::Reference, Tool::none());
     let o = DVec2::new(margin, margin);
     reference.paths.push(Path::closed(vec![
         o,

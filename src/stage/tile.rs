@@ -111,16 +111,7 @@ pub fn tile(job: &Job, lo: DVec2, hi: DVec2, margin: f64, overlap: f64) -> Vec<J
             let t_hi = t_lo + usable;
             let mut piece = clip(job, t_lo, t_hi);
             piece.tile = Some(TileId { row, col });
-            let mut marks = layer(
-                Role::Reference,
-                Tool {
-                    pen: 0,
-                    force: 0.0,
-                    force_unit: "g".into(),
-                    speed_mm_s: 1.0,
-                    passes: 1,
-                },
-            );
+            let mut marks = layer(Role::Reference, Tool::none());
             marks.name = "TileMarks".into();
             marks.labels.push(Label {
                 at: t_lo + DVec2::new(3.0, 3.0),

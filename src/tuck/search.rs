@@ -82,7 +82,7 @@ fn s_grid(m: usize) -> Vec<Vec<f64>> {
 }
 
 /// All `{+1, -1}^m`, `+1` first.
-fn root_combos(m: usize) -> Vec<Vec<i8>> {
+pub fn root_combos(m: usize) -> Vec<Vec<i8>> {
     (0..1usize << m)
         .map(|bits| {
             (0..m)
