@@ -372,7 +372,6 @@ impl Manifest {
     }
 }
 
-
 /// The calibration pattern of `tuckplot testcut`: a 60 mm square cut out, two mountain scores
 /// and one valley score across it, and an almost flat line (scored lightly, perforated with
 /// the flat operation's settings), plus one crease folded to 180 deg (a double score).
