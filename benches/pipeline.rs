@@ -185,6 +185,15 @@ fn travel_export(dir: &Path) {
             .iter()
             .map(|l| stage::order::travel_lower_bound(&l.paths, DVec2::ZERO))
             .sum();
+        // A pen may turn at joins: lifts for the pen-device comparison.
+        let pen = stage::order::order_with(
+            scored.clone(),
+            &stage::order::OrderOptions {
+                max_join_turn_deg: 180.0,
+                ..Default::default()
+            },
+        );
+        let pen_lifts = stage::summarize(&pen, 300.0).tool_lifts;
         std::fs::write(
             dir.join(format!("{name}.svg")),
             tuckplot::write::svg::strokes(&scored),
@@ -199,7 +208,7 @@ fn travel_export(dir: &Path) {
         std::fs::write(
             dir.join(format!("{name}.json")),
             format!(
-                "{{\"case\": \"{name}\", \"ours_ms\": {ours_ms:.3}, \"ours_travel\": {:.3}, \"ours_lifts\": {}, \"lower_bound\": {lower:.3}}}\n",
+                "{{\"case\": \"{name}\", \"ours_ms\": {ours_ms:.3}, \"ours_travel\": {:.3}, \"ours_lifts\": {}, \"lower_bound\": {lower:.3}, \"pen_lifts\": {pen_lifts}}}\n",
                 s.travel_mm, s.tool_lifts
             ),
         )
