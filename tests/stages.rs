@@ -162,16 +162,19 @@ proptest! {
     fn perforation_keeps_its_lengths(len in 1.0f64..300.0, on in 0.5f64..8.0, off in 0.5f64..8.0) {
         let path = Path::open(vec![DVec2::ZERO, DVec2::new(len, 0.0)]);
         let dashes = stage::perforate::dash(&path, on, off);
-        // lyon walks in f32: lengths hold to 1e-3 mm (the device grid is 0.025 mm).
+        // lyon walks in f32: its accumulated distance drifts by up to about 4e-6 of the path
+        // length (measured: 5.2e-3 mm over a 1200 mm line with 1053 dashes of 0.62 / 0.52 mm),
+        // a fifth of the 0.025 mm plotter grid. Dash lengths and gaps hold to 1e-3 mm + 1e-5 len.
+        let tol = 1e-3 + 1e-5 * len;
         for (k, d) in dashes.iter().enumerate() {
             let start = d.points[0].x;
-            prop_assert!((start - k as f64 * (on + off)).abs() < 1e-3);
+            prop_assert!((start - k as f64 * (on + off)).abs() < tol, "dash {} starts at {}", k, start);
             let expect = on.min(len - start);
-            prop_assert!((d.length() - expect).abs() < 1e-3, "dash {} of {} mm", k, d.length());
+            prop_assert!((d.length() - expect).abs() < tol, "dash {} of {} mm", k, d.length());
         }
         for w in dashes.windows(2) {
             let gap = w[1].points[0].x - w[0].points.last().unwrap().x;
-            prop_assert!((gap - off).abs() < 1e-3, "gap {}", gap);
+            prop_assert!((gap - off).abs() < tol, "gap {}", gap);
         }
         let covered: f64 = dashes.iter().map(Path::length).sum();
         let full = (len / (on + off)).floor();
