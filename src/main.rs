@@ -227,16 +227,20 @@ fn write_plot(
             out.display()
         ))
     })?;
-    for f in files {
-        let path = out.join(&f.name);
-        tuckplot::output::write_atomic(&path, &f.bytes)
-            .map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
-    }
     let mut json = serde_json::to_string_pretty(manifest).context("serialising the manifest")?;
     json.push('\n');
-    let path = out.join("manifest.json");
-    tuckplot::output::write_atomic(&path, json.as_bytes())
-        .map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
+    // All files and the manifest land together, or none does.
+    let mut set: Vec<(String, &[u8])> = files
+        .iter()
+        .map(|f| (f.name.clone(), f.bytes.as_slice()))
+        .collect();
+    set.push(("manifest.json".into(), json.as_bytes()));
+    tuckplot::output::write_all_atomic(out, &set).map_err(|e| {
+        user(format!(
+            "cannot write the files into {}: {e}",
+            out.display()
+        ))
+    })?;
     let mut text = String::new();
     let mut seen = std::collections::BTreeSet::new();
     for e in &manifest.files {
