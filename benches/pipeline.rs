@@ -5,8 +5,8 @@
 //!   number of rings growing), each size in its own process so its peak memory (VmHWM) is its
 //!   own: time per stage and peak memory;
 //! * with `TUCKPLOT_TRAVEL_DIR=DIR`: the scored strokes of the front jobs of the samples and of
-//!   the generated designs as SVG, unordered and in our order, with our figures as JSON, for
-//!   `benches/vs_vpype.sh`.
+//!   the generated designs as SVG (perforated as `plot` does), in our order and the same
+//!   strokes shuffled for vpype, with our figures as JSON, for `benches/vs_vpype.sh`.
 
 use glam::DVec2;
 use std::path::Path;
@@ -146,6 +146,37 @@ fn order_only(order: usize, rings: usize) {
     std::hint::black_box((a, b));
 }
 
+/// Our strokes (dashes included) for vpype's input: in each layer a fixed pseudo-random order,
+/// except that the stroke with the end nearest the origin comes first, from that end (vpype's
+/// linesort keeps the first line in place and starts there).
+fn shuffled(job: &tuckplot::job::Job) -> tuckplot::job::Job {
+    let mut job = job.clone();
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    for layer in &mut job.layers {
+        let paths = &mut layer.paths;
+        for i in (1..paths.len()).rev() {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            paths.swap(i, (state % (i as u64 + 1)) as usize);
+        }
+        let near = |p: &tuckplot::job::Path| {
+            let (a, b) = p.ends();
+            a.length().min(b.length())
+        };
+        if let Some(k) =
+            (0..paths.len()).min_by(|&x, &y| near(&paths[x]).total_cmp(&near(&paths[y])))
+        {
+            paths.swap(0, k);
+            let (a, b) = paths[0].ends();
+            if b.length() < a.length() {
+                paths[0].points.reverse();
+            }
+        }
+    }
+    job
+}
+
 fn travel_export(dir: &Path) {
     std::fs::create_dir_all(dir).unwrap();
     let mut cases: Vec<(String, String)> = Vec::new();
@@ -196,7 +227,7 @@ fn travel_export(dir: &Path) {
         let pen_lifts = stage::summarize(&pen, 300.0).tool_lifts;
         std::fs::write(
             dir.join(format!("{name}.svg")),
-            tuckplot::write::svg::strokes(&scored),
+            tuckplot::write::svg::strokes(&shuffled(&ours)),
         )
         .unwrap();
         std::fs::write(

@@ -1,7 +1,7 @@
 """Side-by-side pen-up travel: our ordering against vpype's linemerge / linesort (--two-opt).
 
 Reads the cases written by `TUCKPLOT_TRAVEL_DIR=DIR cargo bench --bench pipeline`: for each,
-`CASE.svg` (the scored strokes, unordered), `CASE-ours.svg` (our order) and `CASE.json` (our
+`CASE.svg` (our strokes, dashes included, shuffled), `CASE-ours.svg` (our order) and `CASE.json` (our
 time, figures and the travel lower bound). Travel counts the legs from and back to the origin
 (0, 0) for both tools, in the same coordinates. Prints a table of ratios.
 """

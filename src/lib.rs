@@ -20,9 +20,10 @@
 //!       |  crease      2N copies as one mesh, creases with fold angle and M / V / F (S9, S10)
 //!       v
 //!  CreasePattern ----> report (inspect table, --json), preview (OBJ)
-//!       |  stage       split / mirror / register / style / tile / order: Job -> Job (later)
-//!       v
-//!      Job  -------->  write (dxf, hpgl, pdf, ...; later)
+//!       |  stage       split / place or tile / mirror / register / perforate / order:
+//!       v              Job -> Job (driven by `plot`, tool settings from `profile`)
+//!      Job  -------->  write (dxf, hpgl, pdf, svg); guide (fold-guide PDF);
+//!                      interchange (FOLD, SVG, ORIPA .cp, OBJ, STL from the crease pattern)
 //! ```
 //!
 //! `geometry`, `tuck` and `crease` know nothing of files, sheets or plotters; `model` runs the

@@ -3,9 +3,13 @@
 //! a hand-made job.
 //!
 //! ```text
-//! segments --split--> front, back (CP frame) --place--> sheet frame --mirror(back)-->
-//!   --register--> --perforate--> --tile--> --order--> jobs for the writers
+//! segments --split--> front, back (CP frame) --place or tile--> sheet frame(s)
+//!   --mirror(back)--> --register--> --perforate--> --order--> jobs for the writers
 //! ```
+//!
+//! Ordering comes after perforation, so the order may cut a perforated crease in pieces where
+//! that saves travel (measured: ordering whole creases and dashing them afterwards cost up to
+//! 14 % more pen-up travel on generated designs).
 
 pub mod order;
 pub mod perforate;

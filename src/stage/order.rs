@@ -2,13 +2,16 @@
 //!
 //! 1. **join** strokes that continue each other end to end (exactly straight for drag blades; up
 //!    to a turn-angle limit for pens), through a hash of end points;
-//! 2. **greedy** nearest neighbour from the pen's position with stroke reversal, through a
-//!    uniform grid of end points;
-//! 3. **improve** with 2-opt (reverse a run of strokes, each stroke reversed too) and Or-opt
-//!    (move a run of 1-3 strokes, either way round) over k-nearest-neighbour candidate lists,
+//! 2. two constructions from the pen's position: **greedy** nearest neighbour with stroke
+//!    reversal (through a uniform grid of end points), and **greedy edge** (shortest links
+//!    between stroke ends first, no loops; `order/greedy_edge.rs`);
+//! 3. **improve** with 2-opt (reverse a run of strokes, each stroke reversed too; the partner
+//!    link on either side) and Or-opt (move a run of 1-3 strokes just before or after a stroke
+//!    near either of its ends, either way round) over k-nearest-neighbour candidate lists,
 //!    under an evaluation budget proportional to the number of strokes (a count, not a clock,
-//!    so the output stays byte-for-byte reproducible); the better of the improved and the greedy
-//!    order is kept (moves are only applied when they shorten the pen-up travel).
+//!    so the output stays byte-for-byte reproducible). Both constructions are improved on jobs
+//!    of up to `SMALL_JOB` strokes, the cheaper one above; the best of the constructions and the
+//!    improved orders is kept (moves are only applied when they shorten the pen-up travel).
 //!
 //! The pen starts at the device origin and ends at the park position; both legs count.
 //! Ordering never changes what is scored: the same segments, each once.
@@ -16,6 +19,8 @@
 use crate::job::{Job, Path};
 use glam::DVec2;
 use std::collections::HashMap;
+
+mod greedy_edge;
 
 /// Settings of the ordering stage.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -56,6 +61,9 @@ fn max_move_span(strokes: usize) -> usize {
 
 /// Jobs with more strokes than this get the fast settings (short moves, smaller budget).
 const LARGE_JOB: usize = 25_000;
+
+/// Jobs with at most this many strokes have both constructions improved.
+const SMALL_JOB: usize = 5_000;
 
 fn key(p: DVec2) -> (i64, i64) {
     (
@@ -245,6 +253,55 @@ impl Grid {
     }
 }
 
+/// The `k` nearest ends of other strokes of every stroke end (end id 2s = start of stroke s,
+/// 2s + 1 = its end), nearest first, in one flat table (`u32::MAX` pads short rows). Built once
+/// per layer and shared by the greedy-edge construction and the local search.
+struct NearestEnds {
+    k: usize,
+    points: Vec<DVec2>,
+    ids: Vec<u32>,
+}
+
+impl NearestEnds {
+    fn new(ends: &[Ends], k: usize) -> NearestEnds {
+        let points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
+        let grid = Grid::new(&points);
+        let mut ids = vec![u32::MAX; points.len() * k];
+        let mut local: Vec<(f64, u32)> = Vec::new();
+        for (p, &at) in points.iter().enumerate() {
+            local.clear();
+            grid.rings(at, |event, ring_d| match event {
+                Some(q) => {
+                    if q as usize / 2 != p / 2 {
+                        local.push((points[q as usize].distance_squared(at), q));
+                    }
+                    false
+                }
+                None => {
+                    local.len() >= k && {
+                        local.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                        local.truncate(k);
+                        ring_d * ring_d > local[local.len() - 1].0
+                    }
+                }
+            });
+            local.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            local.truncate(k);
+            for (slot, &(_, q)) in ids[p * k..].iter_mut().zip(&local) {
+                *slot = q;
+            }
+        }
+        NearestEnds { k, points, ids }
+    }
+
+    /// The nearest ends of other strokes of end `e`, nearest first.
+    fn of(&self, e: usize) -> &[u32] {
+        let row = &self.ids[e * self.k..(e + 1) * self.k];
+        let n = row.iter().position(|&q| q == u32::MAX).unwrap_or(self.k);
+        &row[..n]
+    }
+}
+
 /// Greedy nearest neighbour with reversal from `start`: the order and the orientation.
 fn greedy(ends: &[Ends], start: DVec2) -> Vec<(usize, bool)> {
     let n = ends.len();
@@ -295,6 +352,7 @@ fn travel(seq: &[Ends], origin: DVec2, park: Option<DVec2>) -> f64 {
 fn improve(
     seq: &mut Vec<(usize, bool)>,
     ends: &[Ends],
+    near: &NearestEnds,
     origin: DVec2,
     park: Option<DVec2>,
     options: &OrderOptions,
@@ -320,37 +378,25 @@ fn improve(
             ends[s.0]
         }
     };
-    // k nearest strokes (by end points) of every stroke: candidate partners.
-    let points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
-    let grid = Grid::new(&points);
-    let k = options.neighbours;
-    let neighbours: Vec<Vec<usize>> = (0..ends.len())
+    // The k nearest other strokes of every stroke (by its two ends): candidate partners.
+    let k = near.k;
+    let neighbours: Vec<Vec<u32>> = (0..ends.len())
         .map(|s| {
-            let mut found: Vec<(f64, usize)> = Vec::new();
-            for p in [ends[s].a, ends[s].b] {
-                let mut local: Vec<(f64, usize)> = Vec::new();
-                grid.rings(p, |event, ring_d| match event {
-                    Some(id) => {
-                        let o = (id / 2) as usize;
-                        if o != s {
-                            local.push((points[id as usize].distance_squared(p), o));
-                        }
-                        false
-                    }
-                    None => {
-                        local.len() >= k && {
-                            local.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-                            local.truncate(k);
-                            ring_d * ring_d > local[local.len() - 1].0
-                        }
-                    }
-                });
-                found.extend(local);
+            let mut found: Vec<(f64, u32)> = Vec::with_capacity(2 * k);
+            for (e, p) in [(2 * s, ends[s].a), (2 * s + 1, ends[s].b)] {
+                found.extend(
+                    near.of(e)
+                        .iter()
+                        .map(|&q| (near.points[q as usize].distance_squared(p), q / 2)),
+                );
             }
             found.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-            let mut v: Vec<usize> = found.into_iter().map(|(_, o)| o).collect();
-            v.dedup();
-            v.truncate(2 * k);
+            let mut v: Vec<u32> = Vec::with_capacity(found.len());
+            for (_, o) in found {
+                if !v.contains(&o) {
+                    v.push(o);
+                }
+            }
             v
         })
         .collect();
@@ -383,43 +429,47 @@ fn improve(
     while improved && rounds < 200 && budget > 0 {
         improved = false;
         rounds += 1;
-        // 2-opt: reverse positions i+1..=j.
+        // 2-opt: for the link after position i, remove it and another link c and reverse the
+        // strokes between them. The new links join b_lo -> b_hi and a_lo+1 -> a_hi+1, so the
+        // candidates c are the positions of strokes near the stroke at i, and the positions
+        // just before strokes near the stroke at i + 1, on either side of i.
         for i in -1isize..(n as isize - 1) {
             if budget == 0 {
                 return;
             }
-            let bi = end_at(seq, i);
-            let a_next = start_at(seq, (i + 1) as usize);
-            let from = if i < 0 { None } else { Some(seq[i as usize].0) };
-            // Candidates j: the new links are b_i -> b_j and a_{i+1} -> a_{j+1}, so strokes near
-            // the stroke at i, and the strokes before those near the stroke at i + 1.
-            let next = seq[(i + 1) as usize].0;
-            let mut cands: Vec<usize> = match from {
-                Some(s) => neighbours[s].iter().map(|&o| pos[o]).collect(),
-                None => (1..n.min(1 + 2 * k)).collect(),
+            let mut cands: Vec<isize> = if i >= 0 {
+                neighbours[seq[i as usize].0]
+                    .iter()
+                    .map(|&o| pos[o as usize] as isize)
+                    .collect()
+            } else {
+                (0..n.min(1 + 2 * k) as isize).collect()
             };
             cands.extend(
-                neighbours[next]
+                neighbours[seq[(i + 1) as usize].0]
                     .iter()
-                    .filter_map(|&o| pos[o].checked_sub(1)),
+                    .map(|&o| pos[o as usize] as isize - 1),
             );
-            cands.retain(|&j| j as isize > i + 1 && j as isize - i <= span as isize);
+            cands.retain(|&c| c != i && c.abs_diff(i) <= span);
             cands.sort_unstable();
             cands.dedup();
-            for j in cands {
+            for c in cands {
                 budget = budget.saturating_sub(1);
-                let bj = oriented(&seq[j]).b;
-                let a_after = start_at(seq, j + 1);
-                let a_first = oriented(&seq[(i + 1) as usize]).a;
-                let gain = bi.distance(a_next) + bj.distance(a_after)
-                    - bi.distance(bj)
+                let (lo, hi) = (i.min(c), i.max(c));
+                let b_lo = end_at(seq, lo);
+                let a_first = start_at(seq, (lo + 1) as usize);
+                let b_hi = end_at(seq, hi);
+                let a_after = start_at(seq, (hi + 1) as usize);
+                let gain = b_lo.distance(a_first) + b_hi.distance(a_after)
+                    - b_lo.distance(b_hi)
                     - a_first.distance(a_after);
                 if gain > 1e-9 {
-                    seq[(i + 1) as usize..=j].reverse();
-                    for s in &mut seq[(i + 1) as usize..=j] {
+                    let run = (lo + 1) as usize..=hi as usize;
+                    seq[run.clone()].reverse();
+                    for s in &mut seq[run] {
                         s.1 = !s.1;
                     }
-                    refresh(seq, &mut pos, (i + 1) as usize, j + 1);
+                    refresh(seq, &mut pos, (lo + 1) as usize, hi as usize + 1);
                     improved = true;
                     break;
                 }
@@ -438,15 +488,22 @@ fn improve(
                 let next = start_at(seq, i + len);
                 let removal_gain =
                     prev.distance(first.a) + last.b.distance(next) - prev.distance(next);
-                let mut best: Option<(usize, bool, f64)> = None;
-                for &o in &neighbours[seq[i].0] {
+                let mut best: Option<(isize, bool, f64)> = None;
+                // Candidate places: just after or just before a stroke near either end of
+                // the run (j = -1: first, after the origin).
+                let near_run = neighbours[seq[i].0]
+                    .iter()
+                    .chain(&neighbours[seq[i + len - 1].0]);
+                for j in
+                    near_run.flat_map(|&o| [pos[o as usize] as isize, pos[o as usize] as isize - 1])
+                {
                     budget = budget.saturating_sub(1);
-                    let j = pos[o];
-                    if j + 1 >= i && j < i + len || j.abs_diff(i) > span {
+                    let ii = i as isize;
+                    if j + 1 >= ii && j < ii + len as isize || j.abs_diff(ii) > span {
                         continue;
                     }
                     // Insert between position j and j + 1.
-                    let (p, q) = (oriented(&seq[j]).b, start_at(seq, j + 1));
+                    let (p, q) = (end_at(seq, j), start_at(seq, (j + 1) as usize));
                     for flip in [false, true] {
                         let (s, e) = if flip {
                             (last.b, first.a)
@@ -462,12 +519,14 @@ fn improve(
                 }
                 if let Some((j, flip, _)) = best {
                     // Rotate the window between the block and its new place: O(span).
-                    let at = if j > i {
+                    let at = if j > i as isize {
+                        let j = j as usize;
                         seq[i..=j].rotate_left(len);
                         j + 1 - len
                     } else {
-                        seq[j + 1..i + len].rotate_right(len);
-                        j + 1
+                        let j1 = (j + 1) as usize;
+                        seq[j1..i + len].rotate_right(len);
+                        j1
                     };
                     if flip {
                         seq[at..at + len].reverse();
@@ -506,16 +565,37 @@ pub fn order_with(mut job: Job, options: &OrderOptions) -> Job {
         } else {
             None
         };
-        let greedy_order = greedy(&ends, at);
-        let mut seq = greedy_order.clone();
-        improve(&mut seq, &ends, at, park, options);
         let cost = |s: &[(usize, bool)]| {
             let v = oriented(s, &ends);
             travel(&v, at, park)
         };
-        if cost(&seq) > cost(&greedy_order) {
-            seq = greedy_order;
+        // Two constructions (nearest neighbour, greedy edge). Local search ends in different
+        // optima from each, so on jobs of up to SMALL_JOB strokes both are improved; on larger
+        // ones the cheaper. The best of the constructions and the improved orders is kept.
+        let greedy_order = greedy(&ends, at);
+        let near = NearestEnds::new(&ends, options.neighbours.max(1));
+        let edge_order = greedy_edge::order(&ends, &near, at);
+        let mut candidates = vec![greedy_order, edge_order];
+        let costs: Vec<f64> = candidates.iter().map(|s| cost(s)).collect();
+        let starts: Vec<usize> = if ends.len() <= SMALL_JOB {
+            vec![0, 1]
+        } else if costs[1] < costs[0] {
+            vec![1]
+        } else {
+            vec![0]
+        };
+        for s in starts {
+            let mut seq = candidates[s].clone();
+            improve(&mut seq, &ends, &near, at, park, options);
+            candidates.push(seq);
         }
+        // Ties go to the earlier candidate (greedy first), so the choice is reproducible.
+        let best = (0..candidates.len())
+            .map(|c| (cost(&candidates[c]), c))
+            .min_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)))
+            .map(|(_, c)| c)
+            .expect("two constructions");
+        let seq = candidates.swap_remove(best);
         let mut slots: Vec<Option<Path>> = paths.into_iter().map(Some).collect();
         let mut ordered = Vec::with_capacity(slots.len());
         for (k, reversed) in seq {
@@ -652,7 +732,7 @@ mod tests {
 
     #[test]
     fn improvement_never_loses_to_greedy() {
-        // A zig-zag that greedy orders badly.
+        // A zig-zag of uneven strokes: the search must keep every stroke and never lose.
         let mut ends = Vec::new();
         for k in 0..40 {
             let x = k as f64 * 3.0;
@@ -663,9 +743,11 @@ mod tests {
         }
         let g = greedy(&ends, DVec2::ZERO);
         let mut s = g.clone();
+        let near = NearestEnds::new(&ends, 10);
         improve(
             &mut s,
             &ends,
+            &near,
             DVec2::ZERO,
             Some(DVec2::ZERO),
             &OrderOptions::default(),
@@ -678,5 +760,56 @@ mod tests {
         let mut ids: Vec<usize> = s.iter().map(|x| x.0).collect();
         ids.sort();
         assert_eq!(ids, (0..40).collect::<Vec<_>>());
+    }
+
+    /// On a job small enough that every stroke is in every candidate list, the local search
+    /// ends 2-opt optimal: no reversal of any run (single-stroke flips included) shortens the
+    /// travel. (This found a search that skipped single flips and partners before the link.)
+    #[test]
+    fn small_jobs_end_two_opt_optimal() {
+        let mut state = 7u64;
+        let mut rnd = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state % 10_000) as f64 / 100.0
+        };
+        for _case in 0..50 {
+            let ends: Vec<Ends> = (0..5)
+                .map(|_| {
+                    let a = DVec2::new(rnd(), rnd());
+                    Ends {
+                        a,
+                        b: a + DVec2::new(rnd() - 50.0, rnd() - 50.0) * 0.2,
+                    }
+                })
+                .collect();
+            let park = Some(DVec2::new(100.0, 0.0));
+            let cost = |s: &[(usize, bool)]| travel(&oriented(s, &ends), DVec2::ZERO, park);
+            let mut s = greedy(&ends, DVec2::ZERO);
+            let near = NearestEnds::new(&ends, 10);
+            improve(
+                &mut s,
+                &ends,
+                &near,
+                DVec2::ZERO,
+                park,
+                &OrderOptions::default(),
+            );
+            for i in 0..s.len() {
+                for j in i..s.len() {
+                    let mut t = s.clone();
+                    t[i..=j].reverse();
+                    for x in &mut t[i..=j] {
+                        x.1 = !x.1;
+                    }
+                    assert!(
+                        cost(&t) >= cost(&s) - 1e-6,
+                        "reversing {i}..={j} saves {}",
+                        cost(&s) - cost(&t)
+                    );
+                }
+            }
+        }
     }
 }
