@@ -53,11 +53,11 @@ pub enum PlotError {
         "untucked_blank: region {0} is a blank space without a [[tuck]]; tuck it before plotting"
     )]
     Untucked(String),
-    /// A fin penetrates.
+    /// A fin penetrates (which, and how).
     #[error(
-        "penetrating_fin: a fin passes through the surface or another fin; choose other s / roots or search = true"
+        "penetrating_fin: {0}; choose other s / roots or search = true (`inspect --search REGION` lists the choices)"
     )]
-    Penetrates,
+    Penetrates(String),
     /// The sheet is too small for its margins.
     #[error("sheet {w} x {h} mm is too small for the {margin} mm margins")]
     SheetTooSmall {
@@ -116,7 +116,29 @@ pub fn check_plottable(model: &Model) -> Result<(), PlotError> {
         return Err(PlotError::Untucked(r.id()));
     }
     if !model.penetration_free() {
-        return Err(PlotError::Penetrates);
+        let mut why: Vec<String> = model
+            .fins
+            .iter()
+            .filter(|f| f.fin.class == crate::tuck::FinClass::Mixed || !f.fin.tip_consistent)
+            .map(|f| {
+                format!(
+                    "the fin of region {} is mixed (its layers cross)",
+                    f.fin.region
+                )
+            })
+            .collect();
+        let crossings = model
+            .fin_hits
+            .iter()
+            .filter(|h| h.contact == crate::tuck::Contact::Cross)
+            .count();
+        if crossings > 0 {
+            let plural = if crossings == 1 { "" } else { "s" };
+            why.push(format!(
+                "fin faces cross the surface or another fin ({crossings} crossing{plural})"
+            ));
+        }
+        return Err(PlotError::Penetrates(why.join("; ")));
     }
     Ok(())
 }

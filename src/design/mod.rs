@@ -420,7 +420,8 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
             "shape.phi_deg",
             "invalid_input",
             format!(
-                "phi = {phi} deg must lie strictly between 0 and 180 (the angle of P0P1 from +z)"
+                "phi = {} deg must lie strictly between 0 and 180 (the angle of P0P1 from +z)",
+                num(phi)
             ),
         ));
     }
@@ -446,7 +447,7 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
                 Some(r.span()),
                 field,
                 "invalid_input",
-                format!("rho_{i} = {v} mm must be positive"),
+                format!("rho_{i} = {} mm must be positive", num(v)),
             ));
         }
         if i >= 3 && v <= radii[k - 2] {
@@ -462,7 +463,7 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
                 Some(r.span()),
                 field,
                 "invalid_input",
-                format!("rho_{i} = {v} mm exceeds {MAX_RADIUS_MM} mm"),
+                format!("rho_{i} = {} mm exceeds {MAX_RADIUS_MM} mm", num(v)),
             ));
         }
         radii.push(v);
@@ -639,7 +640,7 @@ fn tuck(ck: &Checker<'_>, t: usize, raw: &RawTuck) -> Result<TuckSpec, DesignErr
                     Some(v.span()),
                     f,
                     "invalid_tuck",
-                    format!("s = {x} must lie in [0, 1]"),
+                    format!("s = {} must lie in [0, 1]", num(x)),
                 ));
             }
             if let Some(&prev) = s.last()
@@ -737,7 +738,7 @@ fn fabrication(ck: &Checker<'_>, raw: &RawFabrication) -> Result<Fabrication, De
                         Some(x.span()),
                         f,
                         "invalid_input",
-                        format!("sheet side {val} mm must be in (0, {MAX_SHEET_MM}]"),
+                        format!("sheet side {} mm must be in (0, {MAX_SHEET_MM}]", num(val)),
                     ));
                 }
                 wh[j] = val;
@@ -748,6 +749,15 @@ fn fabrication(ck: &Checker<'_>, raw: &RawFabrication) -> Result<Fabrication, De
     Ok(Fabrication { profile, sheet_mm })
 }
 
+/// A number for a message: plain where it reads well, in exponent form when it is huge or tiny
+/// (a typed `1e308` is echoed as `1e308`, not as 309 digits).
+fn num(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e9).contains(&x.abs()) || !x.is_finite() {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -339,6 +339,104 @@ const BAD: &[(&str, &[&str])] = &[
         "edit-midpoint-with-du.toml",
         &["edit[1].to", "invalid_edit", "du_mm"],
     ),
+    // Hardening corpus (issue 7): sizes, types, non-finite and out-of-range values.
+    (
+        "radii-empty.toml",
+        &["radii-empty.toml:5", "shape.radii_mm", "0 radii"],
+    ),
+    (
+        "phi-negative.toml",
+        &["phi-negative.toml:4", "shape.phi_deg", "-30"],
+    ),
+    ("phi-200.toml", &["phi-200.toml:4", "shape.phi_deg", "200"]),
+    (
+        "phi-just-above-180.toml",
+        &["phi-just-above-180.toml:4", "shape.phi_deg", "180.000001"],
+    ),
+    (
+        "phi-inf.toml",
+        &["phi-inf.toml:4", "shape.phi_deg", "not a finite number"],
+    ),
+    (
+        "phi-1e308.toml",
+        &["phi-1e308.toml:4", "shape.phi_deg", "phi = 1e308 deg"],
+    ),
+    ("order-3.toml", &["order-3.toml:5", "behind_axis", "P2"]),
+    (
+        "order-100000.toml",
+        &[
+            "order-100000.toml:3",
+            "shape.order",
+            "100000",
+            "between 3 and 360",
+        ],
+    ),
+    (
+        "order-negative.toml",
+        &["order-negative.toml:3", "shape.order", "-8"],
+    ),
+    ("order-float.toml", &["order-float.toml:3", "order", "8.5"]),
+    (
+        "radius-1e308.toml",
+        &["radius-1e308.toml:5", "rho_4", "1e308"],
+    ),
+    (
+        "radius-zero.toml",
+        &["radius-zero.toml:5", "rho_1", "must be positive"],
+    ),
+    (
+        "radius-string.toml",
+        &["radius-string.toml:5", "radii_mm", "string"],
+    ),
+    (
+        "edit-vertex-0.toml",
+        &[
+            "edit-vertex-0.toml:7",
+            "edit[1].vertex",
+            "vertex 0 cannot move",
+        ],
+    ),
+    (
+        "edit-du-nan.toml",
+        &["edit-du-nan.toml:8", "edit[1].du_mm", "NaN"],
+    ),
+    (
+        "tuck-s-above-one.toml",
+        &["tuck-s-above-one.toml:8", "tuck[1].s[1]", "1.2"],
+    ),
+    (
+        "tuck-s-negative.toml",
+        &["tuck-s-negative.toml:8", "tuck[1].s[0]", "-0.1"],
+    ),
+    (
+        "tuck-root-zero.toml",
+        &["tuck-root-zero.toml:9", "tuck[1].roots[0]", "got 0"],
+    ),
+    (
+        "tuck-s-nan.toml",
+        &["tuck-s-nan.toml:8", "tuck[1].s[0]", "NaN"],
+    ),
+    (
+        "sheet-10km.toml",
+        &["sheet-10km.toml:7", "fabrication.sheet_mm[0]", "10000000"],
+    ),
+    (
+        "sheet-negative.toml",
+        &["sheet-negative.toml:7", "fabrication.sheet_mm[0]", "-500"],
+    ),
+    ("empty-file.toml", &["unsupported_format", "format = 1"]),
+    (
+        "shape-not-table.toml",
+        &["shape-not-table.toml:2", "shape", "integer"],
+    ),
+    (
+        "duplicate-key.toml",
+        &["duplicate-key.toml:5", "phi_deg", "duplicate key"],
+    ),
+    (
+        "binary-garbage.toml",
+        &["cannot read the design file", "UTF-8"],
+    ),
 ];
 
 #[test]
@@ -752,6 +850,38 @@ const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
         "--device",
         &["outside the device range 300 x 300 mm"],
     ),
+    (
+        "profile-nan-force.toml",
+        "--profile",
+        &["mountain.force_g = NaN"],
+    ),
+    (
+        "profile-zero-thickness.toml",
+        "--profile",
+        &["thickness_mm = 0"],
+    ),
+    (
+        "profile-bad-enum.toml",
+        "--profile",
+        &["profile-bad-enum.toml:5", "both"],
+    ),
+    (
+        "profile-truncated.toml",
+        "--profile",
+        &["profile-truncated.toml:8", "missing field `tool`"],
+    ),
+    ("device-zero-units.toml", "--device", &["units_per_mm = 0"]),
+    (
+        "device-negative-travel.toml",
+        "--device",
+        &["travel_speed_mm_s must be positive"],
+    ),
+    // Not a profile: a design that builds (inspect exits 0) but must not be plotted.
+    (
+        "tuck-penetrating.toml",
+        "",
+        &["penetrating_fin", "region R:2-6 is mixed", "1 crossing"],
+    ),
 ];
 
 #[test]
@@ -759,14 +889,18 @@ fn plot_errors_exit_2_and_write_nothing() {
     for (file, option, needles) in BAD_PROFILES {
         let out = temp_dir("bad-profile");
         let p = format!("tests/bad/{file}");
-        let run = tuckplot([
-            "plot",
-            "samples/stool.toml",
-            option,
-            &p,
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+        let run = if option.is_empty() {
+            tuckplot(["plot", &p, "--out", out.to_str().unwrap()])
+        } else {
+            tuckplot([
+                "plot",
+                "samples/stool.toml",
+                option,
+                &p,
+                "--out",
+                out.to_str().unwrap(),
+            ])
+        };
         let err = run.user_error();
         for n in *needles {
             assert!(err.contains(n), "{file}: lacks `{n}`: {err}");
@@ -975,4 +1109,26 @@ fn guide_papers_and_plot_guide() {
     assert!(plot.join("flap-quad-guide.pdf").exists());
     let manifest = std::fs::read_to_string(plot.join("manifest.json")).unwrap();
     assert!(manifest.contains("flap-quad-guide.pdf"));
+}
+
+#[test]
+fn a_million_radii_is_refused_quickly_by_count() {
+    // Generated here (8 MB) rather than kept in tests/bad.
+    let dir = temp_dir("huge-array");
+    let p = dir.join("million-radii.toml");
+    let radii: Vec<String> = (1..=1_000_000).map(|i| format!("{}.0", 40 + i)).collect();
+    std::fs::write(
+        &p,
+        format!(
+            "format = 1\n[shape]\norder = 8\nphi_deg = 125.0\nradii_mm = [{}]\n",
+            radii.join(", ")
+        ),
+    )
+    .unwrap();
+    let err = inspect(&p, &[]).user_error().to_string();
+    assert!(err.contains("million-radii.toml:5"), "{err}");
+    assert!(
+        err.contains("1000000 radii given; a design needs between 2 and 2000"),
+        "{err}"
+    );
 }
