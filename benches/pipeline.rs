@@ -227,12 +227,12 @@ fn travel_export(dir: &Path) {
         let pen_lifts = stage::summarize(&pen, 300.0).tool_lifts;
         std::fs::write(
             dir.join(format!("{name}.svg")),
-            tuckplot::write::svg::strokes(&shuffled(&ours)),
+            tuckplot::write::svg::strokes(&shuffled(&ours)).unwrap(),
         )
         .unwrap();
         std::fs::write(
             dir.join(format!("{name}-ours.svg")),
-            tuckplot::write::svg::strokes(&ours),
+            tuckplot::write::svg::strokes(&ours).unwrap(),
         )
         .unwrap();
         let s = stage::summarize(&ours, 300.0);

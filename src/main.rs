@@ -407,11 +407,6 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             let design = tuckplot::design::load(&design).map_err(user)?;
             let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
             let sheet = tuckplot::interchange::Sheet::new(&design.name, &model.pattern);
-            if !sheet.is_finite() {
-                return Err(anyhow::anyhow!(
-                    "internal error: a coordinate is not finite; nothing written"
-                ));
-            }
             let (ext, text) = match format {
                 ExportFormat::Fold => ("fold", tuckplot::interchange::fold(&sheet)),
                 ExportFormat::Svg => ("svg", tuckplot::interchange::svg(&sheet)),
@@ -419,6 +414,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 ExportFormat::Obj => ("obj", tuckplot::preview::obj(&model.pattern, &design.name)),
                 ExportFormat::Stl => ("stl", tuckplot::interchange::stl(&sheet)),
             };
+            // A non-finite number is a bug upstream, not the user's: exit 1, nothing written.
+            let text = text.context("internal error")?;
             let path = out.unwrap_or_else(|| {
                 PathBuf::from("out")
                     .join(&design.name)
@@ -524,7 +521,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 return Ok(());
             }
             if let Some(path) = &obj {
-                let text = tuckplot::preview::obj(&model.pattern, &design.name);
+                let text = tuckplot::preview::obj(&model.pattern, &design.name)
+                    .context("internal error")?;
                 tuckplot::output::write_atomic(path, text.as_bytes())
                     .with_context(|| format!("writing {}", path.display()))?;
             }

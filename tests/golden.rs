@@ -91,9 +91,12 @@ fn exporters_match_their_golden_files() {
     let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
     let sheet = tuckplot::interchange::Sheet::new(&design.name, &model.pattern);
     let files = [
-        ("flap-quad.fold", tuckplot::interchange::fold(&sheet)),
-        ("flap-quad.svg", tuckplot::interchange::svg(&sheet)),
-        ("flap-quad.cp", tuckplot::interchange::cp(&sheet)),
+        (
+            "flap-quad.fold",
+            tuckplot::interchange::fold(&sheet).unwrap(),
+        ),
+        ("flap-quad.svg", tuckplot::interchange::svg(&sheet).unwrap()),
+        ("flap-quad.cp", tuckplot::interchange::cp(&sheet).unwrap()),
     ];
     for (name, text) in files {
         let path = dir.join(name);

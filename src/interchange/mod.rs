@@ -6,6 +6,46 @@
 use crate::crease::{CreaseKind, CreasePattern, FaceOrigin};
 use serde_json::json;
 use std::fmt::Write as _;
+use thiserror::Error;
+
+/// A coordinate or angle that is not a finite number: never written (a bug upstream; the
+/// geometry is supposed to fail with its own error first).
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error("{name}: {what} is not a finite number; nothing was written")]
+pub struct NotFinite {
+    /// Design name.
+    pub name: String,
+    /// Which number (vertex or edge).
+    pub what: String,
+}
+
+/// Every number an exporter writes is finite.
+fn check_finite(sheet: &Sheet) -> Result<(), NotFinite> {
+    let bad = |what: String| {
+        Err(NotFinite {
+            name: sheet.name.clone(),
+            what,
+        })
+    };
+    if let Some(k) = sheet
+        .cp
+        .iter()
+        .position(|p| !p.iter().all(|x| x.is_finite()))
+    {
+        return bad(format!("the crease-pattern position of vertex {k}"));
+    }
+    if let Some(k) = sheet
+        .folded
+        .iter()
+        .position(|p| !p.iter().all(|x| x.is_finite()))
+    {
+        return bad(format!("the folded position of vertex {k}"));
+    }
+    if let Some(k) = sheet.fold_deg.iter().position(|x| !x.is_finite()) {
+        return bad(format!("the fold angle of edge {k}"));
+    }
+    Ok(())
+}
 
 /// The full crease pattern as plain data (mm, degrees).
 #[derive(Debug, Clone, PartialEq)]
@@ -71,16 +111,6 @@ impl Sheet {
             },
         )
     }
-
-    /// All coordinates finite (never write NaN).
-    pub fn is_finite(&self) -> bool {
-        self.cp
-            .iter()
-            .flatten()
-            .chain(self.folded.iter().flatten())
-            .chain(&self.fold_deg)
-            .all(|x| x.is_finite())
-    }
 }
 
 /// Six decimals, no `-0`.
@@ -91,7 +121,8 @@ fn num(x: f64) -> f64 {
 
 /// FOLD 1.2: the crease pattern frame (mm, M/V/F/B, fold angles, faces) and a second frame with
 /// the folded 3D coordinates.
-pub fn fold(sheet: &Sheet) -> String {
+pub fn fold(sheet: &Sheet) -> Result<String, NotFinite> {
+    check_finite(sheet)?;
     let cp: Vec<[f64; 2]> = sheet.cp.iter().map(|p| [num(p[0]), num(p[1])]).collect();
     let folded: Vec<[f64; 3]> = sheet
         .folded
@@ -127,14 +158,15 @@ pub fn fold(sheet: &Sheet) -> String {
     });
     let mut s = serde_json::to_string_pretty(&v).expect("JSON of plain data");
     s.push('\n');
-    s
+    Ok(s)
 }
 
 /// SVG for Origami Simulator and Rabbit Ear: mm units with a matching viewBox, flat `<line>`
 /// elements, stroke `#ff0000` (M), `#0000ff` (V), `#000000` (B), `#00ff00` (F), with
 /// `data-assignment` and `data-foldAngle`. Y is turned over so the drawing reads as the CP
 /// seen from the front.
-pub fn svg(sheet: &Sheet) -> String {
+pub fn svg(sheet: &Sheet) -> Result<String, NotFinite> {
+    check_finite(sheet)?;
     let (lo, hi) = sheet.bbox();
     let (w, h) = (hi[0] - lo[0], hi[1] - lo[1]);
     let mut o = String::new();
@@ -165,12 +197,13 @@ pub fn svg(sheet: &Sheet) -> String {
         );
     }
     o.push_str("</svg>\n");
-    o
+    Ok(o)
 }
 
 /// ORIPA `.cp`: one line per segment, `type x0 y0 x1 y1` (1 cut/boundary, 2 mountain,
 /// 3 valley). ORIPA has no almost-flat type: an F crease is written by the sign of its fold.
-pub fn cp(sheet: &Sheet) -> String {
+pub fn cp(sheet: &Sheet) -> Result<String, NotFinite> {
+    check_finite(sheet)?;
     let mut o = String::new();
     for (k, e) in sheet.edges.iter().enumerate() {
         let (a, b) = (sheet.cp[e[0]], sheet.cp[e[1]]);
@@ -190,11 +223,12 @@ pub fn cp(sheet: &Sheet) -> String {
             num(b[1])
         );
     }
-    o
+    Ok(o)
 }
 
 /// ASCII STL of the folded shape (surface and fins), one facet per face with its normal.
-pub fn stl(sheet: &Sheet) -> String {
+pub fn stl(sheet: &Sheet) -> Result<String, NotFinite> {
+    check_finite(sheet)?;
     let mut o = format!("solid {}\n", sheet.name.replace(char::is_whitespace, "_"));
     for f in &sheet.faces {
         let p = f.map(|i| glam::DVec3::from_array(sheet.folded[i]));
@@ -223,5 +257,52 @@ pub fn stl(sheet: &Sheet) -> String {
         "endsolid {}",
         sheet.name.replace(char::is_whitespace, "_")
     );
-    o
+    Ok(o)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn triangle() -> Sheet {
+        Sheet {
+            name: "t".into(),
+            cp: vec![[0.0, 0.0], [10.0, 0.0], [0.0, 10.0]],
+            folded: vec![[0.0, 0.0, 0.0], [10.0, 0.0, 0.0], [0.0, 10.0, 0.0]],
+            edges: vec![[0, 1], [1, 2], [2, 0]],
+            assignment: vec!['B', 'B', 'B'],
+            fold_deg: vec![0.0, 0.0, 0.0],
+            faces: vec![[0, 1, 2]],
+            face_group: vec![0],
+        }
+    }
+
+    /// Every exporter refuses a non-finite number and names it; the finite sheet is written.
+    #[test]
+    fn every_exporter_rejects_non_finite_numbers() {
+        type Exporter = fn(&Sheet) -> Result<String, NotFinite>;
+        let exporters: [Exporter; 4] = [fold, svg, cp, stl];
+        for e in exporters {
+            assert!(e(&triangle()).is_ok());
+            let mut s = triangle();
+            s.cp[1][0] = f64::NAN;
+            assert!(
+                e(&s)
+                    .unwrap_err()
+                    .what
+                    .contains("crease-pattern position of vertex 1")
+            );
+            let mut s = triangle();
+            s.folded[2][2] = f64::INFINITY;
+            assert!(
+                e(&s)
+                    .unwrap_err()
+                    .what
+                    .contains("folded position of vertex 2")
+            );
+            let mut s = triangle();
+            s.fold_deg[0] = f64::NAN;
+            assert!(e(&s).unwrap_err().what.contains("fold angle of edge 0"));
+        }
+    }
 }

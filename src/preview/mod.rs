@@ -3,11 +3,18 @@
 //! kind (mountain, valley, flat, boundary, blank_edge), so a viewer can colour them.
 
 use crate::crease::{CreaseKind, CreasePattern, FaceOrigin};
+use crate::interchange::NotFinite;
 use std::fmt::Write as _;
 
 /// The OBJ text of the folded mesh. Numbers have a fixed format, so the bytes are
 /// deterministic.
-pub fn obj(pattern: &CreasePattern, name: &str) -> String {
+pub fn obj(pattern: &CreasePattern, name: &str) -> Result<String, NotFinite> {
+    if let Some(k) = pattern.folded.iter().position(|p| !p.is_finite()) {
+        return Err(NotFinite {
+            name: name.into(),
+            what: format!("the folded position of vertex {k}"),
+        });
+    }
     let mut o = String::new();
     let _ = writeln!(o, "# tuckplot folded preview: {name}");
     let _ = writeln!(
@@ -54,10 +61,27 @@ pub fn obj(pattern: &CreasePattern, name: &str) -> String {
             let _ = writeln!(o, "l {} {}", c.v[0] + 1, c.v[1] + 1);
         }
     }
-    o
+    Ok(o)
 }
 
 /// `-0.000000` prints as `0.000000`.
 fn clean(x: f64) -> f64 {
     if x.abs() < 5e-7 { 0.0 } else { x }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_non_finite_vertex_is_refused_by_name() {
+        let text = "format = 1\n[shape]\norder = 8\nphi_deg = 125.0\nradii_mm = [40.0, 36.0, 80.0, 90.0]\n";
+        let design = crate::design::parse(std::path::Path::new("t.toml"), text).unwrap();
+        let model = crate::build(&design, &crate::ModelOptions::default()).unwrap();
+        let mut pattern = model.pattern.clone();
+        assert!(obj(&pattern, "t").is_ok());
+        pattern.folded[3].y = f64::NAN;
+        let e = obj(&pattern, "t").unwrap_err();
+        assert_eq!(e.what, "the folded position of vertex 3");
+    }
 }

@@ -50,3 +50,65 @@ pub fn check_finite(job: &crate::job::Job) -> Result<(), WriteError> {
         Err(WriteError::NotFinite { job: job.stem() })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::job::{FlipAxis, Job, Path, Role, SheetSide, Tool};
+    use crate::stage::split::layer;
+    use glam::DVec2;
+
+    fn job_with(p: DVec2) -> Job {
+        let mut l = layer(
+            Role::Mountain,
+            Tool {
+                pen: 1,
+                force: 100.0,
+                force_unit: "g".into(),
+                speed_mm_s: 100.0,
+                passes: 1,
+            },
+        );
+        l.paths.push(Path::open(vec![
+            DVec2::new(10.0, 10.0),
+            p,
+            DVec2::new(30.0, 40.0),
+        ]));
+        Job {
+            name: "nan".into(),
+            sheet_mm: DVec2::new(100.0, 100.0),
+            side: SheetSide::Front,
+            flip_axis: FlipAxis::Vertical,
+            tile: None,
+            thickness_mm: 0.5,
+            caption: None,
+            layers: vec![l],
+        }
+    }
+
+    /// Every job writer refuses a non-finite coordinate (and accepts the same job when finite,
+    /// so the refusal is about the number).
+    #[test]
+    fn every_writer_rejects_non_finite_numbers() {
+        let device = crate::profile::device("generic-hpgl").unwrap();
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let j = job_with(DVec2::new(20.0, bad));
+            let not_finite = |e: WriteError| matches!(e, WriteError::NotFinite { .. });
+            assert!(not_finite(dxf::write_cutting(&j).unwrap_err()));
+            assert!(not_finite(hpgl::write(&j, &device).unwrap_err()));
+            assert!(not_finite(pdf::write(&[&j], "t").unwrap_err()));
+            assert!(not_finite(svg::strokes(&j).unwrap_err()));
+            let lines = [dxf::CpLine {
+                a: DVec2::new(bad, 0.0),
+                b: DVec2::ZERO,
+                assignment: 'M',
+            }];
+            assert!(not_finite(dxf::write_interchange(&lines, "t").unwrap_err()));
+        }
+        let j = job_with(DVec2::new(20.0, 20.0));
+        assert!(dxf::write_cutting(&j).is_ok());
+        assert!(hpgl::write(&j, &device).is_ok());
+        assert!(pdf::write(&[&j], "t").is_ok());
+        assert!(svg::strokes(&j).is_ok());
+    }
+}

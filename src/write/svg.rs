@@ -6,7 +6,8 @@ use crate::job::Job;
 use std::fmt::Write as _;
 
 /// The SVG text of a job's device layers.
-pub fn strokes(job: &Job) -> String {
+pub fn strokes(job: &Job) -> Result<String, super::WriteError> {
+    super::check_finite(job)?;
     let (w, h) = (job.sheet_mm.x, job.sheet_mm.y);
     let mut o = String::new();
     let _ = writeln!(
@@ -31,5 +32,5 @@ pub fn strokes(job: &Job) -> String {
         o.push_str("</g>\n");
     }
     o.push_str("</svg>\n");
-    o
+    Ok(o)
 }

@@ -1,0 +1,256 @@
+//! Fuzz harness (proptest): hostile design text and random designs through the whole pipeline
+//! in process: parse -> build -> plottable check -> plan (split .. order) -> render (DXF, HPGL,
+//! PDF) -> interchange (FOLD, SVG, CP, STL) -> the inspect report. Every input must either
+//! give a typed error or valid output; a panic fails the case (proptest shrinks it).
+//!
+//! CI runs the default case counts; the long run is
+//! `FUZZ_CASES=100000 cargo test --release --test fuzz` (figures in the notes).
+
+use glam::DVec2;
+use proptest::prelude::*;
+use std::path::Path;
+use tuckplot::job::FlipAxis;
+use tuckplot::plot::{Format, PlotOptions};
+use tuckplot::{ModelOptions, profile};
+
+fn cases(default: u32) -> u32 {
+    std::env::var("FUZZ_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+/// Everything after parsing; returns whether the design got as far as files.
+fn pipeline(text: &str) -> bool {
+    let Ok(design) = tuckplot::design::parse(Path::new("fuzz.toml"), text) else {
+        return false;
+    };
+    let Ok(model) = tuckplot::build(&design, &ModelOptions::default()) else {
+        return false;
+    };
+    let report = tuckplot::Report::new(&design, &model).with_segments(&model);
+    let json = serde_json::to_string(&report).expect("the report serialises");
+    let table = report.to_table(&model);
+    assert!(!json.contains("NaN") && !table.contains("NaN"), "{json}");
+    let sheet = tuckplot::interchange::Sheet::new(&design.name, &model.pattern);
+    for text in [
+        tuckplot::interchange::fold(&sheet).expect("finite"),
+        tuckplot::interchange::svg(&sheet).expect("finite"),
+        tuckplot::interchange::cp(&sheet).expect("finite"),
+        tuckplot::interchange::stl(&sheet).expect("finite"),
+        tuckplot::preview::obj(&model.pattern, &design.name).expect("finite"),
+    ] {
+        assert!(!text.contains("NaN") && !text.contains("inf"));
+    }
+    if tuckplot::plot::check_plottable(&model).is_err() {
+        return false;
+    }
+    let options = PlotOptions {
+        material: profile::material("polypropylene-0.75mm").unwrap(),
+        device: profile::device("generic-hpgl").unwrap(),
+        sheet_mm: DVec2::new(500.0, 500.0),
+        flip_axis: FlipAxis::Vertical,
+        margin_mm: 12.0,
+        overlap_mm: 15.0,
+    };
+    let segs = tuckplot::plot::segments(&model);
+    let Ok(plan) = tuckplot::plot::plan(&segs, &design.name, &options) else {
+        return false;
+    };
+    let files = tuckplot::plot::render(
+        &plan,
+        &design.name,
+        &[Format::Dxf, Format::Hpgl, Format::Pdf],
+        &options,
+    )
+    .expect("a plan renders");
+    !files.is_empty()
+}
+
+const STOOL: &str = include_str!("../samples/stool.toml");
+const FLAP: &str = include_str!("../samples/flap-quad.toml");
+const HEXAGON: &str = include_str!("../samples/hexagon-tuck.toml");
+
+/// A hostile value for a number slot.
+fn number() -> impl Strategy<Value = String> {
+    prop_oneof![
+        Just("nan".to_string()),
+        Just("inf".to_string()),
+        Just("-inf".to_string()),
+        Just("1e308".to_string()),
+        Just("-1e308".to_string()),
+        Just("0".to_string()),
+        Just("0.0".to_string()),
+        Just("-0.0".to_string()),
+        Just("1e-300".to_string()),
+        Just("\"12\"".to_string()),
+        Just("[]".to_string()),
+        Just("true".to_string()),
+        (-1e4f64..1e4).prop_map(|x| format!("{x:?}")),
+        (-3i64..400).prop_map(|x| x.to_string()),
+    ]
+}
+
+/// One edit of a sample's text.
+#[derive(Debug, Clone)]
+enum Mutation {
+    /// Replace the k-th number token.
+    Number(usize, String),
+    /// Delete line k.
+    DeleteLine(usize),
+    /// Duplicate line k.
+    DuplicateLine(usize),
+    /// Insert arbitrary characters at byte k (clamped to a char boundary).
+    Insert(usize, String),
+    /// Cut the text at byte k.
+    Truncate(usize),
+}
+
+fn mutation() -> impl Strategy<Value = Mutation> {
+    prop_oneof![
+        4 => (0usize..200, number()).prop_map(|(k, v)| Mutation::Number(k, v)),
+        1 => (0usize..60).prop_map(Mutation::DeleteLine),
+        1 => (0usize..60).prop_map(Mutation::DuplicateLine),
+        1 => (0usize..4000, "[\\[\\]{}=\",.#a-z0-9 \n\t-]{1,8}")
+            .prop_map(|(k, s)| Mutation::Insert(k, s)),
+        1 => (0usize..4000).prop_map(Mutation::Truncate),
+    ]
+}
+
+fn boundary(text: &str, k: usize) -> usize {
+    let mut k = k.min(text.len());
+    while !text.is_char_boundary(k) {
+        k -= 1;
+    }
+    k
+}
+
+fn apply(text: &str, m: &Mutation) -> String {
+    match m {
+        Mutation::Number(k, v) => {
+            // Number tokens: maximal runs of digits, '.', '-', 'e' starting with a digit or '-'.
+            let bytes = text.as_bytes();
+            let mut spans = Vec::new();
+            let mut i = 0;
+            while i < bytes.len() {
+                if bytes[i].is_ascii_digit()
+                    || (bytes[i] == b'-' && bytes.get(i + 1).is_some_and(u8::is_ascii_digit))
+                {
+                    let start = i;
+                    i += 1;
+                    while i < bytes.len()
+                        && (bytes[i].is_ascii_digit() || matches!(bytes[i], b'.' | b'e' | b'-'))
+                    {
+                        i += 1;
+                    }
+                    spans.push((start, i));
+                } else {
+                    i += 1;
+                }
+            }
+            if spans.is_empty() {
+                return text.to_string();
+            }
+            let (a, b) = spans[k % spans.len()];
+            format!("{}{}{}", &text[..a], v, &text[b..])
+        }
+        Mutation::DeleteLine(k) => {
+            let lines: Vec<&str> = text.lines().collect();
+            let k = k % lines.len().max(1);
+            lines
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| *i != k)
+                .map(|(_, l)| *l)
+                .collect::<Vec<_>>()
+                .join("\n")
+        }
+        Mutation::DuplicateLine(k) => {
+            let mut lines: Vec<&str> = text.lines().collect();
+            if !lines.is_empty() {
+                let k = k % lines.len();
+                lines.insert(k, lines[k]);
+            }
+            lines.join("\n")
+        }
+        Mutation::Insert(k, s) => {
+            let k = boundary(text, *k);
+            format!("{}{}{}", &text[..k], s, &text[k..])
+        }
+        Mutation::Truncate(k) => text[..boundary(text, *k)].to_string(),
+    }
+}
+
+/// A random design written as a file: order, phi, radii (sometimes unsorted), branches, edits
+/// and tucks on region ids that may or may not exist.
+fn design_text() -> impl Strategy<Value = String> {
+    (
+        3i64..24,
+        1.0f64..179.0,
+        prop::collection::vec(5.0f64..200.0, 2..9),
+        any::<bool>(),
+        prop::collection::vec((2usize..10, -15.0f64..15.0, -15.0f64..15.0), 0..3),
+        prop::collection::vec(
+            (
+                1usize..10,
+                1usize..10,
+                prop::collection::vec(-0.2f64..1.2, 1..4),
+                prop::collection::vec(prop_oneof![Just(1i64), Just(-1)], 0..4),
+                any::<bool>(),
+            ),
+            0..2,
+        ),
+    )
+        .prop_map(|(order, phi, mut radii, sorted, edits, tucks)| {
+            if sorted {
+                radii.sort_by(f64::total_cmp);
+            }
+            let list: Vec<String> = radii.iter().map(|r| format!("{r:.3}")).collect();
+            let mut t = format!(
+                "format = 1\nname = \"fuzz\"\n[shape]\norder = {order}\nphi_deg = {phi:.3}\nradii_mm = [{}]\n",
+                list.join(", ")
+            );
+            for (v, du, dv) in edits {
+                t += &format!("[[edit]]\nvertex = {v}\ndu_mm = {du:.3}\ndv_mm = {dv:.3}\n");
+            }
+            for (a, b, s, roots, search) in tucks {
+                let s: Vec<String> = s.iter().map(|x| format!("{x:.3}")).collect();
+                let r: Vec<String> = roots.iter().map(i64::to_string).collect();
+                t += &format!(
+                    "[[tuck]]\nregion = \"R:{a}-{b}\"\ns = [{}]\nroots = [{}]\nsearch = {search}\n",
+                    s.join(", "),
+                    r.join(", ")
+                );
+            }
+            t
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(64), ..ProptestConfig::default() })]
+
+    #[test]
+    fn mutated_samples_never_panic(
+        base in prop_oneof![Just(STOOL), Just(FLAP), Just(HEXAGON)],
+        edits in prop::collection::vec(mutation(), 1..4),
+    ) {
+        let mut text = base.to_string();
+        for m in &edits {
+            text = apply(&text, m);
+        }
+        pipeline(&text);
+    }
+
+    #[test]
+    fn random_designs_never_panic(text in design_text()) {
+        pipeline(&text);
+    }
+}
+
+/// The harness is not vacuous: unmutated samples go all the way to files.
+#[test]
+fn the_samples_reach_the_writers() {
+    for s in [STOOL, FLAP, HEXAGON] {
+        assert!(pipeline(s));
+    }
+}
