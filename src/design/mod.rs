@@ -20,6 +20,10 @@ use toml::Spanned;
 pub const MAX_ORDER: usize = 360;
 /// Largest number of radii accepted (size budget, see [`MAX_ORDER`]).
 pub const MAX_RADII: usize = 2000;
+/// Largest `N x n` accepted (size budget: about 3 N n crease segments before fins). Measured on
+/// the 2-core development machine: `N x n` = 166 912 (500 224 segments) plots in about 11 s
+/// with a 1.9 GB peak; at 360 x 2000 (no budget) `inspect` alone took 25 s and 680 MB.
+pub const MAX_ORDER_TIMES_RADII: usize = 200_000;
 /// With `flat_centre = true`, `rho_2` within this distance of `rho_1 / cos theta` is snapped.
 pub const FLAT_CENTRE_SNAP_MM: f64 = 0.01;
 /// Largest radius accepted, mm (1 km).
@@ -434,6 +438,19 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
             format!(
                 "{} radii given; a design needs between 2 and {MAX_RADII} (rho_1..rho_n)",
                 radii_raw.len()
+            ),
+        ));
+    }
+    if order as usize * radii_raw.len() > MAX_ORDER_TIMES_RADII {
+        return Err(ck.error(
+            Some(raw.radii_mm.span()),
+            "shape.radii_mm",
+            "design_too_large",
+            format!(
+                "order N = {order} with {} radii is N x n = {} ring steps; the size budget is {MAX_ORDER_TIMES_RADII} (about {} crease segments)",
+                radii_raw.len(),
+                order as usize * radii_raw.len(),
+                3 * MAX_ORDER_TIMES_RADII
             ),
         ));
     }

@@ -3,7 +3,7 @@
 mod util;
 
 use serde_json::Value;
-use util::{inspect, path, tomls, tuckplot};
+use util::{inspect, path, snapshot, tomls, tuckplot, tuckplot_env, tuckplot_unprivileged};
 
 fn report(sample: &str) -> Value {
     let run = inspect(&path(sample), &["--json"]);
@@ -436,6 +436,14 @@ const BAD: &[(&str, &[&str])] = &[
     (
         "binary-garbage.toml",
         &["cannot read the design file", "UTF-8"],
+    ),
+    (
+        "design-too-large.toml",
+        &[
+            "design-too-large.toml:7",
+            "design_too_large",
+            "N x n = 720000",
+        ],
     ),
 ];
 
@@ -1131,4 +1139,108 @@ fn a_million_radii_is_refused_quickly_by_count() {
         err.contains("1000000 radii given; a design needs between 2 and 2000"),
         "{err}"
     );
+}
+
+#[test]
+fn a_full_disk_leaves_the_output_folder_as_it_was() {
+    let out = temp_dir("disk-full");
+    let o = out.to_str().unwrap();
+    tuckplot(["plot", "samples/stool.toml", "--out", o]).ok();
+    let before = snapshot(&out);
+    assert!(before.len() > 5);
+    // A different run (other device) would replace every file; the disk fills after 0 bytes,
+    // inside the first file, and well into the set.
+    for limit in ["0", "1000", "200000"] {
+        let run = tuckplot_env(
+            &[
+                "plot",
+                "samples/stool.toml",
+                "--device",
+                "roland-style",
+                "--out",
+                o,
+            ],
+            &[("TUCKPLOT_TEST_DISK_FULL_AFTER", limit)],
+        );
+        let err = run.user_error();
+        assert!(err.contains("No space left on device"), "{limit}: {err}");
+        assert!(snapshot(&out) == before, "{limit}: the folder changed");
+    }
+    // Single-file writers (export, inspect --obj) too.
+    let fold = out.join("stool.fold");
+    let f = fold.to_str().unwrap();
+    tuckplot([
+        "export",
+        "samples/stool.toml",
+        "--format",
+        "fold",
+        "--out",
+        f,
+    ])
+    .ok();
+    let before = snapshot(&out);
+    for args in [
+        &[
+            "export",
+            "samples/flap-quad.toml",
+            "--format",
+            "fold",
+            "--out",
+            f,
+        ][..],
+        &["inspect", "samples/flap-quad.toml", "--obj", f][..],
+    ] {
+        let run = tuckplot_env(args, &[("TUCKPLOT_TEST_DISK_FULL_AFTER", "100")]);
+        assert_ne!(run.code, Some(0), "{args:?}");
+        assert!(
+            run.stderr.contains("No space left on device"),
+            "{}",
+            run.stderr
+        );
+        assert!(!run.stderr.contains("panicked"));
+        assert!(snapshot(&out) == before, "{args:?}: the folder changed");
+    }
+    // Without the fault the same run replaces the files.
+    tuckplot([
+        "plot",
+        "samples/stool.toml",
+        "--device",
+        "roland-style",
+        "--out",
+        o,
+    ])
+    .ok();
+    assert!(snapshot(&out) != before);
+}
+
+#[test]
+fn a_read_only_folder_is_left_as_it_was() {
+    use std::os::unix::fs::PermissionsExt;
+    let out = temp_dir("read-only");
+    let o = out.to_str().unwrap();
+    tuckplot(["plot", "samples/stool.toml", "--out", o]).ok();
+    let before = snapshot(&out);
+    std::fs::set_permissions(&out, std::fs::Permissions::from_mode(0o555)).unwrap();
+    let plot = tuckplot_unprivileged(&["plot", "samples/flap-quad.toml", "--out", o]);
+    let export = tuckplot_unprivileged(&[
+        "export",
+        "samples/flap-quad.toml",
+        "--format",
+        "svg",
+        "--out",
+        &format!("{o}/stool-front.hpgl"),
+    ]);
+    let after = snapshot(&out);
+    std::fs::set_permissions(&out, std::fs::Permissions::from_mode(0o755)).unwrap();
+    assert!(
+        plot.user_error().contains("Permission denied"),
+        "{}",
+        plot.stderr
+    );
+    assert!(
+        export.user_error().contains("Permission denied"),
+        "{}",
+        export.stderr
+    );
+    assert!(after == before, "the read-only folder changed");
 }

@@ -95,3 +95,51 @@ pub fn tomls(dir: &str) -> Vec<PathBuf> {
     v.sort();
     v
 }
+
+/// Run `tuckplot` with `args` and extra environment variables.
+pub fn tuckplot_env(args: &[&str], env: &[(&str, &str)]) -> Run {
+    let out = Command::new(env!("CARGO_BIN_EXE_tuckplot"))
+        .args(args)
+        .envs(env.iter().copied())
+        .current_dir(root())
+        .output()
+        .expect("the tuckplot binary runs");
+    Run::from(out)
+}
+
+/// Run `tuckplot` as an unprivileged user (`nobody`, through `setpriv`) when the tests run as
+/// root, for whom permissions do not apply; as the current user otherwise.
+pub fn tuckplot_unprivileged(args: &[&str]) -> Run {
+    let uid = Command::new("id").arg("-u").output().expect("id runs");
+    let root_user = String::from_utf8_lossy(&uid.stdout).trim() == "0";
+    let out = if root_user {
+        Command::new("setpriv")
+            .args(["--reuid=65534", "--regid=65534", "--clear-groups"])
+            .arg(env!("CARGO_BIN_EXE_tuckplot"))
+            .args(args)
+            .current_dir(root())
+            .output()
+            .expect("setpriv (util-linux) runs the binary as nobody")
+    } else {
+        Command::new(env!("CARGO_BIN_EXE_tuckplot"))
+            .args(args)
+            .current_dir(root())
+            .output()
+            .expect("the tuckplot binary runs")
+    };
+    Run::from(out)
+}
+
+/// Every entry of a folder (hidden ones included) with its bytes, sorted by name.
+pub fn snapshot(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut v: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir)
+        .expect("folder exists")
+        .map(|e| {
+            let e = e.expect("entry");
+            let bytes = std::fs::read(e.path()).unwrap_or_default();
+            (e.file_name().to_string_lossy().into_owned(), bytes)
+        })
+        .collect();
+    v.sort();
+    v
+}
