@@ -245,6 +245,50 @@ proptest! {
     fn random_designs_never_panic(text in design_text()) {
         pipeline(&text);
     }
+
+    /// Near the tangency band: phi a hair from 90 deg (where every step is a double root) and
+    /// rho_2 a hair from rho_1 / cos(theta) (the flat centre), by 1e-15 .. 1e-3 relative.
+    /// The design builds within the S1 tolerances or fails with an S13 kind; no NaN anywhere.
+    #[test]
+    fn near_tangent_designs_build_or_fail_cleanly(
+        order in 3usize..20,
+        dphi in prop_oneof![Just(0.0), -15.0f64..-3.0, -15.0f64..-3.0],
+        sign_phi in any::<bool>(),
+        drho in prop_oneof![Just(0.0), -15.0f64..-3.0],
+        sign_rho in any::<bool>(),
+        rest in prop::collection::vec(1.0f64..60.0, 0..5),
+    ) {
+        let theta = std::f64::consts::PI / order as f64;
+        let phi = 90.0 + if dphi == 0.0 { 0.0 } else if sign_phi { 10f64.powf(dphi) } else { -(10f64.powf(dphi)) };
+        let rho1 = 50.0;
+        let rel = if drho == 0.0 { 0.0 } else if sign_rho { 10f64.powf(drho) } else { -(10f64.powf(drho)) };
+        let mut radii = vec![rho1, rho1 / theta.cos() * (1.0 + rel)];
+        for (k, d) in rest.iter().enumerate() {
+            let prev = radii[radii.len() - 2];
+            radii.push(prev + d + k as f64);
+        }
+        let list: Vec<String> = radii.iter().map(|r| format!("{r:?}")).collect();
+        let text = format!(
+            "format = 1\n[shape]\norder = {order}\nphi_deg = {phi:?}\nradii_mm = [{}]\n",
+            list.join(", ")
+        );
+        pipeline(&text);
+    }
+
+    /// Trilateration with nearly collinear centres: t-points a hair from the ends of the
+    /// stool's hexagon or from each other.
+    #[test]
+    fn near_collinear_trilateration_builds_or_fails_cleanly(
+        a in prop_oneof![Just(1e-12), Just(1e-9), Just(1e-6), 0.0f64..1.0, 0.2f64..0.4, 0.2f64..0.4],
+        gap in prop_oneof![Just(0.0), Just(1e-12), Just(1e-9), Just(1e-6), 0.0f64..0.5, 0.2f64..0.45],
+        roots in (prop_oneof![Just(1i64), Just(-1)], prop_oneof![Just(1i64), Just(-1)]),
+    ) {
+        let b = (a + gap).min(1.0);
+        let text = STOOL
+            .replace("s = [0.3, 0.7]", &format!("s = [{a:?}, {b:?}]"))
+            .replace("roots = [1, 1]", &format!("roots = [{}, {}]", roots.0, roots.1));
+        pipeline(&text);
+    }
 }
 
 /// The harness is not vacuous: unmutated samples go all the way to files.
