@@ -6,12 +6,7 @@
 //! CI runs the default case counts; the long run is
 //! `FUZZ_CASES=100000 cargo test --release --test fuzz` (figures in the notes).
 
-use glam::DVec2;
 use proptest::prelude::*;
-use std::path::Path;
-use tuckplot::job::FlipAxis;
-use tuckplot::plot::{Format, PlotOptions};
-use tuckplot::{ModelOptions, profile};
 
 fn cases(default: u32) -> u32 {
     std::env::var("FUZZ_CASES")
@@ -20,52 +15,8 @@ fn cases(default: u32) -> u32 {
         .unwrap_or(default)
 }
 
-/// Everything after parsing; returns whether the design got as far as files.
-fn pipeline(text: &str) -> bool {
-    let Ok(design) = tuckplot::design::parse(Path::new("fuzz.toml"), text) else {
-        return false;
-    };
-    let Ok(model) = tuckplot::build(&design, &ModelOptions::default()) else {
-        return false;
-    };
-    let report = tuckplot::Report::new(&design, &model).with_segments(&model);
-    let json = serde_json::to_string(&report).expect("the report serialises");
-    let table = report.to_table(&model);
-    assert!(!json.contains("NaN") && !table.contains("NaN"), "{json}");
-    let sheet = tuckplot::interchange::Sheet::new(&design.name, &model.pattern);
-    for text in [
-        tuckplot::interchange::fold(&sheet).expect("finite"),
-        tuckplot::interchange::svg(&sheet).expect("finite"),
-        tuckplot::interchange::cp(&sheet).expect("finite"),
-        tuckplot::interchange::stl(&sheet).expect("finite"),
-        tuckplot::preview::obj(&model.pattern, &design.name).expect("finite"),
-    ] {
-        assert!(!text.contains("NaN") && !text.contains("inf"));
-    }
-    if tuckplot::plot::check_plottable(&model).is_err() {
-        return false;
-    }
-    let options = PlotOptions {
-        material: profile::material("polypropylene-0.75mm").unwrap(),
-        device: profile::device("generic-hpgl").unwrap(),
-        sheet_mm: DVec2::new(500.0, 500.0),
-        flip_axis: FlipAxis::Vertical,
-        margin_mm: 12.0,
-        overlap_mm: 15.0,
-    };
-    let segs = tuckplot::plot::segments(&model);
-    let Ok(plan) = tuckplot::plot::plan(&segs, &design.name, &options) else {
-        return false;
-    };
-    let files = tuckplot::plot::render(
-        &plan,
-        &design.name,
-        &[Format::Dxf, Format::Hpgl, Format::Pdf],
-        &options,
-    )
-    .expect("a plan renders");
-    !files.is_empty()
-}
+// The pipeline under test, shared with the cargo-fuzz target (`fuzz/`).
+include!("../fuzz/pipeline.rs");
 
 const STOOL: &str = include_str!("../samples/stool.toml");
 const FLAP: &str = include_str!("../samples/flap-quad.toml");
