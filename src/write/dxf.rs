@@ -121,10 +121,72 @@ pub struct CpLine {
 }
 
 /// The interchange flavour of the whole crease pattern (R12, LINE only).
+///
+/// The dxf crate keeps every entity of a drawing in memory (about 2 kB each: some 200 MB for
+/// the 100 000 lines of a large pattern), so the lines go through it in batches: the header
+/// and tables come from a drawing without entities, each batch of lines from a drawing of its
+/// own, and the entity handles are renumbered in one sequence (with `$HANDSEED` after the
+/// last), which gives the bytes one drawing of all the lines would give.
 pub fn write_interchange(lines: &[CpLine], name: &str) -> Result<Vec<u8>, WriteError> {
     if lines.iter().any(|l| !(l.a.is_finite() && l.b.is_finite())) {
         return Err(WriteError::NotFinite { job: name.into() });
     }
+    let drawing = |batch: &[CpLine]| interchange_drawing(batch, name);
+    let broken = |what: &str| WriteError::Dxf {
+        job: name.into(),
+        message: format!("unexpected DXF layout from the dxf crate: {what}"),
+    };
+    const START: &str = "  2\r\nENTITIES\r\n";
+    const END: &str = "  0\r\nENDSEC\r\n";
+    let head = drawing(&[])?;
+    let body_at = head
+        .find(START)
+        .ok_or_else(|| broken("no ENTITIES section"))?
+        + START.len();
+    let (prefix, suffix) = head.split_at(body_at);
+    // The first entity handle of every drawing with these tables is the empty one's seed.
+    const SEED: &str = "  9\r\n$HANDSEED\r\n  5\r\n";
+    let seed_at = prefix.find(SEED).ok_or_else(|| broken("no $HANDSEED"))? + SEED.len();
+    let seed_end = seed_at
+        + prefix[seed_at..]
+            .find("\r\n")
+            .ok_or_else(|| broken("$HANDSEED"))?;
+    let first =
+        u64::from_str_radix(&prefix[seed_at..seed_end], 16).map_err(|_| broken("$HANDSEED"))?;
+    let mut out = String::with_capacity(head.len() + lines.len() * 200);
+    out.push_str(&prefix[..seed_at]);
+    out.push_str(&format!("{:X}", first + lines.len() as u64));
+    out.push_str(&prefix[seed_end..]);
+    let mut handle = first;
+    for batch in lines.chunks(INTERCHANGE_BATCH) {
+        let text = drawing(batch)?;
+        let from = text
+            .find(START)
+            .ok_or_else(|| broken("no ENTITIES section"))?
+            + START.len();
+        let to = from + text[from..].find(END).ok_or_else(|| broken("no ENDSEC"))?;
+        let mut pairs = text[from..to].split("\r\n");
+        while let (Some(code), Some(value)) = (pairs.next(), pairs.next()) {
+            out.push_str(code);
+            out.push_str("\r\n");
+            if code == "  5" {
+                out.push_str(&format!("{handle:X}"));
+                handle += 1;
+            } else {
+                out.push_str(value);
+            }
+            out.push_str("\r\n");
+        }
+    }
+    if handle != first + lines.len() as u64 {
+        return Err(broken("one handle per LINE"));
+    }
+    out.push_str(suffix);
+    Ok(out.into_bytes())
+}
+
+/// One drawing of interchange lines, as text (all of them: the reference for the batches).
+fn interchange_drawing(batch: &[CpLine], name: &str) -> Result<String, WriteError> {
     let mut d = Drawing::new();
     fixed_header(&mut d, AcadVersion::R12);
     for (layer, aci) in [
@@ -135,7 +197,7 @@ pub fn write_interchange(lines: &[CpLine], name: &str) -> Result<Vec<u8>, WriteE
     ] {
         add_layer(&mut d, layer, aci);
     }
-    for l in lines {
+    for l in batch {
         let (layer, aci) = match l.assignment {
             'M' => ("MountainLine", 1),
             'V' => ("ValleyLine", 5),
@@ -149,8 +211,14 @@ pub fn write_interchange(lines: &[CpLine], name: &str) -> Result<Vec<u8>, WriteE
         };
         d.add_entity(entity(EntityType::Line(line), layer, aci));
     }
-    Ok(strip_r12(&save(&d, name)?))
+    String::from_utf8(strip_r12(&save(&d, name)?)).map_err(|e| WriteError::Dxf {
+        job: name.into(),
+        message: e.to_string(),
+    })
 }
+
+/// Lines per drawing in [`write_interchange`].
+const INTERCHANGE_BATCH: usize = 4096;
 
 /// The dxf crate writes R2000-only groups into R12 files (subclass markers 100, owner handles
 /// 330 and 360, reactor groups 102), which strict readers such as ezdxf reject; drop them.
@@ -170,4 +238,30 @@ pub fn strip_r12(bytes: &[u8]) -> Vec<u8> {
         i += 2;
     }
     out.into_bytes()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Batches give the bytes of one drawing of all the lines (several batches, a short last
+    /// one, every assignment, non-round coordinates).
+    #[test]
+    fn batched_interchange_equals_one_drawing() {
+        let lines: Vec<CpLine> = (0..2 * INTERCHANGE_BATCH + 17)
+            .map(|k| {
+                let t = k as f64 * 0.7310585786;
+                CpLine {
+                    a: DVec2::new(t.cos() * 100.0, t.sin() * 37.25),
+                    b: DVec2::new(t * 0.001, -t),
+                    assignment: ['M', 'V', 'B', 'F'][k % 4],
+                }
+            })
+            .collect();
+        let batched = write_interchange(&lines, "t").unwrap();
+        let one = interchange_drawing(&lines, "t").unwrap();
+        assert!(batched == one.as_bytes(), "the batched file differs");
+        let empty = write_interchange(&[], "t").unwrap();
+        assert!(empty == interchange_drawing(&[], "t").unwrap().as_bytes());
+    }
 }
