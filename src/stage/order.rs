@@ -546,8 +546,10 @@ fn improve(
 /// Order the strokes of every device layer of a job.
 pub fn order_with(mut job: Job, options: &OrderOptions) -> Job {
     let mut at = options.origin;
+    // Device layers with strokes: the last of them parks (an empty last layer must not leave
+    // the layer before it with a free end and an unplanned park leg).
     let device_layers: Vec<usize> = (0..job.layers.len())
-        .filter(|&l| job.layers[l].cut_by_device)
+        .filter(|&l| job.layers[l].cut_by_device && !job.layers[l].paths.is_empty())
         .collect();
     for &l in &device_layers {
         let layer = &mut job.layers[l];
@@ -811,5 +813,47 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// An empty last device layer does not take the park leg away from the layer before it
+    /// (found by the travel benchmark: the layer before ended free, then drove to the park).
+    #[test]
+    fn an_empty_last_layer_does_not_change_the_order() {
+        use crate::job::{FlipAxis, Role, SheetSide, Tool};
+        use crate::stage::split::layer;
+        let tool = Tool {
+            pen: 1,
+            force: 100.0,
+            force_unit: "g".into(),
+            speed_mm_s: 100.0,
+            passes: 1,
+        };
+        let mut scored = layer(Role::Mountain, tool.clone());
+        let mut state = 3u64;
+        for _ in 0..40 {
+            let mut r = || {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                (state % 3000) as f64 / 10.0
+            };
+            let a = DVec2::new(r(), r());
+            scored
+                .paths
+                .push(Path::open(vec![a, a + DVec2::new(r() / 30.0, 3.0)]));
+        }
+        let job = |layers| Job {
+            name: "t".into(),
+            sheet_mm: DVec2::new(300.0, 300.0),
+            side: SheetSide::Front,
+            flip_axis: FlipAxis::Vertical,
+            tile: None,
+            thickness_mm: 0.5,
+            caption: None,
+            layers,
+        };
+        let alone = order(job(vec![scored.clone()]));
+        let with_empty = order(job(vec![scored, layer(Role::Flat, tool)]));
+        assert_eq!(alone.layers[0].paths, with_empty.layers[0].paths);
     }
 }
