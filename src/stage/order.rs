@@ -230,23 +230,24 @@ impl Grid {
             if ring > 0 && f(None, (ring - 1) as f64 * self.cell) {
                 return;
             }
-            for r in (r0 - ring)..=(r0 + ring) {
-                if r < 0 || r >= self.rows {
-                    continue;
-                }
-                let step = if r == r0 - ring || r == r0 + ring {
-                    1
-                } else {
-                    (2 * ring).max(1)
+            // Rows of the ring inside the grid only: a query from far outside a long, thin
+            // grid would otherwise step through thousands of empty rows per ring.
+            for r in (r0 - ring).max(0)..=(r0 + ring).min(self.rows - 1) {
+                let mut cell = |c: i64| {
+                    for &id in &self.cells[(r * self.cols + c) as usize] {
+                        visit(id, &mut f);
+                    }
                 };
-                let mut c = c0 - ring;
-                while c <= c0 + ring {
-                    if c >= 0 && c < self.cols {
-                        for &id in &self.cells[(r * self.cols + c) as usize] {
-                            visit(id, &mut f);
+                if ring == 0 || r == r0 - ring || r == r0 + ring {
+                    for c in (c0 - ring).max(0)..=(c0 + ring).min(self.cols - 1) {
+                        cell(c);
+                    }
+                } else {
+                    for c in [c0 - ring, c0 + ring] {
+                        if (0..self.cols).contains(&c) {
+                            cell(c);
                         }
                     }
-                    c += step;
                 }
             }
         }
