@@ -216,6 +216,37 @@ impl Grid {
         (c.clamp(0, self.cols - 1), r.clamp(0, self.rows - 1))
     }
 
+    /// The `k` points nearest `at` among those `keep` accepts, nearest first (ties by id), as
+    /// (squared distance, id) in `out`; `points` are the points the grid was built on.
+    fn k_nearest(
+        &self,
+        points: &[DVec2],
+        at: DVec2,
+        k: usize,
+        keep: impl Fn(u32) -> bool,
+        out: &mut Vec<(f64, u32)>,
+    ) {
+        let by_distance = |a: &(f64, u32), b: &(f64, u32)| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1));
+        out.clear();
+        self.rings(at, |event, ring_d| match event {
+            Some(q) => {
+                if keep(q) {
+                    out.push((points[q as usize].distance_squared(at), q));
+                }
+                false
+            }
+            None => {
+                out.len() >= k && {
+                    out.sort_by(by_distance);
+                    out.truncate(k);
+                    ring_d * ring_d > out[out.len() - 1].0
+                }
+            }
+        });
+        out.sort_by(by_distance);
+        out.truncate(k);
+    }
+
     /// Visit the point ids in rings of cells around `p`: `f(Some(id), _)` for each point,
     /// `f(None, d)` before each further ring, where `d` bounds how near its points can be;
     /// returning `true` there stops.
@@ -270,24 +301,7 @@ impl NearestEnds {
         let mut ids = vec![u32::MAX; points.len() * k];
         let mut local: Vec<(f64, u32)> = Vec::new();
         for (p, &at) in points.iter().enumerate() {
-            local.clear();
-            grid.rings(at, |event, ring_d| match event {
-                Some(q) => {
-                    if q as usize / 2 != p / 2 {
-                        local.push((points[q as usize].distance_squared(at), q));
-                    }
-                    false
-                }
-                None => {
-                    local.len() >= k && {
-                        local.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-                        local.truncate(k);
-                        ring_d * ring_d > local[local.len() - 1].0
-                    }
-                }
-            });
-            local.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-            local.truncate(k);
+            grid.k_nearest(&points, at, k, |q| q as usize / 2 != p / 2, &mut local);
             for (slot, &(_, q)) in ids[p * k..].iter_mut().zip(&local) {
                 *slot = q;
             }
@@ -640,19 +654,12 @@ pub fn travel_lower_bound(paths: &[Path], origin: DVec2) -> f64 {
     let origin_id = (points.len() - 1) as u32;
     let grid = Grid::new(&points);
     let mut sum = 0.0;
+    let mut nearest = Vec::with_capacity(1);
     for (s, e) in ends.iter().enumerate() {
         for p in [e.a, e.b] {
-            let mut best = f64::INFINITY;
-            grid.rings(p, |event, ring_d| match event {
-                Some(id) => {
-                    if id == origin_id || (id / 2) as usize != s {
-                        best = best.min(points[id as usize].distance_squared(p));
-                    }
-                    false
-                }
-                None => ring_d * ring_d > best,
-            });
-            sum += best.sqrt();
+            let other = |id: u32| id == origin_id || (id / 2) as usize != s;
+            grid.k_nearest(&points, p, 1, other, &mut nearest);
+            sum += nearest.first().map_or(0.0, |n| n.0.sqrt());
         }
     }
     0.5 * sum

@@ -82,24 +82,13 @@ pub(super) fn order(ends: &[Ends], near: &NearestEnds, start: DVec2) -> Vec<(usi
             let grid = Grid::new(&free_points);
             let root: Vec<u32> = free.iter().map(|&e| fragments.find(e / 2)).collect();
             for (i, &at) in free_points.iter().enumerate() {
-                local.clear();
-                grid.rings(at, |event, ring_d| match event {
-                    Some(j) => {
-                        if root[j as usize] != root[i] {
-                            local.push((free_points[j as usize].distance_squared(at), j));
-                        }
-                        false
-                    }
-                    None => {
-                        local.len() >= k && {
-                            local.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-                            local.truncate(k);
-                            ring_d * ring_d > local[local.len() - 1].0
-                        }
-                    }
-                });
-                local.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-                local.truncate(k);
+                grid.k_nearest(
+                    &free_points,
+                    at,
+                    k,
+                    |j| root[j as usize] != root[i],
+                    &mut local,
+                );
                 // Each pair by its end ids, lower first (found from either side).
                 let p = free[i];
                 pairs.extend(local.iter().map(|&(d, j)| {
