@@ -6,8 +6,10 @@
 //!    reversal (through a uniform grid of end points), and **greedy edge** (shortest links
 //!    between stroke ends first, no loops; `order/greedy_edge.rs`);
 //! 3. **improve** with 2-opt (reverse a run of strokes, each stroke reversed too; the partner
-//!    link on either side) and Or-opt (move a run of 1-3 strokes just before or after a stroke
-//!    near either of its ends, either way round) over k-nearest-neighbour candidate lists,
+//!    link on either side), Or-opt (move a run of 1-3 strokes just before or after a stroke
+//!    near either of its ends, either way round) and run exchange (two adjacent runs of any
+//!    length swap places, the first kept or turned: pure 3-opt moves) over k-nearest-neighbour
+//!    candidate lists,
 //!    under an evaluation budget proportional to the number of strokes (a count, not a clock,
 //!    so the output stays byte-for-byte reproducible). Both constructions are improved on jobs
 //!    of up to `SMALL_JOB` strokes, the cheaper one above; the best of the constructions and the
@@ -490,6 +492,70 @@ fn improve(
                 }
             }
         }
+        // Run exchange (the pure 3-opt moves that keep B's direction or turn it): for the link
+        // after position i, runs B = i+1..=j and C = j+1..=k swap places, A C B D or A C B' D.
+        // The first new link joins b_i to the start of C (so C starts at a stroke near the
+        // stroke at i); the second joins C's end to B (a stroke near the stroke at i + 1, or
+        // near the stroke at j).
+        for i in -1isize..(n as isize - 2) {
+            if budget == 0 {
+                return;
+            }
+            let b_i = end_at(seq, i);
+            let first = (i + 1) as usize;
+            let mut best: Option<(usize, usize, bool, f64)> = None;
+            // Where C may start: at strokes near the stroke at i (from the origin: the first
+            // few positions, as for 2-opt).
+            let starts: Vec<usize> = if i >= 0 {
+                neighbours[seq[i as usize].0]
+                    .iter()
+                    .map(|&o| pos[o as usize])
+                    .collect()
+            } else {
+                (2..n.min(2 + 2 * k)).collect()
+            };
+            for c_start in starts {
+                if c_start <= first || c_start - first > span {
+                    continue;
+                }
+                let j = c_start - 1;
+                let (a_b, b_j) = (oriented(&seq[first]).a, oriented(&seq[j]).b);
+                let a_c = oriented(&seq[c_start]).a;
+                let removed_ij = b_i.distance(a_b) + b_j.distance(a_c);
+                for &o2 in neighbours[seq[first].0].iter().chain(&neighbours[seq[j].0]) {
+                    budget = budget.saturating_sub(1);
+                    let k = pos[o2 as usize];
+                    if k < c_start || k - first > span {
+                        continue;
+                    }
+                    let b_k = oriented(&seq[k]).b;
+                    let a_d = start_at(seq, k + 1);
+                    let removed = removed_ij + b_k.distance(a_d);
+                    // A C B D and A C B' D.
+                    let keep = b_i.distance(a_c) + b_k.distance(a_b) + b_j.distance(a_d);
+                    let turn = b_i.distance(a_c) + b_k.distance(b_j) + a_b.distance(a_d);
+                    for (turned, added) in [(false, keep), (true, turn)] {
+                        let gain = removed - added;
+                        if gain > 1e-9 && best.is_none_or(|(_, _, _, g)| gain > g) {
+                            best = Some((j, k, turned, gain));
+                        }
+                    }
+                }
+            }
+            if let Some((j, k, turned, _)) = best {
+                let b_len = j + 1 - first;
+                seq[first..=k].rotate_left(b_len);
+                if turned {
+                    let b_at = k + 1 - b_len;
+                    seq[b_at..=k].reverse();
+                    for s in &mut seq[b_at..=k] {
+                        s.1 = !s.1;
+                    }
+                }
+                refresh(seq, &mut pos, first, k + 1);
+                improved = true;
+            }
+        }
         // Or-opt: move a run of 1-3 strokes between two others, either way round.
         for len in 1..=3usize {
             let mut i = 0;
@@ -773,8 +839,9 @@ mod tests {
     }
 
     /// On a job small enough that every stroke is in every candidate list, the local search
-    /// ends 2-opt optimal: no reversal of any run (single-stroke flips included) shortens the
-    /// travel. (This found a search that skipped single flips and partners before the link.)
+    /// ends 2-opt optimal (no reversal of any run, single-stroke flips included, shortens the
+    /// travel; this found a search that skipped single flips and partners before the link) and
+    /// optimal for exchanges of two adjacent runs, either way round.
     #[test]
     fn small_jobs_end_two_opt_optimal() {
         let mut state = 7u64;
@@ -785,7 +852,7 @@ mod tests {
             (state % 10_000) as f64 / 100.0
         };
         for _case in 0..50 {
-            let ends: Vec<Ends> = (0..5)
+            let ends: Vec<Ends> = (0..9)
                 .map(|_| {
                     let a = DVec2::new(rnd(), rnd());
                     Ends {
@@ -797,15 +864,14 @@ mod tests {
             let park = Some(DVec2::new(100.0, 0.0));
             let cost = |s: &[(usize, bool)]| travel(&oriented(s, &ends), DVec2::ZERO, park);
             let mut s = greedy(&ends, DVec2::ZERO);
-            let near = NearestEnds::new(&ends, 10);
-            improve(
-                &mut s,
-                &ends,
-                &near,
-                DVec2::ZERO,
-                park,
-                &OrderOptions::default(),
-            );
+            // 16 nearest ends per end: every other stroke is a candidate of every stroke.
+            let near = NearestEnds::new(&ends, 16);
+            // A budget that never runs out: the search stops at its local optimum.
+            let unlimited = OrderOptions {
+                evaluations_per_stroke: 1_000_000,
+                ..OrderOptions::default()
+            };
+            improve(&mut s, &ends, &near, DVec2::ZERO, park, &unlimited);
             for i in 0..s.len() {
                 for j in i..s.len() {
                     let mut t = s.clone();
@@ -818,6 +884,25 @@ mod tests {
                         "reversing {i}..={j} saves {}",
                         cost(&s) - cost(&t)
                     );
+                    // Run exchange: B = i..=j and C = j+1..=k swap, B kept or turned.
+                    for k in j + 1..s.len() {
+                        for turned in [false, true] {
+                            let mut t = s.clone();
+                            t[i..=k].rotate_left(j + 1 - i);
+                            if turned {
+                                let b_at = k - j + i;
+                                t[b_at..=k].reverse();
+                                for x in &mut t[b_at..=k] {
+                                    x.1 = !x.1;
+                                }
+                            }
+                            assert!(
+                                cost(&t) >= cost(&s) - 1e-6,
+                                "exchanging {i}..={j} and ..={k} (turned {turned}) saves {}",
+                                cost(&s) - cost(&t)
+                            );
+                        }
+                    }
                 }
             }
         }
