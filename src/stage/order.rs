@@ -7,9 +7,9 @@
 //!    between stroke ends first, no loops; `order/greedy_edge.rs`);
 //! 3. **improve** with 2-opt (reverse a run of strokes, each stroke reversed too; the partner
 //!    link on either side), Or-opt (move a run of 1-3 strokes just before or after a stroke
-//!    near either of its ends, either way round) and run exchange (two adjacent runs of any
-//!    length swap places, the first kept or turned: pure 3-opt moves) over k-nearest-neighbour
-//!    candidate lists,
+//!    near either of its ends, either way round), run exchange (two adjacent runs of any
+//!    length swap places, the first kept or turned) and double reversal (A C' B D, A B' C' D):
+//!    the pure 3-opt moves, over k-nearest-neighbour candidate lists,
 //!    under an evaluation budget proportional to the number of strokes (a count, not a clock,
 //!    so the output stays byte-for-byte reproducible). Both constructions are improved on jobs
 //!    of up to `SMALL_JOB` strokes, the cheaper one above; the best of the constructions and the
@@ -556,6 +556,83 @@ fn improve(
                 improved = true;
             }
         }
+        // Double reversal (the other two pure 3-opt moves): with B = i+1..=j and C = j+1..=k,
+        // A C' B D (links b_i-b_k, a_j+1-a_i+1, b_j-a_k+1) and A B' C' D (b_i-b_j,
+        // a_i+1-b_k, a_j+1-a_k+1). The first new link leaves b_i for a stroke near the stroke
+        // at i; the second position comes from strokes near the stroke at i + 1.
+        for i in -1isize..(n as isize - 2) {
+            if budget == 0 {
+                return;
+            }
+            let b_i = end_at(seq, i);
+            let first = (i + 1) as usize;
+            let a_b = oriented(&seq[first]).a;
+            let removed_i = b_i.distance(a_b);
+            let mut best: Option<(usize, usize, bool, f64)> = None;
+            // From the origin: the first few positions, as for 2-opt.
+            let near_i: Vec<usize> = if i >= 0 {
+                neighbours[seq[i as usize].0]
+                    .iter()
+                    .map(|&o| pos[o as usize])
+                    .collect()
+            } else {
+                (0..n.min(1 + 2 * k)).collect()
+            };
+            for m in near_i {
+                if m < first || m - first > span {
+                    continue;
+                }
+                let b_m = oriented(&seq[m]).b;
+                for &o2 in &neighbours[seq[first].0] {
+                    budget = budget.saturating_sub(1);
+                    let p = pos[o2 as usize];
+                    // A C' B D: m = k (b_k near b_i), p = j + 1 (a_j+1 near a_i+1).
+                    if p > first && p <= m {
+                        let (j, k) = (p - 1, m);
+                        let (b_j, a_c) = (oriented(&seq[j]).b, oriented(&seq[p]).a);
+                        let a_d = start_at(seq, k + 1);
+                        let removed = removed_i + b_j.distance(a_c) + b_m.distance(a_d);
+                        let added = b_i.distance(b_m) + a_c.distance(a_b) + b_j.distance(a_d);
+                        let gain = removed - added;
+                        if gain > 1e-9 && best.is_none_or(|(_, _, _, g)| gain > g) {
+                            best = Some((j, k, false, gain));
+                        }
+                    }
+                    // A B' C' D: m = j (b_j near b_i), p = k (b_k near a_i+1).
+                    if p > m && p - first <= span {
+                        let (j, k) = (m, p);
+                        let a_c = oriented(&seq[j + 1]).a;
+                        let b_k = oriented(&seq[k]).b;
+                        let a_d = start_at(seq, k + 1);
+                        let removed = removed_i + b_m.distance(a_c) + b_k.distance(a_d);
+                        let added = b_i.distance(b_m) + a_b.distance(b_k) + a_c.distance(a_d);
+                        let gain = removed - added;
+                        if gain > 1e-9 && best.is_none_or(|(_, _, _, g)| gain > g) {
+                            best = Some((j, k, true, gain));
+                        }
+                    }
+                }
+            }
+            if let Some((j, k, both, _)) = best {
+                let flip = |seq: &mut Vec<(usize, bool)>, from: usize, to: usize| {
+                    seq[from..=to].reverse();
+                    for s in &mut seq[from..=to] {
+                        s.1 = !s.1;
+                    }
+                };
+                if both {
+                    // A B' C' D: each run reversed in place.
+                    flip(seq, first, j);
+                    flip(seq, j + 1, k);
+                } else {
+                    // A C' B D: reverse C in place, then move it before B.
+                    flip(seq, j + 1, k);
+                    seq[first..=k].rotate_right(k - j);
+                }
+                refresh(seq, &mut pos, first, k + 1);
+                improved = true;
+            }
+        }
         // Or-opt: move a run of 1-3 strokes between two others, either way round.
         for len in 1..=3usize {
             let mut i = 0;
@@ -852,7 +929,7 @@ mod tests {
             (state % 10_000) as f64 / 100.0
         };
         for _case in 0..50 {
-            let ends: Vec<Ends> = (0..9)
+            let ends: Vec<Ends> = (0..12)
                 .map(|_| {
                     let a = DVec2::new(rnd(), rnd());
                     Ends {
@@ -864,8 +941,8 @@ mod tests {
             let park = Some(DVec2::new(100.0, 0.0));
             let cost = |s: &[(usize, bool)]| travel(&oriented(s, &ends), DVec2::ZERO, park);
             let mut s = greedy(&ends, DVec2::ZERO);
-            // 16 nearest ends per end: every other stroke is a candidate of every stroke.
-            let near = NearestEnds::new(&ends, 16);
+            // 22 nearest ends per end: every other stroke is a candidate of every stroke.
+            let near = NearestEnds::new(&ends, 22);
             // A budget that never runs out: the search stops at its local optimum.
             let unlimited = OrderOptions {
                 evaluations_per_stroke: 1_000_000,
@@ -900,6 +977,26 @@ mod tests {
                                 cost(&t) >= cost(&s) - 1e-6,
                                 "exchanging {i}..={j} and ..={k} (turned {turned}) saves {}",
                                 cost(&s) - cost(&t)
+                            );
+                        }
+                        // Double reversals: A C' B D and A B' C' D.
+                        let flip = |t: &mut Vec<(usize, bool)>, from: usize, to: usize| {
+                            t[from..=to].reverse();
+                            for x in &mut t[from..=to] {
+                                x.1 = !x.1;
+                            }
+                        };
+                        let mut t = s.clone();
+                        flip(&mut t, j + 1, k);
+                        t[i..=k].rotate_right(k - j);
+                        let mut u = s.clone();
+                        flip(&mut u, i, j);
+                        flip(&mut u, j + 1, k);
+                        for (what, v) in [("A C' B D", t), ("A B' C' D", u)] {
+                            assert!(
+                                cost(&v) >= cost(&s) - 1e-6,
+                                "{what} at {i}..={j}..={k} saves {}",
+                                cost(&s) - cost(&v)
                             );
                         }
                     }
