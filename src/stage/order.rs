@@ -918,7 +918,8 @@ mod tests {
     /// On a job small enough that every stroke is in every candidate list, the local search
     /// ends 2-opt optimal (no reversal of any run, single-stroke flips included, shortens the
     /// travel; this found a search that skipped single flips and partners before the link) and
-    /// optimal for exchanges of two adjacent runs, either way round.
+    /// optimal for every pure 3-opt move (exchanges of two adjacent runs, either way round, and
+    /// double reversals; this found double reversals skipped at the origin link).
     #[test]
     fn small_jobs_end_two_opt_optimal() {
         let mut state = 7u64;
