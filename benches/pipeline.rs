@@ -146,14 +146,34 @@ fn order_only(order: usize, rings: usize) {
     std::hint::black_box((a, b));
 }
 
-/// Our strokes (dashes included) for vpype's input: in each layer a fixed pseudo-random order,
-/// except that the stroke with the end nearest the origin comes first, from that end (vpype's
-/// linesort keeps the first line in place and starts there).
+/// Our strokes (dashes included) for vpype's input: in each layer a fixed pseudo-random order of
+/// the strokes in a canonical order and direction (so it does not depend on ours: vpype's
+/// linesort result moves by up to 10 % with its input order), except that the stroke with the
+/// end nearest the origin comes first, from that end (linesort starts at the first line).
 fn shuffled(job: &tuckplot::job::Job) -> tuckplot::job::Job {
     let mut job = job.clone();
     let mut state = 0x9e37_79b9_7f4a_7c15u64;
     for layer in &mut job.layers {
         let paths = &mut layer.paths;
+        // A canonical order and direction first, so vpype's input does not depend on ours.
+        for p in paths.iter_mut() {
+            let (a, b) = p.ends();
+            if (b.x, b.y) < (a.x, a.y) {
+                p.points.reverse();
+            }
+        }
+        paths.sort_by(|p, q| {
+            let key = |p: &tuckplot::job::Path| {
+                let (a, b) = p.ends();
+                [a.x, a.y, b.x, b.y]
+            };
+            let (kp, kq) = (key(p), key(q));
+            kp.iter()
+                .zip(&kq)
+                .map(|(x, y)| x.total_cmp(y))
+                .find(|o| o.is_ne())
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
         for i in (1..paths.len()).rev() {
             state ^= state << 13;
             state ^= state >> 7;
