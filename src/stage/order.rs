@@ -365,7 +365,27 @@ fn travel(seq: &[Ends], origin: DVec2, park: Option<DVec2>) -> f64 {
     t
 }
 
-/// 2-opt and Or-opt over the oriented sequence, within the deadline.
+/// Positions of the strokes near the stroke at position `i` (its candidate partners); for
+/// `i = -1`, the pen's start, the first `2 k + 1` positions.
+fn partners(
+    neighbours: &[Vec<u32>],
+    seq: &[(usize, bool)],
+    pos: &[usize],
+    i: isize,
+    k: usize,
+) -> Vec<usize> {
+    if i >= 0 {
+        neighbours[seq[i as usize].0]
+            .iter()
+            .map(|&o| pos[o as usize])
+            .collect()
+    } else {
+        (0..seq.len().min(1 + 2 * k)).collect()
+    }
+}
+
+/// The local search (2-opt, Or-opt, the pure 3-opt moves) over the oriented sequence, within
+/// the evaluation budget.
 fn improve(
     seq: &mut Vec<(usize, bool)>,
     ends: &[Ends],
@@ -454,14 +474,10 @@ fn improve(
             if budget == 0 {
                 return;
             }
-            let mut cands: Vec<isize> = if i >= 0 {
-                neighbours[seq[i as usize].0]
-                    .iter()
-                    .map(|&o| pos[o as usize] as isize)
-                    .collect()
-            } else {
-                (0..n.min(1 + 2 * k) as isize).collect()
-            };
+            let mut cands: Vec<isize> = partners(&neighbours, seq, &pos, i, k)
+                .into_iter()
+                .map(|p| p as isize)
+                .collect();
             cands.extend(
                 neighbours[seq[(i + 1) as usize].0]
                     .iter()
@@ -504,17 +520,8 @@ fn improve(
             let b_i = end_at(seq, i);
             let first = (i + 1) as usize;
             let mut best: Option<(usize, usize, bool, f64)> = None;
-            // Where C may start: at strokes near the stroke at i (from the origin: the first
-            // few positions, as for 2-opt).
-            let starts: Vec<usize> = if i >= 0 {
-                neighbours[seq[i as usize].0]
-                    .iter()
-                    .map(|&o| pos[o as usize])
-                    .collect()
-            } else {
-                (2..n.min(2 + 2 * k)).collect()
-            };
-            for c_start in starts {
+            // C starts at a stroke near the stroke at i.
+            for c_start in partners(&neighbours, seq, &pos, i, k) {
                 if c_start <= first || c_start - first > span {
                     continue;
                 }
@@ -569,16 +576,7 @@ fn improve(
             let a_b = oriented(&seq[first]).a;
             let removed_i = b_i.distance(a_b);
             let mut best: Option<(usize, usize, bool, f64)> = None;
-            // From the origin: the first few positions, as for 2-opt.
-            let near_i: Vec<usize> = if i >= 0 {
-                neighbours[seq[i as usize].0]
-                    .iter()
-                    .map(|&o| pos[o as usize])
-                    .collect()
-            } else {
-                (0..n.min(1 + 2 * k)).collect()
-            };
-            for m in near_i {
+            for m in partners(&neighbours, seq, &pos, i, k) {
                 if m < first || m - first > span {
                     continue;
                 }
