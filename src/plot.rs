@@ -213,7 +213,10 @@ pub fn plan(segs: &[Segment], name: &str, options: &PlotOptions) -> Result<Plan,
     Ok(Plan { jobs, lines, grid })
 }
 
-/// Map `f` over `items` on up to two threads, keeping the order of the items.
+/// Map `f` over `items` on up to two threads, keeping the order of the items. The threads take
+/// the next item as they finish one (jobs differ in size by an order of magnitude: a static
+/// split left one thread idle); each result goes to its item's slot, so the output does not
+/// depend on which thread ran what.
 fn parallel_map<T: Send, U: Send>(items: Vec<T>, f: impl Fn(T) -> U + Sync) -> Vec<U> {
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
@@ -221,30 +224,31 @@ fn parallel_map<T: Send, U: Send>(items: Vec<T>, f: impl Fn(T) -> U + Sync) -> V
     if threads < 2 || items.len() < 2 {
         return items.into_iter().map(f).collect();
     }
-    let mut evens = Vec::new();
-    let mut odds = Vec::new();
-    for (k, item) in items.into_iter().enumerate() {
-        if k % 2 == 0 {
-            evens.push(item)
-        } else {
-            odds.push(item)
+    let n = items.len();
+    let queue = std::sync::Mutex::new(items.into_iter().enumerate());
+    let work = || {
+        let mut done: Vec<(usize, U)> = Vec::new();
+        loop {
+            let next = queue.lock().expect("work queue").next();
+            match next {
+                Some((k, item)) => done.push((k, f(item))),
+                None => return done,
+            }
         }
-    }
-    let (a, b) = std::thread::scope(|scope| {
-        let handle = scope.spawn(|| odds.into_iter().map(&f).collect::<Vec<U>>());
-        let a: Vec<U> = evens.into_iter().map(&f).collect();
-        (a, handle.join().expect("ordering thread"))
+    };
+    let (mine, theirs) = std::thread::scope(|scope| {
+        let handle = scope.spawn(work);
+        let mine = work();
+        (mine, handle.join().expect("ordering thread"))
     });
-    let mut out = Vec::with_capacity(a.len() + b.len());
-    let mut b = b.into_iter();
-    for x in a {
-        out.push(x);
-        if let Some(y) = b.next() {
-            out.push(y);
-        }
+    let mut slots: Vec<Option<U>> = (0..n).map(|_| None).collect();
+    for (k, u) in mine.into_iter().chain(theirs) {
+        slots[k] = Some(u);
     }
-    out.extend(b);
-    out
+    slots
+        .into_iter()
+        .map(|u| u.expect("every item mapped"))
+        .collect()
 }
 
 /// One output file, in memory.
