@@ -6,7 +6,9 @@
 //!   own: time per stage and peak memory;
 //! * with `TUCKPLOT_TRAVEL_DIR=DIR`: the scored strokes of the front jobs of the samples and of
 //!   the generated designs as SVG (perforated as `plot` does), in our order and the same
-//!   strokes shuffled for vpype, with our figures as JSON, for `benches/vs_vpype.sh`.
+//!   strokes shuffled for vpype, with our figures as JSON (with the Held-Karp lower bound of
+//!   the travel, minutes on the largest case), for `benches/vs_vpype.sh`. `ONLY=CASE` writes
+//!   one case; `NOBOUND=1` skips the bound (0 in the JSON), for quick runs while tuning.
 
 use glam::DVec2;
 use std::path::Path;
@@ -211,6 +213,9 @@ fn travel_export(dir: &Path) {
         cases.push((format!("gen-{n}x{r}"), generated(n, r)));
     }
     for (name, text) in cases {
+        if std::env::var("ONLY").is_ok_and(|o| o != name) {
+            continue;
+        }
         let design = tuckplot::design::parse(Path::new(&format!("{name}.toml")), &text).unwrap();
         let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
         let segs = segments(&model);
@@ -231,11 +236,16 @@ fn travel_export(dir: &Path) {
         let t = Instant::now();
         let ours = stage::order(scored.clone());
         let ours_ms = ms(t);
-        let lower: f64 = ours
-            .layers
-            .iter()
-            .map(|l| stage::order::travel_lower_bound(&l.paths, DVec2::ZERO))
-            .sum();
+        // Held-Karp, layer by layer, from the origin to the park at the origin.
+        let t = Instant::now();
+        let layers: Vec<Vec<tuckplot::job::Path>> =
+            ours.layers.iter().map(|l| l.paths.clone()).collect();
+        let lower = if std::env::var("NOBOUND").is_ok() {
+            0.0
+        } else {
+            stage::order::travel_lower_bound(&layers, DVec2::ZERO, DVec2::ZERO)
+        };
+        let bound_s = t.elapsed().as_secs_f64();
         // A pen may turn at joins: lifts for the pen-device comparison.
         let pen = stage::order::order_with(
             scored.clone(),
@@ -259,7 +269,7 @@ fn travel_export(dir: &Path) {
         std::fs::write(
             dir.join(format!("{name}.json")),
             format!(
-                "{{\"case\": \"{name}\", \"ours_ms\": {ours_ms:.3}, \"ours_travel\": {:.3}, \"ours_lifts\": {}, \"lower_bound\": {lower:.3}, \"pen_lifts\": {pen_lifts}}}\n",
+                "{{\"case\": \"{name}\", \"ours_ms\": {ours_ms:.3}, \"ours_travel\": {:.3}, \"ours_lifts\": {}, \"lower_bound\": {lower:.3}, \"bound_s\": {bound_s:.1}, \"pen_lifts\": {pen_lifts}}}\n",
                 s.travel_mm, s.tool_lifts
             ),
         )

@@ -9,20 +9,31 @@
 //!    link on either side), Or-opt (move a run of 1-3 strokes just before or after a stroke
 //!    near either of its ends, either way round), run exchange (two adjacent runs of any
 //!    length swap places, the first kept or turned) and double reversal (A C' B D, A B' C' D):
-//!    the pure 3-opt moves, over k-nearest-neighbour candidate lists,
-//!    under an evaluation budget proportional to the number of strokes (a count, not a clock,
-//!    so the output stays byte-for-byte reproducible). Both constructions are improved on jobs
-//!    of up to `SMALL_JOB` strokes, the cheaper one above; the best of the constructions and the
-//!    improved orders is kept (moves are only applied when they shorten the pen-up travel).
+//!    the pure 3-opt moves, over k-nearest-neighbour candidate lists;
+//! 4. a **Lin-Kernighan** variable-depth search over the tour of stroke ends
+//!    (`order/lin_kernighan.rs`: chains of 2-opt and sequential 3-opt steps up to 12 deep), on
+//!    layers of up to `LARGE_JOB` strokes; on layers of up to `KICK_LAYER` strokes followed by
+//!    kicks (local double bridges, kept only when the chains after them shorten the tour).
 //!
-//! The pen starts at the device origin and ends at the park position; both legs count.
-//! Ordering never changes what is scored: the same segments, each once.
+//! Every search runs under an evaluation budget proportional to the number of strokes (a count,
+//! not a clock, so the output stays byte-for-byte reproducible). Both constructions are improved
+//! on jobs of up to `SMALL_JOB` strokes, the cheaper one above; the best of the constructions
+//! and the improved orders is kept (moves are only applied when they shorten the pen-up travel).
+//!
+//! The pen starts at the device origin and ends at the park position; both legs count. An
+//! earlier layer has no park: the choice between its orders and the Lin-Kernighan search count
+//! the leg from its last stroke to the nearest stroke end of the next layer, so it ends near
+//! where the next one can start. Ordering never changes what is scored: the same segments, each
+//! once. `travel_lower_bound` (Held-Karp, `order/bound.rs`) says how far an order is from the
+//! limit.
 
 use crate::job::{Job, Path};
 use glam::DVec2;
 use std::collections::HashMap;
 
+mod bound;
 mod greedy_edge;
+mod lin_kernighan;
 
 /// Settings of the ordering stage.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,7 +45,9 @@ pub struct OrderOptions {
     pub origin: DVec2,
     /// Where it parks at the end, sheet mm.
     pub park: DVec2,
-    /// Improvement budget: candidate moves evaluated per stroke.
+    /// Budget of the fixed-depth moves (2-opt, Or-opt, the pure 3-opt moves): candidate moves
+    /// evaluated per stroke. The Lin-Kernighan search after them has its own
+    /// (`LK_EVALUATIONS_PER_STROKE`).
     pub evaluations_per_stroke: usize,
     /// Neighbours per end point in the candidate lists.
     pub neighbours: usize,
@@ -46,7 +59,7 @@ impl Default for OrderOptions {
             max_join_turn_deg: 0.0,
             origin: DVec2::ZERO,
             park: DVec2::ZERO,
-            evaluations_per_stroke: 1000,
+            evaluations_per_stroke: 300,
             neighbours: 10,
         }
     }
@@ -63,6 +76,24 @@ fn max_move_span(strokes: usize) -> usize {
 
 /// Jobs with more strokes than this get the fast settings (short moves, smaller budget).
 const LARGE_JOB: usize = 25_000;
+
+/// Budget of the Lin-Kernighan descent: candidate evaluations per stroke (it usually ends, at
+/// a local optimum, well inside it).
+const LK_EVALUATIONS_PER_STROKE: usize = 1_000;
+
+/// Longest reversal (tour nodes) a Lin-Kernighan step may make on layers of more than
+/// `SMALL_JOB` strokes: each costs O(length) on the array tour, and on a 10^5-segment job
+/// unbounded reversals took the plot past 2 s; smaller layers have no bound.
+const LK_MAX_FLIP: usize = 3_000;
+
+/// Layers with at most this many strokes get kicks after the Lin-Kernighan descent (one per
+/// stroke, `KICK_EVALUATIONS_PER_STROKE` candidate evaluations each on average): on such layers
+/// they cost a few ten milliseconds and shorten the travel by up to 8 %; on larger ones the
+/// time grows faster than the gain.
+const KICK_LAYER: usize = 1_000;
+
+/// Candidate evaluations per kick, on average.
+const KICK_EVALUATIONS_PER_STROKE: usize = 300;
 
 /// Jobs with at most this many strokes have both constructions improved.
 const SMALL_JOB: usize = 5_000;
@@ -247,6 +278,19 @@ impl Grid {
         });
         out.sort_by(by_distance);
         out.truncate(k);
+    }
+
+    /// The distance from `at` to the nearest of the (non-empty) `points` the grid was built on.
+    fn nearest_distance(&self, points: &[DVec2], at: DVec2) -> f64 {
+        let mut best = f64::INFINITY;
+        self.rings(at, |event, ring_d| match event {
+            Some(q) => {
+                best = best.min(points[q as usize].distance_squared(at));
+                false
+            }
+            None => ring_d * ring_d > best,
+        });
+        best.sqrt()
     }
 
     /// Visit the point ids in rings of cells around `p`: `f(Some(id), _)` for each point,
@@ -707,7 +751,18 @@ pub fn order_with(mut job: Job, options: &OrderOptions) -> Job {
     let device_layers: Vec<usize> = (0..job.layers.len())
         .filter(|&l| job.layers[l].cut_by_device && !job.layers[l].paths.is_empty())
         .collect();
-    for &l in &device_layers {
+    for (i, &l) in device_layers.iter().enumerate() {
+        // Where the next device layer's strokes end: an earlier layer should finish near one.
+        let next_ends: Option<Vec<DVec2>> = device_layers.get(i + 1).map(|&m| {
+            job.layers[m]
+                .paths
+                .iter()
+                .flat_map(|p| {
+                    let (a, b) = p.ends();
+                    [a, b]
+                })
+                .collect()
+        });
         let layer = &mut job.layers[l];
         let paths = join(
             std::mem::take(&mut layer.paths),
@@ -717,15 +772,18 @@ pub fn order_with(mut job: Job, options: &OrderOptions) -> Job {
             continue;
         }
         let ends = ends_of(&paths);
-        // The last device layer parks; an earlier one ends where it likes.
-        let park = if l == *device_layers.last().unwrap() {
-            Some(options.park)
-        } else {
-            None
-        };
+        // The last device layer parks; an earlier one ends where it likes (for the 2-opt and
+        // Or-opt moves), or, for the choice between orders and the Lin-Kernighan search, where
+        // the leg to the next layer's nearest stroke end is shortest. Above LARGE_JOB strokes
+        // (no Lin-Kernighan search) that costs more than it gives: a query per end into a
+        // layer that may be a sparse outline far away.
+        let park = next_ends.is_none().then_some(options.park);
+        let next = next_ends.as_deref().filter(|_| ends.len() <= LARGE_JOB);
+        let finish = finish_costs(&ends, park, next);
         let cost = |s: &[(usize, bool)]| {
             let v = oriented(s, &ends);
-            travel(&v, at, park)
+            let &(k, reversed) = s.last().expect("strokes");
+            travel(&v, at, None) + finish[2 * k + usize::from(!reversed)]
         };
         // Two constructions (nearest neighbour, greedy edge). Local search ends in different
         // optima from each, so on jobs of up to SMALL_JOB strokes both are improved; on larger
@@ -742,9 +800,29 @@ pub fn order_with(mut job: Job, options: &OrderOptions) -> Job {
         } else {
             vec![0]
         };
+        let kicks = if ends.len() <= KICK_LAYER {
+            ends.len()
+        } else {
+            0
+        };
+        let effort = lin_kernighan::Effort {
+            budget: LK_EVALUATIONS_PER_STROKE.saturating_mul(ends.len()),
+            kicks,
+            kick_budget: KICK_EVALUATIONS_PER_STROKE.saturating_mul(kicks),
+            max_flip: if ends.len() <= SMALL_JOB {
+                usize::MAX
+            } else {
+                LK_MAX_FLIP
+            },
+        };
         for s in starts {
             let mut seq = candidates[s].clone();
             improve(&mut seq, &ends, &near, at, park, options);
+            // Then the Lin-Kernighan search (with kicks on small layers): from one improved
+            // order it often finds nothing, from the other a few per cent.
+            if ends.len() <= LARGE_JOB {
+                lin_kernighan::optimize(&mut seq, &near, at, &finish, effort);
+            }
             candidates.push(seq);
         }
         // Ties go to the earlier candidate (greedy first), so the choice is reproducible.
@@ -769,6 +847,21 @@ pub fn order_with(mut job: Job, options: &OrderOptions) -> Job {
     job
 }
 
+/// The cost of finishing a layer at each stroke end (end id `2k`: start of stroke `k`, `2k + 1`:
+/// its end): the park leg for the last layer, otherwise the distance to the nearest stroke end
+/// of the next layer (`next`).
+fn finish_costs(ends: &[Ends], park: Option<DVec2>, next: Option<&[DVec2]>) -> Vec<f64> {
+    let points = ends.iter().flat_map(|e| [e.a, e.b]);
+    match (park, next) {
+        (Some(p), _) => points.map(|q| q.distance(p)).collect(),
+        (None, Some(next)) if !next.is_empty() => {
+            let grid = Grid::new(next);
+            points.map(|q| grid.nearest_distance(next, q)).collect()
+        }
+        _ => vec![0.0; 2 * ends.len()],
+    }
+}
+
 /// Order with the default options (straight joins only, origin and park at 0,0).
 pub fn order(job: Job) -> Job {
     order_with(job, &OrderOptions::default())
@@ -779,31 +872,34 @@ pub fn join_collinear(paths: Vec<Path>) -> Vec<Path> {
     join(paths, 0.0)
 }
 
-/// A lower bound of the pen-up travel of any order of these strokes that starts and parks at
-/// `origin`. Let `d(p)` be the distance from a stroke end `p` to the nearest end of another
-/// stroke or to the origin. Every pen-up leg joins the exit end `y` of one stroke to the entry
-/// end `x` of the next (or the origin), so its length is at least `max(d(x), d(y)) >=
-/// (d(x) + d(y)) / 2`; every stroke end is an exit or an entry exactly once, so the travel is at
-/// least half the sum of `d` over all stroke ends.
-pub fn travel_lower_bound(paths: &[Path], origin: DVec2) -> f64 {
-    if paths.is_empty() {
-        return 0.0;
+/// Subgradient steps of the Held-Karp bound in `travel_lower_bound`.
+pub const BOUND_ITERATIONS: usize = 20_000;
+
+/// A lower bound of the pen-up travel of any order of a job's device layers (strokes as the
+/// ordering stage leaves them, taken layer after layer) that starts at `origin` and parks at
+/// `park`: the sum of each layer's Held-Karp bound (`order/bound.rs`), the first layer starting
+/// at the origin and the last parking, the legs between layers counted as free (a relaxation:
+/// where a layer ends is not known in advance). O(n^2) per subgradient step on layers of up to
+/// a few thousand strokes, a few O(n^2) passes on larger ones: for benchmarks and reports, not
+/// for the plotting path.
+pub fn travel_lower_bound(layers: &[Vec<Path>], origin: DVec2, park: DVec2) -> f64 {
+    let layers: Vec<&Vec<Path>> = layers.iter().filter(|l| !l.is_empty()).collect();
+    if layers.is_empty() {
+        return origin.distance(park);
     }
-    let ends = ends_of(paths);
-    let mut points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
-    points.push(origin);
-    let origin_id = (points.len() - 1) as u32;
-    let grid = Grid::new(&points);
-    let mut sum = 0.0;
-    let mut nearest = Vec::with_capacity(1);
-    for (s, e) in ends.iter().enumerate() {
-        for p in [e.a, e.b] {
-            let other = |id: u32| id == origin_id || (id / 2) as usize != s;
-            grid.k_nearest(&points, p, 1, other, &mut nearest);
-            sum += nearest.first().map_or(0.0, |n| n.0.sqrt());
-        }
-    }
-    0.5 * sum
+    let last = layers.len() - 1;
+    layers
+        .iter()
+        .enumerate()
+        .map(|(i, paths)| {
+            bound::held_karp(
+                &ends_of(paths),
+                (i == 0).then_some(origin),
+                (i == last).then_some(park),
+                BOUND_ITERATIONS,
+            )
+        })
+        .sum()
 }
 
 #[cfg(test)]
@@ -839,7 +935,7 @@ mod tests {
                 Path::open(vec![DVec2::new(x, y), DVec2::new(x + 1.0, y + 2.0)])
             })
             .collect();
-        let lb = travel_lower_bound(&paths, DVec2::ZERO);
+        let lb = travel_lower_bound(std::slice::from_ref(&paths), DVec2::ZERO, DVec2::ZERO);
         let ends: Vec<Ends> = paths
             .iter()
             .map(|p| Ends {
@@ -1006,17 +1102,35 @@ mod tests {
 
     /// An empty last device layer does not take the park leg away from the layer before it
     /// (found by the travel benchmark: the layer before ended free, then drove to the park).
-    #[test]
-    fn an_empty_last_layer_does_not_change_the_order() {
-        use crate::job::{FlipAxis, Role, SheetSide, Tool};
-        use crate::stage::split::layer;
-        let tool = Tool {
+    fn test_tool() -> crate::job::Tool {
+        crate::job::Tool {
             pen: 1,
             force: 100.0,
             force_unit: "g".into(),
             speed_mm_s: 100.0,
             passes: 1,
-        };
+        }
+    }
+
+    /// A 300 mm front job with these layers.
+    fn test_job(layers: Vec<crate::job::Layer>) -> Job {
+        Job {
+            name: "t".into(),
+            sheet_mm: DVec2::new(300.0, 300.0),
+            side: crate::job::SheetSide::Front,
+            flip_axis: crate::job::FlipAxis::Vertical,
+            tile: None,
+            thickness_mm: 0.5,
+            caption: None,
+            layers,
+        }
+    }
+
+    #[test]
+    fn an_empty_last_layer_does_not_change_the_order() {
+        use crate::job::Role;
+        use crate::stage::split::layer;
+        let tool = test_tool();
         let mut scored = layer(Role::Mountain, tool.clone());
         let mut state = 3u64;
         for _ in 0..40 {
@@ -1031,18 +1145,41 @@ mod tests {
                 .paths
                 .push(Path::open(vec![a, a + DVec2::new(r() / 30.0, 3.0)]));
         }
-        let job = |layers| Job {
-            name: "t".into(),
-            sheet_mm: DVec2::new(300.0, 300.0),
-            side: SheetSide::Front,
-            flip_axis: FlipAxis::Vertical,
-            tile: None,
-            thickness_mm: 0.5,
-            caption: None,
-            layers,
-        };
-        let alone = order(job(vec![scored.clone()]));
-        let with_empty = order(job(vec![scored, layer(Role::Flat, tool)]));
+        let alone = order(test_job(vec![scored.clone()]));
+        let with_empty = order(test_job(vec![scored, layer(Role::Flat, tool)]));
         assert_eq!(alone.layers[0].paths, with_empty.layers[0].paths);
+    }
+
+    #[test]
+    fn an_earlier_layer_ends_near_the_next_one() {
+        use crate::job::Role;
+        use crate::stage::split::layer;
+        let tool = test_tool();
+        // A row of 20 strokes with 1 mm gaps; the pen starts over the 13th. Right first and
+        // back (ending at x = 0) is 25 mm shorter than left first (ending at x = 99); but the
+        // next layer lies beyond x = 99, so left first is 70 mm shorter in all.
+        let mut row = layer(Role::Mountain, tool.clone());
+        for k in 0..20 {
+            let x = 5.0 * k as f64;
+            row.paths.push(Path::open(vec![
+                DVec2::new(x, 0.0),
+                DVec2::new(x + 4.0, 0.0),
+            ]));
+        }
+        let mut next = layer(Role::Valley, tool);
+        for k in 0..5 {
+            let y = 2.0 * k as f64;
+            next.paths
+                .push(Path::open(vec![DVec2::new(104.0, y), DVec2::new(106.0, y)]));
+        }
+        let job = test_job(vec![row, next]);
+        let options = OrderOptions {
+            origin: DVec2::new(61.0, 0.0),
+            park: DVec2::new(110.0, 0.0),
+            ..OrderOptions::default()
+        };
+        let ordered = order_with(job, &options);
+        let last = ordered.layers[0].paths.last().expect("strokes").ends().1;
+        assert!(last.x > 95.0, "the first layer ends at {last}");
     }
 }

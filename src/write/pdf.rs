@@ -158,16 +158,51 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
     }
     doc.with_pages(pages);
     let mut warnings = Vec::new();
-    let bytes = doc.save(
+    // printpdf's own save compresses every stream at zlib level 9 (lopdf's `compress`), the
+    // slowest part of writing a big job; level 6 gives files within a few per cent of the size
+    // in a fraction of the time. So: printpdf builds the lopdf document, we compress and save.
+    let mut lo = doc.to_lopdf_document(
         &PdfSaveOptions {
-            optimize: true,
+            optimize: false,
             subset_fonts: true,
             secure: true,
             image_optimization: None,
         },
         &mut warnings,
     );
+    for object in lo.objects.values_mut() {
+        if let lopdf::Object::Stream(stream) = object {
+            compress_stream(stream);
+        }
+    }
+    let mut bytes = Vec::new();
+    lo.save_to(&mut bytes)
+        .expect("writing a PDF to memory does not fail");
     Ok(deterministic_id(bytes))
+}
+
+/// Zlib level of the content streams.
+const STREAM_COMPRESSION: u32 = 6;
+
+/// Flate-compress a stream that allows it and is not compressed yet, when that makes it
+/// smaller (what lopdf's `Stream::compress` does, at `STREAM_COMPRESSION`).
+fn compress_stream(stream: &mut lopdf::Stream) {
+    use std::io::Write;
+    if !stream.allows_compression || stream.dict.get(b"Filter").is_ok() {
+        return;
+    }
+    let mut encoder =
+        flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::new(STREAM_COMPRESSION));
+    if encoder.write_all(&stream.content).is_err() {
+        return;
+    }
+    let Ok(compressed) = encoder.finish() else {
+        return;
+    };
+    if compressed.len() + 19 < stream.content.len() {
+        stream.dict.set("Filter", "FlateDecode");
+        stream.set_content(compressed);
+    }
 }
 
 /// Replace the two strings of the trailer's `/ID` (printpdf fills them from a counter) by a

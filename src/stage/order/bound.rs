@@ -1,0 +1,516 @@
+//! The Held-Karp lower bound of the pen-up travel of one layer's strokes (how far any order is
+//! from the limit; the benchmarks report it beside ours).
+//!
+//! Ordering a layer is a travelling-salesman tour with forced edges. Nodes: the two ends of
+//! every stroke, the start `O` and the finish `P`; the forced edges join the two ends of each
+//! stroke and `O` to `P` and cost nothing (a stroke is scored whole; the pen does not drive from
+//! the finish back to the start). Every other edge costs its length, or nothing from a *free*
+//! start or to a free finish (a layer that starts where the previous one ended, or ends where it
+//! likes), so a tour's cost is the pen-up travel of an order: `O`, the strokes, `P`.
+//!
+//! Without `O` a tour is a Hamiltonian path through `P` and the stroke ends that holds every
+//! stroke edge, so it is a spanning tree holding them; `O` adds its forced edge to `P` and one
+//! more edge. A *1-tree* (the cheapest such tree plus `O`'s forced edge and its cheapest other
+//! edge) therefore costs at most as much as the best tour. With node penalties `pi` every edge
+//! `(u, v)` costs `c(u, v) + pi_u + pi_v` and every tour `2 sum(pi)` more, so
+//! `L(pi) = cost of the cheapest 1-tree under pi - 2 sum(pi)` is a lower bound for every `pi`
+//! (Held and Karp 1970). Subgradient steps (`pi += t (degree - 2)`) push the 1-tree towards a
+//! tour and the bound up.
+//!
+//! Only the evaluation that is returned must be exact; the search for good penalties may use a
+//! sparse candidate graph. Up to `EXACT_STROKES` strokes every 1-tree is computed on the
+//! complete graph (Prim, O(n^2)); above it the penalties are searched on the `k` nearest ends
+//! plus the edges of the complete graph's minimum spanning tree (Kruskal), the best penalties
+//! so far are evaluated on the complete graph every `EXACT_EVERY` steps (whose tree edges then
+//! join the candidate graph) and at the end. The returned value is the best exact evaluation,
+//! so it is a valid bound whatever the search found.
+//!
+//! Checked against the subtour LP solved by cutting planes (HiGHS, scipy): stool 1 912.0 mm
+//! (LP 1 912.5), the generated 16 x 60 design 2 699.9 mm (LP on the 12 nearest neighbours,
+//! which can only be higher: 2 699.9). On crease patterns the LP itself is 6-19 % below the
+//! best known orders (LKH-3: 2 888 and 2 366 mm), so "within 5 % of the bound" is out of reach
+//! there. The LP ignores parity (it may close cheap fractional triangles between nearby stroke
+//! ends): on the stool's score layer a T-join bound (a minimum matching of the odd-degree end
+//! points, networkx) is 1 080 mm against the LP's 837.
+
+use super::{Ends, NearestEnds, greedy, oriented, travel};
+use glam::DVec2;
+use std::collections::HashSet;
+
+/// Strokes up to which every subgradient step evaluates the complete graph.
+const EXACT_STROKES: usize = 1_500;
+
+/// Subgradient steps of the sparse search at most.
+const SPARSE_ITERATIONS: usize = 5_000;
+
+/// Sparse steps between exact evaluations.
+const EXACT_EVERY: usize = 250;
+
+/// Nearest ends per end in the sparse candidate graph.
+const SPARSE_NEIGHBOURS: usize = 8;
+
+/// First subgradient step, as a fraction of the upper bound's mean leg.
+const FIRST_STEP: f64 = 0.01;
+
+/// The nodes: ends `2s`, `2s + 1` of stroke `s`, then the finish `P` (id `2n`); the start `O`
+/// (id `2n + 1`) is the 1-tree's special node and has no point of its own here.
+struct Nodes {
+    points: Vec<DVec2>,
+    strokes: usize,
+    /// Cost of the edge from `O` to each stroke end (0 for a free start).
+    from_start: Vec<f64>,
+    /// Cost of the edge from each stroke end to `P` (0 for a free finish).
+    to_finish: Vec<f64>,
+}
+
+impl Nodes {
+    fn finish(&self) -> usize {
+        2 * self.strokes
+    }
+}
+
+/// A 1-tree under penalties `pi`: its Lagrangian value `L(pi)` and every node's degree
+/// (`degree[2n + 1]` is the start's, always 2).
+struct OneTree {
+    value: f64,
+    degree: Vec<i32>,
+}
+
+/// The 1-tree value and degrees from the tree part's edges (`tree_cost` already includes their
+/// penalties and `degree` counts them): adds the forced edges and the start's two edges.
+fn close(nodes: &Nodes, pi: &[f64], tree_cost: f64, mut degree: Vec<i32>) -> OneTree {
+    let n = nodes.strokes;
+    let (finish, start) = (nodes.finish(), nodes.finish() + 1);
+    let mut value = tree_cost;
+    for s in 0..n {
+        value += pi[2 * s] + pi[2 * s + 1];
+        degree[2 * s] += 1;
+        degree[2 * s + 1] += 1;
+    }
+    // O - P (forced) and O's cheapest edge to a stroke end.
+    value += pi[start] + pi[finish];
+    degree[start] += 1;
+    degree[finish] += 1;
+    let (v, w) = (0..2 * n)
+        .map(|v| (v, nodes.from_start[v] + pi[v]))
+        .min_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)))
+        .expect("at least one stroke");
+    value += w + pi[start];
+    degree[start] += 1;
+    degree[v] += 1;
+    value -= 2.0 * pi.iter().sum::<f64>();
+    OneTree { value, degree }
+}
+
+/// The 1-tree on the complete graph.
+fn exact(nodes: &Nodes, pi: &[f64]) -> OneTree {
+    let (cost, edges) = prim(nodes, pi);
+    let mut degree = vec![0i32; nodes.finish() + 2];
+    for (u, v) in edges {
+        degree[u] += 1;
+        degree[v] += 1;
+    }
+    close(nodes, pi, cost, degree)
+}
+
+/// The tree part of the 1-tree on the complete graph under penalties `pi`: a minimum spanning
+/// tree over "super nodes" (each stroke, whose forced edge it must hold, and `P`), where the
+/// cost between two of them is the cheapest edge between their nodes. Prim's algorithm,
+/// O(n^2). Returns its cost (penalties included) and its edges as node pairs.
+fn prim(nodes: &Nodes, pi: &[f64]) -> (f64, Vec<(usize, usize)>) {
+    let n = nodes.strokes;
+    let finish = nodes.finish();
+    // Super node t < n: stroke t (nodes 2t, 2t + 1); t = n: P, the tree's root.
+    let mut in_tree = vec![false; n];
+    // Best cost to the tree, and the edge (tree node, own node) that gives it.
+    let mut key = vec![f64::INFINITY; n];
+    let mut via = vec![(usize::MAX, usize::MAX); n];
+    for t in 0..n {
+        for v in [2 * t, 2 * t + 1] {
+            let w = nodes.to_finish[v] + pi[finish] + pi[v];
+            if w < key[t] {
+                key[t] = w;
+                via[t] = (finish, v);
+            }
+        }
+    }
+    let mut edges = Vec::with_capacity(n);
+    let mut cost = 0.0;
+    for _ in 0..n {
+        let next = (0..n)
+            .filter(|&t| !in_tree[t])
+            .min_by(|&a, &b| key[a].total_cmp(&key[b]).then(a.cmp(&b)))
+            .expect("a stroke is left");
+        in_tree[next] = true;
+        cost += key[next];
+        edges.push(via[next]);
+        // Relax from the two ends just added.
+        for t in 0..n {
+            if in_tree[t] {
+                continue;
+            }
+            for u in [2 * next, 2 * next + 1] {
+                let (pu, piu) = (nodes.points[u], pi[u]);
+                for v in [2 * t, 2 * t + 1] {
+                    let w = pu.distance(nodes.points[v]) + piu + pi[v];
+                    if w < key[t] {
+                        key[t] = w;
+                        via[t] = (u, v);
+                    }
+                }
+            }
+        }
+    }
+    (cost, edges)
+}
+
+/// Candidate edges of the sparse search: (node, node, cost) between different super nodes.
+fn sparse_edges(nodes: &Nodes, ends: &[Ends]) -> Vec<(u32, u32, f64)> {
+    let n = nodes.strokes;
+    let finish = nodes.finish();
+    let cost = |u: usize, v: usize| {
+        if v == finish {
+            nodes.to_finish[u]
+        } else {
+            nodes.points[u].distance(nodes.points[v])
+        }
+    };
+    let near = NearestEnds::new(ends, SPARSE_NEIGHBOURS);
+    let mut edges: Vec<(u32, u32, f64)> = Vec::new();
+    for u in 0..2 * n {
+        for &v in near.of(u) {
+            let (a, b) = (u.min(v as usize), u.max(v as usize));
+            edges.push((a as u32, b as u32, cost(a, b)));
+        }
+        edges.push((u as u32, finish as u32, cost(u, finish)));
+    }
+    // The complete graph's minimum spanning tree (no penalties) keeps the graph connected.
+    let (_, mst) = prim(nodes, &vec![0.0; finish + 2]);
+    for (u, v) in mst {
+        let (a, b) = (u.min(v), u.max(v));
+        edges.push((a as u32, b as u32, cost(a, b)));
+    }
+    edges.sort_by_key(|e| (e.0, e.1));
+    edges.dedup_by(|a, b| (a.0, a.1) == (b.0, b.1));
+    edges
+}
+
+/// The 1-tree on the sparse candidate graph (Kruskal over super nodes).
+fn sparse(nodes: &Nodes, pi: &[f64], edges: &[(u32, u32, f64)], order: &mut Vec<u32>) -> OneTree {
+    let n = nodes.strokes;
+    let finish = nodes.finish();
+    let weight = |e: &(u32, u32, f64)| e.2 + pi[e.0 as usize] + pi[e.1 as usize];
+    // The last step's order, with any new edges: nearly sorted under slowly changing
+    // penalties, which the (adaptive, stable) merge sort takes in near-linear time.
+    order.extend(order.len() as u32..edges.len() as u32);
+    order.sort_by(|&a, &b| {
+        weight(&edges[a as usize])
+            .total_cmp(&weight(&edges[b as usize]))
+            .then(a.cmp(&b))
+    });
+    let super_of = |v: usize| if v == finish { n } else { v / 2 };
+    let mut parent: Vec<usize> = (0..=n).collect();
+    fn find(parent: &mut [usize], mut x: usize) -> usize {
+        while parent[x] != x {
+            parent[x] = parent[parent[x]];
+            x = parent[x];
+        }
+        x
+    }
+    let mut degree = vec![0i32; finish + 2];
+    let mut cost = 0.0;
+    let mut joined = 0;
+    for &e in order.iter() {
+        let e = &edges[e as usize];
+        let (a, b) = (
+            find(&mut parent, super_of(e.0 as usize)),
+            find(&mut parent, super_of(e.1 as usize)),
+        );
+        if a != b {
+            parent[a] = b;
+            cost += weight(e);
+            degree[e.0 as usize] += 1;
+            degree[e.1 as usize] += 1;
+            joined += 1;
+            if joined == n {
+                break;
+            }
+        }
+    }
+    close(nodes, pi, cost, degree)
+}
+
+/// The Held-Karp bound of the pen-up travel of any order of strokes with these ends that starts
+/// at `start` and finishes at `finish` (`None`: free, the leg costs nothing). `iterations` caps
+/// the subgradient steps.
+pub(super) fn held_karp(
+    ends: &[Ends],
+    start: Option<DVec2>,
+    finish: Option<DVec2>,
+    iterations: usize,
+) -> f64 {
+    held_karp_with(ends, start, finish, iterations, EXACT_STROKES)
+}
+
+/// `held_karp`, with the stroke count above which the penalty search goes sparse.
+fn held_karp_with(
+    ends: &[Ends],
+    start: Option<DVec2>,
+    finish: Option<DVec2>,
+    iterations: usize,
+    exact_strokes: usize,
+) -> f64 {
+    let n = ends.len();
+    if n == 0 {
+        return match (start, finish) {
+            (Some(a), Some(b)) => a.distance(b),
+            _ => 0.0,
+        };
+    }
+    let mut points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
+    let leg = |to: Option<DVec2>| -> Vec<f64> {
+        points
+            .iter()
+            .map(|p| to.map_or(0.0, |q| q.distance(*p)))
+            .collect()
+    };
+    let (from_start, to_finish) = (leg(start), leg(finish));
+    points.push(finish.unwrap_or(DVec2::ZERO));
+    let nodes = Nodes {
+        points,
+        strokes: n,
+        from_start,
+        to_finish,
+    };
+    // An upper bound for the step size: the nearest-neighbour order (from the first stroke's
+    // start for a free start, which costs at least as much as the free start's best).
+    let from = start.unwrap_or(ends[0].a);
+    let upper = travel(&oriented(&greedy(ends, from), ends), from, finish);
+    let use_exact = n <= exact_strokes;
+    let mut edges = if use_exact {
+        Vec::new()
+    } else {
+        sparse_edges(&nodes, ends)
+    };
+    let mut known: HashSet<(u32, u32)> = edges.iter().map(|e| (e.0, e.1)).collect();
+    let iterations = if use_exact {
+        iterations
+    } else {
+        iterations.min(SPARSE_ITERATIONS)
+    };
+    let mut order = Vec::new();
+    let mut best_exact = f64::NEG_INFINITY;
+    // The exact 1-tree under `pi` (its value is a valid bound); in the sparse search its edges
+    // join the candidate graph, so the sparse trees follow the exact ones more closely.
+    let mut exact_check = |pi: &[f64], edges: &mut Vec<(u32, u32, f64)>| {
+        let (cost, tree) = prim(&nodes, pi);
+        let mut degree = vec![0i32; nodes.finish() + 2];
+        for &(u, v) in &tree {
+            degree[u] += 1;
+            degree[v] += 1;
+            let (a, b) = (u.min(v) as u32, u.max(v) as u32);
+            if known.insert((a, b)) {
+                let c = if b as usize == nodes.finish() {
+                    nodes.to_finish[a as usize]
+                } else {
+                    nodes.points[a as usize].distance(nodes.points[b as usize])
+                };
+                edges.push((a, b, c));
+            }
+        }
+        let value = close(&nodes, pi, cost, degree).value;
+        best_exact = best_exact.max(value);
+    };
+    let one_tree = |pi: &[f64], edges: &[(u32, u32, f64)], order: &mut Vec<u32>| {
+        if use_exact {
+            exact(&nodes, pi)
+        } else {
+            sparse(&nodes, pi, edges, order)
+        }
+    };
+    // The ascent of LKH (Helsgaun 2000, section 4.1): steps `t (0.7 g + 0.3 g_previous)` with
+    // `g = degree - 2`; in the first period `t` doubles while the bound rises; after each period
+    // of steps the period and `t` halve, and a period whose last step still improved doubles.
+    let mut pi = vec![0.0; 2 * n + 2];
+    let mut tree = one_tree(&pi, &edges, &mut order);
+    let mut best = (tree.value, pi.clone());
+    let mut t = FIRST_STEP * upper / (n as f64 + 1.0);
+    let mut period = n.max(100);
+    let mut initial_phase = true;
+    let mut previous: Vec<i32> = tree.degree.iter().map(|d| d - 2).collect();
+    let mut steps = 0;
+    'ascent: while t > 1e-9 * upper.max(1e-9) && period > 0 {
+        let mut p = 1;
+        while p <= period {
+            if steps >= iterations || tree.degree.iter().all(|&d| d == 2) {
+                // Out of steps, or the 1-tree is a tour (the bound is the optimum).
+                break 'ascent;
+            }
+            steps += 1;
+            for ((x, &d), &last) in pi.iter_mut().zip(&tree.degree).zip(&previous) {
+                *x += t * (0.7 * (d - 2) as f64 + 0.3 * last as f64);
+            }
+            previous = tree.degree.iter().map(|d| d - 2).collect();
+            tree = one_tree(&pi, &edges, &mut order);
+            if !use_exact && steps % EXACT_EVERY == 0 {
+                exact_check(&best.1, &mut edges);
+            }
+            if tree.value > best.0 {
+                best = (tree.value, pi.clone());
+                if initial_phase {
+                    t *= 2.0;
+                }
+                if p == period {
+                    period *= 2;
+                }
+            } else if initial_phase && p > period / 2 {
+                initial_phase = false;
+                p = 0;
+                t *= 0.75;
+            }
+            p += 1;
+        }
+        period /= 2;
+        t /= 2.0;
+    }
+    if use_exact {
+        best.0
+    } else {
+        exact_check(&best.1, &mut edges);
+        best_exact
+    }
+}
+
+#[cfg(test)]
+pub(super) mod tests {
+    use super::*;
+
+    /// The optimal travel by dynamic programming over subsets of strokes (small n only).
+    pub(in crate::stage::order) fn optimum(
+        ends: &[Ends],
+        start: Option<DVec2>,
+        finish: Option<DVec2>,
+    ) -> f64 {
+        let n = ends.len();
+        let exit = |s: usize, r: usize| if r == 0 { ends[s].b } else { ends[s].a };
+        let entry = |s: usize, r: usize| if r == 0 { ends[s].a } else { ends[s].b };
+        let full = 1usize << n;
+        let mut best = vec![f64::INFINITY; full * n * 2];
+        let at = |set: usize, s: usize, r: usize| (set * n + s) * 2 + r;
+        for s in 0..n {
+            for r in 0..2 {
+                best[at(1 << s, s, r)] = start.map_or(0.0, |o| o.distance(entry(s, r)));
+            }
+        }
+        for set in 1..full {
+            for s in 0..n {
+                for r in 0..2 {
+                    let here = best[at(set, s, r)];
+                    if !here.is_finite() {
+                        continue;
+                    }
+                    for t in (0..n).filter(|t| set & (1 << t) == 0) {
+                        for q in 0..2 {
+                            let v = here + exit(s, r).distance(entry(t, q));
+                            let slot = &mut best[at(set | (1 << t), t, q)];
+                            *slot = slot.min(v);
+                        }
+                    }
+                }
+            }
+        }
+        (0..2 * n)
+            .map(|i| {
+                let (s, r) = (i / 2, i % 2);
+                best[at(full - 1, s, r)] + finish.map_or(0.0, |p| exit(s, r).distance(p))
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// `n` strokes with pseudo-random ends in a 100 mm square.
+    pub(in crate::stage::order) fn random_ends(n: usize, state: &mut u64) -> Vec<Ends> {
+        let mut rnd = || {
+            *state ^= *state << 13;
+            *state ^= *state >> 7;
+            *state ^= *state << 17;
+            (*state % 10_000) as f64 / 100.0
+        };
+        (0..n)
+            .map(|_| Ends {
+                a: DVec2::new(rnd(), rnd()),
+                b: DVec2::new(rnd(), rnd()),
+            })
+            .collect()
+    }
+
+    #[test]
+    fn never_above_the_optimum_and_close_to_it() {
+        let mut state = 12345u64;
+        let (mut ratios, mut flat) = (Vec::new(), Vec::new());
+        for case in 0..24 {
+            let ends = random_ends(3 + case % 7, &mut state);
+            let o = Some(DVec2::new(10.0, -5.0));
+            let p = Some(DVec2::new(-3.0, 40.0));
+            for (start, finish) in [(o, p), (o, None), (None, p), (None, None)] {
+                let opt = optimum(&ends, start, finish);
+                let hk = held_karp(&ends, start, finish, 1000);
+                assert!(
+                    hk <= opt * (1.0 + 1e-12),
+                    "bound {hk} above the optimum {opt}"
+                );
+                ratios.push(hk / opt);
+                // No subgradient steps: the minimum 1-tree alone.
+                flat.push(held_karp(&ends, start, finish, 1) / opt);
+            }
+        }
+        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+        // Measured: 0.968 with the search, 0.46 without it.
+        assert!(
+            mean(&ratios) > 0.95,
+            "mean bound / optimum {}",
+            mean(&ratios)
+        );
+        assert!(mean(&ratios) > mean(&flat) + 0.05);
+    }
+
+    #[test]
+    fn strokes_in_a_row() {
+        // Strokes [2k + 1, 2k + 2] on the x axis, out from the origin and back: every order
+        // drives at least 1 mm per gap and back from the far end, 120 mm in all, and the
+        // subtour LP (the limit of the bound) is 120 too (every cut across the axis is
+        // crossed twice, once by a stroke's forced edge inside a stroke). Collinear ties slow
+        // the subgradient search here: measured 98.1 mm (40.0 with a free finish, exact).
+        let ends: Vec<Ends> = (0..40)
+            .map(|k| Ends {
+                a: DVec2::new(2.0 * k as f64 + 2.0, 0.0),
+                b: DVec2::new(2.0 * k as f64 + 1.0, 0.0),
+            })
+            .collect();
+        let hk = held_karp(&ends, Some(DVec2::ZERO), Some(DVec2::ZERO), 20_000);
+        assert!(hk <= 120.0 + 1e-9 && hk > 0.8 * 120.0, "{hk}");
+        let hk = held_karp(&ends, Some(DVec2::ZERO), None, 20_000);
+        assert!((hk - 40.0).abs() < 1e-6, "{hk}");
+    }
+
+    #[test]
+    fn the_sparse_search_gives_a_valid_bound_near_the_exact_one() {
+        let mut state = 99u64;
+        let ends = random_ends(600, &mut state);
+        let (o, p) = (Some(DVec2::ZERO), Some(DVec2::new(100.0, 0.0)));
+        let exact = held_karp_with(&ends, o, p, 300, usize::MAX);
+        let sparse = held_karp_with(&ends, o, p, 300, 0);
+        let mut seq = greedy(&ends, DVec2::ZERO);
+        let near = NearestEnds::new(&ends, 10);
+        super::super::improve(
+            &mut seq,
+            &ends,
+            &near,
+            DVec2::ZERO,
+            p,
+            &super::super::OrderOptions::default(),
+        );
+        let ours = travel(&oriented(&seq, &ends), DVec2::ZERO, p);
+        assert!(exact <= ours && sparse <= ours, "{exact} {sparse} {ours}");
+        assert!(sparse > 0.97 * exact, "sparse {sparse} exact {exact}");
+    }
+}
