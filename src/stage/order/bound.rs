@@ -27,8 +27,8 @@
 //!
 //! Checked against the subtour LP solved by cutting planes (HiGHS, scipy): stool 1 912.0 mm
 //! (LP 1 912.5), the generated 16 x 60 design 2 699.9 mm (LP on the 12 nearest neighbours,
-//! which can only be higher: 2 699.9). On crease patterns the LP itself is 6-19 % below the
-//! best known orders (LKH-3: 2 888 and 2 366 mm), so "within 5 % of the bound" is out of reach
+//! which can only be higher: 2 699.9). On crease patterns the LP itself is 7-18 % below the
+//! best known orders (LKH-3: 2 891 and 2 332 mm), so "within 5 % of the bound" is out of reach
 //! there. The LP ignores parity (it may close cheap fractional triangles between nearby stroke
 //! ends): on the stool's score layer a T-join bound (a minimum matching of the odd-degree end
 //! points, networkx) is 1 080 mm against the LP's 837.
