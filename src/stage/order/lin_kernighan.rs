@@ -7,14 +7,21 @@
 //! edge in the cycle: `O - P`, and each stroke's two ends (a stroke is scored whole). Only the
 //! other edge of a node, its *link*, can be removed.
 //!
-//! A chain starts by removing the link `t1 - t2`, adds `t2 - t3` to a candidate `t3` near `t2`,
-//! removes the link `t3 - t4` that makes closing `t4 - t1` a valid cycle (a 2-opt move: the path
-//! between `t2` and `t4` reverses), and goes on from `t4` as the new `t2` while the running gain
-//! (removed minus added, before closing) stays positive, up to `MAX_DEPTH` steps, trying
-//! `BREADTH[level]` candidates at the first levels. The best closed prefix of the chain is kept
-//! if it shortens the tour; the rest is undone. Nodes whose links changed are searched again
-//! ("don't-look bits"). An evaluation budget (a count, not a clock) bounds the search, so the
-//! result is reproducible.
+//! A chain starts by removing the link `t1 - t2`, adds `t2 - t3` to a candidate `t3` near `t2`
+//! and removes `t3`'s link `t3 - t4`. When `t4` is on the side of `t3` that lets `t4 - t1` close
+//! a cycle, that is a 2-opt move (the path between `t2` and `t4` reverses). Otherwise (half the
+//! candidates, since the other side is `t3`'s forced edge) it is the first half of a sequential
+//! 3-opt move: `t4 - t5` is added for a `t5` between `t2` and `t3` and `t5`'s link removed, which
+//! exchanges two runs or reverses both. The chain goes on from the last removed link's free end
+//! while the running gain (removed minus added, before closing) stays positive, up to
+//! `MAX_DEPTH` steps, trying `BREADTH[level]` candidates at the first levels, best running gain
+//! first. The best closed prefix of the chain is kept if it shortens the tour; the rest is
+//! undone. Nodes whose links changed are searched again ("don't-look bits").
+//!
+//! Kicks, after that descent: a local double bridge (three links near a random node cut, the
+//! two runs between them swap places), chains from the six nodes it touched, all undone unless
+//! the tour ends shorter. Evaluation budgets (counts, not clocks) bound the search and the kicks
+//! follow a fixed pseudo-random sequence, so the result is reproducible.
 
 use super::NearestEnds;
 use glam::DVec2;
