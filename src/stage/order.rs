@@ -1100,8 +1100,6 @@ mod tests {
         }
     }
 
-    /// An empty last device layer does not take the park leg away from the layer before it
-    /// (found by the travel benchmark: the layer before ended free, then drove to the park).
     fn test_tool() -> crate::job::Tool {
         crate::job::Tool {
             pen: 1,
@@ -1126,6 +1124,8 @@ mod tests {
         }
     }
 
+    /// An empty last device layer does not take the park leg away from the layer before it
+    /// (found by the travel benchmark: the layer before ended free, then drove to the park).
     #[test]
     fn an_empty_last_layer_does_not_change_the_order() {
         use crate::job::Role;
@@ -1156,8 +1156,9 @@ mod tests {
         use crate::stage::split::layer;
         let tool = test_tool();
         // A row of 20 strokes with 1 mm gaps; the pen starts over the 13th. Right first and
-        // back (ending at x = 0) is 25 mm shorter than left first (ending at x = 99); but the
-        // next layer lies beyond x = 99, so left first is 70 mm shorter in all.
+        // back (59 mm, ending at x = 0) is 27 mm shorter than left first (86 mm, ending at
+        // x = 99); with the leg to the next layer, which lies beyond x = 99, left first is
+        // 72 mm shorter (91 against 163 mm).
         let mut row = layer(Role::Mountain, tool.clone());
         for k in 0..20 {
             let x = 5.0 * k as f64;
