@@ -1,6 +1,6 @@
 //! Tolerances of geometry S1.
 //!
-//! Lengths are relative to the model scale `L` (see [`Tolerances::scale`]); angles are in
+//! Lengths are relative to the model scale `L` (see [`crate::geometry::Strip::scale`]); angles are in
 //! degrees here because the specification states them that way, and are converted where used.
 
 /// The numeric tolerances of geometry S1. All relative values are multiplied by the model
