@@ -6,7 +6,7 @@
 //!   own: time per stage and peak memory;
 //! * with `TUCKPLOT_TRAVEL_DIR=DIR`: the scored strokes of the front jobs of the samples and of
 //!   the generated designs as SVG (perforated as `plot` does), in our order and the same
-//!   strokes shuffled for vpype, with our figures as JSON (with the Held-Karp lower bound of
+//!   strokes shuffled for vpype, with our figures as JSON (with the lower bound of
 //!   the travel, minutes on the largest case), for `benches/vs_vpype.sh`. `ONLY=CASE` writes
 //!   one case; `NOBOUND=1` skips the bound (0 in the JSON), for quick runs while tuning.
 
@@ -236,7 +236,7 @@ fn travel_export(dir: &Path) {
         let t = Instant::now();
         let ours = stage::order(scored.clone());
         let ours_ms = ms(t);
-        // Held-Karp, layer by layer, from the origin to the park at the origin.
+        // The lower bound, layer by layer, from the origin to the park at the origin.
         let t = Instant::now();
         let layers: Vec<Vec<tuckplot::job::Path>> =
             ours.layers.iter().map(|l| l.paths.clone()).collect();

@@ -24,8 +24,8 @@
 //! earlier layer has no park: the choice between its orders and the Lin-Kernighan search count
 //! the leg from its last stroke to the nearest stroke end of the next layer, so it ends near
 //! where the next one can start. Ordering never changes what is scored: the same segments, each
-//! once. `travel_lower_bound` (Held-Karp, `order/bound.rs`) says how far an order is from the
-//! limit.
+//! once. `travel_lower_bound` (Held-Karp, `order/bound.rs`, and moats, `order/moat.rs`) says
+//! how far an order is from the limit.
 
 use crate::job::{Job, Path};
 use glam::DVec2;
@@ -34,6 +34,7 @@ use std::collections::HashMap;
 mod bound;
 mod greedy_edge;
 mod lin_kernighan;
+mod moat;
 
 /// Settings of the ordering stage.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -877,11 +878,14 @@ pub const BOUND_ITERATIONS: usize = 20_000;
 
 /// A lower bound of the pen-up travel of any order of a job's device layers (strokes as the
 /// ordering stage leaves them, taken layer after layer) that starts at `origin` and parks at
-/// `park`: the sum of each layer's Held-Karp bound (`order/bound.rs`), the first layer starting
-/// at the origin and the last parking, the legs between layers counted as free (a relaxation:
-/// where a layer ends is not known in advance). O(n^2) per subgradient step on layers of up to
-/// a few thousand strokes, a few O(n^2) passes on larger ones: for benchmarks and reports, not
-/// for the plotting path.
+/// `park`: the sum over layers of the best of three bounds, the first layer starting at the
+/// origin and the last parking, the legs between layers counted as free (a relaxation: where a
+/// layer ends is not known in advance). The three: the Held-Karp bound (`order/bound.rs`,
+/// connectivity), the moats (`order/moat.rs`, the legs pair up the stroke ends) and, on layers
+/// of up to `EXACT_STROKES` strokes, Held-Karp on the leg costs less the moats' loads plus the
+/// moats (a Lagrangian bound with both kinds of multipliers). O(n^2) per subgradient step on
+/// layers of up to a few thousand strokes, a few O(n^2) passes on larger ones: for benchmarks
+/// and reports, not for the plotting path.
 pub fn travel_lower_bound(layers: &[Vec<Path>], origin: DVec2, park: DVec2) -> f64 {
     let layers: Vec<&Vec<Path>> = layers.iter().filter(|l| !l.is_empty()).collect();
     if layers.is_empty() {
@@ -892,12 +896,18 @@ pub fn travel_lower_bound(layers: &[Vec<Path>], origin: DVec2, park: DVec2) -> f
         .iter()
         .enumerate()
         .map(|(i, paths)| {
-            bound::held_karp(
-                &ends_of(paths),
-                (i == 0).then_some(origin),
-                (i == last).then_some(park),
-                BOUND_ITERATIONS,
-            )
+            let ends = ends_of(paths);
+            let (start, finish) = ((i == 0).then_some(origin), (i == last).then_some(park));
+            // The moats alone, the Held-Karp bound, and (on layers small enough for its
+            // exact search) the Held-Karp bound on the costs less the moats' loads.
+            let dual = moat::MoatDual::grow(&ends, start, finish);
+            let held_karp = bound::held_karp(&ends, start, finish, BOUND_ITERATIONS);
+            let both = if ends.len() <= bound::EXACT_STROKES {
+                bound::held_karp_moats(&ends, start, finish, BOUND_ITERATIONS, &dual)
+            } else {
+                0.0
+            };
+            dual.value().max(held_karp).max(both)
         })
         .sum()
 }

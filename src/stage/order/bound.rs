@@ -27,18 +27,20 @@
 //!
 //! Checked against the subtour LP solved by cutting planes (HiGHS, scipy): stool 1 912.0 mm
 //! (LP 1 912.5), the generated 16 x 60 design 2 699.9 mm (LP on the 12 nearest neighbours,
-//! which can only be higher: 2 699.9). On crease patterns the LP itself is 7-18 % below the
-//! best known orders (LKH-3: 2 891 and 2 332 mm), so "within 5 % of the bound" is out of reach
-//! there. The LP ignores parity (it may close cheap fractional triangles between nearby stroke
-//! ends): on the stool's score layer a T-join bound (a minimum matching of the odd-degree end
-//! points, networkx) is 1 080 mm against the LP's 837.
+//! which can only be higher: 2 699.9). The LP ignores parity: it may close cheap fractional
+//! triangles between nearby stroke ends (three half legs), where an order must leave one of
+//! the three ends by a long leg. `held_karp_moats` adds that: the moats of `moat.rs` (a dual of
+//! the legs' matching) come off every leg's cost as Lagrange multipliers and their value is
+//! added back, so the 1-trees are searched on what the moats leave unpaid. On the stool's score
+//! layer: Held-Karp 837 mm, moats 1 072, both 1 201 (the order: 1 271).
 
+use super::moat::MoatDual;
 use super::{Ends, NearestEnds, greedy, oriented, travel};
 use glam::DVec2;
 use std::collections::HashSet;
 
 /// Strokes up to which every subgradient step evaluates the complete graph.
-const EXACT_STROKES: usize = 1_500;
+pub(super) const EXACT_STROKES: usize = 1_500;
 
 /// Subgradient steps of the sparse search at most.
 const SPARSE_ITERATIONS: usize = 5_000;
@@ -54,16 +56,30 @@ const FIRST_STEP: f64 = 0.01;
 
 /// The nodes: ends `2s`, `2s + 1` of stroke `s`, then the finish `P` (id `2n`); the start `O`
 /// (id `2n + 1`) is the 1-tree's special node and has no point of its own here.
-struct Nodes {
+struct Nodes<'a> {
     points: Vec<DVec2>,
     strokes: usize,
     /// Cost of the edge from `O` to each stroke end (0 for a free start).
     from_start: Vec<f64>,
     /// Cost of the edge from each stroke end to `P` (0 for a free finish).
     to_finish: Vec<f64>,
+    /// Costs between stroke ends, row by row, when they are not the distances.
+    matrix: Option<Vec<f64>>,
+    /// Moats whose loads come off every leg's cost (their value is added back to the bound).
+    dual: Option<&'a MoatDual>,
 }
 
-impl Nodes {
+impl Nodes<'_> {
+    fn pair(&self, u: usize, v: usize) -> f64 {
+        match &self.matrix {
+            Some(m) => m[u * 2 * self.strokes + v],
+            None => {
+                let d = self.points[u].distance(self.points[v]);
+                self.dual.map_or(d, |m| d - m.load(u as u32, v as u32))
+            }
+        }
+    }
+
     fn finish(&self) -> usize {
         2 * self.strokes
     }
@@ -150,9 +166,9 @@ fn prim(nodes: &Nodes, pi: &[f64]) -> (f64, Vec<(usize, usize)>) {
                 continue;
             }
             for u in [2 * next, 2 * next + 1] {
-                let (pu, piu) = (nodes.points[u], pi[u]);
+                let piu = pi[u];
                 for v in [2 * t, 2 * t + 1] {
-                    let w = pu.distance(nodes.points[v]) + piu + pi[v];
+                    let w = nodes.pair(u, v) + piu + pi[v];
                     if w < key[t] {
                         key[t] = w;
                         via[t] = (u, v);
@@ -172,7 +188,7 @@ fn sparse_edges(nodes: &Nodes, ends: &[Ends]) -> Vec<(u32, u32, f64)> {
         if v == finish {
             nodes.to_finish[u]
         } else {
-            nodes.points[u].distance(nodes.points[v])
+            nodes.pair(u, v)
         }
     };
     let near = NearestEnds::new(ends, SPARSE_NEIGHBOURS);
@@ -249,7 +265,24 @@ pub(super) fn held_karp(
     finish: Option<DVec2>,
     iterations: usize,
 ) -> f64 {
-    held_karp_with(ends, start, finish, iterations, EXACT_STROKES)
+    held_karp_with(ends, start, finish, iterations, EXACT_STROKES, None)
+}
+
+/// `held_karp` on the leg costs less the moats' loads, plus all the moats: a Lagrangian bound.
+/// Every order's legs cross each odd set of points at least once, so for moats `y_S >= 0` its
+/// travel is at least its cost under `c(u, v) - (moats separating u, v)` plus `sum y_S`, and
+/// the 1-trees bound that cost from below. The multipliers need not be a feasible dual here, so
+/// a free start's edge to the first stroke end counts as a leg of cost 0 (minus the moats
+/// around that end; likewise a free finish) and no moat is dropped. At least the moats' own
+/// bound minus nothing the 1-trees could not pay, and often above both.
+pub(super) fn held_karp_moats(
+    ends: &[Ends],
+    start: Option<DVec2>,
+    finish: Option<DVec2>,
+    iterations: usize,
+    dual: &MoatDual,
+) -> f64 {
+    held_karp_with(ends, start, finish, iterations, EXACT_STROKES, Some(dual)) + dual.total()
 }
 
 /// `held_karp`, with the stroke count above which the penalty search goes sparse.
@@ -259,6 +292,7 @@ fn held_karp_with(
     finish: Option<DVec2>,
     iterations: usize,
     exact_strokes: usize,
+    dual: Option<&MoatDual>,
 ) -> f64 {
     let n = ends.len();
     if n == 0 {
@@ -274,13 +308,35 @@ fn held_karp_with(
             .map(|p| to.map_or(0.0, |q| q.distance(*p)))
             .collect()
     };
-    let (from_start, to_finish) = (leg(start), leg(finish));
+    let (mut from_start, mut to_finish) = (leg(start), leg(finish));
+    let mut matrix = None;
+    if let Some(m) = dual {
+        // A free start's edge to its first stroke end is no leg, but counting it as one
+        // (cost 0) makes the moats around that end odd again (Lagrange multipliers need not
+        // be feasible): it costs minus the moats around the end.
+        for v in 0..2 * n {
+            from_start[v] -= m.start.map_or(m.around(v as u32), |o| m.load(v as u32, o));
+            to_finish[v] -= m.finish.map_or(m.around(v as u32), |p| m.load(v as u32, p));
+        }
+        if n <= exact_strokes {
+            let mut costs = vec![0.0; 4 * n * n];
+            for u in 0..2 * n {
+                for v in 0..2 * n {
+                    costs[u * 2 * n + v] =
+                        points[u].distance(points[v]) - m.load(u as u32, v as u32);
+                }
+            }
+            matrix = Some(costs);
+        }
+    }
     points.push(finish.unwrap_or(DVec2::ZERO));
     let nodes = Nodes {
         points,
         strokes: n,
         from_start,
         to_finish,
+        matrix,
+        dual,
     };
     // An upper bound for the step size: the nearest-neighbour order (from the first stroke's
     // start for a free start, which costs at least as much as the free start's best).
@@ -313,7 +369,7 @@ fn held_karp_with(
                 let c = if b as usize == nodes.finish() {
                     nodes.to_finish[a as usize]
                 } else {
-                    nodes.points[a as usize].distance(nodes.points[b as usize])
+                    nodes.pair(a as usize, b as usize)
                 };
                 edges.push((a, b, c));
             }
@@ -493,12 +549,29 @@ pub(super) mod tests {
     }
 
     #[test]
+    fn the_sparse_search_with_moats_is_valid_too() {
+        let mut state = 31u64;
+        let ends = random_ends(9, &mut state);
+        for (o, p) in [
+            (Some(DVec2::ZERO), Some(DVec2::new(50.0, 0.0))),
+            (None, None),
+        ] {
+            let dual = MoatDual::grow(&ends, o, p);
+            let exact = held_karp_with(&ends, o, p, 1000, usize::MAX, Some(&dual)) + dual.total();
+            let sparse = held_karp_with(&ends, o, p, 1000, 0, Some(&dual)) + dual.total();
+            let opt = optimum(&ends, o, p);
+            assert!(exact <= opt * (1.0 + 1e-9) && sparse <= opt * (1.0 + 1e-9));
+            assert!(sparse > 0.9 * exact, "sparse {sparse}, exact {exact}");
+        }
+    }
+
+    #[test]
     fn the_sparse_search_gives_a_valid_bound_near_the_exact_one() {
         let mut state = 99u64;
         let ends = random_ends(600, &mut state);
         let (o, p) = (Some(DVec2::ZERO), Some(DVec2::new(100.0, 0.0)));
-        let exact = held_karp_with(&ends, o, p, 300, usize::MAX);
-        let sparse = held_karp_with(&ends, o, p, 300, 0);
+        let exact = held_karp_with(&ends, o, p, 300, usize::MAX, None);
+        let sparse = held_karp_with(&ends, o, p, 300, 0, None);
         let mut seq = greedy(&ends, DVec2::ZERO);
         let near = NearestEnds::new(&ends, 10);
         super::super::improve(

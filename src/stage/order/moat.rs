@@ -1,0 +1,638 @@
+//! The moat lower bound of one layer's pen-up travel: a feasible dual of the matching that the
+//! legs form, grown as moats around the stroke ends (Goemans and Williamson 1995, for T-joins;
+//! Jünger and Pulleyblank's moats for Euclidean matching).
+//!
+//! An order of a layer drives legs `O -> a_1`, `b_1 -> a_2`, ..., `b_n -> P` between the start
+//! `O`, the stroke ends and the finish `P`: the legs are a perfect matching of those points. A
+//! free start (the previous layer ended wherever it did) drops `O` and leaves the first stroke's
+//! start `x` unmatched; a free finish drops `P` and leaves the last stroke's end unmatched.
+//! Any matching (a T-join, T = the matched points) crosses every *odd* set of points `S` (one
+//! holding an odd number of them) at least once, so moats `y_S >= 0` around odd sets that load
+//! no pair beyond its distance, `sum over S separating u, v of y_S <= |u v|`, bound every
+//! matching from below by `sum y_S` (LP duality; for T-joins this LP is exact, Edmonds and
+//! Johnson 1973). It counts what the Held-Karp bound misses: that the legs match ends in pairs
+//! (the subtour LP may close fractional triangles of nearby ends at half cost each).
+//!
+//! The moats are grown at unit rate around every odd component (all points start as odd
+//! singletons); when two moats touch, their components merge, and an even merged component
+//! stops growing. Growth stops when no odd component is left (or one, for an odd number of
+//! points, when an end is free). With `d_v` the sum of the moats around point `v`, a pair
+//! `(u, v)` is loaded by the moats around one of them only: `d_u + d_v` less twice the moats
+//! around both (the component that first held both, and the ones after it). For a free end at
+//! an unknown point `x`, the moats around `x` may no longer be odd: dropping them leaves
+//! `sum y - d_x`, and the bound takes the worst `x` (for two free ends, the two worst: moats
+//! around both are dropped twice, which only lowers the value). `bound::held_karp_moats` uses
+//! the moats as Lagrange multipliers instead, where nothing needs dropping.
+//!
+//! Growth looks at candidate pairs only (the nearest points, plus pairs that join the candidate
+//! graph up); afterwards every pair of points is checked against its distance with a grid, the
+//! pairs loaded beyond it join the candidates and the moats are grown again, up to
+//! `PRICING_ROUNDS` times. If pairs are still over after that, all moats are scaled down by the
+//! worst ratio, which keeps the value a valid bound whatever the candidate graph was.
+
+use super::{Ends, Grid};
+use glam::DVec2;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+/// Candidate pairs per point to begin with: its nearest other points.
+const NEIGHBOURS: usize = 8;
+
+/// Rounds of growing the moats again with the pairs the check found loaded beyond their length.
+const PRICING_ROUNDS: usize = 10;
+
+/// Relative slack of the feasibility check (rounding in the sums of moats).
+const SLACK: f64 = 1e-12;
+
+/// Grown (and checked) moats of one layer, for the bound and for the reduced leg costs.
+pub(super) struct MoatDual {
+    moats: Moats,
+    /// Every moat is scaled by this (1 unless the check left pairs over their length).
+    scale: f64,
+    free: usize,
+    /// Point ids of the start and the finish, if fixed (after the stroke ends).
+    pub start: Option<u32>,
+    pub finish: Option<u32>,
+}
+
+impl MoatDual {
+    /// The moats of a layer's strokes (at least one) with a fixed or free (`None`) start and
+    /// finish, as in `held_karp`.
+    pub(super) fn grow(ends: &[Ends], start: Option<DVec2>, finish: Option<DVec2>) -> MoatDual {
+        assert!(!ends.is_empty(), "moats need a stroke");
+        let mut points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
+        let n = points.len() as u32;
+        points.extend(start);
+        points.extend(finish);
+        let free = usize::from(start.is_none()) + usize::from(finish.is_none());
+        let start_id = start.map(|_| n);
+        let finish_id = finish.map(|_| n + u32::from(start.is_some()));
+        let grid = Grid::new(&points);
+        let mut graph = Candidates::nearest(&points, &grid);
+        let mut round = 0;
+        loop {
+            let moats = grow(&points, &graph);
+            let over = moats.overloaded(&points, &grid);
+            if over.is_empty() || round == PRICING_ROUNDS {
+                // Scale every moat by the worst ratio of length to load (1 when none is over).
+                let scale = over
+                    .iter()
+                    .map(|&(_, _, length, load)| length / load)
+                    .fold(1.0, f64::min)
+                    .max(0.0);
+                return MoatDual {
+                    moats,
+                    scale,
+                    free,
+                    start: start_id,
+                    finish: finish_id,
+                };
+            }
+            for (u, v, _, _) in over {
+                graph.add(u, v);
+            }
+            round += 1;
+        }
+    }
+
+    /// The bound: the moats, less those around the worst points for the free ends.
+    pub(super) fn value(&self) -> f64 {
+        self.scale * self.moats.value(self.free)
+    }
+
+    /// Every moat (none dropped for free ends).
+    pub(super) fn total(&self) -> f64 {
+        self.scale * self.moats.total
+    }
+
+    /// The moats around point `v`.
+    pub(super) fn around(&self, v: u32) -> f64 {
+        self.scale * self.moats.around(v)
+    }
+
+    /// The moats separating points `u` and `v` (at most their distance).
+    pub(super) fn load(&self, u: u32, v: u32) -> f64 {
+        let m = &self.moats;
+        self.scale * (m.around(u) + m.around(v) - 2.0 * m.around_both(u, v)).max(0.0)
+    }
+}
+
+/// The candidate graph: adjacency lists of point ids.
+struct Candidates {
+    adjacent: Vec<Vec<u32>>,
+}
+
+impl Candidates {
+    fn add(&mut self, u: u32, v: u32) {
+        self.adjacent[u as usize].push(v);
+        self.adjacent[v as usize].push(u);
+    }
+
+    /// Every point's `NEIGHBOURS` nearest others, then, while the graph falls apart, an edge
+    /// from each part but the largest to the nearest point outside it (each round at least
+    /// halves the parts), so that no odd component can be left without a pair to grow into.
+    fn nearest(points: &[DVec2], grid: &Grid) -> Candidates {
+        let n = points.len();
+        let mut graph = Candidates {
+            adjacent: vec![Vec::new(); n],
+        };
+        let mut local = Vec::new();
+        for (u, &p) in points.iter().enumerate() {
+            grid.k_nearest(points, p, NEIGHBOURS, |q| q as usize != u, &mut local);
+            for &(_, v) in &local {
+                if (v as usize) > u || !graph.adjacent[v as usize].contains(&(u as u32)) {
+                    graph.add(u as u32, v);
+                }
+            }
+        }
+        loop {
+            let part = graph.parts();
+            let parts = part.iter().copied().max().map_or(0, |m| m as usize + 1);
+            if parts <= 1 {
+                break;
+            }
+            let mut size = vec![0usize; parts];
+            for &c in &part {
+                size[c as usize] += 1;
+            }
+            let largest = (0..parts)
+                .max_by_key(|&c| (size[c], usize::MAX - c))
+                .unwrap_or(0);
+            // The nearest outside point of each part, over its members.
+            let mut best: Vec<Option<(f64, u32, u32)>> = vec![None; parts];
+            for (u, &p) in points.iter().enumerate() {
+                let c = part[u] as usize;
+                if c == largest {
+                    continue;
+                }
+                grid.k_nearest(points, p, 1, |q| part[q as usize] as usize != c, &mut local);
+                if let Some(&(d, v)) = local.first()
+                    && best[c].is_none_or(|b| (d, u as u32, v) < b)
+                {
+                    best[c] = Some((d, u as u32, v));
+                }
+            }
+            for (_, u, v) in best.into_iter().flatten() {
+                graph.add(u, v);
+            }
+        }
+        graph
+    }
+
+    /// The connected part of each point, numbered from 0 in the order of their first points.
+    fn parts(&self) -> Vec<u32> {
+        let mut part = vec![u32::MAX; self.adjacent.len()];
+        let mut next = 0;
+        let mut stack = Vec::new();
+        for s in 0..self.adjacent.len() {
+            if part[s] != u32::MAX {
+                continue;
+            }
+            part[s] = next;
+            stack.push(s as u32);
+            while let Some(u) = stack.pop() {
+                for &v in &self.adjacent[u as usize] {
+                    if part[v as usize] == u32::MAX {
+                        part[v as usize] = next;
+                        stack.push(v);
+                    }
+                }
+            }
+            next += 1;
+        }
+        part
+    }
+}
+
+/// A pair of moats touching at `time` (a min-heap entry: the earliest first, ties by ids).
+#[derive(PartialEq)]
+struct Touch {
+    time: f64,
+    u: u32,
+    v: u32,
+}
+
+impl Eq for Touch {}
+
+impl Ord for Touch {
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .time
+            .total_cmp(&self.time)
+            .then(other.u.cmp(&self.u))
+            .then(other.v.cmp(&self.v))
+    }
+}
+
+impl PartialOrd for Touch {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// The grown moats as a merge forest: nodes `0..n` are the points, each later node the
+/// component two earlier ones merged into.
+struct Moats {
+    /// Points (the first nodes).
+    points: usize,
+    /// Sum of all moats.
+    total: f64,
+    /// Parent of each node (`u32::MAX` for the components left at the end).
+    parent: Vec<u32>,
+    /// Sum of the moats around a node's component and all later components that hold it.
+    above: Vec<f64>,
+    /// Depth of each node in its tree (roots: 0).
+    depth: Vec<u32>,
+}
+
+impl Moats {
+    /// The sum of the moats around point `v`.
+    fn around(&self, v: u32) -> f64 {
+        self.above[v as usize]
+    }
+
+    /// The bound: every moat, less those around the worst point for each free end.
+    fn value(&self, free: usize) -> f64 {
+        let n = self.points;
+        let mut worst = [0.0f64; 2];
+        for v in 0..n as u32 {
+            let d = self.around(v);
+            if d > worst[0] {
+                worst = [d, worst[0]];
+            } else if d > worst[1] {
+                worst[1] = d;
+            }
+        }
+        let dropped: f64 = worst[..free.min(2)].iter().sum();
+        (self.total - dropped).max(0.0)
+    }
+
+    /// The moats around both `u` and `v`: `above` of the first component that held both.
+    fn around_both(&self, mut u: u32, mut v: u32) -> f64 {
+        while self.depth[u as usize] > self.depth[v as usize] {
+            u = self.parent[u as usize];
+        }
+        while self.depth[v as usize] > self.depth[u as usize] {
+            v = self.parent[v as usize];
+        }
+        while u != v {
+            u = self.parent[u as usize];
+            v = self.parent[v as usize];
+            if u == u32::MAX || v == u32::MAX {
+                return 0.0;
+            }
+        }
+        self.above[u as usize]
+    }
+
+    /// Every pair loaded beyond its length: (u, v, length, load), u < v.
+    fn overloaded(&self, points: &[DVec2], grid: &Grid) -> Vec<(u32, u32, f64, f64)> {
+        let n = points.len();
+        let widest = (0..n as u32).map(|v| self.around(v)).fold(0.0, f64::max);
+        let mut over = Vec::new();
+        for (u, &p) in points.iter().enumerate() {
+            let du = self.around(u as u32);
+            let reach = du + widest;
+            grid.rings(p, |event, ring_d| match event {
+                Some(v) => {
+                    if v as usize > u {
+                        let length = p.distance(points[v as usize]);
+                        let loose = du + self.around(v);
+                        if loose > length * (1.0 + SLACK) + SLACK {
+                            let load = loose - 2.0 * self.around_both(u as u32, v);
+                            if load > length * (1.0 + SLACK) + SLACK {
+                                over.push((u as u32, v, length, load));
+                            }
+                        }
+                    }
+                    false
+                }
+                None => ring_d > reach,
+            });
+        }
+        over
+    }
+}
+
+/// Grow the moats on the candidate graph.
+fn grow(points: &[DVec2], graph: &Candidates) -> Moats {
+    let n = points.len();
+    // Union-find over points; a root's component holds `members` and grows at rate 1 while
+    // `odd`. A point's moat sum is `base + grown(root)`, `grown(r) = acc + (now - since)` while
+    // odd (`acc` alone while even).
+    let mut root: Vec<u32> = (0..n as u32).collect();
+    let mut members: Vec<Vec<u32>> = (0..n as u32).map(|v| vec![v]).collect();
+    let mut base = vec![0.0; n];
+    let mut acc = vec![0.0; n];
+    let mut since = vec![0.0; n];
+    let mut odd = vec![true; n];
+    let mut node = (0..n as u32).collect::<Vec<u32>>();
+    // The merge forest: each node's parent and the time it was formed, and whether it grew.
+    let mut parent = vec![u32::MAX; n];
+    let mut formed = vec![0.0; n];
+    let mut grew = vec![true; n];
+    let mut now = 0.0f64;
+    let mut total = 0.0;
+    let mut odd_count = n;
+    let stop = n % 2;
+    let grown = |r: usize, now: f64, acc: &[f64], since: &[f64], odd: &[bool]| {
+        acc[r] + if odd[r] { now - since[r] } else { 0.0 }
+    };
+    let length = |u: u32, v: u32| points[u as usize].distance(points[v as usize]);
+    let mut heap = BinaryHeap::new();
+    for u in 0..n as u32 {
+        for &v in &graph.adjacent[u as usize] {
+            if v > u {
+                heap.push(Touch {
+                    time: length(u, v) / 2.0,
+                    u,
+                    v,
+                });
+            }
+        }
+    }
+    while odd_count > stop {
+        let Some(Touch { time, u, v }) = heap.pop() else {
+            break;
+        };
+        let (ru, rv) = (root[u as usize] as usize, root[v as usize] as usize);
+        if ru == rv {
+            continue;
+        }
+        let rate = usize::from(odd[ru]) + usize::from(odd[rv]);
+        if rate == 0 {
+            // Both even: pushed again if one of them turns odd.
+            continue;
+        }
+        let du = base[u as usize] + grown(ru, now, &acc, &since, &odd);
+        let dv = base[v as usize] + grown(rv, now, &acc, &since, &odd);
+        let due = now + ((length(u, v) - du - dv) / rate as f64).max(0.0);
+        if due > time * (1.0 + SLACK) + SLACK {
+            // The key was made while more of the pair grew: touching later now.
+            heap.push(Touch { time: due, u, v });
+            continue;
+        }
+        let at = due.max(now);
+        total += (at - now) * odd_count as f64;
+        now = at;
+        // Merge the smaller component into the larger, moving its members' bases.
+        let (big, small) = if members[ru].len() >= members[rv].len() {
+            (ru, rv)
+        } else {
+            (rv, ru)
+        };
+        let was_odd = [odd[big], odd[small]];
+        let (g_big, g_small) = (
+            grown(big, now, &acc, &since, &odd),
+            grown(small, now, &acc, &since, &odd),
+        );
+        let moved = std::mem::take(&mut members[small]);
+        let kept = members[big].len();
+        for &w in &moved {
+            base[w as usize] += g_small - g_big;
+            root[w as usize] = big as u32;
+        }
+        members[big].extend_from_slice(&moved);
+        acc[big] = g_big;
+        since[big] = now;
+        odd[big] = was_odd[0] != was_odd[1];
+        odd_count = odd_count + usize::from(odd[big]) - rate;
+        let merged = parent.len() as u32;
+        parent[node[big] as usize] = merged;
+        parent[node[small] as usize] = merged;
+        parent.push(u32::MAX);
+        formed.push(now);
+        grew.push(odd[big]);
+        node[big] = merged;
+        // A part that was even grows again: its pairs touch sooner than their keys say.
+        if odd[big] {
+            let still: Vec<u32> = if !was_odd[1] {
+                moved
+            } else if !was_odd[0] {
+                members[big][..kept].to_vec()
+            } else {
+                Vec::new()
+            };
+            for w in still {
+                let dw = base[w as usize] + grown(big, now, &acc, &since, &odd);
+                for &x in &graph.adjacent[w as usize] {
+                    let rx = root[x as usize] as usize;
+                    if rx == big {
+                        continue;
+                    }
+                    let dx = base[x as usize] + grown(rx, now, &acc, &since, &odd);
+                    let rate = 1 + usize::from(odd[rx]);
+                    let due = now + ((length(w, x) - dw - dx) / rate as f64).max(0.0);
+                    let (a, b) = (w.min(x), w.max(x));
+                    heap.push(Touch {
+                        time: due,
+                        u: a,
+                        v: b,
+                    });
+                }
+            }
+        }
+    }
+    // Each node's moat: its growth from when it formed to when it merged (or the end).
+    let count = parent.len();
+    let mut above = vec![0.0; count];
+    let mut depth = vec![0u32; count];
+    let mut grown_sum = 0.0;
+    for x in (0..count).rev() {
+        let end = if parent[x] == u32::MAX {
+            now
+        } else {
+            formed[parent[x] as usize]
+        };
+        let own = if grew[x] { end - formed[x] } else { 0.0 };
+        let (up, d) = if parent[x] == u32::MAX {
+            (0.0, 0)
+        } else {
+            (above[parent[x] as usize], depth[parent[x] as usize] + 1)
+        };
+        above[x] = own + up;
+        depth[x] = d;
+        grown_sum += own;
+    }
+    debug_assert!((grown_sum - total).abs() <= 1e-9 * total.max(1.0));
+    Moats {
+        points: n,
+        total,
+        parent,
+        above,
+        depth,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::bound::tests::{optimum, random_ends};
+    use super::super::bound::{held_karp, held_karp_moats};
+    use super::*;
+
+    /// Brute force: every pair loaded beyond its length (same slack as the check).
+    fn over_by_brute_force(points: &[DVec2], moats: &Moats) -> Vec<(u32, u32)> {
+        let mut over = Vec::new();
+        for u in 0..points.len() as u32 {
+            for v in u + 1..points.len() as u32 {
+                let length = points[u as usize].distance(points[v as usize]);
+                let load = moats.around(u) + moats.around(v) - 2.0 * moats.around_both(u, v);
+                if load > length * (1.0 + SLACK) + SLACK {
+                    over.push((u, v));
+                }
+            }
+        }
+        over
+    }
+
+    #[test]
+    fn never_above_the_optimum() {
+        let mut state = 777u64;
+        let (mut moats, mut both) = (Vec::new(), Vec::new());
+        for case in 0..40 {
+            let ends = random_ends(2 + case % 8, &mut state);
+            let o = Some(DVec2::new(10.0, -5.0));
+            let p = Some(DVec2::new(-3.0, 40.0));
+            for (start, finish) in [(o, p), (o, None), (None, p), (None, None)] {
+                let opt = optimum(&ends, start, finish);
+                let dual = MoatDual::grow(&ends, start, finish);
+                let combined = held_karp_moats(&ends, start, finish, 1000, &dual);
+                for value in [dual.value(), combined] {
+                    assert!(value <= opt * (1.0 + 1e-9) + 1e-9, "{value} above {opt}");
+                }
+                moats.push(dual.value() / opt);
+                both.push(combined / opt);
+            }
+        }
+        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+        // Measured: 0.873 (moats alone), 0.982 (with Held-Karp; Held-Karp alone: 0.968).
+        assert!(mean(&moats) > 0.8, "moats / optimum {}", mean(&moats));
+        assert!(mean(&both) > 0.95, "combined / optimum {}", mean(&both));
+    }
+
+    #[test]
+    fn the_check_finds_every_pair_the_candidates_missed() {
+        let mut state = 4242u64;
+        let ends = random_ends(150, &mut state);
+        let mut points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
+        points.push(DVec2::ZERO);
+        let grid = Grid::new(&points);
+        // A chain in id order only: growth on it overloads many pairs of the plane.
+        let mut chain = Candidates {
+            adjacent: vec![Vec::new(); points.len()],
+        };
+        for v in 1..points.len() as u32 {
+            chain.add(v - 1, v);
+        }
+        let moats = grow(&points, &chain);
+        let mut found: Vec<(u32, u32)> = moats
+            .overloaded(&points, &grid)
+            .into_iter()
+            .map(|(u, v, _, _)| (u, v))
+            .collect();
+        found.sort_unstable();
+        let expected = over_by_brute_force(&points, &moats);
+        assert!(expected.len() > 10, "the chain should overload pairs");
+        assert_eq!(found, expected);
+        // With the pricing rounds, no pair is over (or all moats are scaled down).
+        for (start, finish) in [(Some(DVec2::ZERO), None), (None, None)] {
+            let dual = MoatDual::grow(&ends, start, finish);
+            let mut pts: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
+            pts.extend(start);
+            for u in 0..pts.len() as u32 {
+                for v in u + 1..pts.len() as u32 {
+                    let length = pts[u as usize].distance(pts[v as usize]);
+                    assert!(dual.load(u, v) <= length * (1.0 + 1e-9) + 1e-9);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn far_parts_are_joined_up() {
+        // Two clusters of short strokes 1 m apart and one stroke across: each cluster holds an
+        // odd number of points, so some leg must cross the metre back (the finish is at the
+        // origin). The nearest-point candidates alone never reach across.
+        let mut ends = vec![Ends {
+            a: DVec2::new(5.0, 0.0),
+            b: DVec2::new(995.0, 0.0),
+        }];
+        for k in 0..6 {
+            let y = 2.0 * k as f64 + 2.0;
+            for x in [0.0, 1000.0] {
+                ends.push(Ends {
+                    a: DVec2::new(x, y),
+                    b: DVec2::new(x + 1.0, y),
+                });
+            }
+        }
+        let origin = Some(DVec2::ZERO);
+        let value = MoatDual::grow(&ends, origin, origin).value();
+        assert!(
+            value > 990.0 && value <= an_order_of_the_clusters(&ends),
+            "{value}"
+        );
+    }
+
+    /// An order of the two clusters above: the left column up, the stroke across, the right
+    /// column, back to the origin.
+    fn an_order_of_the_clusters(ends: &[Ends]) -> f64 {
+        let o = DVec2::ZERO;
+        let mut seq: Vec<(usize, bool)> = (0..6).map(|k| (1 + 2 * k, false)).collect();
+        seq.push((0, false));
+        seq.extend((0..6).map(|k| (2 + 2 * k, false)));
+        super::super::travel(&super::super::oriented(&seq, ends), o, Some(o))
+    }
+
+    #[test]
+    fn ends_that_meet_in_threes_need_legs_the_held_karp_bound_misses() {
+        // A prism graph (two rings of 8 nodes and 8 spokes, every node on three edges) as
+        // strokes stopping 1 mm short of the nodes: at a node, an order can hop between two
+        // of the three ends (1.7 mm) but must leave or reach the third by a long leg. The
+        // subtour LP closes each node's triangle of ends with three half legs instead, and
+        // the moats count the long legs.
+        let node = |ring: usize, k: usize| {
+            let a = std::f64::consts::TAU * k as f64 / 8.0;
+            DVec2::new(a.cos(), a.sin()) * (20.0 + 20.0 * ring as f64)
+        };
+        let mut ends = Vec::new();
+        let mut stroke = |p: DVec2, q: DVec2| {
+            let dir = (q - p).normalize();
+            ends.push(Ends {
+                a: p + dir,
+                b: q - dir,
+            });
+        };
+        for k in 0..8 {
+            stroke(node(0, k), node(0, (k + 1) % 8));
+            stroke(node(1, k), node(1, (k + 1) % 8));
+            stroke(node(0, k), node(1, k));
+        }
+        let (o, p) = (
+            Some(DVec2::new(-50.0, -50.0)),
+            Some(DVec2::new(-50.0, -50.0)),
+        );
+        let dual = MoatDual::grow(&ends, o, p);
+        let hk = held_karp(&ends, o, p, 20_000);
+        let combined = held_karp_moats(&ends, o, p, 20_000, &dual);
+        let mut seq = super::super::greedy(&ends, o.unwrap());
+        let near = super::super::NearestEnds::new(&ends, 10);
+        super::super::improve(
+            &mut seq,
+            &ends,
+            &near,
+            o.unwrap(),
+            p,
+            &super::super::OrderOptions::default(),
+        );
+        let order = super::super::travel(&super::super::oriented(&seq, &ends), o.unwrap(), p);
+        // Measured: Held-Karp 98.0 mm, moats 166.2, combined 209.3, the order 233.1.
+        assert!(combined <= order + 1e-9);
+        assert!(
+            dual.value() > 1.5 * hk,
+            "moats {}, Held-Karp {hk}",
+            dual.value()
+        );
+        assert!(combined > 1.2 * dual.value(), "combined {combined}");
+    }
+}
