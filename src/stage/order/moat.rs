@@ -585,6 +585,36 @@ mod tests {
     }
 
     #[test]
+    fn many_ends_at_one_point() {
+        // 200 strokes out of one point: its 200 ends are each other's nearest, so the first
+        // candidates never leave the point; the check must add what growth needs.
+        let centre = DVec2::new(30.0, 30.0);
+        let ends: Vec<Ends> = (0..200)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / 200.0;
+                Ends {
+                    a: centre,
+                    b: centre + 20.0 * DVec2::new(a.cos(), a.sin()),
+                }
+            })
+            .collect();
+        let o = Some(DVec2::ZERO);
+        let dual = MoatDual::grow(&ends, o, o);
+        // An order: to the centre, then 100 times out along a stroke, across to the next
+        // stroke's outer end (0.63 mm) and in along it; back from the centre.
+        let hops = 100.0 * 40.0 * (std::f64::consts::PI / 200.0).sin();
+        let order = 2.0 * centre.length() + hops;
+        // The moats pair the outer ends (measured: the hops, 62.83 mm); the legs to the
+        // centre and back are Held-Karp's part (the start and the finish pair up at the origin).
+        assert_eq!(dual.scale, 1.0);
+        assert!(
+            dual.value() > 0.99 * hops && dual.value() <= order,
+            "{}",
+            dual.value()
+        );
+    }
+
+    #[test]
     fn ends_that_meet_in_threes_need_legs_the_held_karp_bound_misses() {
         // A prism graph (two rings of 8 nodes and 8 spokes, every node on three edges) as
         // strokes stopping 1 mm short of the nodes: at a node, an order can hop between two
