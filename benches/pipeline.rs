@@ -1,9 +1,10 @@
 //! Pipeline benchmarks (`cargo bench --bench pipeline`; figures go in the notes, not in tests):
 //!
 //! * every sample: build, plan (split .. order), render (DXF + HPGL + PDF), the whole `plot`;
-//! * a scale sweep of generated designs from about 10^3 to 10^6 crease segments (N and the
-//!   number of rings growing), each size in its own process so its peak memory (VmHWM) is its
-//!   own: time per stage and peak memory;
+//! * a scale sweep of generated designs from about 10^3 to 5 x 10^5 crease segments (N and
+//!   the number of rings growing; the design size budget stops it there), each size in its own
+//!   process so its peak memory (VmHWM) is its own: time per stage and peak memory; then the
+//!   ordering stage alone on the largest design's 1.08 x 10^6 strokes;
 //! * with `TUCKPLOT_TRAVEL_DIR=DIR`: the scored strokes of the front jobs of the samples and of
 //!   the generated designs as SVG (perforated as `plot` does), in our order and the same
 //!   strokes shuffled for vpype, with our figures as JSON (with the lower bound of
@@ -340,7 +341,7 @@ fn main() {
         "segments", "N", "rings", "build", "plan", "render", "order(front)", "strokes", "peak MB"
     );
     for (n, r) in [
-        (8usize, 21usize),
+        (16usize, 21usize),
         (16, 105),
         (64, 261),
         (128, 420),
@@ -352,4 +353,11 @@ fn main() {
             .unwrap();
         assert!(status.success());
     }
+    // The whole pipeline stops at the design size budget (N x n <= 200 000, about 6e5
+    // segments); the ordering stage alone past 10^6 strokes (front and back of the largest).
+    let status = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["--order-only", "300", "660"])
+        .status()
+        .unwrap();
+    assert!(status.success());
 }
