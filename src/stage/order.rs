@@ -2,9 +2,11 @@
 //!
 //! 1. **join** strokes that continue each other end to end (exactly straight for drag blades; up
 //!    to a turn-angle limit for pens), through a hash of end points;
-//! 2. two constructions from the pen's position: **greedy** nearest neighbour with stroke
-//!    reversal (through a uniform grid of end points), and **greedy edge** (shortest links
-//!    between stroke ends first, no loops; `order/greedy_edge.rs`);
+//! 2. constructions from the pen's position: **greedy** nearest neighbour with stroke
+//!    reversal (through a uniform grid of end points), **greedy edge** (shortest links
+//!    between stroke ends first, no loops; `order/greedy_edge.rs`) and, on layers of up to
+//!    `SMALL_JOB` strokes, **matching and patching** (shortest links first with loops allowed,
+//!    then the loops joined by the cheapest exchanges of two links; `order/patching.rs`);
 //! 3. **improve** with 2-opt (reverse a run of strokes, each stroke reversed too; the partner
 //!    link on either side), Or-opt (move a run of 1-3 strokes just before or after a stroke
 //!    near either of its ends, either way round), run exchange (two adjacent runs of any
@@ -16,9 +18,10 @@
 //!    kicks (local double bridges, kept only when the chains after them shorten the tour).
 //!
 //! Every search runs under an evaluation budget proportional to the number of strokes (a count,
-//! not a clock, so the output stays byte-for-byte reproducible). Both constructions are improved
-//! on jobs of up to `SMALL_JOB` strokes, the cheaper one above; the best of the constructions
-//! and the improved orders is kept (moves are only applied when they shorten the pen-up travel).
+//! not a clock, so the output stays byte-for-byte reproducible). Every construction is improved
+//! on jobs of up to `SMALL_JOB` strokes, the cheaper of the first two above; the best of the
+//! constructions and the improved orders is kept (moves are only applied when they shorten the
+//! pen-up travel).
 //!
 //! The pen starts at the device origin and ends at the park position; both legs count. An
 //! earlier layer has no park: the choice between its orders and the Lin-Kernighan search count
@@ -35,6 +38,7 @@ mod bound;
 mod greedy_edge;
 mod lin_kernighan;
 mod moat;
+mod patching;
 
 /// Settings of the ordering stage.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -96,8 +100,12 @@ const KICK_LAYER: usize = 1_000;
 /// Candidate evaluations per kick, on average.
 const KICK_EVALUATIONS_PER_STROKE: usize = 300;
 
-/// Jobs with at most this many strokes have both constructions improved.
-const SMALL_JOB: usize = 5_000;
+/// Jobs with at most this many strokes get the matching-and-patching construction, have every
+/// construction improved, and their Lin-Kernighan steps no bound on reversals. Above it (a
+/// sheet of the 10^5-segment design has layers of 11 000 to 27 000 strokes) the extra searches
+/// would take that plot past 2 s, and on the generated 64 x 200 design (20 096 strokes) the
+/// search from the patched order ends 1.2 % longer than from nearest neighbour.
+const SMALL_JOB: usize = 10_000;
 
 fn key(p: DVec2) -> (i64, i64) {
     (
@@ -786,16 +794,20 @@ pub fn order_with(mut job: Job, options: &OrderOptions) -> Job {
             let &(k, reversed) = s.last().expect("strokes");
             travel(&v, at, None) + finish[2 * k + usize::from(!reversed)]
         };
-        // Two constructions (nearest neighbour, greedy edge). Local search ends in different
-        // optima from each, so on jobs of up to SMALL_JOB strokes both are improved; on larger
-        // ones the cheaper. The best of the constructions and the improved orders is kept.
+        // Constructions (nearest neighbour, greedy edge, and on jobs of up to SMALL_JOB strokes
+        // matching and patching). Local search ends in different optima from each, so on those
+        // jobs each is improved; on larger ones the cheaper of the first two. The best of the
+        // constructions and the improved orders is kept.
         let greedy_order = greedy(&ends, at);
         let near = NearestEnds::new(&ends, options.neighbours.max(1));
         let edge_order = greedy_edge::order(&ends, &near, at);
         let mut candidates = vec![greedy_order, edge_order];
+        if ends.len() <= SMALL_JOB {
+            candidates.push(patching::order(&near, at, &finish));
+        }
         let costs: Vec<f64> = candidates.iter().map(|s| cost(s)).collect();
         let starts: Vec<usize> = if ends.len() <= SMALL_JOB {
-            vec![0, 1]
+            (0..candidates.len()).collect()
         } else if costs[1] < costs[0] {
             vec![1]
         } else {

@@ -13,20 +13,20 @@ use glam::DVec2;
 const FREE: u32 = u32::MAX;
 
 /// Union-find over strokes (path halving, union by size).
-struct Fragments {
+pub(super) struct Fragments {
     parent: Vec<u32>,
     size: Vec<u32>,
 }
 
 impl Fragments {
-    fn new(n: usize) -> Fragments {
+    pub(super) fn new(n: usize) -> Fragments {
         Fragments {
             parent: (0..n as u32).collect(),
             size: vec![1; n],
         }
     }
 
-    fn find(&mut self, mut x: u32) -> u32 {
+    pub(super) fn find(&mut self, mut x: u32) -> u32 {
         while self.parent[x as usize] != x {
             let up = self.parent[self.parent[x as usize] as usize];
             self.parent[x as usize] = up;
@@ -36,7 +36,7 @@ impl Fragments {
     }
 
     /// Merge the fragments of `x` and `y`; false when they are one already.
-    fn union(&mut self, x: u32, y: u32) -> bool {
+    pub(super) fn union(&mut self, x: u32, y: u32) -> bool {
         let (mut a, mut b) = (self.find(x), self.find(y));
         if a == b {
             return false;
