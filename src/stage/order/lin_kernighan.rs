@@ -125,7 +125,8 @@ struct Search {
     added: Vec<(u32, u32)>,
 }
 
-fn mate(v: u32) -> u32 {
+/// The other node of a node's forced edge: the other end of its stroke (`O`'s is `P`).
+pub(super) fn mate(v: u32) -> u32 {
     if v < 2 { 1 - v } else { 2 + ((v - 2) ^ 1) }
 }
 

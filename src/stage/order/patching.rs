@@ -13,16 +13,13 @@
 //! 3 353 mm, greedy edge 3 839, patched 2 948; after the search, 3 064 from the best of the
 //! first two, 2 883 from the patched order (LKH-3: 2 883 to 2 891).
 
+use super::lin_kernighan::mate;
 use super::{Grid, NearestEnds};
 use glam::DVec2;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 const FREE: u32 = u32::MAX;
-
-fn mate(v: u32) -> u32 {
-    if v < 2 { 1 - v } else { 2 + ((v - 2) ^ 1) }
-}
 
 /// An exchange of the legs `a - b` and `c - e` for `a - c`, `b - e` (a min-heap entry by
 /// the change in travel, ties by ids).
