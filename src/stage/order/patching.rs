@@ -21,8 +21,8 @@ use std::collections::BinaryHeap;
 
 const FREE: u32 = u32::MAX;
 
-/// An exchange of the legs `a - b` and `c - e` for `a - c`, `b - e` (a min-heap entry by
-/// the change in travel, ties by ids).
+/// An exchange of two legs: `legs = [p, q, r, s]` puts `p - q` and `r - s` in place of
+/// `p - r` and `q - s` (a min-heap entry by the change in travel, ties by ids).
 #[derive(PartialEq)]
 struct Exchange {
     delta: f64,
@@ -52,7 +52,7 @@ struct Patching<'a> {
     finish: &'a [f64],
     /// Each node's leg partner.
     link: Vec<u32>,
-    /// Each node's candidate partners (`candidates`).
+    /// Each node's candidate partners (`candidates_of`).
     near_nodes: Vec<Vec<u32>>,
 }
 
