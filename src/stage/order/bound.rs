@@ -273,8 +273,8 @@ pub(super) fn held_karp(
 /// travel is at least its cost under `c(u, v) - (moats separating u, v)` plus `sum y_S`, and
 /// the 1-trees bound that cost from below. The multipliers need not be a feasible dual here, so
 /// a free start's edge to the first stroke end counts as a leg of cost 0 (minus the moats
-/// around that end; likewise a free finish) and no moat is dropped. At least the moats' own
-/// bound minus nothing the 1-trees could not pay, and often above both.
+/// around that end; likewise a free finish) and no moat is dropped. Often above both the
+/// Held-Karp and the moat bound (the stool's score layer: 1 201 mm against 837 and 1 072).
 pub(super) fn held_karp_moats(
     ends: &[Ends],
     start: Option<DVec2>,

@@ -12,7 +12,7 @@ use glam::DVec2;
 
 const FREE: u32 = u32::MAX;
 
-/// Union-find over strokes (path halving, union by size).
+/// Union-find (path halving, union by size): over strokes here, over loops in `patching`.
 pub(super) struct Fragments {
     parent: Vec<u32>,
     size: Vec<u32>,
