@@ -287,6 +287,25 @@ proptest! {
             }
         }
     }
+
+    /// The lower bound (Held-Karp, moats, both) never exceeds the travel of the order found.
+    #[test]
+    fn the_travel_bound_is_below_the_order(segs in arb_segments()) {
+        let (front, _) = stage::split(&segs, &plain_material(), "t", DVec2::splat(500.0), FlipAxis::Vertical);
+        let ordered = stage::order(stage::place(front, DVec2::splat(250.0)));
+        let device: Vec<_> = ordered.layers.iter().filter(|l| l.cut_by_device).collect();
+        let layers: Vec<Vec<_>> = device.iter().map(|l| l.paths.clone()).collect();
+        let bound = stage::order::travel_lower_bound(&layers, DVec2::ZERO, DVec2::ZERO);
+        let mut at = DVec2::ZERO;
+        let mut travel = 0.0;
+        for p in device.iter().flat_map(|l| &l.paths) {
+            let (a, b) = p.ends();
+            travel += at.distance(a);
+            at = b;
+        }
+        travel += at.length();
+        prop_assert!(bound <= travel * (1.0 + 1e-9) + 1e-9, "bound {} above the order's {}", bound, travel);
+    }
 }
 
 #[test]
