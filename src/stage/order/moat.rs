@@ -6,12 +6,17 @@
 //! `O`, the stroke ends and the finish `P`: the legs are a perfect matching of those points. A
 //! free start (the previous layer ended wherever it did) drops `O` and leaves the first stroke's
 //! start `x` unmatched; a free finish drops `P` and leaves the last stroke's end unmatched.
-//! Any matching (a T-join, T = the matched points) crosses every *odd* set of points `S` (one
-//! holding an odd number of them) at least once, so moats `y_S >= 0` around odd sets that load
-//! no pair beyond its distance, `sum over S separating u, v of y_S <= |u v|`, bound every
-//! matching from below by `sum y_S` (LP duality; for T-joins this LP is exact, Edmonds and
-//! Johnson 1973). It counts what the Held-Karp bound misses: that the legs match ends in pairs
-//! (the subtour LP may close fractional triangles of nearby ends at half cost each).
+//! No leg joins the two ends of one stroke, or the start to the finish, so those pairs are
+//! left out: the legs are a perfect matching in the graph of the other pairs. Any such matching
+//! (a T-join, T = the matched points) crosses every *odd* set of points `S` (one holding an odd
+//! number of them) at least once, so moats `y_S >= 0` around odd sets that load no allowed pair
+//! beyond its distance, `sum over S separating u, v of y_S <= |u v|`, bound every order's legs
+//! from below by `sum y_S` (LP duality; for T-joins this LP is exact, Edmonds and Johnson
+//! 1973). It counts what the Held-Karp bound misses: that the legs match ends in pairs (the
+//! subtour LP may close fractional triangles of nearby ends at half cost each). Leaving the
+//! stroke pairs out matters: a stroke's two ends no longer pair up between themselves (random
+//! layers: 0.873 -> 0.945 of the optimum), and a start and finish at one place no longer
+//! cancel (both legs to the strokes count).
 //!
 //! The moats are grown at unit rate around every odd component (all points start as odd
 //! singletons); when two moats touch, their components merge, and an even merged component
@@ -44,6 +49,9 @@ const PRICING_ROUNDS: usize = 10;
 /// Relative slack of the feasibility check (rounding in the sums of moats).
 const SLACK: f64 = 1e-12;
 
+/// No mate (a point with no forbidden partner).
+const NONE: u32 = u32::MAX;
+
 /// Grown (and checked) moats of one layer, for the bound and for the reduced leg costs.
 pub(super) struct MoatDual {
     moats: Moats,
@@ -67,12 +75,19 @@ impl MoatDual {
         let free = usize::from(start.is_none()) + usize::from(finish.is_none());
         let start_id = start.map(|_| n);
         let finish_id = finish.map(|_| n + u32::from(start.is_some()));
+        // No leg joins the two ends of a stroke, or the start to the finish.
+        let mut mates: Vec<u32> = (0..n).map(|v| v ^ 1).collect();
+        match (start_id, finish_id) {
+            (Some(o), Some(p)) => mates.extend([p, o]),
+            (Some(_), None) | (None, Some(_)) => mates.push(NONE),
+            (None, None) => {}
+        }
         let grid = Grid::new(&points);
-        let mut graph = Candidates::nearest(&points, &grid);
+        let mut graph = Candidates::nearest(&points, &grid, &mates);
         let mut round = 0;
         loop {
             let moats = grow(&points, &graph);
-            let over = moats.overloaded(&points, &grid);
+            let over = moats.overloaded(&points, &grid, &mates);
             if over.is_empty() || round == PRICING_ROUNDS {
                 // Scale every moat by the worst ratio of length to load (1 when none is over).
                 let scale = over
@@ -131,14 +146,15 @@ impl Candidates {
     /// Every point's `NEIGHBOURS` nearest others, then, while the graph falls apart, an edge
     /// from each part but the largest to the nearest point outside it (each round at least
     /// halves the parts), so that no odd component can be left without a pair to grow into.
-    fn nearest(points: &[DVec2], grid: &Grid) -> Candidates {
+    fn nearest(points: &[DVec2], grid: &Grid, mates: &[u32]) -> Candidates {
         let n = points.len();
         let mut graph = Candidates {
             adjacent: vec![Vec::new(); n],
         };
         let mut local = Vec::new();
         for (u, &p) in points.iter().enumerate() {
-            grid.k_nearest(points, p, NEIGHBOURS, |q| q as usize != u, &mut local);
+            let keep = |q: u32| q as usize != u && q != mates[u];
+            grid.k_nearest(points, p, NEIGHBOURS, keep, &mut local);
             for &(_, v) in &local {
                 if (v as usize) > u || !graph.adjacent[v as usize].contains(&(u as u32)) {
                     graph.add(u as u32, v);
@@ -165,15 +181,21 @@ impl Candidates {
                 if c == largest {
                     continue;
                 }
-                grid.k_nearest(points, p, 1, |q| part[q as usize] as usize != c, &mut local);
+                let outside = |q: u32| part[q as usize] as usize != c && q != mates[u];
+                grid.k_nearest(points, p, 1, outside, &mut local);
                 if let Some(&(d, v)) = local.first()
                     && best[c].is_none_or(|b| (d, u as u32, v) < b)
                 {
                     best[c] = Some((d, u as u32, v));
                 }
             }
+            let before = graph.adjacent.iter().map(Vec::len).sum::<usize>();
             for (_, u, v) in best.into_iter().flatten() {
                 graph.add(u, v);
+            }
+            if graph.adjacent.iter().map(Vec::len).sum::<usize>() == before {
+                // Parts with no allowed pair outside (a lone stroke's two ends).
+                break;
             }
         }
         graph
@@ -286,7 +308,12 @@ impl Moats {
     }
 
     /// Every pair loaded beyond its length: (u, v, length, load), u < v.
-    fn overloaded(&self, points: &[DVec2], grid: &Grid) -> Vec<(u32, u32, f64, f64)> {
+    fn overloaded(
+        &self,
+        points: &[DVec2],
+        grid: &Grid,
+        mates: &[u32],
+    ) -> Vec<(u32, u32, f64, f64)> {
         let n = points.len();
         let widest = (0..n as u32).map(|v| self.around(v)).fold(0.0, f64::max);
         let mut over = Vec::new();
@@ -295,7 +322,7 @@ impl Moats {
             let reach = du + widest;
             grid.rings(p, |event, ring_d| match event {
                 Some(v) => {
-                    if v as usize > u {
+                    if v as usize > u && v != mates[u] {
                         let length = p.distance(points[v as usize]);
                         let loose = du + self.around(v);
                         if loose > length * (1.0 + SLACK) + SLACK {
@@ -471,10 +498,13 @@ mod tests {
     use super::*;
 
     /// Brute force: every pair loaded beyond its length (same slack as the check).
-    fn over_by_brute_force(points: &[DVec2], moats: &Moats) -> Vec<(u32, u32)> {
+    fn over_by_brute_force(points: &[DVec2], moats: &Moats, mates: &[u32]) -> Vec<(u32, u32)> {
         let mut over = Vec::new();
         for u in 0..points.len() as u32 {
             for v in u + 1..points.len() as u32 {
+                if v == mates[u as usize] {
+                    continue;
+                }
                 let length = points[u as usize].distance(points[v as usize]);
                 let load = moats.around(u) + moats.around(v) - 2.0 * moats.around_both(u, v);
                 if load > length * (1.0 + SLACK) + SLACK {
@@ -505,8 +535,9 @@ mod tests {
             }
         }
         let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-        // Measured: 0.873 (moats alone), 0.982 (with Held-Karp; Held-Karp alone: 0.968).
-        assert!(mean(&moats) > 0.8, "moats / optimum {}", mean(&moats));
+        // Measured: 0.945 (moats alone; 0.873 when a stroke's own ends could pair), 0.987 (with
+        // Held-Karp; Held-Karp alone: 0.968).
+        assert!(mean(&moats) > 0.9, "moats / optimum {}", mean(&moats));
         assert!(mean(&both) > 0.95, "combined / optimum {}", mean(&both));
     }
 
@@ -525,13 +556,15 @@ mod tests {
             chain.add(v - 1, v);
         }
         let moats = grow(&points, &chain);
+        let mut mates: Vec<u32> = (0..300).map(|v| v ^ 1).collect();
+        mates.push(NONE);
         let mut found: Vec<(u32, u32)> = moats
-            .overloaded(&points, &grid)
+            .overloaded(&points, &grid, &mates)
             .into_iter()
             .map(|(u, v, _, _)| (u, v))
             .collect();
         found.sort_unstable();
-        let expected = over_by_brute_force(&points, &moats);
+        let expected = over_by_brute_force(&points, &moats, &mates);
         assert!(expected.len() > 10, "the chain should overload pairs");
         assert_eq!(found, expected);
         // With the pricing rounds, no pair is over (or all moats are scaled down).
@@ -541,11 +574,30 @@ mod tests {
             pts.extend(start);
             for u in 0..pts.len() as u32 {
                 for v in u + 1..pts.len() as u32 {
+                    if u < 300 && v == u ^ 1 {
+                        continue; // a stroke's own ends: never a leg
+                    }
                     let length = pts[u as usize].distance(pts[v as usize]);
                     assert!(dual.load(u, v) <= length * (1.0 + 1e-9) + 1e-9);
                 }
             }
         }
+    }
+
+    #[test]
+    fn one_stroke_by_hand() {
+        // The stroke (10, 0) - (20, 0), start and finish at the origin: every order drives
+        // 10 + 20 mm. Moats: all four points grow to 5 (the end at 10 touches the start and
+        // the finish, which are no pair); then the end at 20 and the rest grow to 10: 4 x 5 +
+        // 2 x 5 = 30, the optimum.
+        let ends = [Ends {
+            a: DVec2::new(10.0, 0.0),
+            b: DVec2::new(20.0, 0.0),
+        }];
+        let o = Some(DVec2::ZERO);
+        assert!((MoatDual::grow(&ends, o, o).value() - 30.0).abs() < 1e-9);
+        // Free at both ends: nothing to drive, and the lone stroke's ends have no pair at all.
+        assert_eq!(MoatDual::grow(&ends, None, None).value(), 0.0);
     }
 
     #[test]
@@ -600,15 +652,18 @@ mod tests {
             .collect();
         let o = Some(DVec2::ZERO);
         let dual = MoatDual::grow(&ends, o, o);
-        // An order: to the centre, then 100 times out along a stroke, across to the next
-        // stroke's outer end (0.63 mm) and in along it; back from the centre.
-        let hops = 100.0 * 40.0 * (std::f64::consts::PI / 200.0).sin();
-        let order = 2.0 * centre.length() + hops;
-        // The moats pair the outer ends (measured: the hops, 62.83 mm); the legs to the
-        // centre and back are Held-Karp's part (the start and the finish pair up at the origin).
+        // An order: to the outer end nearest the origin (stroke 125, 22.4 mm), in along it, out
+        // along the next, across to the next outer end (0.63 mm), in, ...; back from the last
+        // outer end, next to the first.
+        let seq: Vec<(usize, bool)> = (0..200).map(|i| ((125 + i) % 200, i % 2 == 0)).collect();
+        let order = super::super::travel(&super::super::oriented(&seq, &ends), DVec2::ZERO, o);
+        let hops = 99.0 * 40.0 * (std::f64::consts::PI / 200.0).sin();
+        // The moats pair the outer ends and count both legs to the nearest outer end (the
+        // start and the finish are no pair). Measured: 107.05 mm, the order 107.07.
         assert_eq!(dual.scale, 1.0);
+        let legs = 2.0 * (centre.length() - 20.0);
         assert!(
-            dual.value() > 0.99 * hops && dual.value() <= order,
+            dual.value() > 0.99 * (hops + legs) && dual.value() <= order,
             "{}",
             dual.value()
         );
@@ -656,13 +711,14 @@ mod tests {
             &super::super::OrderOptions::default(),
         );
         let order = super::super::travel(&super::super::oriented(&seq, &ends), o.unwrap(), p);
-        // Measured: Held-Karp 98.0 mm, moats 166.2, combined 209.3, the order 233.1.
+        // Measured: Held-Karp 98.0 mm, moats 211.0 (166.2 when a stroke's own ends could pair),
+        // combined 212.9, the order 233.1.
         assert!(combined <= order + 1e-9);
         assert!(
-            dual.value() > 1.5 * hk,
+            dual.value() > 2.0 * hk,
             "moats {}, Held-Karp {hk}",
             dual.value()
         );
-        assert!(combined > 1.2 * dual.value(), "combined {combined}");
+        assert!(combined >= dual.value(), "combined {combined}");
     }
 }
