@@ -32,7 +32,7 @@
 //! the three ends by a long leg. `held_karp_moats` adds that: the moats of `moat.rs` (a dual of
 //! the legs' matching) come off every leg's cost as Lagrange multipliers and their value is
 //! added back, so the 1-trees are searched on what the moats leave unpaid. On the stool's score
-//! layer: Held-Karp 837 mm, moats 1 072, both 1 201 (the order: 1 271).
+//! layer: Held-Karp 837 mm, moats 1 099, both 1 209 (the order: 1 271).
 
 use super::moat::MoatDual;
 use super::{Ends, NearestEnds, greedy, oriented, travel};
@@ -274,7 +274,7 @@ pub(super) fn held_karp(
 /// the 1-trees bound that cost from below. The multipliers need not be a feasible dual here, so
 /// a free start's edge to the first stroke end counts as a leg of cost 0 (minus the moats
 /// around that end; likewise a free finish) and no moat is dropped. Often above both the
-/// Held-Karp and the moat bound (the stool's score layer: 1 201 mm against 837 and 1 072).
+/// Held-Karp and the moat bound (the stool's score layer: 1 209 mm against 837 and 1 099).
 pub(super) fn held_karp_moats(
     ends: &[Ends],
     start: Option<DVec2>,
