@@ -37,6 +37,7 @@ use std::collections::HashMap;
 mod bound;
 mod greedy_edge;
 mod lin_kernighan;
+mod matching;
 mod moat;
 mod patching;
 
@@ -890,14 +891,15 @@ pub const BOUND_ITERATIONS: usize = 20_000;
 
 /// A lower bound of the pen-up travel of any order of a job's device layers (strokes as the
 /// ordering stage leaves them, taken layer after layer) that starts at `origin` and parks at
-/// `park`: the sum over layers of the best of three bounds, the first layer starting at the
+/// `park`: the sum over layers of the best of four bounds, the first layer starting at the
 /// origin and the last parking, the legs between layers counted as free (a relaxation: where a
-/// layer ends is not known in advance). The three: the Held-Karp bound (`order/bound.rs`,
-/// connectivity), the moats (`order/moat.rs`, the legs pair up the stroke ends) and, on layers
-/// of up to `EXACT_STROKES` strokes, Held-Karp on the leg costs less the moats' loads plus the
-/// moats (a Lagrangian bound with both kinds of multipliers). O(n^2) per subgradient step on
-/// layers of up to a few thousand strokes, a few O(n^2) passes on larger ones: for benchmarks
-/// and reports, not for the plotting path.
+/// layer ends is not known in advance). The four: the Held-Karp bound (`order/bound.rs`,
+/// connectivity), grown moats (`order/moat.rs`, the legs pair up the stroke ends) and, on
+/// layers of up to `EXACT_STROKES` strokes, the exact matching dual (`order/matching.rs`) and
+/// Held-Karp on the leg costs less that dual's loads plus the dual, its odd sets re-weighted by
+/// the same subgradient steps (a Lagrangian bound with both kinds of multipliers). O(n^2) per
+/// subgradient step on layers of up to a few thousand strokes, a few O(n^2) passes on larger
+/// ones: for benchmarks and reports, not for the plotting path.
 pub fn travel_lower_bound(layers: &[Vec<Path>], origin: DVec2, park: DVec2) -> f64 {
     let layers: Vec<&Vec<Path>> = layers.iter().filter(|l| !l.is_empty()).collect();
     if layers.is_empty() {
@@ -910,16 +912,23 @@ pub fn travel_lower_bound(layers: &[Vec<Path>], origin: DVec2, park: DVec2) -> f
         .map(|(i, paths)| {
             let ends = ends_of(paths);
             let (start, finish) = ((i == 0).then_some(origin), (i == last).then_some(park));
-            // The moats alone, the Held-Karp bound, and (on layers small enough for its
-            // exact search) the Held-Karp bound on the costs less the moats' loads.
-            let dual = moat::MoatDual::grow(&ends, start, finish);
+            // The grown moats, the exact matching's dual (layers small enough for the exact
+            // search), the Held-Karp bound, and the Held-Karp bound on the costs less a
+            // dual's loads (the exact dual where there is one).
+            let grown = moat::MoatDual::grow(&ends, start, finish);
+            let small = ends.len() <= bound::EXACT_STROKES;
+            let exact = small
+                .then(|| moat::MoatDual::exact(&ends, start, finish))
+                .flatten();
             let held_karp = bound::held_karp(&ends, start, finish, BOUND_ITERATIONS);
-            let both = if ends.len() <= bound::EXACT_STROKES {
-                bound::held_karp_moats(&ends, start, finish, BOUND_ITERATIONS, &dual)
+            let both = if small {
+                let dual = exact.as_ref().unwrap_or(&grown);
+                bound::held_karp_moats(&ends, start, finish, BOUND_ITERATIONS, dual)
             } else {
                 0.0
             };
-            dual.value().max(held_karp).max(both)
+            let matched = exact.map_or(0.0, |d| d.value());
+            grown.value().max(matched).max(held_karp).max(both)
         })
         .sum()
 }

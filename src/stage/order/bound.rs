@@ -59,21 +59,25 @@ const FIRST_STEP: f64 = 0.01;
 struct Nodes<'a> {
     points: Vec<DVec2>,
     strokes: usize,
-    /// Cost of the edge from `O` to each stroke end (0 for a free start).
+    /// Cost of the edge from `O` to each stroke end (0 for a free start), less the sets'
+    /// loads when there are sets.
     from_start: Vec<f64>,
-    /// Cost of the edge from each stroke end to `P` (0 for a free finish).
+    /// Cost of the edge from each stroke end to `P` (0 for a free finish), likewise.
     to_finish: Vec<f64>,
-    /// Costs between stroke ends, row by row, when they are not the distances.
+    /// Distances between stroke ends, row by row (the exact search with sets).
     matrix: Option<Vec<f64>>,
-    /// Moats whose loads come off every leg's cost (their value is added back to the bound).
+    /// Moats whose loads come off every leg's cost (the sparse search).
     dual: Option<&'a MoatDual>,
+    /// The sets of a dual as multipliers of the exact search (their loads come off every
+    /// leg's cost; the search may move their values).
+    sets: Option<OddSets>,
 }
 
 impl Nodes<'_> {
     fn pair(&self, u: usize, v: usize) -> f64 {
-        match &self.matrix {
-            Some(m) => m[u * 2 * self.strokes + v],
-            None => {
+        match (&self.matrix, &self.sets) {
+            (Some(m), Some(sets)) => m[u * 2 * self.strokes + v] - sets.load(u, v),
+            _ => {
                 let d = self.points[u].distance(self.points[v]);
                 self.dual.map_or(d, |m| d - m.load(u as u32, v as u32))
             }
@@ -83,18 +87,178 @@ impl Nodes<'_> {
     fn finish(&self) -> usize {
         2 * self.strokes
     }
+
+    /// The legs from the start and to the finish under the sets' current values.
+    fn unload_start_and_finish(&mut self, start: Option<DVec2>, finish: Option<DVec2>) {
+        let Some(sets) = &self.sets else { return };
+        let (o, p) = (self.finish() + 1, self.finish());
+        for v in 0..2 * self.strokes {
+            let q = self.points[v];
+            self.from_start[v] = start.map_or(0.0, |a| a.distance(q)) - sets.load(v, o);
+            self.to_finish[v] = finish.map_or(0.0, |b| b.distance(q)) - sets.load(v, p);
+        }
+    }
+}
+
+/// A dual's sets (`moat.rs`) as Lagrange multipliers of the exact search, on the ids of
+/// `Nodes` (stroke ends, `P`, `O`) followed by the sets. A free start or finish, which grown
+/// moats leave out, is a node outside every set. Where every set is odd (`adjustable`), each
+/// subgradient step also moves every set's value by `t (1 - legs of the 1-tree crossing it)`
+/// (at least 0): every tour's legs cross an odd set at least once, so any values `>= 0` keep
+/// the bound valid, and the steps raise it where the 1-tree crosses a set more or less than a
+/// matching would. The points' own values stay (the node penalties already do their work).
+struct OddSets {
+    parent: Vec<u32>,
+    /// Every node, children before their parents.
+    bottom_up: Vec<u32>,
+    own: Vec<f64>,
+    /// A node's value plus those of every set above it.
+    above: Vec<f64>,
+    /// The lowest set holding both of each pair of stroke ends, `P` and `O` (row by row;
+    /// `u32::MAX`: none).
+    common: Vec<u32>,
+    /// `2n + 2`: the stroke ends, `P` and `O`.
+    width: usize,
+    adjustable: bool,
+    /// Legs crossing each set (scratch).
+    crossing: Vec<i32>,
+}
+
+impl OddSets {
+    fn new(dual: &MoatDual, strokes: usize) -> OddSets {
+        let forest = dual.forest();
+        let ends = 2 * strokes as u32;
+        let width = 2 * strokes + 2;
+        let map = |x: u32| -> u32 {
+            if x == u32::MAX || x < ends {
+                x
+            } else if Some(x) == dual.start {
+                ends + 1
+            } else if Some(x) == dual.finish {
+                ends
+            } else {
+                x - forest.points as u32 + width as u32
+            }
+        };
+        let count = width + forest.parent.len() - forest.points;
+        let mut parent = vec![u32::MAX; count];
+        let mut own = vec![0.0; count];
+        for x in 0..forest.parent.len() {
+            let y = map(x as u32) as usize;
+            parent[y] = map(forest.parent[x]);
+            own[y] = forest.own[x];
+        }
+        let depth: Vec<usize> = (0..count)
+            .map(|x| {
+                let (mut d, mut y) = (0, parent[x]);
+                while y != u32::MAX {
+                    d += 1;
+                    y = parent[y as usize];
+                }
+                d
+            })
+            .collect();
+        let mut bottom_up: Vec<u32> = (0..count as u32).collect();
+        bottom_up.sort_by_key(|&x| std::cmp::Reverse(depth[x as usize]));
+        let mut common = vec![u32::MAX; width * width];
+        let mut mark = vec![u32::MAX; count];
+        for u in 0..width {
+            let mut y = parent[u];
+            while y != u32::MAX {
+                mark[y as usize] = u as u32;
+                y = parent[y as usize];
+            }
+            for v in 0..width {
+                let mut y = parent[v];
+                while y != u32::MAX && mark[y as usize] != u as u32 {
+                    y = parent[y as usize];
+                }
+                common[u * width + v] = if u == v { u32::MAX } else { y };
+            }
+        }
+        let mut sets = OddSets {
+            parent,
+            bottom_up,
+            own,
+            above: vec![0.0; count],
+            common,
+            width,
+            adjustable: dual.odd_sets,
+            crossing: vec![0; count],
+        };
+        sets.refresh();
+        sets
+    }
+
+    fn refresh(&mut self) {
+        for &x in self.bottom_up.iter().rev() {
+            let up = self.parent[x as usize];
+            let above = if up == u32::MAX {
+                0.0
+            } else {
+                self.above[up as usize]
+            };
+            self.above[x as usize] = self.own[x as usize] + above;
+        }
+    }
+
+    fn total(&self) -> f64 {
+        self.own.iter().sum()
+    }
+
+    /// The sets separating nodes `u` and `v` (both below `width`).
+    fn load(&self, u: usize, v: usize) -> f64 {
+        let c = self.common[u * self.width + v];
+        let both = if c == u32::MAX {
+            0.0
+        } else {
+            self.above[c as usize]
+        };
+        self.above[u] + self.above[v] - 2.0 * both
+    }
+
+    /// One subgradient step of the sets' values from the legs of a 1-tree.
+    fn step(&mut self, legs: &[(usize, usize)], t: f64) {
+        self.crossing.fill(0);
+        for &(u, v) in legs {
+            self.crossing[u] += 1;
+            self.crossing[v] += 1;
+            let c = self.common[u * self.width + v];
+            if c != u32::MAX {
+                self.crossing[c as usize] -= 2;
+            }
+        }
+        for &x in &self.bottom_up {
+            let up = self.parent[x as usize];
+            if up != u32::MAX {
+                self.crossing[up as usize] += self.crossing[x as usize];
+            }
+        }
+        for x in self.width..self.own.len() {
+            self.own[x] = (self.own[x] + t * (1 - self.crossing[x]) as f64).max(0.0);
+        }
+        self.refresh();
+    }
 }
 
 /// A 1-tree under penalties `pi`: its Lagrangian value `L(pi)` and every node's degree
-/// (`degree[2n + 1]` is the start's, always 2).
+/// (`degree[2n + 1]` is the start's, always 2); in the exact search also its legs (the tree's
+/// edges and the start's edge to a stroke end).
 struct OneTree {
     value: f64,
     degree: Vec<i32>,
+    legs: Vec<(usize, usize)>,
 }
 
 /// The 1-tree value and degrees from the tree part's edges (`tree_cost` already includes their
 /// penalties and `degree` counts them): adds the forced edges and the start's two edges.
-fn close(nodes: &Nodes, pi: &[f64], tree_cost: f64, mut degree: Vec<i32>) -> OneTree {
+fn close(
+    nodes: &Nodes,
+    pi: &[f64],
+    tree_cost: f64,
+    mut degree: Vec<i32>,
+    mut legs: Vec<(usize, usize)>,
+) -> OneTree {
     let n = nodes.strokes;
     let (finish, start) = (nodes.finish(), nodes.finish() + 1);
     let mut value = tree_cost;
@@ -114,19 +278,24 @@ fn close(nodes: &Nodes, pi: &[f64], tree_cost: f64, mut degree: Vec<i32>) -> One
     value += w + pi[start];
     degree[start] += 1;
     degree[v] += 1;
+    legs.push((v, start));
     value -= 2.0 * pi.iter().sum::<f64>();
-    OneTree { value, degree }
+    OneTree {
+        value,
+        degree,
+        legs,
+    }
 }
 
 /// The 1-tree on the complete graph.
 fn exact(nodes: &Nodes, pi: &[f64]) -> OneTree {
     let (cost, edges) = prim(nodes, pi);
     let mut degree = vec![0i32; nodes.finish() + 2];
-    for (u, v) in edges {
+    for &(u, v) in &edges {
         degree[u] += 1;
         degree[v] += 1;
     }
-    close(nodes, pi, cost, degree)
+    close(nodes, pi, cost, degree, edges)
 }
 
 /// The tree part of the 1-tree on the complete graph under penalties `pi`: a minimum spanning
@@ -253,7 +422,7 @@ fn sparse(nodes: &Nodes, pi: &[f64], edges: &[(u32, u32, f64)], order: &mut Vec<
             }
         }
     }
-    close(nodes, pi, cost, degree)
+    close(nodes, pi, cost, degree, Vec::new())
 }
 
 /// The Held-Karp bound of the pen-up travel of any order of strokes with these ends that starts
@@ -273,8 +442,10 @@ pub(super) fn held_karp(
 /// travel is at least its cost under `c(u, v) - (moats separating u, v)` plus `sum y_S`, and
 /// the 1-trees bound that cost from below. The multipliers need not be a feasible dual here, so
 /// a free start's edge to the first stroke end counts as a leg of cost 0 (minus the moats
-/// around that end; likewise a free finish) and no moat is dropped. Often above both the
-/// Held-Karp and the moat bound (the stool's score layer: 1 209 mm against 837 and 1 099).
+/// around that end; likewise a free finish) and no moat is dropped. Where the dual's sets are
+/// all odd (an exact matching's blossoms) the exact search moves their values too
+/// (`OddSets`). Often above both the Held-Karp and the moat bound (the stool's score layer:
+/// 1 209 mm against 837 and 1 099 with grown moats).
 pub(super) fn held_karp_moats(
     ends: &[Ends],
     start: Option<DVec2>,
@@ -282,10 +453,11 @@ pub(super) fn held_karp_moats(
     iterations: usize,
     dual: &MoatDual,
 ) -> f64 {
-    held_karp_with(ends, start, finish, iterations, EXACT_STROKES, Some(dual)) + dual.total()
+    held_karp_with(ends, start, finish, iterations, EXACT_STROKES, Some(dual))
 }
 
-/// `held_karp`, with the stroke count above which the penalty search goes sparse.
+/// `held_karp` (plus the moats, with a dual), with the stroke count above which the penalty
+/// search goes sparse.
 fn held_karp_with(
     ends: &[Ends],
     start: Option<DVec2>,
@@ -301,6 +473,7 @@ fn held_karp_with(
             _ => 0.0,
         };
     }
+    let use_exact = n <= exact_strokes;
     let mut points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
     let leg = |to: Option<DVec2>| -> Vec<f64> {
         points
@@ -309,40 +482,51 @@ fn held_karp_with(
             .collect()
     };
     let (mut from_start, mut to_finish) = (leg(start), leg(finish));
-    let mut matrix = None;
-    if let Some(m) = dual {
-        // A free start's edge to its first stroke end is no leg, but counting it as one
-        // (cost 0) makes the moats around that end odd again (Lagrange multipliers need not
-        // be feasible): it costs minus the moats around the end.
-        for v in 0..2 * n {
-            from_start[v] -= m.start.map_or(m.around(v as u32), |o| m.load(v as u32, o));
-            to_finish[v] -= m.finish.map_or(m.around(v as u32), |p| m.load(v as u32, p));
-        }
-        if n <= exact_strokes {
-            let mut costs = vec![0.0; 4 * n * n];
+    let (mut matrix, mut sets) = (None, None);
+    match dual {
+        Some(m) if use_exact => {
+            let mut distances = vec![0.0; 4 * n * n];
             for u in 0..2 * n {
                 for v in 0..2 * n {
-                    costs[u * 2 * n + v] =
-                        points[u].distance(points[v]) - m.load(u as u32, v as u32);
+                    distances[u * 2 * n + v] = points[u].distance(points[v]);
                 }
             }
-            matrix = Some(costs);
+            matrix = Some(distances);
+            sets = Some(OddSets::new(m, n));
         }
+        Some(m) => {
+            // A free start's edge to its first stroke end is no leg, but counting it as one
+            // (cost 0) makes the moats around that end odd again (Lagrange multipliers need
+            // not be feasible): it costs minus the moats around the end.
+            for v in 0..2 * n {
+                from_start[v] -= m.start.map_or(m.around(v as u32), |o| m.load(v as u32, o));
+                to_finish[v] -= m.finish.map_or(m.around(v as u32), |p| m.load(v as u32, p));
+            }
+        }
+        None => {}
     }
     points.push(finish.unwrap_or(DVec2::ZERO));
-    let nodes = Nodes {
+    let mut nodes = Nodes {
         points,
         strokes: n,
         from_start,
         to_finish,
         matrix,
-        dual,
+        dual: if use_exact { None } else { dual },
+        sets,
+    };
+    nodes.unload_start_and_finish(start, finish);
+    let adjustable = nodes.sets.as_ref().is_some_and(|s| s.adjustable);
+    // What the multipliers add back: the sets' values (fixed in the sparse search).
+    let added = |nodes: &Nodes| match (&nodes.sets, dual) {
+        (Some(sets), _) => sets.total(),
+        (None, Some(m)) => m.total(),
+        (None, None) => 0.0,
     };
     // An upper bound for the step size: the nearest-neighbour order (from the first stroke's
     // start for a free start, which costs at least as much as the free start's best).
     let from = start.unwrap_or(ends[0].a);
     let upper = travel(&oriented(&greedy(ends, from), ends), from, finish);
-    let use_exact = n <= exact_strokes;
     let mut edges = if use_exact {
         Vec::new()
     } else {
@@ -358,8 +542,8 @@ fn held_karp_with(
     let mut best_exact = f64::NEG_INFINITY;
     // The exact 1-tree under `pi` (its value is a valid bound); in the sparse search its edges
     // join the candidate graph, so the sparse trees follow the exact ones more closely.
-    let mut exact_check = |pi: &[f64], edges: &mut Vec<(u32, u32, f64)>| {
-        let (cost, tree) = prim(&nodes, pi);
+    let mut exact_check = |nodes: &Nodes, pi: &[f64], edges: &mut Vec<(u32, u32, f64)>| {
+        let (cost, tree) = prim(nodes, pi);
         let mut degree = vec![0i32; nodes.finish() + 2];
         for &(u, v) in &tree {
             degree[u] += 1;
@@ -374,22 +558,22 @@ fn held_karp_with(
                 edges.push((a, b, c));
             }
         }
-        let value = close(&nodes, pi, cost, degree).value;
+        let value = close(nodes, pi, cost, degree, Vec::new()).value + added(nodes);
         best_exact = best_exact.max(value);
     };
-    let one_tree = |pi: &[f64], edges: &[(u32, u32, f64)], order: &mut Vec<u32>| {
+    let one_tree = |nodes: &Nodes, pi: &[f64], edges: &[(u32, u32, f64)], order: &mut Vec<u32>| {
         if use_exact {
-            exact(&nodes, pi)
+            exact(nodes, pi)
         } else {
-            sparse(&nodes, pi, edges, order)
+            sparse(nodes, pi, edges, order)
         }
     };
     // The ascent of LKH (Helsgaun 2000, section 4.1): steps `t (0.7 g + 0.3 g_previous)` with
     // `g = degree - 2`; in the first period `t` doubles while the bound rises; after each period
     // of steps the period and `t` halve, and a period whose last step still improved doubles.
     let mut pi = vec![0.0; 2 * n + 2];
-    let mut tree = one_tree(&pi, &edges, &mut order);
-    let mut best = (tree.value, pi.clone());
+    let mut tree = one_tree(&nodes, &pi, &edges, &mut order);
+    let mut best = (tree.value + added(&nodes), pi.clone());
     let mut t = FIRST_STEP * upper / (n as f64 + 1.0);
     let mut period = n.max(100);
     let mut initial_phase = true;
@@ -407,12 +591,19 @@ fn held_karp_with(
                 *x += t * (0.7 * (d - 2) as f64 + 0.3 * last as f64);
             }
             previous = tree.degree.iter().map(|d| d - 2).collect();
-            tree = one_tree(&pi, &edges, &mut order);
-            if !use_exact && steps % EXACT_EVERY == 0 {
-                exact_check(&best.1, &mut edges);
+            if adjustable {
+                if let Some(sets) = nodes.sets.as_mut() {
+                    sets.step(&tree.legs, t);
+                }
+                nodes.unload_start_and_finish(start, finish);
             }
-            if tree.value > best.0 {
-                best = (tree.value, pi.clone());
+            tree = one_tree(&nodes, &pi, &edges, &mut order);
+            if !use_exact && steps % EXACT_EVERY == 0 {
+                exact_check(&nodes, &best.1, &mut edges);
+            }
+            let value = tree.value + added(&nodes);
+            if value > best.0 {
+                best = (value, pi.clone());
                 if initial_phase {
                     t *= 2.0;
                 }
@@ -432,7 +623,7 @@ fn held_karp_with(
     if use_exact {
         best.0
     } else {
-        exact_check(&best.1, &mut edges);
+        exact_check(&nodes, &best.1, &mut edges);
         best_exact
     }
 }
@@ -557,8 +748,8 @@ pub(super) mod tests {
             (None, None),
         ] {
             let dual = MoatDual::grow(&ends, o, p);
-            let exact = held_karp_with(&ends, o, p, 1000, usize::MAX, Some(&dual)) + dual.total();
-            let sparse = held_karp_with(&ends, o, p, 1000, 0, Some(&dual)) + dual.total();
+            let exact = held_karp_with(&ends, o, p, 1000, usize::MAX, Some(&dual));
+            let sparse = held_karp_with(&ends, o, p, 1000, 0, Some(&dual));
             let opt = optimum(&ends, o, p);
             assert!(exact <= opt * (1.0 + 1e-9) && sparse <= opt * (1.0 + 1e-9));
             assert!(sparse > 0.9 * exact, "sparse {sparse}, exact {exact}");

@@ -35,6 +35,7 @@
 //! `PRICING_ROUNDS` times. If pairs are still over after that, all moats are scaled down by the
 //! worst ratio, which keeps the value a valid bound whatever the candidate graph was.
 
+use super::matching::{Matching, min_cost_perfect};
 use super::{Ends, Grid};
 use glam::DVec2;
 use std::cmp::Ordering;
@@ -49,6 +50,9 @@ const PRICING_ROUNDS: usize = 10;
 /// Relative slack of the feasibility check (rounding in the sums of moats).
 const SLACK: f64 = 1e-12;
 
+/// Candidate pairs per stroke end for the exact matching: its nearest allowed other ends.
+const EXACT_NEIGHBOURS: usize = 10;
+
 /// No mate (a point with no forbidden partner).
 const NONE: u32 = u32::MAX;
 
@@ -61,6 +65,20 @@ pub(super) struct MoatDual {
     /// Point ids of the start and the finish, if fixed (after the stroke ends).
     pub start: Option<u32>,
     pub finish: Option<u32>,
+    /// Whether every set above the points is odd (an exact dual's blossoms; grown moats also
+    /// keep the even components they merged into), so that any values `>= 0` on them stay
+    /// Lagrange multipliers of valid constraints.
+    pub odd_sets: bool,
+}
+
+/// A dual's sets as a forest for the Lagrangian bound: nodes `0..points` are the points, the
+/// later ones sets of them.
+pub(super) struct Forest {
+    pub points: usize,
+    /// The enclosing set of each node (`u32::MAX` at the top).
+    pub parent: Vec<u32>,
+    /// Each node's own value: its moat, or a point's potential.
+    pub own: Vec<f64>,
 }
 
 impl MoatDual {
@@ -83,7 +101,7 @@ impl MoatDual {
             (None, None) => {}
         }
         let grid = Grid::new(&points);
-        let mut graph = Candidates::nearest(&points, &grid, &mates);
+        let mut graph = Candidates::nearest(&points, &grid, &mates, NEIGHBOURS);
         let mut round = 0;
         loop {
             let moats = grow(&points, &graph);
@@ -101,11 +119,82 @@ impl MoatDual {
                     free,
                     start: start_id,
                     finish: finish_id,
+                    odd_sets: false,
                 };
             }
             for (u, v, _, _) in over {
                 graph.add(u, v);
             }
+            round += 1;
+        }
+    }
+
+    /// The optimal dual of the legs' matching (`matching.rs`): the cheapest perfect matching of
+    /// the stroke ends, the start `O` and the finish `P` (ids `2n`, `2n + 1`, always present:
+    /// a free start or finish costs nothing to every end), computed on each end's
+    /// `EXACT_NEIGHBOURS` nearest allowed ends (joined up as for grown moats) plus every leg
+    /// from `O` and to `P`. Its blossoms
+    /// are odd sets and its vertex potentials singleton moats of any sign, so the same loads
+    /// apply. Every pair is then checked with the grid as for grown moats; pairs loaded beyond
+    /// their length join the candidates and the matching is solved again (up to
+    /// `PRICING_ROUNDS` times); any pair still over lowers one of its ends' potentials by the
+    /// excess, which keeps the dual feasible (lowering a potential only unloads pairs). `None`
+    /// when the candidates admit no perfect matching (then `grow` is the bound's dual).
+    pub(super) fn exact(
+        ends: &[Ends],
+        start: Option<DVec2>,
+        finish: Option<DVec2>,
+    ) -> Option<MoatDual> {
+        assert!(!ends.is_empty(), "a matching needs a stroke");
+        let points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
+        let n = points.len() as u32;
+        let (o, p) = (n, n + 1);
+        let mates: Vec<u32> = (0..n).map(|v| v ^ 1).collect();
+        let leg = |to: Option<DVec2>, q: DVec2| to.map_or(0.0, |t| t.distance(q));
+        let grid = Grid::new(&points);
+        let graph = Candidates::nearest(&points, &grid, &mates, EXACT_NEIGHBOURS);
+        let mut pairs: Vec<(u32, u32)> = (0..n)
+            .flat_map(|u| {
+                graph.adjacent[u as usize]
+                    .iter()
+                    .map(move |&v| (u.min(v), u.max(v)))
+            })
+            .collect();
+        let mut round = 0;
+        loop {
+            pairs.sort_unstable();
+            pairs.dedup();
+            let mut edges: Vec<(u32, u32, f64)> = pairs
+                .iter()
+                .map(|&(u, v)| (u, v, points[u as usize].distance(points[v as usize])))
+                .collect();
+            for (v, &q) in (0..n).zip(&points) {
+                edges.push((v, o, leg(start, q)));
+                edges.push((v, p, leg(finish, q)));
+            }
+            let matching = min_cost_perfect(n as usize + 2, &edges)?;
+            let mut moats = Moats::of_matching(&matching);
+            debug_assert!(matching.mate.iter().all(|&m| m != NONE));
+            debug_assert!((moats.total - matching.cost).abs() <= 1e-6 * matching.cost.max(1.0));
+            let over = moats.overloaded(&points, &grid, &mates);
+            if over.is_empty() || round == PRICING_ROUNDS {
+                for (u, v, length, _) in over {
+                    moats.unload(u, v, length);
+                }
+                for (v, &q) in (0..n).zip(&points) {
+                    moats.unload(v, o, leg(start, q));
+                    moats.unload(v, p, leg(finish, q));
+                }
+                return Some(MoatDual {
+                    moats,
+                    scale: 1.0,
+                    free: 0,
+                    start: Some(o),
+                    finish: Some(p),
+                    odd_sets: true,
+                });
+            }
+            pairs.extend(over.into_iter().map(|(u, v, _, _)| (u, v)));
             round += 1;
         }
     }
@@ -125,10 +214,31 @@ impl MoatDual {
         self.scale * self.moats.around(v)
     }
 
-    /// The moats separating points `u` and `v` (at most their distance).
-    pub(super) fn load(&self, u: u32, v: u32) -> f64 {
+    /// The sets and their (scaled) values, as a forest.
+    pub(super) fn forest(&self) -> Forest {
         let m = &self.moats;
-        self.scale * (m.around(u) + m.around(v) - 2.0 * m.around_both(u, v)).max(0.0)
+        let own = (0..m.parent.len())
+            .map(|x| {
+                let up = m.parent[x];
+                let above = if up == u32::MAX {
+                    0.0
+                } else {
+                    m.above[up as usize]
+                };
+                self.scale * (m.above[x] - above)
+            })
+            .collect();
+        Forest {
+            points: m.points,
+            parent: m.parent.clone(),
+            own,
+        }
+    }
+
+    /// The moats separating points `u` and `v` (at most their distance; below 0 where an
+    /// exact dual's potentials are).
+    pub(super) fn load(&self, u: u32, v: u32) -> f64 {
+        self.scale * self.moats.load(u, v)
     }
 }
 
@@ -143,10 +253,10 @@ impl Candidates {
         self.adjacent[v as usize].push(u);
     }
 
-    /// Every point's `NEIGHBOURS` nearest others, then, while the graph falls apart, an edge
-    /// from each part but the largest to the nearest point outside it (each round at least
-    /// halves the parts), so that no odd component can be left without a pair to grow into.
-    fn nearest(points: &[DVec2], grid: &Grid, mates: &[u32]) -> Candidates {
+    /// Every point's `k` nearest others, then, while the graph falls apart, an edge from each
+    /// part but the largest to the nearest point outside it (each round at least halves the
+    /// parts), so that no odd component can be left without a pair to grow into.
+    fn nearest(points: &[DVec2], grid: &Grid, mates: &[u32], k: usize) -> Candidates {
         let n = points.len();
         let mut graph = Candidates {
             adjacent: vec![Vec::new(); n],
@@ -154,7 +264,7 @@ impl Candidates {
         let mut local = Vec::new();
         for (u, &p) in points.iter().enumerate() {
             let keep = |q: u32| q as usize != u && q != mates[u];
-            grid.k_nearest(points, p, NEIGHBOURS, keep, &mut local);
+            grid.k_nearest(points, p, k, keep, &mut local);
             for &(_, v) in &local {
                 if (v as usize) > u || !graph.adjacent[v as usize].contains(&(u as u32)) {
                     graph.add(u as u32, v);
@@ -271,6 +381,99 @@ impl Moats {
     /// The sum of the moats around point `v`.
     fn around(&self, v: u32) -> f64 {
         self.above[v as usize]
+    }
+
+    /// The moats a matching's dual stands for: each vertex's potential (`y_v` plus the
+    /// blossoms around it) as `above`, the blossoms as the inner nodes.
+    fn of_matching(m: &Matching) -> Moats {
+        let points = m.pot.len();
+        // The blossoms in use (those above some vertex), numbered after the vertices in the
+        // order they are met; `size` counts their vertices.
+        let mut id = vec![u32::MAX; m.parent.len()];
+        let mut blossoms = Vec::new();
+        let mut size = Vec::new();
+        for v in 0..points {
+            let mut b = m.parent[v];
+            while b != u32::MAX {
+                if id[b as usize] == u32::MAX {
+                    id[b as usize] = (points + blossoms.len()) as u32;
+                    blossoms.push(b);
+                    size.push(0usize);
+                }
+                size[id[b as usize] as usize - points] += 1;
+                b = m.parent[b as usize];
+            }
+        }
+        let count = points + blossoms.len();
+        let up = |x: u32| {
+            let p = m.parent[x as usize];
+            if p == u32::MAX { p } else { id[p as usize] }
+        };
+        let mut parent: Vec<u32> = (0..points as u32).map(up).collect();
+        parent.extend(blossoms.iter().map(|&b| up(b)));
+        let mut own: Vec<f64> = m.pot.clone();
+        for v in 0..points {
+            // A vertex's own value is its y: its potential less the blossoms around it.
+            let mut b = parent[v];
+            while b != u32::MAX {
+                own[v] -= m.z[blossoms[b as usize - points] as usize];
+                b = parent[b as usize];
+            }
+        }
+        own.extend(blossoms.iter().map(|&b| m.z[b as usize]));
+        let mut moats = Moats {
+            points,
+            total: 0.0,
+            parent,
+            above: vec![0.0; count],
+            depth: vec![0; count],
+        };
+        moats.set_own(&own);
+        moats
+    }
+
+    /// Set every node's own value and recompute the sums above each node, the depths and the
+    /// total (any node order: climbs to the first node already done).
+    fn set_own(&mut self, own: &[f64]) {
+        let count = self.parent.len();
+        let mut done = vec![false; count];
+        let mut chain = Vec::new();
+        for x in 0..count {
+            chain.clear();
+            let mut y = x as u32;
+            while y != u32::MAX && !done[y as usize] {
+                chain.push(y);
+                y = self.parent[y as usize];
+            }
+            let (mut sum, mut depth) = if y == u32::MAX {
+                (0.0, 0)
+            } else {
+                (self.above[y as usize], self.depth[y as usize] + 1)
+            };
+            for &c in chain.iter().rev() {
+                sum += own[c as usize];
+                self.above[c as usize] = sum;
+                self.depth[c as usize] = depth;
+                done[c as usize] = true;
+                depth += 1;
+            }
+        }
+        self.total = own.iter().sum();
+    }
+
+    /// The moats separating `u` and `v`.
+    fn load(&self, u: u32, v: u32) -> f64 {
+        self.around(u) + self.around(v) - 2.0 * self.around_both(u, v)
+    }
+
+    /// Lower `u`'s potential so that the pair `(u, v)` is loaded no more than `length` (an
+    /// exact dual's own moat around `u` may go below 0; other pairs only lose load).
+    fn unload(&mut self, u: u32, v: u32, length: f64) {
+        let excess = self.load(u, v) - length;
+        if excess > 0.0 {
+            self.above[u as usize] -= excess;
+            self.total -= excess;
+        }
     }
 
     /// The bound: every moat, less those around the worst point for each free end.
@@ -541,6 +744,137 @@ mod tests {
         assert!(mean(&both) > 0.95, "combined / optimum {}", mean(&both));
     }
 
+    /// The cheapest matching of the legs over every allowed pair (the complete graph).
+    fn matching_on_all_pairs(ends: &[Ends], start: Option<DVec2>, finish: Option<DVec2>) -> f64 {
+        let points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
+        let n = points.len() as u32;
+        let leg = |to: Option<DVec2>, q: DVec2| to.map_or(0.0, |t| t.distance(q));
+        let mut edges = Vec::new();
+        for u in 0..n {
+            for v in u + 1..n {
+                if v != u ^ 1 {
+                    edges.push((u, v, points[u as usize].distance(points[v as usize])));
+                }
+            }
+            edges.push((u, n, leg(start, points[u as usize])));
+            edges.push((u, n + 1, leg(finish, points[u as usize])));
+        }
+        min_cost_perfect(n as usize + 2, &edges)
+            .expect("a perfect matching")
+            .cost
+    }
+
+    /// The worst excess of a dual's load over the cost of an allowed pair (stroke ends, and
+    /// every end to the start and the finish), by brute force.
+    fn worst_excess(
+        ends: &[Ends],
+        start: Option<DVec2>,
+        finish: Option<DVec2>,
+        d: &MoatDual,
+    ) -> f64 {
+        let points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
+        let n = points.len() as u32;
+        let leg = |to: Option<DVec2>, q: DVec2| to.map_or(0.0, |t| t.distance(q));
+        let mut worst = f64::NEG_INFINITY;
+        for u in 0..n {
+            for v in u + 1..n {
+                if v != u ^ 1 {
+                    let length = points[u as usize].distance(points[v as usize]);
+                    worst = worst.max(d.load(u, v) - length);
+                }
+            }
+            worst = worst.max(d.load(u, n) - leg(start, points[u as usize]));
+            worst = worst.max(d.load(u, n + 1) - leg(finish, points[u as usize]));
+        }
+        worst
+    }
+
+    #[test]
+    fn the_exact_dual_is_the_cheapest_matching_feasible_and_below_the_optimum() {
+        let mut state = 2024u64;
+        let (mut matched, mut both) = (Vec::new(), Vec::new());
+        let (mut fixed, mut grown_both) = (Vec::new(), Vec::new());
+        for case in 0..40 {
+            let ends = random_ends(2 + case % 8, &mut state);
+            let o = Some(DVec2::new(10.0, -5.0));
+            let p = Some(DVec2::new(-3.0, 40.0));
+            for (start, finish) in [(o, p), (o, None), (None, p), (None, None)] {
+                let opt = optimum(&ends, start, finish);
+                let dual = MoatDual::exact(&ends, start, finish).expect("a perfect matching");
+                let cheapest = matching_on_all_pairs(&ends, start, finish);
+                assert!(
+                    (dual.value() - cheapest).abs() < 1e-6,
+                    "{} against {cheapest}",
+                    dual.value()
+                );
+                assert!(worst_excess(&ends, start, finish, &dual) <= 1e-9);
+                let grown = MoatDual::grow(&ends, start, finish);
+                assert!(dual.value() >= grown.value() - 1e-9);
+                let combined = held_karp_moats(&ends, start, finish, 1000, &dual);
+                for value in [dual.value(), combined] {
+                    assert!(value <= opt * (1.0 + 1e-9) + 1e-9, "{value} above {opt}");
+                }
+                let mut still = MoatDual::exact(&ends, start, finish).expect("a matching");
+                still.odd_sets = false;
+                matched.push(dual.value() / opt);
+                both.push(combined / opt);
+                fixed.push(held_karp_moats(&ends, start, finish, 1000, &still) / opt);
+                grown_both.push(held_karp_moats(&ends, start, finish, 1000, &grown) / opt);
+            }
+        }
+        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+        // Measured: 0.984 (the matching alone), 0.9985 (with Held-Karp and the sets' steps;
+        // 0.9973 without the steps, 0.9929 with grown moats instead).
+        assert!(
+            mean(&matched) > 0.97,
+            "matching / optimum {}",
+            mean(&matched)
+        );
+        assert!(mean(&both) > mean(&fixed));
+        assert!(mean(&both) > mean(&grown_both));
+    }
+
+    #[test]
+    fn the_exact_dual_checks_the_pairs_its_candidates_missed() {
+        // Ten short strokes in a 3 mm cluster, and six long strokes that start 12 mm from it
+        // (a hexagon of side 12 mm) and run out 200 mm. The ten nearest allowed ends of each
+        // hexagon corner are all in the cluster, so the candidates lack the sides; but pairing
+        // corners along the sides beats legs into the cluster, so the first matching is too
+        // dear (661.0 mm, the optimum 651.9) and its dual overloads five sides. Lowering the
+        // potentials alone (no second round) leaves 642.5; the second round is exact.
+        let mut state = 77u64;
+        let mut rnd = || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut ends: Vec<Ends> = (0..10)
+            .map(|_| {
+                let a = DVec2::new(rnd(), rnd()) * 2.0;
+                Ends {
+                    a,
+                    b: a + DVec2::new(rnd(), rnd()),
+                }
+            })
+            .collect();
+        for k in 0..6 {
+            let a = std::f64::consts::TAU * k as f64 / 6.0;
+            let dir = DVec2::new(a.cos(), a.sin());
+            ends.push(Ends {
+                a: DVec2::ONE + dir * 12.0,
+                b: dir * 200.0,
+            });
+        }
+        let o = Some(DVec2::new(150.0, 150.0));
+        let dual = MoatDual::exact(&ends, o, o).expect("a perfect matching");
+        let cheapest = matching_on_all_pairs(&ends, o, o);
+        assert!(
+            (dual.value() - cheapest).abs() < 1e-6,
+            "{} against {cheapest}",
+            dual.value()
+        );
+        assert!(worst_excess(&ends, o, o, &dual) <= 1e-9);
+    }
+
     #[test]
     fn the_check_finds_every_pair_the_candidates_missed() {
         let mut state = 4242u64;
@@ -669,13 +1003,9 @@ mod tests {
         );
     }
 
-    #[test]
-    fn ends_that_meet_in_threes_need_legs_the_held_karp_bound_misses() {
-        // A prism graph (two rings of 8 nodes and 8 spokes, every node on three edges) as
-        // strokes stopping 1 mm short of the nodes: at a node, an order can hop between two
-        // of the three ends (1.7 mm) but must leave or reach the third by a long leg. The
-        // subtour LP closes each node's triangle of ends with three half legs instead, and
-        // the moats count the long legs.
+    /// A prism graph (two rings of 8 nodes and 8 spokes, every node on three edges) as
+    /// strokes stopping 1 mm short of the nodes, with the start and finish.
+    fn prism() -> (Vec<Ends>, Option<DVec2>, Option<DVec2>) {
         let node = |ring: usize, k: usize| {
             let a = std::f64::consts::TAU * k as f64 / 8.0;
             DVec2::new(a.cos(), a.sin()) * (20.0 + 20.0 * ring as f64)
@@ -693,27 +1023,42 @@ mod tests {
             stroke(node(1, k), node(1, (k + 1) % 8));
             stroke(node(0, k), node(1, k));
         }
-        let (o, p) = (
-            Some(DVec2::new(-50.0, -50.0)),
-            Some(DVec2::new(-50.0, -50.0)),
-        );
-        let dual = MoatDual::grow(&ends, o, p);
-        let hk = held_karp(&ends, o, p, 20_000);
-        let combined = held_karp_moats(&ends, o, p, 20_000, &dual);
-        let mut seq = super::super::greedy(&ends, o.unwrap());
-        let near = super::super::NearestEnds::new(&ends, 10);
+        let o = Some(DVec2::new(-50.0, -50.0));
+        (ends, o, o)
+    }
+
+    /// The travel of the ordering stage's search from nearest neighbour.
+    fn an_order(ends: &[Ends], o: Option<DVec2>, p: Option<DVec2>) -> f64 {
+        let from = o.unwrap_or(ends[0].a);
+        let mut seq = super::super::greedy(ends, from);
+        let near = super::super::NearestEnds::new(ends, 10);
         super::super::improve(
             &mut seq,
-            &ends,
+            ends,
             &near,
-            o.unwrap(),
+            from,
             p,
             &super::super::OrderOptions::default(),
         );
-        let order = super::super::travel(&super::super::oriented(&seq, &ends), o.unwrap(), p);
+        super::super::travel(&super::super::oriented(&seq, ends), from, p)
+    }
+
+    #[test]
+    fn ends_that_meet_in_threes_need_legs_the_held_karp_bound_misses() {
+        // The prism graph's strokes: at a node, an order can hop between two of the three
+        // ends (1.7 mm) but must leave or reach the third by a long leg. The
+        // subtour LP closes each node's triangle of ends with three half legs instead, and
+        // the moats count the long legs.
+        let (ends, o, p) = prism();
+        let dual = MoatDual::grow(&ends, o, p);
+        let hk = held_karp(&ends, o, p, 20_000);
+        let combined = held_karp_moats(&ends, o, p, 20_000, &dual);
+        let order = an_order(&ends, o, p);
         // Measured: Held-Karp 98.0 mm, moats 211.0 (166.2 when a stroke's own ends could pair),
-        // combined 212.9, the order 233.1.
+        // combined 212.9, the exact matching 231.3 (with Held-Karp: no more), the order 233.1.
         assert!(combined <= order + 1e-9);
+        let exact = MoatDual::exact(&ends, o, p).expect("a perfect matching");
+        assert!(exact.value() > combined && exact.value() <= order + 1e-9);
         assert!(
             dual.value() > 2.0 * hk,
             "moats {}, Held-Karp {hk}",
