@@ -48,6 +48,12 @@ const SPARSE_ITERATIONS: usize = 5_000;
 /// Sparse steps between exact evaluations.
 const EXACT_EVERY: usize = 250;
 
+/// First period of the sparse search at most. The period starts at `n` steps in the exact
+/// search; on a layer of 20 096 strokes that outlasts `SPARSE_ITERATIONS` (the ascent never
+/// left its first period: 29 675 mm), while periods of 150 to 2 000 steps all converge to
+/// about 30 860 mm (in 382 to 5 001 steps).
+const SPARSE_PERIOD: usize = 1_000;
+
 /// Nearest ends per end in the sparse candidate graph.
 const SPARSE_NEIGHBOURS: usize = 8;
 
@@ -575,7 +581,11 @@ fn held_karp_with(
     let mut tree = one_tree(&nodes, &pi, &edges, &mut order);
     let mut best = (tree.value + added(&nodes), pi.clone());
     let mut t = FIRST_STEP * upper / (n as f64 + 1.0);
-    let mut period = n.max(100);
+    let mut period = if use_exact {
+        n.max(100)
+    } else {
+        n.clamp(100, SPARSE_PERIOD)
+    };
     let mut initial_phase = true;
     let mut previous: Vec<i32> = tree.degree.iter().map(|d| d - 2).collect();
     let mut steps = 0;
