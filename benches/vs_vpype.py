@@ -50,4 +50,4 @@ for name in sorted(f[:-5] for f in os.listdir(folder) if f.endswith(".json")):
 print(f"{'case':<14} {'ours mm':>10} {'lower':>10} {'linesort':>10} {'2-opt':>10} {'ours/sort':>9} {'ours/2opt':>9} {'ours/LB':>8} {'lifts o/s':>10} {'pen lifts':>9} {'vp 1um':>7} {'ours ms':>8} {'2opt s':>7}")
 for name, ours, ot, ol, ts, st, sl, t2, tt, tl, el in rows:
     lb = ours["lower_bound"]
-    print(f"{name:<14} {ot:>10.0f} {lb:>10.0f} {st:>10.0f} {tt:>10.0f} {ot / st:>9.3f} {ot / tt:>9.3f} {ot / lb if lb else float('nan'):>8.2f} {ol:>4}/{sl:<5} {ours['pen_lifts']:>9} {el:>7} {ours['ours_ms']:>8.1f} {t2:>7.2f}")
+    print(f"{name:<14} {ot:>10.0f} {lb:>10.0f} {st:>10.0f} {tt:>10.0f} {ot / st:>9.3f} {ot / tt:>9.3f} {ot / lb if lb else float('nan'):>8.3f} {ol:>4}/{sl:<5} {ours['pen_lifts']:>9} {el:>7} {ours['ours_ms']:>8.1f} {t2:>7.2f}")

@@ -27,8 +27,8 @@
 //! earlier layer has no park: the choice between its orders and the Lin-Kernighan search count
 //! the leg from its last stroke to the nearest stroke end of the next layer, so it ends near
 //! where the next one can start. Ordering never changes what is scored: the same segments, each
-//! once. `travel_lower_bound` (Held-Karp, `order/bound.rs`, and moats, `order/moat.rs`) says
-//! how far an order is from the limit.
+//! once. `travel_lower_bound` (Held-Karp, `order/bound.rs`, and duals of the legs' matching,
+//! `order/moat.rs` with `order/matching.rs`) says how far an order is from the limit.
 
 use crate::job::{Job, Path};
 use glam::DVec2;

@@ -29,10 +29,14 @@
 //! (LP 1 912.5), the generated 16 x 60 design 2 699.9 mm (LP on the 12 nearest neighbours,
 //! which can only be higher: 2 699.9). The LP ignores parity: it may close cheap fractional
 //! triangles between nearby stroke ends (three half legs), where an order must leave one of
-//! the three ends by a long leg. `held_karp_moats` adds that: the moats of `moat.rs` (a dual of
-//! the legs' matching) come off every leg's cost as Lagrange multipliers and their value is
-//! added back, so the 1-trees are searched on what the moats leave unpaid. On the stool's score
-//! layer: Held-Karp 837 mm, moats 1 099, both 1 209 (the order: 1 271).
+//! the three ends by a long leg. `held_karp_moats` adds that: a dual of the legs' matching
+//! (`moat.rs`: grown moats, or the exact matching's dual) comes off every leg's cost as
+//! Lagrange multipliers and its value is added back, so the 1-trees are searched on what the
+//! dual leaves unpaid; in the exact search the subgradient steps also move the values of the
+//! exact dual's odd sets (`OddSets`). On the stool's score layer: Held-Karp 837 mm, grown
+//! moats 1 099 (with Held-Karp 1 209), the exact matching 1 224 (with Held-Karp and the
+//! steps 1 235; the order: 1 271). On gen-16x60: Held-Karp 2 700, the matching 2 737, both
+//! 2 763 (2 744 without the steps; the order 2 883).
 
 use super::moat::MoatDual;
 use super::{Ends, NearestEnds, greedy, oriented, travel};

@@ -29,6 +29,11 @@
 //! around both are dropped twice, which only lowers the value). `bound::held_karp_moats` uses
 //! the moats as Lagrange multipliers instead, where nothing needs dropping.
 //!
+//! `MoatDual::exact` gives the optimal dual instead (the blossom algorithm of `matching.rs`):
+//! its blossoms are odd sets and its vertex potentials singleton moats of any sign, so loads
+//! and checks are the same. On gen-16x60's layer: grown moats 2 719 mm, the exact dual (the
+//! cheapest matching) 2 737.
+//!
 //! Growth looks at candidate pairs only (the nearest points, plus pairs that join the candidate
 //! graph up); afterwards every pair of points is checked against its distance with a grid, the
 //! pairs loaded beyond it join the candidates and the moats are grown again, up to
