@@ -2,7 +2,7 @@
 
 Usage: python3 benches/vs_lkh.py DIR/CASE-ours.svg   (DIR from `TUCKPLOT_TRAVEL_DIR=DIR cargo
 bench --bench pipeline`; `python3 -m pip install elkai numpy` first). Small cases only: the
-distance matrix is dense (a few thousand strokes at most).
+distance matrix is dense (a few thousand strokes at most; `vs_lkh_sparse.py` for bigger layers).
 
 Each layer is a TSP over the stroke ends plus a start node (where the pen is) and a finish node
 (the park position on the last layer, anywhere on earlier ones). The two ends of a stroke, and
