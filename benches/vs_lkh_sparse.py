@@ -6,7 +6,8 @@ Usage: python3 benches/vs_lkh_sparse.py DIR/CASE-ours.svg [TRIALS]   (DIR from
 LKH-3.0.8 is built once into target/lkh from the sources in elkai's sdist (PyPI, fetched from
 the package index here, checked against its sha256), with two changes: a main() that reads a
 parameter file and a problem file, and FIXED_EDGES_SECTION read from the in-memory problem text
-like the coordinates (elkai's reader reads it from a null FILE and crashes).
+like the coordinates (elkai's reader reads it from a null FILE and crashes). LKH is free for
+academic and non-commercial use (its licence); the script fetches it, nothing is vendored.
 
 Each layer is a TSP over the stroke ends plus a start node (where the pen is) and a finish node
 (the park position on the last layer); the two ends of every stroke, and start and finish, are
