@@ -723,24 +723,34 @@ mod tests {
         over
     }
 
-    #[test]
-    fn never_above_the_optimum() {
-        let mut state = 777u64;
-        let (mut moats, mut both) = (Vec::new(), Vec::new());
+    /// Random layers of 2 to 9 strokes, each with a fixed and a free start and finish, and
+    /// their optimal travel (dynamic programming).
+    type Case = (Vec<Ends>, Option<DVec2>, Option<DVec2>, f64);
+    fn random_cases(mut state: u64) -> Vec<Case> {
+        let mut cases = Vec::new();
         for case in 0..40 {
             let ends = random_ends(2 + case % 8, &mut state);
             let o = Some(DVec2::new(10.0, -5.0));
             let p = Some(DVec2::new(-3.0, 40.0));
             for (start, finish) in [(o, p), (o, None), (None, p), (None, None)] {
                 let opt = optimum(&ends, start, finish);
-                let dual = MoatDual::grow(&ends, start, finish);
-                let combined = held_karp_moats(&ends, start, finish, 1000, &dual);
-                for value in [dual.value(), combined] {
-                    assert!(value <= opt * (1.0 + 1e-9) + 1e-9, "{value} above {opt}");
-                }
-                moats.push(dual.value() / opt);
-                both.push(combined / opt);
+                cases.push((ends.clone(), start, finish, opt));
             }
+        }
+        cases
+    }
+
+    #[test]
+    fn never_above_the_optimum() {
+        let (mut moats, mut both) = (Vec::new(), Vec::new());
+        for (ends, start, finish, opt) in random_cases(777) {
+            let dual = MoatDual::grow(&ends, start, finish);
+            let combined = held_karp_moats(&ends, start, finish, 1000, &dual);
+            for value in [dual.value(), combined] {
+                assert!(value <= opt * (1.0 + 1e-9) + 1e-9, "{value} above {opt}");
+            }
+            moats.push(dual.value() / opt);
+            both.push(combined / opt);
         }
         let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
         // Measured: 0.945 (moats alone; 0.873 when a stroke's own ends could pair), 0.987 (with
@@ -749,83 +759,68 @@ mod tests {
         assert!(mean(&both) > 0.95, "combined / optimum {}", mean(&both));
     }
 
-    /// The cheapest matching of the legs over every allowed pair (the complete graph).
-    fn matching_on_all_pairs(ends: &[Ends], start: Option<DVec2>, finish: Option<DVec2>) -> f64 {
-        let points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
-        let n = points.len() as u32;
-        let leg = |to: Option<DVec2>, q: DVec2| to.map_or(0.0, |t| t.distance(q));
-        let mut edges = Vec::new();
-        for u in 0..n {
-            for v in u + 1..n {
-                if v != u ^ 1 {
-                    edges.push((u, v, points[u as usize].distance(points[v as usize])));
-                }
-            }
-            edges.push((u, n, leg(start, points[u as usize])));
-            edges.push((u, n + 1, leg(finish, points[u as usize])));
-        }
-        min_cost_perfect(n as usize + 2, &edges)
-            .expect("a perfect matching")
-            .cost
-    }
-
-    /// The worst excess of a dual's load over the cost of an allowed pair (stroke ends, and
-    /// every end to the start and the finish), by brute force.
-    fn worst_excess(
+    /// Every allowed pair with its cost: stroke ends (not a stroke's own two), and every end to
+    /// the start `O` (id `2n`) and the finish `P` (`2n + 1`; 0 when free).
+    fn allowed_pairs(
         ends: &[Ends],
         start: Option<DVec2>,
         finish: Option<DVec2>,
-        d: &MoatDual,
-    ) -> f64 {
+    ) -> Vec<(u32, u32, f64)> {
         let points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
         let n = points.len() as u32;
         let leg = |to: Option<DVec2>, q: DVec2| to.map_or(0.0, |t| t.distance(q));
-        let mut worst = f64::NEG_INFINITY;
+        let mut pairs = Vec::new();
         for u in 0..n {
             for v in u + 1..n {
                 if v != u ^ 1 {
-                    let length = points[u as usize].distance(points[v as usize]);
-                    worst = worst.max(d.load(u, v) - length);
+                    pairs.push((u, v, points[u as usize].distance(points[v as usize])));
                 }
             }
-            worst = worst.max(d.load(u, n) - leg(start, points[u as usize]));
-            worst = worst.max(d.load(u, n + 1) - leg(finish, points[u as usize]));
+            pairs.push((u, n, leg(start, points[u as usize])));
+            pairs.push((u, n + 1, leg(finish, points[u as usize])));
         }
-        worst
+        pairs
+    }
+
+    /// The exact dual, checked: its value is the cheapest matching over every allowed pair
+    /// (the complete graph), and no allowed pair is loaded beyond its cost.
+    fn checked_exact(ends: &[Ends], start: Option<DVec2>, finish: Option<DVec2>) -> MoatDual {
+        let dual = MoatDual::exact(ends, start, finish).expect("a perfect matching");
+        let pairs = allowed_pairs(ends, start, finish);
+        let cheapest = min_cost_perfect(2 * ends.len() + 2, &pairs)
+            .expect("a perfect matching")
+            .cost;
+        assert!(
+            (dual.value() - cheapest).abs() < 1e-6,
+            "{} against {cheapest}",
+            dual.value()
+        );
+        let worst = pairs
+            .iter()
+            .map(|&(u, v, cost)| dual.load(u, v) - cost)
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!(worst <= 1e-9, "a pair loaded {worst} beyond its cost");
+        dual
     }
 
     #[test]
     fn the_exact_dual_is_the_cheapest_matching_feasible_and_below_the_optimum() {
-        let mut state = 2024u64;
         let (mut matched, mut both) = (Vec::new(), Vec::new());
         let (mut fixed, mut grown_both) = (Vec::new(), Vec::new());
-        for case in 0..40 {
-            let ends = random_ends(2 + case % 8, &mut state);
-            let o = Some(DVec2::new(10.0, -5.0));
-            let p = Some(DVec2::new(-3.0, 40.0));
-            for (start, finish) in [(o, p), (o, None), (None, p), (None, None)] {
-                let opt = optimum(&ends, start, finish);
-                let dual = MoatDual::exact(&ends, start, finish).expect("a perfect matching");
-                let cheapest = matching_on_all_pairs(&ends, start, finish);
-                assert!(
-                    (dual.value() - cheapest).abs() < 1e-6,
-                    "{} against {cheapest}",
-                    dual.value()
-                );
-                assert!(worst_excess(&ends, start, finish, &dual) <= 1e-9);
-                let grown = MoatDual::grow(&ends, start, finish);
-                assert!(dual.value() >= grown.value() - 1e-9);
-                let combined = held_karp_moats(&ends, start, finish, 1000, &dual);
-                for value in [dual.value(), combined] {
-                    assert!(value <= opt * (1.0 + 1e-9) + 1e-9, "{value} above {opt}");
-                }
-                let mut still = MoatDual::exact(&ends, start, finish).expect("a matching");
-                still.odd_sets = false;
-                matched.push(dual.value() / opt);
-                both.push(combined / opt);
-                fixed.push(held_karp_moats(&ends, start, finish, 1000, &still) / opt);
-                grown_both.push(held_karp_moats(&ends, start, finish, 1000, &grown) / opt);
+        for (ends, start, finish, opt) in random_cases(2024) {
+            let dual = checked_exact(&ends, start, finish);
+            let grown = MoatDual::grow(&ends, start, finish);
+            assert!(dual.value() >= grown.value() - 1e-9);
+            let combined = held_karp_moats(&ends, start, finish, 1000, &dual);
+            for value in [dual.value(), combined] {
+                assert!(value <= opt * (1.0 + 1e-9) + 1e-9, "{value} above {opt}");
             }
+            let mut still = MoatDual::exact(&ends, start, finish).expect("a matching");
+            still.odd_sets = false;
+            matched.push(dual.value() / opt);
+            both.push(combined / opt);
+            fixed.push(held_karp_moats(&ends, start, finish, 1000, &still) / opt);
+            grown_both.push(held_karp_moats(&ends, start, finish, 1000, &grown) / opt);
         }
         let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
         // Measured: 0.984 (the matching alone), 0.9985 (with Held-Karp and the sets' steps;
@@ -870,14 +865,7 @@ mod tests {
             });
         }
         let o = Some(DVec2::new(150.0, 150.0));
-        let dual = MoatDual::exact(&ends, o, o).expect("a perfect matching");
-        let cheapest = matching_on_all_pairs(&ends, o, o);
-        assert!(
-            (dual.value() - cheapest).abs() < 1e-6,
-            "{} against {cheapest}",
-            dual.value()
-        );
-        assert!(worst_excess(&ends, o, o, &dual) <= 1e-9);
+        checked_exact(&ends, o, o);
     }
 
     #[test]
