@@ -280,52 +280,76 @@ pub struct ManifestEntry {
     pub summary: Option<JobSummary>,
 }
 
+/// A rendered file before it gets its name: format, extension, bytes.
+type Rendered = (Format, &'static str, Vec<u8>);
+
 /// Render every job in every asked format.
+///
+/// Two threads: the DXF and HPGL of every job and then the interchange DXF on a helper
+/// thread, every PDF on this one (printpdf keeps a process-wide id counter, so the PDFs stay on
+/// one thread, in job order). Neither waits for the other between jobs: on the 98 800-segment
+/// design (DXF files 555 ms alone, PDFs 500 ms) rendering took 703 ms when the threads met
+/// after every job and takes 570 ms so. The files come out in job order whatever the timing.
 pub fn render(
     plan: &Plan,
     name: &str,
     formats: &[Format],
     options: &PlotOptions,
 ) -> Result<Vec<OutputFile>, PlotError> {
+    let text_of = |job: &Job| -> Result<Vec<Rendered>, PlotError> {
+        formats
+            .iter()
+            .filter(|f| **f != Format::Pdf)
+            .map(|&format| {
+                Ok(match format {
+                    Format::Dxf => (format, "dxf", write::dxf::write_cutting(job)?),
+                    _ => (
+                        format,
+                        "hpgl",
+                        write::hpgl::write(job, &options.device)?.into_bytes(),
+                    ),
+                })
+            })
+            .collect()
+    };
+    let (text, pdfs) = std::thread::scope(|scope| {
+        let handle = scope.spawn(|| -> Result<_, PlotError> {
+            let per_job = plan
+                .jobs
+                .iter()
+                .map(text_of)
+                .collect::<Result<Vec<_>, _>>()?;
+            let interchange = if formats.contains(&Format::Dxf) {
+                Some(write::dxf::write_interchange(&plan.lines, name)?)
+            } else {
+                None
+            };
+            Ok((per_job, interchange))
+        });
+        let pdfs = plan
+            .jobs
+            .iter()
+            .map(|job| {
+                formats
+                    .contains(&Format::Pdf)
+                    .then(|| write::pdf::write(&[job], &job.stem()))
+                    .transpose()
+            })
+            .collect::<Result<Vec<_>, _>>();
+        (handle.join().expect("writer thread"), pdfs)
+    });
+    let (text, interchange) = text?;
+    let pdfs = pdfs?;
     let mut files = Vec::new();
-    for job in &plan.jobs {
+    for ((job, mut outputs), pdf) in plan.jobs.iter().zip(text).zip(pdfs) {
         let summary = stage::summary::summarize_with(
             job,
             options.device.travel_speed_mm_s,
             DVec2::ZERO,
             DVec2::from_array(options.device.park_mm),
         );
-        // DXF and HPGL on a helper thread while this one writes the PDF (printpdf keeps a
-        // process-wide id counter, so PDFs stay on one thread, in job order).
-        let (text_formats, pdf) = std::thread::scope(|scope| {
-            let handle = scope.spawn(|| {
-                formats
-                    .iter()
-                    .filter(|f| **f != Format::Pdf)
-                    .map(
-                        |&format| -> Result<(Format, &'static str, Vec<u8>), PlotError> {
-                            Ok(match format {
-                                Format::Dxf => (format, "dxf", write::dxf::write_cutting(job)?),
-                                _ => (
-                                    format,
-                                    "hpgl",
-                                    write::hpgl::write(job, &options.device)?.into_bytes(),
-                                ),
-                            })
-                        },
-                    )
-                    .collect::<Result<Vec<_>, PlotError>>()
-            });
-            let pdf = if formats.contains(&Format::Pdf) {
-                Some(write::pdf::write(&[job], &job.stem()))
-            } else {
-                None
-            };
-            (handle.join().expect("writer thread"), pdf)
-        });
-        let mut outputs = text_formats?;
         if let Some(pdf) = pdf {
-            outputs.push((Format::Pdf, "pdf", pdf?));
+            outputs.push((Format::Pdf, "pdf", pdf));
         }
         // Manifest order follows the requested formats.
         outputs.sort_by_key(|(f, _, _)| formats.iter().position(|x| x == f));
@@ -345,8 +369,7 @@ pub fn render(
             });
         }
     }
-    if formats.contains(&Format::Dxf) {
-        let bytes = write::dxf::write_interchange(&plan.lines, name)?;
+    if let Some(bytes) = interchange {
         let file = format!("{name}-crease-pattern.dxf");
         files.push(OutputFile {
             entry: ManifestEntry {
