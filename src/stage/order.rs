@@ -13,9 +13,10 @@
 //!    length swap places, the first kept or turned) and double reversal (A C' B D, A B' C' D):
 //!    the pure 3-opt moves, over k-nearest-neighbour candidate lists;
 //! 4. a **Lin-Kernighan** variable-depth search over the tour of stroke ends
-//!    (`order/lin_kernighan.rs`: chains of 2-opt and sequential 3-opt steps up to 12 deep), on
-//!    layers of up to `LARGE_JOB` strokes; on layers of up to `KICK_LAYER` strokes followed by
-//!    kicks (local double bridges, kept only when the chains after them shorten the tour).
+//!    (`order/lin_kernighan.rs`: chains of 2-opt and sequential 3-opt steps up to 12 deep, on
+//!    an array tour or, on long ones, a two-level list, `order/tour.rs`), on layers of up to
+//!    `LARGE_JOB` strokes; on layers of up to `KICK_LAYER` strokes followed by kicks (local
+//!    double bridges, kept only when the chains after them shorten the tour).
 //!
 //! Every search runs under an evaluation budget proportional to the number of strokes (a count,
 //! not a clock, so the output stays byte-for-byte reproducible). Every construction is improved
@@ -40,6 +41,7 @@ mod lin_kernighan;
 mod matching;
 mod moat;
 mod patching;
+mod tour;
 
 /// Settings of the ordering stage.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -80,17 +82,19 @@ fn max_move_span(strokes: usize) -> usize {
     if strokes <= LARGE_JOB { 20_000 } else { 1_000 }
 }
 
-/// Jobs with more strokes than this get the fast settings (short moves, smaller budget).
+/// Jobs with more strokes than this get the fast settings (short moves, smaller budget, no
+/// Lin-Kernighan search). The search on larger layers shortens the travel, but costs more per
+/// stroke there than below (its reversals are O(sqrt(n)) on the two-level tour, and it starts
+/// from the fast settings' rougher order), which the scale sweep would show as a step: on the
+/// 49 984-segment sweep design (a layer of 25 984 strokes) the travel 1.2 % shorter for 5.5 x
+/// the ordering time (535 ms against 97); on the 98 800-segment design 3.0 % shorter with the
+/// plot at 1.86-1.93 s instead of 1.65-1.72 s; at 10^6 segments, ordering 14.8 s instead of
+/// 5.5 s.
 const LARGE_JOB: usize = 25_000;
 
 /// Budget of the Lin-Kernighan descent: candidate evaluations per stroke (it usually ends, at
 /// a local optimum, well inside it).
 const LK_EVALUATIONS_PER_STROKE: usize = 1_000;
-
-/// Longest reversal (tour nodes) a Lin-Kernighan step may make on layers of more than
-/// `SMALL_JOB` strokes: each costs O(length) on the array tour, and on a 10^5-segment job
-/// unbounded reversals took the plot past 2 s; smaller layers have no bound.
-const LK_MAX_FLIP: usize = 3_000;
 
 /// Layers with at most this many strokes get kicks after the Lin-Kernighan descent (one per
 /// stroke, `KICK_EVALUATIONS_PER_STROKE` candidate evaluations each on average): on such layers
@@ -101,11 +105,11 @@ const KICK_LAYER: usize = 1_000;
 /// Candidate evaluations per kick, on average.
 const KICK_EVALUATIONS_PER_STROKE: usize = 300;
 
-/// Jobs with at most this many strokes get the matching-and-patching construction, have every
-/// construction improved, and their Lin-Kernighan steps no bound on reversals. Above it (a
-/// sheet of the 10^5-segment design has layers of 11 000 to 27 000 strokes) the extra searches
-/// would take that plot past 2 s, and on the generated 64 x 200 design (20 096 strokes) the
-/// search from the patched order ends 1.2 % longer than from nearest neighbour.
+/// Jobs with at most this many strokes get the matching-and-patching construction and have
+/// every construction improved. Above it (a sheet of the 10^5-segment design has layers of
+/// 11 000 to 36 000 strokes) the extra searches would take that plot past 2 s, and on the
+/// generated 64 x 200 design (20 096 strokes) the search from the patched order ends 1.2 %
+/// longer than from nearest neighbour.
 const SMALL_JOB: usize = 10_000;
 
 fn key(p: DVec2) -> (i64, i64) {
@@ -259,8 +263,9 @@ impl Grid {
         (c.clamp(0, self.cols - 1), r.clamp(0, self.rows - 1))
     }
 
-    /// The `k` points nearest `at` among those `keep` accepts, nearest first (ties by id), as
-    /// (squared distance, id) in `out`; `points` are the points the grid was built on.
+    /// The `k` (at least 1) points nearest `at` among those `keep` accepts, nearest first (ties
+    /// by id), as (squared distance, id) in `out`; `points` are the points the grid was built
+    /// on.
     fn k_nearest(
         &self,
         points: &[DVec2],
@@ -269,6 +274,7 @@ impl Grid {
         keep: impl Fn(u32) -> bool,
         out: &mut Vec<(f64, u32)>,
     ) {
+        debug_assert!(k >= 1, "k_nearest needs k >= 1");
         let by_distance = |a: &(f64, u32), b: &(f64, u32)| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1));
         out.clear();
         self.rings(at, |event, ring_d| match event {
@@ -280,13 +286,18 @@ impl Grid {
             }
             None => {
                 out.len() >= k && {
-                    out.sort_by(by_distance);
-                    out.truncate(k);
-                    ring_d * ring_d > out[out.len() - 1].0
+                    // Keep the k nearest so far (unordered); done when the next ring is
+                    // farther than all of them.
+                    if out.len() > k {
+                        out.select_nth_unstable_by(k - 1, by_distance);
+                        out.truncate(k);
+                    }
+                    let farthest = out.iter().fold(0.0f64, |m, e| m.max(e.0));
+                    ring_d * ring_d > farthest
                 }
             }
         });
-        out.sort_by(by_distance);
+        out.sort_unstable_by(by_distance);
         out.truncate(k);
     }
 
@@ -481,7 +492,7 @@ fn improve(
                         .map(|&q| (near.points[q as usize].distance_squared(p), q / 2)),
                 );
             }
-            found.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            found.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             let mut v: Vec<u32> = Vec::with_capacity(found.len());
             for (_, o) in found {
                 if !v.contains(&o) {
@@ -823,11 +834,6 @@ pub fn order_with(mut job: Job, options: &OrderOptions) -> Job {
             budget: LK_EVALUATIONS_PER_STROKE.saturating_mul(ends.len()),
             kicks,
             kick_budget: KICK_EVALUATIONS_PER_STROKE.saturating_mul(kicks),
-            max_flip: if ends.len() <= SMALL_JOB {
-                usize::MAX
-            } else {
-                LK_MAX_FLIP
-            },
         };
         for s in starts {
             let mut seq = candidates[s].clone();
@@ -1213,5 +1219,55 @@ mod tests {
         let ordered = order_with(job, &options);
         let last = ordered.layers[0].paths.last().expect("strokes").ends().1;
         assert!(last.x > 95.0, "the first layer ends at {last}");
+    }
+
+    /// A layer past `SMALL_JOB` strokes takes the paths of big jobs: one construction, the
+    /// two-level tour under the Lin-Kernighan search. It keeps every stroke once and is
+    /// shorter than nearest neighbour.
+    #[test]
+    fn a_big_layer_keeps_its_strokes_and_beats_greedy() {
+        use crate::job::Role;
+        use crate::stage::split::layer;
+        let mut scored = layer(Role::Mountain, test_tool());
+        let mut state = 11u64;
+        let mut r = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state % 3_000_000) as f64 / 10_000.0
+        };
+        for _ in 0..SMALL_JOB + 500 {
+            let a = DVec2::new(r(), r());
+            let b = a + DVec2::new(r() / 100.0, r() / 100.0 + 0.5);
+            scored.paths.push(Path::open(vec![a, b]));
+        }
+        let ends = ends_of(&scored.paths);
+        let greedy_travel = travel(
+            &oriented(&greedy(&ends, DVec2::ZERO), &ends),
+            DVec2::ZERO,
+            Some(DVec2::ZERO),
+        );
+        let key = |p: &Path| {
+            let (a, b) = p.ends();
+            let (a, b) = if (a.x, a.y) <= (b.x, b.y) {
+                (a, b)
+            } else {
+                (b, a)
+            };
+            [a.x, a.y, b.x, b.y].map(f64::to_bits)
+        };
+        let mut before: Vec<_> = scored.paths.iter().map(key).collect();
+        let ordered = order(test_job(vec![scored]));
+        let mut after: Vec<_> = ordered.layers[0].paths.iter().map(key).collect();
+        before.sort_unstable();
+        after.sort_unstable();
+        assert_eq!(before, after, "the same strokes, each once");
+        let ends = ends_of(&ordered.layers[0].paths);
+        let identity: Vec<(usize, bool)> = (0..ends.len()).map(|k| (k, false)).collect();
+        let ours = travel(&oriented(&identity, &ends), DVec2::ZERO, Some(DVec2::ZERO));
+        assert!(
+            ours < 0.95 * greedy_travel,
+            "{ours} mm against nearest neighbour's {greedy_travel}"
+        );
     }
 }

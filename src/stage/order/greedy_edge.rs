@@ -97,7 +97,7 @@ pub(super) fn order(ends: &[Ends], near: &NearestEnds, start: DVec2) -> Vec<(usi
                 }));
             }
         }
-        pairs.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+        pairs.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
         pairs.dedup_by(|a, b| a.1 == b.1 && a.2 == b.2);
         let mut added = false;
         for &(_, p, q) in &pairs {

@@ -15,8 +15,9 @@
 //! exchanges two runs or reverses both. The chain goes on from the last removed link's free end
 //! while the running gain (removed minus added, before closing) stays positive, up to
 //! `MAX_DEPTH` steps, trying `BREADTH[level]` candidates at the first levels, best running gain
-//! first. The best closed prefix of the chain is kept if it shortens the tour; the rest is
-//! undone. Nodes whose links changed are searched again ("don't-look bits").
+//! first. The best closed prefix of the chain is kept
+//! if it shortens the tour; the rest is undone. Nodes whose links changed are searched again
+//! ("don't-look bits"). The tour is an array or a two-level list (`tour.rs`).
 //!
 //! Kicks, after that descent: a local double bridge (three links near a random node cut, the
 //! two runs between them swap places), chains from the six nodes it touched, all undone unless
@@ -24,6 +25,7 @@
 //! follow a fixed pseudo-random sequence, so the result is reproducible.
 
 use super::NearestEnds;
+use super::tour::{ArrayTour, Tour, TwoLevelTour};
 use glam::DVec2;
 use std::collections::VecDeque;
 
@@ -39,88 +41,21 @@ const MAX_CANDIDATES: usize = 32;
 /// Largest distance in the tour (nodes) between a kick's node and its cuts.
 const KICK_SPAN: usize = 500;
 
+/// Tours of at least this many nodes (stroke ends, start and finish) are two-level lists,
+/// whose reversals cost O(sqrt(n)); smaller ones arrays, whose `succ` is cheaper (on a layer
+/// of 8 512 strokes the two-level list took 313 ms against the array's 298).
+pub(super) const TWO_LEVEL_NODES: usize = 20_000;
+
 /// Gains at or below this (mm) are treated as none (rounding).
 const EPS: f64 = 1e-9;
 
-struct Tour {
-    /// Position -> node.
-    order: Vec<u32>,
-    /// Node -> position.
-    pos: Vec<u32>,
-}
-
-impl Tour {
-    fn len(&self) -> usize {
-        self.order.len()
-    }
-
-    fn succ(&self, v: u32) -> u32 {
-        let p = self.pos[v as usize] as usize + 1;
-        self.order[if p == self.len() { 0 } else { p }]
-    }
-
-    fn pred(&self, v: u32) -> u32 {
-        let p = self.pos[v as usize] as usize;
-        self.order[if p == 0 { self.len() - 1 } else { p - 1 }]
-    }
-
-    /// Reverse the path from `a` forward to `b` (the cycle as a set of edges is the same
-    /// whichever side is reversed, so the shorter side is).
-    fn reverse(&mut self, a: u32, b: u32) {
-        let n = self.len();
-        let (mut i, mut j) = (self.pos[a as usize] as usize, self.pos[b as usize] as usize);
-        let inside = (j + n - i) % n + 1;
-        if 2 * inside > n {
-            // The complement: from after b to before a.
-            (i, j) = ((j + 1) % n, (i + n - 1) % n);
-        }
-        let count = if 2 * inside > n { n - inside } else { inside };
-        for _ in 0..count / 2 {
-            self.order.swap(i, j);
-            self.pos[self.order[i] as usize] = i as u32;
-            self.pos[self.order[j] as usize] = j as u32;
-            i = if i + 1 == n { 0 } else { i + 1 };
-            j = if j == 0 { n - 1 } else { j - 1 };
-        }
-    }
-
-    /// Whether `b` is on the path from `a` forward to `c` (ends included).
-    fn between(&self, a: u32, b: u32, c: u32) -> bool {
-        let (a, b, c) = (
-            self.pos[a as usize],
-            self.pos[b as usize],
-            self.pos[c as usize],
-        );
-        if a <= c {
-            a <= b && b <= c
-        } else {
-            b >= a || b <= c
-        }
-    }
-
-    /// Replace the edges `t1 - t2` and `t3 - t4` by `t2 - t3` and `t4 - t1`, where `t4` is the
-    /// neighbour of `t3` on the side that keeps one cycle (`t2 = succ(t1)` needs `t4 =
-    /// pred(t3)`, and the other way round).
-    fn two_opt(&mut self, t1: u32, t2: u32, t3: u32, t4: u32) {
-        if self.succ(t1) == t2 {
-            debug_assert_eq!(self.pred(t3), t4);
-            self.reverse(t2, t4);
-        } else {
-            debug_assert_eq!(self.succ(t3), t4);
-            self.reverse(t4, t2);
-        }
-    }
-}
-
-struct Search {
-    tour: Tour,
+struct Search<T: Tour> {
+    tour: T,
     points: Vec<DVec2>,
     /// Cost of the edge from each node to the finish (`to_finish[0]`, `[1]`: unused).
     to_finish: Vec<f64>,
     candidates: Vec<Vec<u32>>,
     budget: usize,
-    /// Longest reversal (nodes) a step may make.
-    max_flip: usize,
     /// Edges added by the current chain (they must not be removed by it).
     added: Vec<(u32, u32)>,
 }
@@ -130,7 +65,7 @@ pub(super) fn mate(v: u32) -> u32 {
     if v < 2 { 1 - v } else { 2 + ((v - 2) ^ 1) }
 }
 
-impl Search {
+impl<T: Tour> Search<T> {
     fn d(&self, u: u32, v: u32) -> f64 {
         if u == 1 {
             self.to_finish[v as usize]
@@ -214,22 +149,13 @@ impl Search {
         }
         let viable = &mut viable[..count];
         viable.sort_unstable_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
-        let forward = self.tour.succ(t1) == t2;
         for &(g2, t3, t4) in viable.iter() {
             if self.budget == 0 || tried >= breadth {
                 break;
             }
-            // Every reversal of this step lies within the path between t2 and t3 (or its
-            // complement): bounded on long tours, where each would cost O(n).
-            let n = self.tour.len();
-            let (from, to) = if forward { (t2, t3) } else { (t3, t2) };
-            let along = (self.tour.pos[to as usize] as usize + n
-                - self.tour.pos[from as usize] as usize)
-                % n
-                + 1;
-            if along.min(n - along) > self.max_flip {
-                continue;
-            }
+            // The tour's direction, again after every undo: an undo restores the cycle, but a
+            // representation may reverse the other side (the two-level list does).
+            let forward = self.tour.succ(t1) == t2;
             let mark = moves.len();
             let two_opt_side = if forward {
                 self.tour.pred(t3)
@@ -258,6 +184,7 @@ impl Search {
                 if g3 <= EPS {
                     break;
                 }
+                let forward = self.tour.succ(t1) == t2;
                 let inside = |v: u32| {
                     if forward {
                         self.tour.between(t2, v, t3)
@@ -367,7 +294,9 @@ impl Search {
         queued.iter_mut().for_each(|q| *q = false);
         gain
     }
+}
 
+impl Search<ArrayTour> {
     /// Kicks: a local double bridge (three links near a random node cut, the two runs between
     /// them swap places), chains from the six nodes it touched, kept only when the tour is
     /// shorter in the end, otherwise undone. A fixed pseudo-random sequence, so the result is
@@ -446,8 +375,6 @@ pub(super) struct Effort {
     /// Kicks after it, and the candidate evaluations they may use together.
     pub kicks: usize,
     pub kick_budget: usize,
-    /// Longest reversal (nodes) a step may make.
-    pub max_flip: usize,
 }
 
 /// Improve the oriented stroke sequence `seq` from `origin`; `finish[e]` is the cost of ending
@@ -458,6 +385,19 @@ pub(super) fn optimize(
     origin: DVec2,
     finish: &[f64],
     effort: Effort,
+) {
+    let two_level = 2 + 2 * seq.len() >= TWO_LEVEL_NODES;
+    optimize_on(seq, near, origin, finish, effort, two_level);
+}
+
+/// `optimize` on an array tour or a two-level list (no kicks on the latter).
+fn optimize_on(
+    seq: &mut Vec<(usize, bool)>,
+    near: &NearestEnds,
+    origin: DVec2,
+    finish: &[f64],
+    effort: Effort,
+    two_level: bool,
 ) {
     let strokes = seq.len();
     if strokes < 3 {
@@ -526,40 +466,68 @@ pub(super) fn optimize(
         }
     }
     order.push(1);
-    let mut pos = vec![0u32; nodes];
-    for (i, &v) in order.iter().enumerate() {
-        pos[v as usize] = i as u32;
-    }
-    let mut search = Search {
-        tour: Tour { order, pos },
-        points,
-        to_finish,
-        candidates,
-        budget: effort.budget,
-        max_flip: effort.max_flip,
-        added: Vec::new(),
-    };
-    let mut queue: VecDeque<u32> = search.tour.order.iter().copied().collect();
-    let mut queued = vec![true; nodes];
-    search.settle(&mut queue, &mut queued, &mut Vec::new());
-    search.budget = effort.kick_budget;
-    search.kick(effort.kicks, &mut queue, &mut queued);
-    // Back to strokes: from O, away from P, until P.
-    let tour = &search.tour;
-    let forward = tour.succ(0) != 1;
-    let mut v = if forward { tour.succ(0) } else { tour.pred(0) };
-    seq.clear();
-    while v != 1 {
-        let e = v - 2;
-        seq.push(((e / 2) as usize, e % 2 == 1));
-        let out = mate(v);
-        v = if forward {
-            tour.succ(out)
-        } else {
-            tour.pred(out)
+    if !two_level {
+        let mut search = Search {
+            tour: ArrayTour::new(order),
+            points,
+            to_finish,
+            candidates,
+            budget: effort.budget,
+            added: Vec::new(),
         };
+        let (mut queue, mut queued) = search.descend();
+        search.budget = effort.kick_budget;
+        search.kick(effort.kicks, &mut queue, &mut queued);
+        search.write_back(seq);
+    } else {
+        // Kicks are for small layers (their cut positions come from the array).
+        debug_assert_eq!(effort.kicks, 0, "kicks on a two-level tour");
+        let mut search = Search {
+            tour: TwoLevelTour::new(&order),
+            points,
+            to_finish,
+            candidates,
+            budget: effort.budget,
+            added: Vec::new(),
+        };
+        search.descend();
+        search.write_back(seq);
     }
     debug_assert_eq!(seq.len(), strokes);
+}
+
+impl<T: Tour> Search<T> {
+    /// The first descent, from every node; returns the (empty) queue for the kicks.
+    fn descend(&mut self) -> (VecDeque<u32>, Vec<bool>) {
+        let n = self.tour.len();
+        let mut queue: VecDeque<u32> = VecDeque::with_capacity(n);
+        let mut v = 0;
+        for _ in 0..n {
+            queue.push_back(v);
+            v = self.tour.succ(v);
+        }
+        let mut queued = vec![true; n];
+        self.settle(&mut queue, &mut queued, &mut Vec::new());
+        (queue, queued)
+    }
+
+    /// The tour back as oriented strokes: from O, away from P, until P.
+    fn write_back(&self, seq: &mut Vec<(usize, bool)>) {
+        let tour = &self.tour;
+        let forward = tour.succ(0) != 1;
+        let mut v = if forward { tour.succ(0) } else { tour.pred(0) };
+        seq.clear();
+        while v != 1 {
+            let e = v - 2;
+            seq.push(((e / 2) as usize, e % 2 == 1));
+            let out = mate(v);
+            v = if forward {
+                tour.succ(out)
+            } else {
+                tour.pred(out)
+            };
+        }
+    }
 }
 
 #[cfg(test)]
@@ -575,6 +543,17 @@ mod tests {
         park: Option<DVec2>,
         kicks: usize,
     ) -> (Vec<(usize, bool)>, f64, f64) {
+        search_on(ends, origin, park, kicks, false)
+    }
+
+    /// `search` on an array tour or a two-level list.
+    fn search_on(
+        ends: &[Ends],
+        origin: DVec2,
+        park: Option<DVec2>,
+        kicks: usize,
+        two_level: bool,
+    ) -> (Vec<(usize, bool)>, f64, f64) {
         let near = NearestEnds::new(ends, 10);
         let mut seq = greedy(ends, origin);
         let before = travel(&oriented(&seq, ends), origin, park);
@@ -583,11 +562,36 @@ mod tests {
             budget: 1000 * ends.len(),
             kicks,
             kick_budget: 300 * kicks,
-            max_flip: usize::MAX,
         };
-        optimize(&mut seq, &near, origin, &finish, effort);
+        optimize_on(&mut seq, &near, origin, &finish, effort, two_level);
         let after = travel(&oriented(&seq, ends), origin, park);
         (seq, before, after)
+    }
+
+    #[test]
+    fn the_two_level_tour_gives_the_orders_of_the_array() {
+        // The search does not depend on how the tour is kept: the same chains on the same
+        // cycles (only its direction may differ), so the same travel. (It did, before the
+        // direction was read again after every undo: the two-level list's undo may reverse
+        // the other side, and a stale direction made a 2-opt move that did not close.)
+        let mut state = 31u64;
+        let mut same = 0;
+        for case in 0..40 {
+            let n = 3 + case * 5;
+            let ends = random_ends(n, &mut state);
+            let park = (case % 2 == 0).then_some(DVec2::new(50.0, -10.0));
+            let (_, before, array) = search_on(&ends, DVec2::ZERO, park, 0, false);
+            let (seq, _, two) = search_on(&ends, DVec2::ZERO, park, 0, true);
+            let mut seen = vec![false; n];
+            for &(k, _) in &seq {
+                assert!(!seen[k], "stroke {k} twice");
+                seen[k] = true;
+            }
+            assert!(seen.iter().all(|&s| s), "a stroke is missing");
+            assert!(two <= before + 1e-9);
+            same += usize::from((two - array).abs() < 1e-9);
+        }
+        assert_eq!(same, 40);
     }
 
     #[test]

@@ -96,7 +96,7 @@ impl Patching<'_> {
             all.select_nth_unstable_by(k, by);
             all.truncate(k);
         }
-        all.sort_by(by);
+        all.sort_unstable_by(by);
         all
     }
 
@@ -111,7 +111,7 @@ impl Patching<'_> {
                 }
             }
         }
-        legs.sort_by(|a, b| a.0.total_cmp(&b.0).then((a.1, a.2).cmp(&(b.1, b.2))));
+        legs.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then((a.1, a.2).cmp(&(b.1, b.2))));
         for (_, u, v) in legs {
             if self.link[u as usize] == FREE && self.link[v as usize] == FREE {
                 self.link[u as usize] = v;
