@@ -33,7 +33,6 @@
 
 use crate::job::{Job, Path};
 use glam::DVec2;
-use std::collections::HashMap;
 
 mod bound;
 mod greedy_edge;
@@ -129,16 +128,25 @@ fn turn(u: DVec2, v: DVec2) -> f64 {
 pub fn join(paths: Vec<Path>, max_turn: f64) -> Vec<Path> {
     let limit = max_turn.max(1e-9);
     let mut pool: Vec<Option<Path>> = paths.into_iter().map(Some).collect();
-    let mut at: HashMap<(i64, i64), Vec<usize>> = HashMap::new();
+    // Every open path under the keys of its two ends, sorted by key and then path: the paths
+    // at a point are one run, found by binary search, in path order (a sorted table, not a
+    // hash map of vectors: on a layer of 10^5 strokes the map's allocations and hashing were
+    // most of the stage's time outside the search).
+    let mut table: Vec<((i64, i64), usize)> = Vec::with_capacity(2 * pool.len());
     for (k, p) in pool.iter().enumerate() {
         let p = p.as_ref().unwrap();
         if !p.closed {
-            at.entry(key(p.points[0])).or_default().push(k);
-            at.entry(key(*p.points.last().unwrap()))
-                .or_default()
-                .push(k);
+            table.push((key(p.points[0]), k));
+            table.push((key(*p.points.last().unwrap()), k));
         }
     }
+    table.sort_unstable();
+    let at = |point: DVec2| {
+        let key = key(point);
+        let from = table.partition_point(|e| e.0 < key);
+        let to = from + table[from..].partition_point(|e| e.0 == key);
+        &table[from..to]
+    };
     let mut out = Vec::with_capacity(pool.len());
     for i in 0..pool.len() {
         let Some(mut p) = pool[i].take() else {
@@ -151,7 +159,7 @@ pub fn join(paths: Vec<Path>, max_turn: f64) -> Vec<Path> {
                     let (a, b) = (p.points[n - 2], p.points[n - 1]);
                     let dir = b - a;
                     let mut best: Option<(usize, bool, f64)> = None;
-                    for &k in at.get(&key(b)).map(Vec::as_slice).unwrap_or(&[]) {
+                    for &(_, k) in at(b) {
                         let Some(q) = pool[k].as_ref() else { continue };
                         let starts_here = key(q.points[0]) == key(b);
                         let next = if starts_here {
