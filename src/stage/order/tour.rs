@@ -6,14 +6,14 @@
 //! * `TwoLevelTour`: the two-level doubly-linked list of Fredman, Johnson, McGeoch and
 //!   Ostheimer (1995, "Data structures for traveling salesmen"). The cycle is cut into about
 //!   `sqrt(n)` segments, each a doubly-linked list of nodes with a *reversed* bit; the segments
-//!   form a doubly-linked cycle of their own. A reversal splits at most two segments (moving
+//!   form a doubly-linked cycle of their own. A reversal splits one or two segments (moving
 //!   the smaller part of each into its neighbour) and then reverses a run of whole segments by
 //!   flipping their bits and relinking them: O(sqrt(n)) instead of O(n). `succ` and `pred`
 //!   stay O(1), a few lookups more than the array's.
 //!
 //! On a layer of 20 096 strokes (40 194 nodes) the array's reversals took the ordering from
 //! 0.24 s to 0.76 s once they were allowed any length, so they used to be cut off at 3 000
-//! nodes there; the two-level list allows any length in 0.32 s, and the travel is 0.6 %
+//! nodes there; the two-level list allows any length in 0.28 s, and the travel is 0.6 %
 //! shorter (36 820 -> 36 595 mm).
 //!
 //! Invariants of `TwoLevelTour` (checked by `check` in the tests):
