@@ -27,9 +27,12 @@
 //! The pen starts at the device origin and ends at the park position; both legs count. An
 //! earlier layer has no park: the choice between its orders and the Lin-Kernighan search count
 //! the leg from its last stroke to the nearest stroke end of the next layer, so it ends near
-//! where the next one can start. Ordering never changes what is scored: the same segments, each
-//! once. `travel_lower_bound` (Held-Karp, `order/bound.rs`, and duals of the legs' matching,
-//! `order/moat.rs` with `order/matching.rs`) says how far an order is from the limit.
+//! where the next one can start. Jobs of up to `EXIT_CHOICE_STROKES` strokes are also ordered
+//! with the earlier layers ending towards the park (via a next-layer stroke end near it), and
+//! the shorter of the two orders is kept. Ordering never changes what is scored: the same
+//! segments, each once. `travel_lower_bound` (Held-Karp, `order/bound.rs`, and duals of the
+//! legs' matching, `order/moat.rs` with `order/matching.rs`) says how far an order is from the
+//! limit.
 
 use crate::job::{Job, Path};
 use glam::DVec2;
@@ -772,14 +775,111 @@ fn improve(
 }
 
 /// Order the strokes of every device layer of a job.
-pub fn order_with(mut job: Job, options: &OrderOptions) -> Job {
-    let mut at = options.origin;
+pub fn order_with(job: Job, options: &OrderOptions) -> Job {
+    let device_layers = job
+        .layers
+        .iter()
+        .filter(|l| l.cut_by_device && !l.paths.is_empty())
+        .count();
+    let strokes: usize = job.layers.iter().map(|l| l.paths.len()).sum();
+    let all = 0..device_layers;
+    if device_layers < 2 || strokes > EXIT_CHOICE_STROKES {
+        return order_layers(job, options, LayerExit::NearNext, all, options.origin).0;
+    }
+    // Where an earlier layer should end depends on how the later ones go, which is not known
+    // before they are ordered: the job is ordered under both rules, on two threads where
+    // there are two cores (the orders do not depend on the threads), and the shorter kept.
+    let rule =
+        |job: Job, exit: LayerExit| order_layers(job, options, exit, all.clone(), options.origin);
+    let two_cores = std::thread::available_parallelism().map_or(1, |n| n.get()) >= 2;
+    let ((near_next, end_a), (towards_park, end_b)) = if two_cores {
+        let copy = job.clone();
+        std::thread::scope(|scope| {
+            let other = scope.spawn(|| rule(copy, LayerExit::TowardsPark));
+            let near_next = rule(job, LayerExit::NearNext);
+            (near_next, other.join().expect("ordering thread"))
+        })
+    } else {
+        (
+            rule(job.clone(), LayerExit::NearNext),
+            rule(job, LayerExit::TowardsPark),
+        )
+    };
+    let total = |job: &Job, end: DVec2| {
+        travel_of_layers(job, options.origin, device_layers) + end.distance(options.park)
+    };
+    if total(&towards_park, end_b) < total(&near_next, end_a) - 1e-9 {
+        towards_park
+    } else {
+        near_next
+    }
+}
+
+/// Pen-up travel from `origin` through the first `count` device layers (with strokes) of a
+/// job, in their order, to the last stroke's end.
+fn travel_of_layers(job: &Job, origin: DVec2, count: usize) -> f64 {
+    let mut at = origin;
+    let mut total = 0.0;
+    for layer in job
+        .layers
+        .iter()
+        .filter(|l| l.cut_by_device && !l.paths.is_empty())
+        .take(count)
+    {
+        for p in &layer.paths {
+            let (a, b) = p.ends();
+            total += at.distance(a);
+            at = b;
+        }
+    }
+    total
+}
+
+/// How an earlier layer values the place where it ends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum LayerExit {
+    /// Near the next layer's nearest stroke end.
+    NearNext,
+    /// Near a stroke end of the next layer close to the park: right where the next layer
+    /// comes back to its start before it parks (a closed round of strokes, such as a ring).
+    TowardsPark,
+}
+
+/// Jobs of up to this many strokes (and two device layers or more) are ordered with both
+/// `LayerExit` rules, the shorter kept. The dome sample's first score layer ended near the
+/// next layer's nearest stroke end on the far side of the sheet, and the next layer, a ring,
+/// came back there and then drove 304 mm to the park: 2 208 mm of travel against 2 066 with
+/// the first layer ending towards the park (the benchmark's score layers; flap-quad 1 445 ->
+/// 1 420, on-surface 1 837 -> 1 814, the others unchanged). Whole plots: hexagon-tuck 1.6 %
+/// and on-surface 1.9 % less travel, stool 0.6 %, the others under 0.1 %. The second ordering
+/// doubles the stage's work; on two threads the time of one job stays about the same (the
+/// dome's score layers: 21 ms), but a plot of many jobs already keeps both cores busy: with a
+/// limit of 5 000 strokes the 98 800-segment plot took 1.77-1.81 s instead of 1.60-1.65 for
+/// 0.2 % less travel; with this one (its two tiles of 859 strokes) 1.68-1.72 s.
+const EXIT_CHOICE_STROKES: usize = 1_000;
+
+/// Next-layer stroke ends looked at per end for `LayerExit::TowardsPark`.
+const EXIT_NEIGHBOURS: usize = 16;
+
+/// `order_with` under one rule for the ends of the earlier layers, on the device layers
+/// (with strokes) numbered `which`, the pen starting at `at`; returns the job and where the
+/// pen ends.
+fn order_layers(
+    mut job: Job,
+    options: &OrderOptions,
+    exit: LayerExit,
+    which: std::ops::Range<usize>,
+    mut at: DVec2,
+) -> (Job, DVec2) {
     // Device layers with strokes: the last of them parks (an empty last layer must not leave
     // the layer before it with a free end and an unplanned park leg).
     let device_layers: Vec<usize> = (0..job.layers.len())
         .filter(|&l| job.layers[l].cut_by_device && !job.layers[l].paths.is_empty())
         .collect();
     for (i, &l) in device_layers.iter().enumerate() {
+        if !which.contains(&i) {
+            continue;
+        }
         // Where the next device layer's strokes end: an earlier layer should finish near one.
         let next_ends: Option<Vec<DVec2>> = device_layers.get(i + 1).map(|&m| {
             job.layers[m]
@@ -807,7 +907,12 @@ pub fn order_with(mut job: Job, options: &OrderOptions) -> Job {
         // layer that may be a sparse outline far away.
         let park = next_ends.is_none().then_some(options.park);
         let next = next_ends.as_deref().filter(|_| ends.len() <= LARGE_JOB);
-        let finish = finish_costs(&ends, park, next);
+        let finish = match (exit, next) {
+            (LayerExit::TowardsPark, Some(next)) if park.is_none() && !next.is_empty() => {
+                towards_park_costs(&ends, next, options.park)
+            }
+            _ => finish_costs(&ends, park, next),
+        };
         let cost = |s: &[(usize, bool)]| {
             let v = oriented(s, &ends);
             let &(k, reversed) = s.last().expect("strokes");
@@ -871,7 +976,7 @@ pub fn order_with(mut job: Job, options: &OrderOptions) -> Job {
         at = ordered.last().map_or(at, |p| p.ends().1);
         layer.paths = ordered;
     }
-    job
+    (job, at)
 }
 
 /// The cost of finishing a layer at each stroke end (end id `2k`: start of stroke `k`, `2k + 1`:
@@ -887,6 +992,24 @@ fn finish_costs(ends: &[Ends], park: Option<DVec2>, next: Option<&[DVec2]>) -> V
         }
         _ => vec![0.0; 2 * ends.len()],
     }
+}
+
+/// `LayerExit::TowardsPark` finish costs: from each stroke end, the least of the leg to a
+/// next-layer stroke end `q` plus the leg from `q` to the park, over the `EXIT_NEIGHBOURS`
+/// nearest `q`.
+fn towards_park_costs(ends: &[Ends], next: &[DVec2], park: DVec2) -> Vec<f64> {
+    let grid = Grid::new(next);
+    let mut local = Vec::new();
+    ends.iter()
+        .flat_map(|e| [e.a, e.b])
+        .map(|p| {
+            grid.k_nearest(next, p, EXIT_NEIGHBOURS, |_| true, &mut local);
+            local
+                .iter()
+                .map(|&(d2, q)| d2.sqrt() + next[q as usize].distance(park))
+                .fold(f64::INFINITY, f64::min)
+        })
+        .collect()
 }
 
 /// Order with the default options (straight joins only, origin and park at 0,0).
@@ -1275,6 +1398,56 @@ mod tests {
         assert!(
             ours < 0.95 * greedy_travel,
             "{ours} mm against nearest neighbour's {greedy_travel}"
+        );
+    }
+
+    /// A job is ordered under both `LayerExit` rules and the shorter kept. On the dome the
+    /// second layer is a ring that comes back to where it starts, and ending the first layer
+    /// towards the park saves 17 % of the front job's travel (1 418 -> 1 175 mm).
+    #[test]
+    fn the_shorter_exit_rule_is_kept() {
+        let design = crate::design::load(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/samples/dome.toml"
+        )))
+        .unwrap();
+        let model = crate::build(&design, &crate::ModelOptions::default()).unwrap();
+        let segs = crate::plot::segments(&model);
+        let (front, _) = crate::stage::split(
+            &segs,
+            &crate::profile::material("polypropylene-0.75mm").unwrap(),
+            "dome",
+            DVec2::splat(500.0),
+            crate::job::FlipAxis::Vertical,
+        );
+        let mut job = crate::stage::place(front, DVec2::splat(250.0));
+        job.layers.retain(|l| l.cut_by_device);
+        let options = OrderOptions::default();
+        let device = job.layers.iter().filter(|l| !l.paths.is_empty()).count();
+        assert!(
+            device >= 2,
+            "the dome's front job has {device} device layers"
+        );
+        let travel = |job: &Job| {
+            let (mut at, mut total) = (options.origin, 0.0);
+            for p in job.layers.iter().flat_map(|l| &l.paths) {
+                let (a, b) = p.ends();
+                total += at.distance(a);
+                at = b;
+            }
+            total + at.distance(options.park)
+        };
+        let by_rule =
+            |exit| travel(&order_layers(job.clone(), &options, exit, 0..device, options.origin).0);
+        let (near_next, towards_park) = (
+            by_rule(LayerExit::NearNext),
+            by_rule(LayerExit::TowardsPark),
+        );
+        let chosen = travel(&order_with(job, &options));
+        assert!((chosen - near_next.min(towards_park)).abs() < 1e-9);
+        assert!(
+            towards_park < 0.97 * near_next,
+            "towards the park {towards_park} mm, near the next layer {near_next}"
         );
     }
 }
