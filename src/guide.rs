@@ -244,7 +244,7 @@ pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Job> {
 fn legend(at: DVec2) -> Vec<Layer> {
     let mut layers = kind_layers();
     let names = [
-        "almost flat (F): light score",
+        "almost flat (F): little or no fold",
         "valley (V): scored on the back",
         "mountain (M): scored on the front",
         "cut (outline)",

@@ -499,7 +499,12 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
             tol.flat_deg.to_radians(),
         )
         .map_err(mesh_fail)?;
-    crease::apply_fin_folds(&mut pattern, &fin_refs, sigma_out);
+    crease::apply_fin_folds(
+        &mut pattern,
+        &fin_refs,
+        sigma_out,
+        tol.flat_deg.to_radians(),
+    );
     let probes = crease::wedge0_faces(&pattern);
     let overlaps = crease::face_overlaps(&pattern, &probes, tol.tri_rel * strip.scale());
     let fin_hits = tuck::fin_hits(&strip, &surface, &fin_refs);

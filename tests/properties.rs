@@ -561,8 +561,18 @@ proptest! {
         let mut builder = crease::surface_builder(&strip, &t).unwrap();
         crease::add_fin(&mut builder, &strip, 0, fin).unwrap();
         let mut pattern = builder.finish(&crease::edge_context(&strip, &regions), 1f64.to_radians()).unwrap();
-        crease::apply_fin_folds(&mut pattern, &[fin], sigma);
+        crease::apply_fin_folds(&mut pattern, &[fin], sigma, 1f64.to_radians());
         prop_assert_eq!(pattern.count(CreaseKind::BlankEdge), 0);
+        // Every fold the fin rules set (tips, seams in the surface) is the angle between the
+        // two faces' normals, 0 or 180 deg where they lie in one plane (S10).
+        for c in pattern.creases.iter().filter(|c| c.faces[0] != c.faces[1]) {
+            let [n1, n2] = c.faces.map(|f| {
+                let [a, b, c] = pattern.face3(f);
+                (b - a).cross(c - a).normalize()
+            });
+            let dihedral = n1.cross(n2).length().atan2(n1.dot(n2));
+            prop_assert!((c.fold.abs() - dihedral).abs() <= 1e-6, "fold {} vs dihedral {}", c.fold.to_degrees(), dihedral.to_degrees());
+        }
         for (v, cp_sum, sum3) in crease::interior_vertex_sums(&pattern) {
             prop_assert!((cp_sum.to_degrees() - 360.0).abs() <= 1e-7, "CP sum at {} = {}", v, cp_sum.to_degrees());
             prop_assert!((sum3.to_degrees() - 360.0).abs() <= 1e-7, "3D sum at {} = {}", v, sum3.to_degrees());

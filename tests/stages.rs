@@ -336,3 +336,63 @@ fn ordering_cuts_the_stools_pen_up_travel() {
         );
     }
 }
+
+#[test]
+fn unfolded_creases_are_never_scored() {
+    // The on-surface sample's 72 F creases are exactly flat (among them the 24 mirrored seams
+    // p3'p5', p5'p7' of its fins, S10): even with light scores of almost flat creases
+    // (polypropylene), no score of either side runs along one of them.
+    let design = tuckplot::design::load(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/samples/on-surface.toml"
+    )))
+    .unwrap();
+    let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
+    let segs = tuckplot::plot::segments(&model);
+    let unfolded: Vec<(DVec2, DVec2)> = segs
+        .iter()
+        .filter(|s| s.kind == SegmentKind::Flat && s.fold.abs() < 1e-12)
+        .map(|s| (s.a, s.b))
+        .collect();
+    assert_eq!(unfolded.len(), 72);
+    let material = profile::material("polypropylene-0.75mm").unwrap();
+    assert_eq!(material.flat_creases, profile::FlatCreases::Light);
+    let (front, back) = stage::split(
+        &segs,
+        &material,
+        "on-surface",
+        DVec2::splat(500.0),
+        FlipAxis::Vertical,
+    );
+    let mut scores = 0;
+    for job in [&front, &back] {
+        for l in job.layers.iter().filter(|l| l.role != Role::Cut) {
+            for path in &l.paths {
+                let (a, b) = path.ends();
+                let mid = 0.5 * (a + b);
+                assert!(
+                    !on_some(mid, &unfolded, 0.01),
+                    "a {:?} score at {mid} runs along an unfolded crease",
+                    l.role
+                );
+                scores += 1;
+            }
+        }
+    }
+    assert!(scores > 0);
+    // An almost flat crease that does bend is still scored lightly.
+    let bent = [Segment {
+        a: DVec2::ZERO,
+        b: DVec2::new(50.0, 0.0),
+        kind: SegmentKind::Flat,
+        fold: 0.3f64.to_radians(),
+    }];
+    let (front, _) = stage::split(
+        &bent,
+        &material,
+        "t",
+        DVec2::splat(500.0),
+        FlipAxis::Vertical,
+    );
+    assert!(layer_length(&front, Role::Flat) > 49.0);
+}

@@ -19,7 +19,7 @@ use crate::geometry::frame::{ccw_triangle, rotate_z};
 use crate::geometry::{GeometryError, Region, RegionKind, Strip};
 use crate::tolerance::Tolerances;
 use crate::tuck::{Fin, FinClass, FinVertex, SeamSide};
-use glam::DVec2;
+use glam::{DVec2, DVec3};
 
 /// A builder pre-filled with the 2N copies of every strip triangle (S9): copy `(k, m)` is
 /// `Rot(2 k theta) o M_B^m` in the CP and `Rz(2 k theta) o M_odd^m` in 3D; mirrored copies
@@ -149,11 +149,12 @@ pub fn add_fin(
 }
 
 /// The folds that the dihedral cannot give (S10): the tip crease on the symmetry line (the two
-/// halves coincide) takes the fin's stacking-rule value, and a seam whose fin face lies flat on
-/// the surface (wedge test `on`) is +-180 by the side it lies against: valley against the front
-/// of the surface face, mountain against its back. `sigma_out > 0`: the front is the outside.
-pub fn apply_fin_folds(pattern: &mut CreasePattern, fins: &[&Fin], sigma_out: f64) {
+/// halves coincide) takes the fin's stacking-rule value, and a seam crease whose fin face lies in
+/// the plane of its surface face (wedge test `on`) is told apart by [`on_seam_fold`].
+/// `sigma_out > 0`: the front is the outside; `flat` (radians) is the almost-flat threshold.
+pub fn apply_fin_folds(pattern: &mut CreasePattern, fins: &[&Fin], sigma_out: f64, flat: f64) {
     let faces = &pattern.faces;
+    let folded = &pattern.folded;
     for c in pattern.creases.iter_mut() {
         if c.faces[0] == c.faces[1] {
             continue;
@@ -175,25 +176,34 @@ pub fn apply_fin_folds(pattern: &mut CreasePattern, fins: &[&Fin], sigma_out: f6
                 },
             ) if fa == fb && ka == kb && ma != mb => Some(fins[fa].tip.fold()),
             (FaceOrigin::Surface { .. }, FaceOrigin::Fin { fin, .. }) => {
-                on_seam_fold(&a, c.v, fins[fin], sigma_out)
+                on_seam_fold(folded, &a, &b, c.v, fins[fin], sigma_out)
             }
             (FaceOrigin::Fin { fin, .. }, FaceOrigin::Surface { .. }) => {
-                on_seam_fold(&b, c.v, fins[fin], sigma_out)
+                on_seam_fold(folded, &b, &a, c.v, fins[fin], sigma_out)
             }
             _ => None,
         };
         if let Some(fold) = fold {
             c.fold = fold;
-            c.kind = if fold > 0.0 {
-                CreaseKind::Valley
-            } else {
-                CreaseKind::Mountain
-            };
+            c.kind = CreaseKind::of_fold(fold, flat);
         }
     }
 }
 
-fn on_seam_fold(surface: &Face, v: [usize; 2], fin: &Fin, sigma_out: f64) -> Option<f64> {
+/// The fold of a seam crease `v` between `surface` and `fin_face` whose seam is `on` (S10), or
+/// `None` when the seam is not `on` (its dihedral stands). The two faces share a plane, and the
+/// third vertices say how, per crease: on the same side of the crease line the fin face is
+/// folded back onto the surface face (+-180, valley when it lies against the front side of the
+/// surface), on opposite sides it continues the surface flat (fold 0). In the Sec. 3.2 case the
+/// seam p3p5 is folded back while its mirrored crease p3'p5' is flat.
+fn on_seam_fold(
+    folded: &[DVec3],
+    surface: &Face,
+    fin_face: &Face,
+    v: [usize; 2],
+    fin: &Fin,
+    sigma_out: f64,
+) -> Option<f64> {
     let strip_of = |m: usize| {
         surface
             .v
@@ -208,6 +218,17 @@ fn on_seam_fold(surface: &Face, v: [usize; 2], fin: &Fin, sigma_out: f64) -> Opt
         .find(|s| (s.from, s.to) == (u, w) || (s.from, s.to) == (w, u))?;
     if seam.side != SeamSide::On {
         return None;
+    }
+    let third = |face: &Face| face.v.into_iter().find(|x| !v.contains(x));
+    let (opp, apex) = (third(surface)?, third(fin_face)?);
+    let (a, b) = (folded[v[0]], folded[v[1]]);
+    let e = (b - a).normalize_or_zero();
+    let perp = |x: DVec3| {
+        let r = x - a;
+        r - e * r.dot(e)
+    };
+    if perp(folded[apex]).dot(perp(folded[opp])) < 0.0 {
+        return Some(0.0);
     }
     let against_outside = fin.class != FinClass::Tuck;
     let against_front = against_outside == (sigma_out > 0.0);
@@ -269,6 +290,118 @@ mod tests {
         let regions = find_regions(strip, &tol);
         let p = build_surface(strip, &regions, &tol, 1f64.to_radians()).unwrap();
         (regions, p)
+    }
+
+    /// The issue-15 design: P5 and P7 moved onto the midpoints of P4P4' and P6P6', so the
+    /// `extend` fin of B:3-9 lies in the surface at its seams p3p5 and p5p7.
+    fn on_surface_pattern() -> (Fin, CreasePattern) {
+        let tol = Tolerances::default();
+        let spec = ForwardSpec {
+            order: 8,
+            phi: 90f64.to_radians(),
+            radii: vec![
+                40.0,
+                43.29568801169576,
+                80.0,
+                88.0,
+                120.0,
+                128.0,
+                160.0,
+                168.0,
+                200.0,
+                208.0,
+                240.0,
+                248.0,
+            ],
+            branch: vec![1, 1, 1, -1, 1, 1, 1, 1, 1, 1, 1],
+            free_angles: BTreeMap::from([(3, 165f64.to_radians())]),
+        };
+        let mut strip = forward(&spec, &tol).unwrap();
+        for (vertex, du, dv) in [
+            (5, 2.5773098927080706, 42.80711473501805),
+            (7, -59.630033826738284, 9.778527655560376),
+        ] {
+            let edit = Edit {
+                vertex,
+                du,
+                dv,
+                mode: EditMode::Propagate,
+            };
+            strip = apply_edit(&strip, &edit, &tol).unwrap().0;
+        }
+        let regions = find_regions(&strip, &tol);
+        assert_eq!(regions.len(), 1);
+        let sigma_out = crate::geometry::orientation::outside_sign(&strip);
+        let fin = crate::tuck::build_fin(
+            &strip,
+            &regions[0],
+            &crate::tuck::Placement::Extend,
+            &[1, 1],
+            sigma_out,
+            &tol,
+        )
+        .unwrap();
+        let sides: Vec<SeamSide> = fin.seams.iter().map(|s| s.side).collect();
+        assert_eq!(sides, [SeamSide::On, SeamSide::On, SeamSide::Outside]);
+        let mut builder = surface_builder(&strip, &tol).unwrap();
+        add_fin(&mut builder, &strip, 0, &fin).unwrap();
+        let flat = 1f64.to_radians();
+        let mut p = builder
+            .finish(&edge_context(&strip, &regions), flat)
+            .unwrap();
+        apply_fin_folds(&mut p, &[&fin], sigma_out, flat);
+        (fin, p)
+    }
+
+    /// The creases of wedge 0 between a fin face and a surface face on the strip edge `(u, w)`,
+    /// as (fin face mirrored, fold).
+    fn seam_creases(p: &CreasePattern, u: usize, w: usize) -> Vec<(bool, f64)> {
+        let mut out = Vec::new();
+        for c in &p.creases {
+            let [a, b] = c.faces.map(|f| p.faces[f]);
+            let (fin, surface) = match (a.origin, b.origin) {
+                (FaceOrigin::Fin { .. }, FaceOrigin::Surface { .. }) => (a, b),
+                (FaceOrigin::Surface { .. }, FaceOrigin::Fin { .. }) => (b, a),
+                _ => continue,
+            };
+            let FaceOrigin::Fin {
+                copy: 0, mirrored, ..
+            } = fin.origin
+            else {
+                continue;
+            };
+            let strip: Vec<usize> =
+                c.v.iter()
+                    .map(|m| surface.strip[surface.v.iter().position(|x| x == m).unwrap()])
+                    .collect();
+            if strip == [u, w] || strip == [w, u] {
+                out.push((mirrored, c.fold));
+            }
+        }
+        out.sort_by_key(|x| x.0);
+        out
+    }
+
+    #[test]
+    fn an_on_seam_is_folded_back_on_its_side_and_flat_on_the_mirrored_side() {
+        let (fin, p) = on_surface_pattern();
+        assert_eq!(fin.class, FinClass::Flap);
+        for (u, w) in [(3, 5), (5, 7)] {
+            let creases = seam_creases(&p, u, w);
+            assert_eq!(creases.len(), 2, "p{u}p{w} and its mirror");
+            // p_u p_w: the fin face lies folded back onto the front (outside) of T_w.
+            assert_eq!(creases[0], (false, std::f64::consts::PI), "p{u}p{w}");
+            // p_u' p_w': the mirrored fin face continues the mirrored surface face flat.
+            assert_eq!(creases[1], (true, 0.0), "p{u}'p{w}'");
+        }
+        // An `outside` seam keeps its dihedral on both sides.
+        for (_, fold) in seam_creases(&p, 7, 9) {
+            assert!(fold.abs() > 1e-3 && fold.abs() < std::f64::consts::PI - 1e-3);
+        }
+        // The counts of the issue: the 16 mirrored seam creases are flat, not valleys.
+        assert_eq!(p.count(CreaseKind::Flat), 72);
+        assert_eq!(p.count(CreaseKind::Mountain), 152);
+        assert_eq!(p.count(CreaseKind::Valley), 128);
     }
 
     #[test]

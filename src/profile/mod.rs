@@ -119,7 +119,8 @@ pub enum ScoringSide {
 pub enum FlatCreases {
     /// Not scored.
     Skip,
-    /// Scored lightly on the front with the `[flat]` operation.
+    /// Scored lightly on the front with the `[flat]` operation, except creases the folded form
+    /// leaves unbent (0 deg), which are never scored.
     Light,
 }
 

@@ -846,16 +846,11 @@ enum LayerExit {
 }
 
 /// Jobs of up to this many strokes (and two device layers or more) are ordered with both
-/// `LayerExit` rules, the shorter kept. The dome sample's first score layer ended near the
-/// next layer's nearest stroke end on the far side of the sheet, and the next layer, a ring,
-/// came back there and then drove 304 mm to the park: 2 208 mm of travel against 2 066 with
-/// the first layer ending towards the park (the benchmark's score layers; flap-quad 1 445 ->
-/// 1 420, on-surface 1 837 -> 1 814, the others unchanged). Whole plots: hexagon-tuck 1.6 %
-/// and on-surface 1.9 % less travel, stool 0.6 %, the others under 0.1 %. The second ordering
-/// doubles the stage's work; on two threads the time of one job stays about the same (the
-/// dome's score layers: 21 ms), but a plot of many jobs already keeps both cores busy: with a
-/// limit of 5 000 strokes the 98 800-segment plot took 1.77-1.81 s instead of 1.60-1.65 for
-/// 0.2 % less travel; with this one (its two tiles of 859 strokes) 1.68-1.72 s.
+/// `LayerExit` rules, the shorter kept: ending an earlier layer near the next layer's nearest
+/// stroke end can send a next layer that comes back to its start (a ring, as on the dome) on a
+/// long drive to the park. The second ordering doubles the stage's work; it runs on a second
+/// thread, but a plot of many jobs already keeps both cores busy, hence the limit (the
+/// measured trade-off is in the README's ordering section).
 const EXIT_CHOICE_STROKES: usize = 1_000;
 
 /// Next-layer stroke ends looked at per end for `LayerExit::TowardsPark`.

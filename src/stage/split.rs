@@ -70,6 +70,11 @@ pub fn layer(role: Role, tool: Tool) -> Layer {
     }
 }
 
+/// A crease folded by no more than this is not bent at all in the folded form (S1's coincidence
+/// tolerance `fold180_deg`, on the flat side; for example the mirrored seam of an on-surface fin,
+/// S10): it is never scored, since a score there only weakens the sheet.
+const UNFOLDED_DEG: f64 = 1e-6;
+
 fn key(p: DVec2) -> (i64, i64) {
     ((p.x * 1e4).round() as i64, (p.y * 1e4).round() as i64)
 }
@@ -119,8 +124,10 @@ pub fn split(
             SegmentKind::Mountain => (&mut mountain, &material.mountain),
             SegmentKind::Valley => (&mut valley, &material.valley),
             SegmentKind::Flat => match material.flat_creases {
-                FlatCreases::Skip => continue,
-                FlatCreases::Light => (&mut flat, &material.flat),
+                FlatCreases::Light if s.fold.abs() > UNFOLDED_DEG.to_radians() => {
+                    (&mut flat, &material.flat)
+                }
+                _ => continue,
             },
             SegmentKind::Boundary | SegmentKind::BlankEdge => {
                 cut.paths.push(Path::open(vec![s.a, s.b]));

@@ -100,28 +100,49 @@ impl SurfaceSet {
 
     /// S11 `surface_self`: every surface face of wedge 0 against all surface faces.
     pub fn self_hits(&self) -> Vec<Hit> {
-        let mut hits = Vec::new();
-        for (probe, pb) in self
-            .items
+        pair_hits(&self.items, &[], self.tol)
+    }
+}
+
+impl Piece {
+    /// Whether it belongs to wedge 0 (rotation `k = 0`), the probes of S11.
+    fn in_wedge0(&self) -> bool {
+        matches!(
+            self,
+            Piece::Surface { copy: 0, .. } | Piece::Fin { copy: 0, .. }
+        )
+    }
+}
+
+/// Every contact of a wedge-0 triangle of `items` with `fixed` and with the rest of `items`,
+/// each unordered pair once (S11 counts pairs): two wedge-0 triangles are tested only as
+/// (earlier, later).
+fn pair_hits(items: &[(Piece, Boxed)], fixed: &[(Piece, Boxed)], tol: f64) -> Vec<Hit> {
+    let mut hits = Vec::new();
+    for (i, (probe, pb)) in items.iter().enumerate() {
+        if !probe.in_wedge0() {
+            continue;
+        }
+        let untested = items
             .iter()
-            .filter(|(p, _)| matches!(p, Piece::Surface { copy: 0, .. }))
-        {
-            for (other, ob) in &self.items {
-                if other == probe || !pb.near(ob, self.tol) {
-                    continue;
-                }
-                let c = triangle_contact(&pb.tri, &ob.tri, self.tol);
-                if c != Contact::None {
-                    hits.push(Hit {
-                        probe: *probe,
-                        other: *other,
-                        contact: c,
-                    });
-                }
+            .enumerate()
+            .filter(|(j, (other, _))| *j > i || !other.in_wedge0())
+            .map(|(_, item)| item);
+        for (other, ob) in fixed.iter().chain(untested) {
+            if !pb.near(ob, tol) {
+                continue;
+            }
+            let c = triangle_contact(&pb.tri, &ob.tri, tol);
+            if c != Contact::None {
+                hits.push(Hit {
+                    probe: *probe,
+                    other: *other,
+                    contact: c,
+                });
             }
         }
-        hits
     }
+    hits
 }
 
 /// The N rotated copies of one layer of a fin.
@@ -145,34 +166,15 @@ fn fin_pieces(strip: &Strip, index: usize, fin: &Fin) -> Vec<(Piece, Boxed)> {
     out
 }
 
-/// Every contact of a wedge-0 fin face with the surface or with any fin face (S11).
+/// Every contact of a wedge-0 fin face with the surface or with any fin face (S11), each
+/// unordered pair once.
 pub fn fin_hits(strip: &Strip, surface: &SurfaceSet, fins: &[&Fin]) -> Vec<Hit> {
-    let tol = surface.tol;
     let pieces: Vec<(Piece, Boxed)> = fins
         .iter()
         .enumerate()
         .flat_map(|(k, f)| fin_pieces(strip, k, f))
         .collect();
-    let mut hits = Vec::new();
-    for (probe, pb) in pieces
-        .iter()
-        .filter(|(p, _)| matches!(p, Piece::Fin { copy: 0, .. }))
-    {
-        for (other, ob) in surface.items.iter().chain(pieces.iter()) {
-            if other == probe || !pb.near(ob, tol) {
-                continue;
-            }
-            let c = triangle_contact(&pb.tri, &ob.tri, tol);
-            if c != Contact::None {
-                hits.push(Hit {
-                    probe: *probe,
-                    other: *other,
-                    contact: c,
-                });
-            }
-        }
-    }
-    hits
+    pair_hits(&pieces, &surface.items, surface.tol)
 }
 
 /// A fin set is penetration-free if no contact is a crossing, no fin is `mixed` (a mixed fin

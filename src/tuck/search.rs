@@ -247,6 +247,99 @@ mod tests {
         assert_eq!(best_entry(&two, 2, None), Some(1));
     }
 
+    /// Every 3D triangle of a fin's N copies (one layer) after the 2N copies of the surface,
+    /// with whether it is a fin face of wedge 0.
+    fn all_triangles(strip: &Strip, fin: &Fin) -> Vec<([glam::DVec3; 3], bool)> {
+        use crate::geometry::frame::{ccw_triangle, rotate_z};
+        let frame = strip.frame();
+        let mut out = Vec::new();
+        for copy in 0..frame.order() {
+            for mirrored in [false, true] {
+                for i in 2..=strip.last() {
+                    let t = ccw_triangle(i).map(|j| frame.copy3(copy, mirrored, strip.folded[j]));
+                    out.push((t, false));
+                }
+            }
+        }
+        for copy in 0..frame.order() {
+            let angle = 2.0 * copy as f64 * frame.theta();
+            for f in &fin.faces {
+                out.push((f.folded.map(|x| rotate_z(x, angle)), copy == 0));
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn a_crossing_of_two_wedge0_fin_faces_is_one_hit() {
+        use crate::geometry::{Edit, EditMode, ForwardSpec, apply_edit, find_regions, forward};
+        use crate::tuck::contact::{Contact, triangle_contact};
+        let tol = Tolerances::default();
+        let spec = ForwardSpec {
+            order: 12,
+            phi: 100f64.to_radians(),
+            radii: vec![
+                31.5, 36.8, 58.1, 74.4, 85.1, 111.5, 101.6, 143.6, 125.0, 177.9, 165.0, 200.0,
+            ],
+            branch: vec![],
+            free_angles: Default::default(),
+        };
+        let mut strip = forward(&spec, &tol).unwrap();
+        for (vertex, du, dv) in [(6, -6.0, 4.0), (8, 3.0, 0.0)] {
+            let edit = Edit {
+                vertex,
+                du,
+                dv,
+                mode: EditMode::Propagate,
+            };
+            strip = apply_edit(&strip, &edit, &tol).unwrap().0;
+        }
+        let regions = find_regions(&strip, &tol);
+        assert_eq!(regions.len(), 1);
+        assert_eq!(regions[0].id(), "R:4-10");
+        let sigma_out = crate::geometry::orientation::outside_sign(&strip);
+        let surface = SurfaceSet::new(&strip, &tol);
+        let result = search(&strip, &regions[0], false, &surface, sigma_out, None, &tol);
+        let (s, roots) = (vec![0.3, 0.5], vec![1, -1]);
+        let entry = result
+            .entries
+            .iter()
+            .find(|e| (e.s.clone(), e.roots.clone()) == (s.clone(), roots.clone()))
+            .unwrap();
+        // The count by brute force: every unordered pair of triangles with a wedge-0 fin face in
+        // it, tested once.
+        let fin = build_fin(
+            &strip,
+            &regions[0],
+            &Placement::S(s),
+            &roots,
+            sigma_out,
+            &tol,
+        )
+        .unwrap();
+        let tris = all_triangles(&strip, &fin);
+        let tri_tol = tol.tri_rel * strip.scale();
+        let (mut pairs, mut fin_fin) = (0, 0);
+        for a in 0..tris.len() {
+            for b in a + 1..tris.len() {
+                if !(tris[a].1 || tris[b].1) {
+                    continue;
+                }
+                if triangle_contact(&tris[a].0, &tris[b].0, tri_tol) == Contact::Cross {
+                    pairs += 1;
+                    fin_fin += usize::from(tris[a].1 && tris[b].1);
+                }
+            }
+        }
+        assert!(
+            fin_fin >= 1,
+            "the entry has a crossing of two wedge-0 fin faces"
+        );
+        assert_eq!(entry.status, "penetrates");
+        assert_eq!(entry.hits, pairs);
+        assert_eq!(entry.hits, 3);
+    }
+
     #[test]
     fn grid_sizes_match_the_specification() {
         assert_eq!(s_grid(1).len(), 19);

@@ -621,6 +621,165 @@ fn hexagonal_tuck_and_on_surface_flap() {
         r["contacts"]["fin_coplanar"].as_u64().unwrap() > 0,
         "coplanar contacts are reported"
     );
+    // The seams p3p5 and p5p7 are folded back (M -180: against the back, the outside); their
+    // 24 mirrored creases p3'p5', p5'p7' continue the surface flat (F, 0 deg).
+    let creases = &r["creases"];
+    assert_eq!(
+        [
+            &creases["M"],
+            &creases["V"],
+            &creases["F"],
+            &creases["boundary"]
+        ],
+        [180, 240, 72, 24]
+    );
+}
+
+#[test]
+fn the_mirrored_seam_of_an_on_surface_fin_is_flat() {
+    let r = report("tests/designs/on-seam-fin.toml");
+    let sides: Vec<&str> = fin(&r)["seams"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["side"].as_str().unwrap())
+        .collect();
+    assert_eq!(sides, ["on", "on", "outside"]);
+    let creases = &r["creases"];
+    assert_eq!(
+        [&creases["M"], &creases["V"], &creases["F"]],
+        [152, 128, 72]
+    );
+    // The crease p3'p5' of wedge 0 (from (0, 80) to (9.58, 95.86) mm) is flat, p3p5 a valley.
+    let run = inspect(
+        &path("tests/designs/on-seam-fin.toml"),
+        &["--json", "--segments"],
+    );
+    let segs: Value = serde_json::from_str(run.ok()).unwrap();
+    let fold_of = |x: f64, y: f64| {
+        segs["segments"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|s| {
+                let [x1, y1, x2, y2] = [0, 1, 2, 3].map(|k| s[k].as_f64().unwrap());
+                let near = |a: f64, b: f64, c: f64, d: f64| (a - c).hypot(b - d) < 0.01;
+                (near(x1, y1, 0.0, 80.0) && near(x2, y2, x, y))
+                    || (near(x2, y2, 0.0, 80.0) && near(x1, y1, x, y))
+            })
+            .map(|s| (s[4].as_str().unwrap().to_string(), s[5].as_f64().unwrap()))
+            .unwrap()
+    };
+    assert_eq!(fold_of(9.578, 95.857), ("F".to_string(), 0.0));
+    assert_eq!(fold_of(-9.578, 95.857), ("V".to_string(), 180.0));
+}
+
+/// Unit normal of the triangle `t` (counter-clockwise in the CP).
+fn normal(t: [[f64; 3]; 3]) -> [f64; 3] {
+    let (u, v) = (sub(t[1], t[0]), sub(t[2], t[0]));
+    let n = cross(u, v);
+    let len = dot(n, n).sqrt();
+    n.map(|x| x / len)
+}
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+#[test]
+fn every_fold_angle_in_a_fold_export_is_the_dihedral_of_its_faces() {
+    // geometry S10: |fold| is the angle between the two faces' normals in the folded frame, and
+    // away from 0 and 180 deg its sign is the side the second face turns to (valley > 0). At 180
+    // the faces lie on each other and the sign is the stacking rule's, which this cannot check.
+    let out = temp_dir("dihedral");
+    let mut designs = tomls("samples");
+    designs.push(path("tests/designs/on-seam-fin.toml"));
+    for design in designs {
+        let stem = design.file_stem().unwrap().to_str().unwrap().to_string();
+        let file = out.join(format!("{stem}.fold"));
+        tuckplot([
+            "export",
+            design.to_str().unwrap(),
+            "--format",
+            "fold",
+            "--out",
+            file.to_str().unwrap(),
+        ])
+        .ok();
+        let fold: Value = serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        let xyz: Vec<[f64; 3]> = fold["file_frames"][0]["vertices_coords"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| [0, 1, 2].map(|k| p[k].as_f64().unwrap()))
+            .collect();
+        let faces: Vec<[usize; 3]> = fold["faces_vertices"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|f| [0, 1, 2].map(|k| f[k].as_u64().unwrap() as usize))
+            .collect();
+        let mut faces_of = std::collections::HashMap::<(usize, usize), Vec<usize>>::new();
+        for (k, f) in faces.iter().enumerate() {
+            for e in 0..3 {
+                let (a, b) = (f[e], f[(e + 1) % 3]);
+                faces_of.entry((a.min(b), a.max(b))).or_default().push(k);
+            }
+        }
+        let edges = fold["edges_vertices"].as_array().unwrap();
+        let mut checked = 0;
+        for (k, e) in edges.iter().enumerate() {
+            let assignment = fold["edges_assignment"][k].as_str().unwrap();
+            let angle = fold["edges_foldAngle"][k].as_f64().unwrap();
+            let (a, b) = (
+                e[0].as_u64().unwrap() as usize,
+                e[1].as_u64().unwrap() as usize,
+            );
+            let on = &faces_of[&(a.min(b), a.max(b))];
+            if assignment == "B" {
+                assert_eq!(on.len(), 1, "{stem}: edge {k}");
+                continue;
+            }
+            assert_eq!(on.len(), 2, "{stem}: crease {k}");
+            let (f1, f2) = (faces[on[0]], faces[on[1]]);
+            let (n1, n2) = (normal(f1.map(|v| xyz[v])), normal(f2.map(|v| xyz[v])));
+            let dihedral = dot(cross(n1, n2), cross(n1, n2))
+                .sqrt()
+                .atan2(dot(n1, n2))
+                .to_degrees();
+            assert!(
+                (angle.abs() - dihedral).abs() < 1e-3,
+                "{stem}: crease {k} ({assignment}) is {angle} deg where its faces are {dihedral} deg apart"
+            );
+            if dihedral > 1e-2 && dihedral < 180.0 - 1e-2 {
+                let d = f2.into_iter().find(|v| *v != a && *v != b).unwrap();
+                let valley = dot(n1, sub(xyz[d], xyz[a])) > 0.0;
+                assert_eq!(angle > 0.0, valley, "{stem}: crease {k} has the wrong sign");
+            }
+            let kind = if angle.abs() < 1.0 {
+                "F"
+            } else if angle > 0.0 {
+                "V"
+            } else {
+                "M"
+            };
+            assert_eq!(assignment, kind, "{stem}: crease {k}");
+            checked += 1;
+        }
+        assert!(checked > 0, "{stem}");
+    }
 }
 
 #[test]

@@ -25,9 +25,9 @@
 //! join the candidate graph) and at the end. The returned value is the best exact evaluation,
 //! so it is a valid bound whatever the search found.
 //!
-//! Checked against the subtour LP solved by cutting planes (HiGHS, scipy): stool 1 912.0 mm
-//! (LP 1 912.5), the generated 16 x 60 design 2 699.9 mm (LP on the 12 nearest neighbours,
-//! which can only be higher: 2 699.9). The LP ignores parity: it may close cheap fractional
+//! Checked against the subtour LP solved by cutting planes (HiGHS, scipy) on the generated
+//! 16 x 60 design: 2 699.9 mm (LP on the 12 nearest neighbours, which can only be higher:
+//! 2 699.9). The LP ignores parity: it may close cheap fractional
 //! triangles between nearby stroke ends (three half legs), where an order must leave one of
 //! the three ends by a long leg. `held_karp_moats` adds that: a dual of the legs' matching
 //! (`moat.rs`: grown moats, or the exact matching's dual) comes off every leg's cost as
