@@ -56,7 +56,11 @@ for folder in sys.argv[1:]:
                 check(doc.header.get("$INSUNITS") == 4, f"{path}: $INSUNITS = 4 (mm)")
                 pts = list(dxf_points(doc))
                 check(pts and all(-1e-6 <= x <= w + 1e-6 and -1e-6 <= y <= h + 1e-6 for x, y in pts), f"{path}: every point on the {w} x {h} mm sheet")
-                check("REFERENCE" in {l.dxf.name for l in doc.layers}, f"{path}: has the 100 mm reference layer")
+                if entry["side"] != "cut":
+                    check("REFERENCE" in {l.dxf.name for l in doc.layers}, f"{path}: has the 100 mm reference layer")
+                else:
+                    closed = [e for e in doc.modelspace() if e.dxftype() == "LWPOLYLINE" and e.closed]
+                    check(len(closed) >= 1 or manifest["tiles"] != [1, 1], f"{path}: the outline is a closed LWPOLYLINE")
         elif entry["format"] == "pdf" and entry["side"] == "guide":
             r = subprocess.run(["qpdf", "--check", path], capture_output=True, text=True)
             check(r.returncode == 0, f"{path}: qpdf --check")
@@ -82,6 +86,19 @@ for folder in sys.argv[1:]:
             with tempfile.TemporaryDirectory() as d:
                 r = subprocess.run(["pdftoppm", "-r", "10", "-png", path, os.path.join(d, "p")], capture_output=True)
                 check(r.returncode == 0 and os.listdir(d), f"{path}: pdftoppm renders")
+        elif entry["format"] == "svg":
+            import xml.etree.ElementTree as ET
+            try:
+                root = ET.parse(path).getroot()
+            except ET.ParseError as e:
+                check(False, f"{path}: well-formed XML: {e}")
+                continue
+            check(root.get("width") == f"{w:g}mm" and root.get("height") == f"{h:g}mm" and root.get("viewBox") == f"0 0 {w:g} {h:g}", f"{path}: mm units with a matching viewBox")
+            ns = "{http://www.w3.org/2000/svg}"
+            groups = [g.get("id") for g in root.iter(ns + "g")]
+            check(groups and len(groups) == len(set(groups)), f"{path}: one group per operation, unique ids {groups}")
+            nums = [float(v) for p in root.iter(ns + "path") for v in re.findall(r"-?[\d.]+", p.get("d"))]
+            check(nums and min(nums) >= -1e-6 and max(nums) <= max(w, h) + 1e-6, f"{path}: every point on the sheet")
         elif entry["format"] == "hpgl":
             text = open(path).read()
             check(text.startswith("IN;") and text.rstrip().endswith("PU0,0;"), f"{path}: IN; ... PU;SP0; park")

@@ -22,13 +22,18 @@ use tuckplot::stage;
 fn options(sheet: f64) -> PlotOptions {
     let mut device = profile::device("generic-hpgl").unwrap();
     device.range_mm = [sheet, sheet];
+    // Light scores of almost flat creases, as the shipped profiles had when the travel tables
+    // were measured: gen-32x120's 8 512 light strokes stay in its ordering case.
+    let mut material = profile::material("polypropylene-0.75mm").unwrap();
+    material.flat_creases = profile::FlatCreases::Light;
     PlotOptions {
-        material: profile::material("polypropylene-0.75mm").unwrap(),
+        material,
         device,
         sheet_mm: DVec2::splat(sheet),
         flip_axis: FlipAxis::Vertical,
         margin_mm: 12.0,
         overlap_mm: 15.0,
+        clamp_forces: false,
     }
 }
 
@@ -96,7 +101,10 @@ fn child(order: usize, rings: usize) {
     .unwrap();
     let rendered = ms(t);
     // Ordering alone, on the front job's strokes as they come from the earlier stages.
-    let (front, _) = stage::split(&segs, &o.material, "gen", o.sheet_mm, o.flip_axis);
+    // The front's scores and the outline in one job (as the front was before the cut became
+    // its own job: the sweep stays comparable with earlier runs).
+    let (mut front, _, cut) = stage::split(&segs, &o.material, "gen", o.sheet_mm, o.flip_axis);
+    front.layers.extend(cut.layers);
     let front = stage::place(front, o.sheet_mm / 2.0 - (lo + hi) / 2.0);
     let strokes: usize = front.layers.iter().map(|l| l.paths.len()).sum();
     let t = Instant::now();
@@ -128,7 +136,8 @@ fn order_only(order: usize, rings: usize) {
             (lo.min(s.a).min(s.b), hi.max(s.a).max(s.b))
         });
     let o = options(((hi - lo).max_element() + 40.0).min(10_000.0));
-    let (front, back) = stage::split(&segs, &o.material, "gen", o.sheet_mm, o.flip_axis);
+    let (mut front, back, cut) = stage::split(&segs, &o.material, "gen", o.sheet_mm, o.flip_axis);
+    front.layers.extend(cut.layers);
     let offset = o.sheet_mm / 2.0 - (lo + hi) / 2.0;
     let (front, back) = (stage::place(front, offset), stage::place(back, offset));
     let strokes: usize = front
@@ -227,7 +236,7 @@ fn travel_export(dir: &Path) {
             });
         let sheet = ((hi - lo).max_element() + 40.0).min(10_000.0);
         let o = options(sheet);
-        let (front, _) = stage::split(&segs, &o.material, &name, o.sheet_mm, o.flip_axis);
+        let (front, _, _) = stage::split(&segs, &o.material, &name, o.sheet_mm, o.flip_axis);
         let front = stage::perforate(stage::place(front, o.sheet_mm / 2.0 - (lo + hi) / 2.0));
         // Only the score layers: the same strokes for both tools.
         let mut scored = front.clone();

@@ -41,6 +41,7 @@ pub fn pipeline(text: &str) -> bool {
         flip_axis: FlipAxis::Vertical,
         margin_mm: 12.0,
         overlap_mm: 15.0,
+        clamp_forces: false,
     };
     let segs = tuckplot::plot::segments(&model);
     let Ok(plan) = tuckplot::plot::plan(&segs, &design.name, &options) else {

@@ -6,7 +6,7 @@
 //! Pages are plain [`Job`]s (paper-sized sheets with layers), written by the PDF writer.
 
 use crate::crease::{CreaseKind, CreasePattern, FaceOrigin};
-use crate::job::{FlipAxis, Job, Label, Layer, Path, Role, SheetSide, Tool};
+use crate::job::{FlipAxis, Job, Label, Layer, Path, Role, SheetSide, Step, Tool};
 use crate::stage::{self, split::layer};
 use glam::{DVec2, DVec3};
 
@@ -63,11 +63,19 @@ fn text(at: DVec2, height: f64, s: impl Into<String>) -> Label {
     }
 }
 
+/// The guide's pages of a side take the step of that side's job.
+fn step_of(side: SheetSide) -> Step {
+    match side {
+        SheetSide::Front => Step::Front,
+        SheetSide::Back => Step::Back,
+    }
+}
+
 fn page(info: &GuideInfo, side: SheetSide, layers: Vec<Layer>) -> Job {
     Job {
         name: info.name.clone(),
         sheet_mm: info.paper_mm,
-        side,
+        step: step_of(side),
         flip_axis: info.flip_axis,
         tile: None,
         thickness_mm: 0.0,
@@ -185,7 +193,7 @@ pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Job> {
             ),
         };
         for mut tile in stage::tile(&cp, blo, bhi, PAGE_MARGIN_MM, PAGE_OVERLAP_MM) {
-            tile.side = side;
+            tile.step = step_of(side);
             let t = tile.tile.unwrap();
             let mut notes = layer(Role::Reference, Tool::none());
             notes.name = "PageNotes".into();
@@ -457,7 +465,7 @@ mod tests {
         // Front tile pages back in the CP frame: page (r, c) shows [t_lo, t_lo + usable].
         let front: Vec<&Job> = pages
             .iter()
-            .filter(|p| p.tile.is_some() && p.side == SheetSide::Front)
+            .filter(|p| p.tile.is_some() && p.side() == SheetSide::Front)
             .collect();
         assert_eq!(front.len(), cols * rows);
         let mut covered = 0.0;
@@ -508,10 +516,10 @@ mod tests {
         assert!((bar.paths[0].length() - 100.0).abs() < 1e-12);
         let last = pages.last().unwrap();
         assert!(last.caption.as_deref().unwrap().contains("NOT TO SCALE"));
-        let back = pages.iter().filter(|p| p.side == SheetSide::Back).count();
+        let back = pages.iter().filter(|p| p.side() == SheetSide::Back).count();
         let front = pages
             .iter()
-            .filter(|p| p.side == SheetSide::Front && p.tile.is_some())
+            .filter(|p| p.side() == SheetSide::Front && p.tile.is_some())
             .count();
         assert_eq!(back, front, "the back is tiled like the front");
     }

@@ -39,7 +39,7 @@ enum Command {
         #[arg(long, value_enum, default_value_t = FlipArg::Vertical)]
         flip_axis: FlipArg,
         /// Formats to write, comma-separated.
-        #[arg(long, value_delimiter = ',', default_value = "dxf,hpgl,pdf")]
+        #[arg(long, value_delimiter = ',', default_value = "dxf,hpgl,pdf,svg")]
         format: Vec<FormatArg>,
         /// Output folder (default out/<name>).
         #[arg(long)]
@@ -50,6 +50,10 @@ enum Command {
         /// Also write the fold guide PDF (A4) beside the jobs.
         #[arg(long)]
         guide: bool,
+        /// Send the nearest force the device has where the profile's is out of its range (a
+        /// warning), instead of refusing.
+        #[arg(long)]
+        clamp_forces: bool,
     },
     /// A printable fold guide (PDF): cover with views and notes, the crease pattern at 1:1
     /// tiled over the paper (front, then the back mirrored), and an overview.
@@ -89,11 +93,14 @@ enum Command {
         #[arg(long, default_value = "generic-hpgl")]
         device: String,
         /// Formats to write.
-        #[arg(long, value_delimiter = ',', default_value = "dxf,hpgl,pdf")]
+        #[arg(long, value_delimiter = ',', default_value = "dxf,hpgl,pdf,svg")]
         format: Vec<FormatArg>,
         /// Output folder (default out/testcut-<profile>).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Send the nearest force the device has where the profile's is out of its range.
+        #[arg(long)]
+        clamp_forces: bool,
     },
     /// Build a design and print its vertices, regions, creases and sizes.
     Inspect {
@@ -154,6 +161,7 @@ enum FormatArg {
     Dxf,
     Hpgl,
     Pdf,
+    Svg,
 }
 
 impl FormatArg {
@@ -162,6 +170,7 @@ impl FormatArg {
             FormatArg::Dxf => Format::Dxf,
             FormatArg::Hpgl => Format::Hpgl,
             FormatArg::Pdf => Format::Pdf,
+            FormatArg::Svg => Format::Svg,
         }
     }
 }
@@ -254,9 +263,30 @@ fn write_plot(
             continue;
         }
         text.push_str(&format!(
-            "{stem}: {} strokes, scored {:.1} mm, travel {:.1} mm, {} tool lifts, about {:.0} s\n",
-            s.strokes, s.scored_mm, s.travel_mm, s.tool_lifts, s.estimated_s
+            "{stem}: {} strokes, scored {:.1} mm, cut {:.1} mm, travel {:.1} mm, {} tool lifts, about {:.0} s\n",
+            s.strokes, s.scored_mm, s.cut_mm, s.travel_mm, s.tool_lifts, s.estimated_s
         ));
+    }
+    text.push_str("run order:\n");
+    for (k, r) in manifest.run_order.iter().enumerate() {
+        text.push_str(&format!("  {}. {}: {}\n", k + 1, r.job, r.what));
+        // A device without a force command runs one file per force, set on its panel.
+        let of_job = |file: &str| {
+            file.strip_prefix(r.job.as_str()).is_some_and(|rest| {
+                rest == ".hpgl"
+                    || rest
+                        .strip_prefix('-')
+                        .is_some_and(|n| n.starts_with(|c: char| c.is_ascii_digit()))
+            })
+        };
+        for e in manifest.files.iter().filter(|e| of_job(&e.file)) {
+            if let (Some(g), true) = (e.dial_force_g, e.file.ends_with(".hpgl")) {
+                text.push_str(&format!(
+                    "     set {g} g on the panel, then send {}\n",
+                    e.file
+                ));
+            }
+        }
     }
     text.push_str(&format!(
         "{} files and manifest.json in {}\n",
@@ -305,6 +335,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             out,
             margin_mm,
             guide,
+            clamp_forces,
         } => {
             let design = tuckplot::design::load(&design).map_err(user)?;
             let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
@@ -336,10 +367,14 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 },
                 margin_mm,
                 overlap_mm: 15.0,
+                clamp_forces,
             };
             let formats: Vec<Format> = format.iter().map(|f| f.format()).collect();
             let segs = tuckplot::plot::segments(&model);
             let plan = tuckplot::plot::plan(&segs, &design.name, &options).map_err(user)?;
+            for w in &plan.warnings {
+                eprintln!("warning: {w}");
+            }
             let files =
                 tuckplot::plot::render(&plan, &design.name, &formats, &options).map_err(user)?;
             let manifest = Manifest::new(&design.name, &options, &plan, &files);
@@ -362,6 +397,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                     side: "guide".into(),
                     tile: None,
                     bytes: bytes.len(),
+                    dial_force_g: None,
+                    forces: Vec::new(),
                     summary: None,
                 };
                 manifest.files.push(entry.clone());
@@ -454,6 +491,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             device,
             format,
             out,
+            clamp_forces,
         } => {
             let material = tuckplot::profile::material(&profile).map_err(user)?;
             let device = tuckplot::profile::device(&device).map_err(user)?;
@@ -465,10 +503,14 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 flip_axis: FlipAxis::Vertical,
                 margin_mm: 12.0,
                 overlap_mm: 15.0,
+                clamp_forces,
             };
             let formats: Vec<Format> = format.iter().map(|f| f.format()).collect();
             let plan = tuckplot::plot::plan(&tuckplot::plot::testcut_segments(), &name, &options)
                 .map_err(user)?;
+            for w in &plan.warnings {
+                eprintln!("warning: {w}");
+            }
             let files = tuckplot::plot::render(&plan, &name, &formats, &options).map_err(user)?;
             let manifest = Manifest::new(&name, &options, &plan, &files);
             let out = out.unwrap_or_else(|| PathBuf::from("out").join(&name));

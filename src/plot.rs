@@ -21,6 +21,8 @@ pub enum Format {
     Hpgl,
     /// PDF per job.
     Pdf,
+    /// Cutter SVG per job (hobby cutters' software, Inkscape).
+    Svg,
 }
 
 /// Settings of a plot.
@@ -38,6 +40,9 @@ pub struct PlotOptions {
     pub margin_mm: f64,
     /// Overlap / glue band between tiles, mm.
     pub overlap_mm: f64,
+    /// Send the nearest force the device has where a profile's force is out of its range (with
+    /// a warning) instead of refusing the plot.
+    pub clamp_forces: bool,
 }
 
 /// Why a model cannot be plotted.
@@ -68,6 +73,24 @@ pub enum PlotError {
         /// Margin.
         margin: f64,
     },
+    /// A profile force the device cannot send.
+    #[error(
+        "force_out_of_range: profile {profile}: the {operation} force of {force_g} g is {what} what device {device} can send ({limit}); change the profile, or pass --clamp-forces to send the nearest it can"
+    )]
+    ForceOutOfRange {
+        /// The material profile.
+        profile: String,
+        /// `mountain`, `valley`, `flat` or `cut`.
+        operation: &'static str,
+        /// The profile's force.
+        force_g: f64,
+        /// `above` or `below`.
+        what: &'static str,
+        /// The device.
+        device: String,
+        /// The limit, in words.
+        limit: String,
+    },
     /// A writer refused a job.
     #[error(transparent)]
     Write(#[from] WriteError),
@@ -82,6 +105,8 @@ pub struct Plan {
     pub lines: Vec<CpLine>,
     /// Columns and rows of tiles (1 x 1 when the pattern fits).
     pub grid: (usize, usize),
+    /// What the user should know (forces clamped).
+    pub warnings: Vec<String>,
 }
 
 /// The segments of the full crease pattern.
@@ -143,8 +168,61 @@ pub fn check_plottable(model: &Model) -> Result<(), PlotError> {
     Ok(())
 }
 
+/// Check every operation's force against the device's force levels: a force the device cannot
+/// send is an error, or with `clamp_forces` a warning (returned) and the nearest level is sent.
+pub fn check_forces(options: &PlotOptions) -> Result<Vec<String>, PlotError> {
+    let device = &options.device;
+    let (Some(per_level), true) = (device.grams_per_force_level, device.force_command) else {
+        return Ok(Vec::new());
+    };
+    let max = device.max_force_level.unwrap_or(31);
+    let m = &options.material;
+    let mut warnings = Vec::new();
+    for (operation, op) in [
+        ("mountain", &m.mountain),
+        ("valley", &m.valley),
+        ("flat", &m.flat),
+        ("cut", &m.cut),
+    ] {
+        let level = (op.force_g / per_level).round();
+        let (what, limit, sent) = if level > max as f64 {
+            (
+                "above",
+                format!(
+                    "{max} levels x {per_level} g = {} g",
+                    max as f64 * per_level
+                ),
+                max,
+            )
+        } else if level < 1.0 {
+            ("below", format!("level 1 = {per_level} g"), 1)
+        } else {
+            continue;
+        };
+        let error = PlotError::ForceOutOfRange {
+            profile: m.name.clone(),
+            operation,
+            force_g: op.force_g,
+            what,
+            device: device.name.clone(),
+            limit,
+        };
+        if !options.clamp_forces {
+            return Err(error);
+        }
+        warnings.push(format!(
+            "the {operation} force of {} g is {what} the range of {}: sending level {sent} ({} g)",
+            op.force_g,
+            device.name,
+            sent as f64 * per_level
+        ));
+    }
+    Ok(warnings)
+}
+
 /// Plan the jobs of a set of crease segments.
 pub fn plan(segs: &[Segment], name: &str, options: &PlotOptions) -> Result<Plan, PlotError> {
+    let warnings = check_forces(options)?;
     let sheet = options.sheet_mm;
     let m = options.margin_mm;
     if sheet.x <= 2.0 * m + options.overlap_mm || sheet.y <= 2.0 * m + options.overlap_mm {
@@ -154,7 +232,7 @@ pub fn plan(segs: &[Segment], name: &str, options: &PlotOptions) -> Result<Plan,
             margin: m,
         });
     }
-    let (front, back) = stage::split(segs, &options.material, name, sheet, options.flip_axis);
+    let (front, back, cut) = stage::split(segs, &options.material, name, sheet, options.flip_axis);
     let (lo, hi) = segs
         .iter()
         .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), s| {
@@ -162,19 +240,24 @@ pub fn plan(segs: &[Segment], name: &str, options: &PlotOptions) -> Result<Plan,
         });
     let usable = sheet - DVec2::splat(2.0 * m);
     let fits = (hi - lo).cmple(usable).all();
-    let (placed, grid): (Vec<(Job, Job)>, (usize, usize)) = if fits {
+    // Per sheet: front, back, cut (the run order at the cutter).
+    let (sheets, grid): (Vec<[Job; 3]>, (usize, usize)) = if fits {
         let offset = stage::place::centring(lo, hi, sheet);
-        (
-            vec![(stage::place(front, offset), stage::place(back, offset))],
-            (1, 1),
-        )
+        let place = |job| stage::place(job, offset);
+        (vec![[place(front), place(back), place(cut)]], (1, 1))
     } else {
         let (cols, rows, _) = stage::tile::grid(lo, hi, usable, options.overlap_mm);
-        let f = stage::tile(&front, lo, hi, m, options.overlap_mm);
-        let b = stage::tile(&back, lo, hi, m, options.overlap_mm);
-        (f.into_iter().zip(b).collect(), (cols, rows))
+        let tiles = |job: &Job| stage::tile(job, lo, hi, m, options.overlap_mm);
+        let (f, b, c) = (tiles(&front), tiles(&back), tiles(&cut));
+        let sheets = f
+            .into_iter()
+            .zip(b)
+            .zip(c)
+            .map(|((f, b), c)| [f, b, c])
+            .collect();
+        (sheets, (cols, rows))
     };
-    let cut = stage::split::tool_of(&options.material.cut);
+    let cut_tool = stage::split::tool_of(&options.material.cut);
     let mark = stage::split::tool_of(&options.material.flat);
     let order = stage::order::OrderOptions {
         max_join_turn_deg: options.device.max_join_turn_deg,
@@ -182,15 +265,22 @@ pub fn plan(segs: &[Segment], name: &str, options: &PlotOptions) -> Result<Plan,
         ..stage::order::OrderOptions::default()
     };
     let mut prepared = Vec::new();
-    for (f, b) in placed {
-        let b = stage::mirror(b);
-        for job in [f, b] {
-            prepared.push(stage::perforate(stage::register(
-                job,
-                m,
-                cut.clone(),
-                mark.clone(),
-            )));
+    for [f, b, c] in sheets {
+        // A tile with nothing of the part on it gets no jobs.
+        let part = |job: &Job| {
+            job.layers
+                .iter()
+                .any(|l| l.cut_by_device && !l.paths.is_empty())
+        };
+        if !(part(&f) || part(&b) || part(&c)) {
+            continue;
+        }
+        let register = |job| stage::register(job, m, cut_tool.clone(), mark.clone());
+        prepared.push(stage::perforate(register(f)));
+        prepared.push(stage::perforate(register(stage::mirror(b))));
+        // The cut runs with the sheet still face down after the back: the back's frame.
+        if part(&c) {
+            prepared.push(stage::perforate(stage::mirror(c)));
         }
     }
     // Ordering dominates on big jobs: the jobs are independent, so two threads (this machine
@@ -210,7 +300,12 @@ pub fn plan(segs: &[Segment], name: &str, options: &PlotOptions) -> Result<Plan,
             },
         })
         .collect();
-    Ok(Plan { jobs, lines, grid })
+    Ok(Plan {
+        jobs,
+        lines,
+        grid,
+        warnings,
+    })
 }
 
 /// Map `f` over `items` on up to two threads, keeping the order of the items. The threads take
@@ -275,13 +370,94 @@ pub struct ManifestEntry {
     pub tile: Option<String>,
     /// Size in bytes.
     pub bytes: usize,
+    /// For a device without a force command: the force to set on its panel before this file.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dial_force_g: Option<f64>,
+    /// HPGL: the force each device layer sends, in run order.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub forces: Vec<LayerForce>,
     /// Figures of the job (absent for the interchange DXF).
     #[serde(flatten)]
     pub summary: Option<JobSummary>,
 }
 
-/// A rendered file before it gets its name: format, extension, bytes.
-type Rendered = (Format, &'static str, Vec<u8>);
+/// The force a device layer sends.
+#[derive(Debug, Clone, Serialize)]
+pub struct LayerForce {
+    /// The layer's role.
+    pub layer: crate::job::Role,
+    /// The profile's force, g.
+    pub force_g: f64,
+    /// What the file sends (`FS26`), or `panel` where the device takes no force command.
+    pub sent: String,
+}
+
+/// The forces of a job's device layers as the device gets them.
+fn layer_forces(job: &Job, device: &crate::profile::Device) -> Vec<LayerForce> {
+    job.layers
+        .iter()
+        .filter(|l| l.cut_by_device && !l.paths.is_empty())
+        .map(|l| LayerForce {
+            layer: l.role,
+            force_g: l.tool.force,
+            sent: if device.force_command {
+                format!("FS{}", write::hpgl::force_arg(l.tool.force, device))
+            } else {
+                "panel".into()
+            },
+        })
+        .collect()
+}
+
+/// A rendered file before it gets its name: format, the job it is of, a file-name suffix,
+/// extension, bytes, and the force to dial in first (panel-force devices).
+type Rendered = (Format, Job, String, &'static str, Vec<u8>, Option<f64>);
+
+/// The HPGL files of a job: one, or for a device without a force command one per run of
+/// layers with the same force (`-1-350g`, `-2-180g`, ...), so each runs at its own setting.
+fn hpgl_files(job: &Job, options: &PlotOptions) -> Result<Vec<Rendered>, PlotError> {
+    let device = &options.device;
+    let mut groups: Vec<Job> = Vec::new();
+    for layer in job
+        .layers
+        .iter()
+        .filter(|l| l.cut_by_device && !l.paths.is_empty())
+    {
+        match groups.last_mut() {
+            Some(g) if device.force_command || g.layers[0].tool.force == layer.tool.force => {
+                g.layers.push(layer.clone())
+            }
+            _ => groups.push(Job {
+                layers: vec![layer.clone()],
+                ..job.clone()
+            }),
+        }
+    }
+    if groups.len() <= 1 {
+        let bytes = write::hpgl::write(job, device)?.into_bytes();
+        let dial = (!device.force_command)
+            .then(|| groups.first().map(|g| g.layers[0].tool.force))
+            .flatten();
+        return Ok(vec![(
+            Format::Hpgl,
+            job.clone(),
+            String::new(),
+            "hpgl",
+            bytes,
+            dial,
+        )]);
+    }
+    groups
+        .into_iter()
+        .enumerate()
+        .map(|(k, g)| {
+            let force = g.layers[0].tool.force;
+            let bytes = write::hpgl::write(&g, device)?.into_bytes();
+            let suffix = format!("-{}-{}g", k + 1, force);
+            Ok((Format::Hpgl, g, suffix, "hpgl", bytes, Some(force)))
+        })
+        .collect()
+}
 
 /// Render every job in every asked format.
 ///
@@ -297,20 +473,17 @@ pub fn render(
     options: &PlotOptions,
 ) -> Result<Vec<OutputFile>, PlotError> {
     let text_of = |job: &Job| -> Result<Vec<Rendered>, PlotError> {
-        formats
-            .iter()
-            .filter(|f| **f != Format::Pdf)
-            .map(|&format| {
-                Ok(match format {
-                    Format::Dxf => (format, "dxf", write::dxf::write_cutting(job)?),
-                    _ => (
-                        format,
-                        "hpgl",
-                        write::hpgl::write(job, &options.device)?.into_bytes(),
-                    ),
-                })
-            })
-            .collect()
+        let mut out = Vec::new();
+        for &format in formats {
+            let one = |ext, bytes| (format, job.clone(), String::new(), ext, bytes, None);
+            match format {
+                Format::Dxf => out.push(one("dxf", write::dxf::write_cutting(job)?)),
+                Format::Svg => out.push(one("svg", write::svg::cutter(job)?.into_bytes())),
+                Format::Hpgl => out.extend(hpgl_files(job, options)?),
+                Format::Pdf => {}
+            }
+        }
+        Ok(out)
     };
     let (text, pdfs) = std::thread::scope(|scope| {
         let handle = scope.spawn(|| -> Result<_, PlotError> {
@@ -341,28 +514,34 @@ pub fn render(
     let (text, interchange) = text?;
     let pdfs = pdfs?;
     let mut files = Vec::new();
+    let motion = stage::summary::Motion {
+        travel_speed: options.device.travel_speed_mm_s,
+        origin: DVec2::ZERO,
+        park: DVec2::from_array(options.device.park_mm),
+        lift_s: options.device.lift_s,
+    };
     for ((job, mut outputs), pdf) in plan.jobs.iter().zip(text).zip(pdfs) {
-        let summary = stage::summary::summarize_with(
-            job,
-            options.device.travel_speed_mm_s,
-            DVec2::ZERO,
-            DVec2::from_array(options.device.park_mm),
-        );
         if let Some(pdf) = pdf {
-            outputs.push((Format::Pdf, "pdf", pdf));
+            outputs.push((Format::Pdf, job.clone(), String::new(), "pdf", pdf, None));
         }
         // Manifest order follows the requested formats.
-        outputs.sort_by_key(|(f, _, _)| formats.iter().position(|x| x == f));
-        for (format, ext, bytes) in outputs {
-            let file = format!("{}.{ext}", job.stem());
+        outputs.sort_by_key(|(f, ..)| formats.iter().position(|x| x == f));
+        for (format, part, suffix, ext, bytes, dial_force_g) in outputs {
+            let file = format!("{}{suffix}.{ext}", job.stem());
             files.push(OutputFile {
                 entry: ManifestEntry {
                     file: file.clone(),
                     format,
-                    side: job.side.as_str().into(),
+                    side: job.step.as_str().into(),
                     tile: job.tile.map(|t| t.name()),
                     bytes: bytes.len(),
-                    summary: Some(summary.clone()),
+                    dial_force_g,
+                    forces: if format == Format::Hpgl {
+                        layer_forces(&part, &options.device)
+                    } else {
+                        Vec::new()
+                    },
+                    summary: Some(stage::summary::summarize_with(&part, &motion)),
                 },
                 name: file,
                 bytes,
@@ -378,6 +557,8 @@ pub fn render(
                 side: "crease_pattern".into(),
                 tile: None,
                 bytes: bytes.len(),
+                dial_force_g: None,
+                forces: Vec::new(),
                 summary: None,
             },
             name: file,
@@ -402,8 +583,50 @@ pub struct Manifest {
     pub flip_axis: FlipAxis,
     /// Tiles (columns, rows).
     pub tiles: [usize; 2],
+    /// The jobs in the order a person runs them, with what to do before each.
+    pub run_order: Vec<RunStep>,
     /// Every file.
     pub files: Vec<ManifestEntry>,
+}
+
+/// One job of the run order.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunStep {
+    /// The job's file stem (`name-front`, `name-back-A1`, ...).
+    pub job: String,
+    /// `front`, `back` or `cut`.
+    pub step: crate::job::Step,
+    /// What the person at the cutter does.
+    pub what: String,
+}
+
+/// The run order of a plan's jobs (front, back, cut of each sheet in turn).
+pub fn run_order(plan: &Plan) -> Vec<RunStep> {
+    plan.jobs
+        .iter()
+        .map(|job| {
+            let axis = match job.flip_axis {
+                FlipAxis::Vertical => "its vertical centre line",
+                FlipAxis::Horizontal => "its horizontal centre line",
+            };
+            let what = match job.step {
+                crate::job::Step::Front => {
+                    "load the sheet face up: pin holes, then the front's scores".to_string()
+                }
+                crate::job::Step::Back => format!(
+                    "turn the sheet over {axis} and put the pin holes back on the pins: check marks first (they must fall on the holes), then the back's scores"
+                ),
+                crate::job::Step::Cut => {
+                    "leave the sheet as it lies (face down): cut the part free".to_string()
+                }
+            };
+            RunStep {
+                job: job.stem(),
+                step: job.step,
+                what,
+            }
+        })
+        .collect()
 }
 
 impl Manifest {
@@ -416,6 +639,7 @@ impl Manifest {
             sheet_mm: options.sheet_mm.to_array(),
             flip_axis: options.flip_axis,
             tiles: [plan.grid.0, plan.grid.1],
+            run_order: run_order(plan),
             files: files.iter().map(|f| f.entry.clone()).collect(),
         }
     }

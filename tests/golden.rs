@@ -19,6 +19,7 @@ fn options() -> PlotOptions {
         flip_axis: FlipAxis::Vertical,
         margin_mm: 12.0,
         overlap_mm: 15.0,
+        clamp_forces: false,
     }
 }
 
@@ -39,8 +40,8 @@ fn writers_match_their_golden_files() {
     let files = outputs();
     assert_eq!(
         files.len(),
-        7,
-        "front and back in three formats, and the interchange DXF"
+        10,
+        "front, back and cut in three formats, and the interchange DXF"
     );
     for (name, bytes) in &files {
         let path = dir.join(name);

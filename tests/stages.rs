@@ -2,7 +2,7 @@
 
 use glam::DVec2;
 use proptest::prelude::*;
-use tuckplot::job::{FlipAxis, Job, Path, Role, SheetSide};
+use tuckplot::job::{FlipAxis, Job, Path, Role, SheetSide, Step};
 use tuckplot::plot::{PlotOptions, plan};
 use tuckplot::profile::{self, Material};
 use tuckplot::stage::{self, Segment, SegmentKind};
@@ -14,6 +14,8 @@ fn plain_material() -> Material {
     m.mountain.stop_short_mm = 0.0;
     m.valley.stop_short_mm = 0.0;
     m.flat.perforation = None;
+    m.flat.stop_short_mm = 0.0;
+    m.flat_creases = profile::FlatCreases::Light;
     m
 }
 
@@ -73,6 +75,7 @@ fn options(material: Material, sheet: f64) -> PlotOptions {
         flip_axis: FlipAxis::Vertical,
         margin_mm: 12.0,
         overlap_mm: 15.0,
+        clamp_forces: false,
     }
 }
 
@@ -91,22 +94,23 @@ proptest! {
     #[test]
     fn split_partitions_the_pattern(segs in arb_segments()) {
         let m = plain_material();
-        let (front, back) = stage::split(&segs, &m, "t", DVec2::splat(500.0), FlipAxis::Vertical);
-        prop_assert_eq!(front.side, SheetSide::Front);
+        let (front, back, cut) = stage::split(&segs, &m, "t", DVec2::splat(500.0), FlipAxis::Vertical);
+        prop_assert_eq!(front.step, Step::Front);
+        prop_assert_eq!(cut.step, Step::Cut);
         prop_assert!((layer_length(&front, Role::Mountain) - length_of(&segs, SegmentKind::Mountain)).abs() < 1e-9);
         prop_assert!((layer_length(&back, Role::Valley) - length_of(&segs, SegmentKind::Valley)).abs() < 1e-9);
-        prop_assert!((layer_length(&front, Role::Cut) - length_of(&segs, SegmentKind::Boundary)).abs() < 1e-9);
+        // Through-cuts are their own job, chained into outlines of the same length.
+        prop_assert!((layer_length(&cut, Role::Cut) - length_of(&segs, SegmentKind::Boundary)).abs() < 1e-9);
+        prop_assert_eq!(layer_length(&front, Role::Cut), 0.0);
         prop_assert!((layer_length(&front, Role::Flat) - length_of(&segs, SegmentKind::Flat)).abs() < 1e-9);
         prop_assert_eq!(layer_length(&back, Role::Mountain), 0.0);
         prop_assert_eq!(layer_length(&front, Role::Valley), 0.0);
-        // The cut is the last layer of the front.
-        prop_assert_eq!(front.layers.last().unwrap().role, Role::Cut);
     }
 
     #[test]
     fn mirroring_twice_is_the_identity(segs in arb_segments(), horizontal in prop::bool::ANY) {
         let axis = if horizontal { FlipAxis::Horizontal } else { FlipAxis::Vertical };
-        let (_, back) = stage::split(&segs, &plain_material(), "t", DVec2::new(500.0, 400.0), axis);
+        let (_, back, _) = stage::split(&segs, &plain_material(), "t", DVec2::new(500.0, 400.0), axis);
         let back = stage::place(back, DVec2::new(250.0, 200.0));
         let twice = stage::mirror(stage::mirror(back.clone()));
         for (p, q) in back.points().zip(twice.points()) {
@@ -122,7 +126,7 @@ proptest! {
         let (lo, hi) = segs.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), s| (lo.min(s.a).min(s.b), hi.max(s.a).max(s.b)));
         let offset = stage::place::centring(lo, hi, o.sheet_mm);
         let valleys: Vec<(DVec2, DVec2)> = segs.iter().filter(|s| s.kind == SegmentKind::Valley).map(|s| (s.a, s.b)).collect();
-        let back = p.jobs.iter().find(|j| j.side == SheetSide::Back).unwrap();
+        let back = p.jobs.iter().find(|j| j.step == Step::Back).unwrap();
         // Turn the sheet back over and undo the placement: every score point is on a valley.
         let flipped = stage::mirror(back.clone());
         for l in flipped.layers.iter().filter(|l| l.role == Role::Valley) {
@@ -138,7 +142,7 @@ proptest! {
     #[test]
     fn tiling_keeps_every_line_and_stays_inside(segs in arb_segments(), sheet in 90.0f64..200.0) {
         let m = plain_material();
-        let (front, _) = stage::split(&segs, &m, "t", DVec2::splat(sheet), FlipAxis::Vertical);
+        let (front, _, _) = stage::split(&segs, &m, "t", DVec2::splat(sheet), FlipAxis::Vertical);
         let (lo, hi) = segs.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), s| (lo.min(s.a).min(s.b), hi.max(s.a).max(s.b)));
         let margin = 12.0;
         // Without an overlap band the pieces add up to the whole; every piece is on its sheet.
@@ -196,7 +200,7 @@ fn registration_coincides_after_the_flip() {
                 .iter()
                 .find(|l| l.name == "Registration")
                 .unwrap();
-            let mut pts: Vec<DVec2> = if job.side == SheetSide::Front {
+            let mut pts: Vec<DVec2> = if job.side() == SheetSide::Front {
                 l.paths
                     .iter()
                     .map(|p| p.points.iter().copied().sum::<DVec2>() / p.points.len() as f64)
@@ -229,7 +233,7 @@ fn double_scores_are_one_thickness_apart() {
         kind: SegmentKind::Mountain,
         fold: -std::f64::consts::PI,
     }];
-    let (front, _) = stage::split(&segs, &m, "t", DVec2::splat(200.0), FlipAxis::Vertical);
+    let (front, _, _) = stage::split(&segs, &m, "t", DVec2::splat(200.0), FlipAxis::Vertical);
     let l = front
         .layers
         .iter()
@@ -238,6 +242,19 @@ fn double_scores_are_one_thickness_apart() {
     assert_eq!(l.paths.len(), 2);
     let gap = (l.paths[0].points[0] - l.paths[1].points[0]).length();
     assert!((gap - 0.75).abs() < 1e-12);
+    // Paper (0.2 mm) is not scored twice in one groove: the scores keep the minimum spacing.
+    let paper = profile::material("paper-160gsm").unwrap();
+    let (front, _, _) = stage::split(&segs, &paper, "t", DVec2::splat(200.0), FlipAxis::Vertical);
+    let l = front
+        .layers
+        .iter()
+        .find(|l| l.role == Role::Mountain)
+        .unwrap();
+    let gap = (l.paths[0].points[0] - l.paths[1].points[0]).length();
+    assert!(
+        (gap - stage::split::DOUBLE_SCORE_MIN_MM).abs() < 1e-12,
+        "{gap}"
+    );
 }
 
 #[test]
@@ -255,7 +272,7 @@ fn stop_short_at_busy_vertices_only() {
             }
         })
         .collect();
-    let (front, _) = stage::split(&segs, &m, "t", DVec2::splat(200.0), FlipAxis::Vertical);
+    let (front, _, _) = stage::split(&segs, &m, "t", DVec2::splat(200.0), FlipAxis::Vertical);
     let l = front
         .layers
         .iter()
@@ -272,7 +289,7 @@ proptest! {
 
     #[test]
     fn ordering_keeps_the_strokes(segs in arb_segments()) {
-        let (front, _) = stage::split(&segs, &plain_material(), "t", DVec2::splat(500.0), FlipAxis::Vertical);
+        let (front, _, _) = stage::split(&segs, &plain_material(), "t", DVec2::splat(500.0), FlipAxis::Vertical);
         let placed = stage::place(front, DVec2::splat(250.0));
         let ordered = stage::order(placed.clone());
         for (a, b) in placed.layers.iter().zip(&ordered.layers) {
@@ -291,7 +308,7 @@ proptest! {
     /// The lower bound (Held-Karp, moats, both) never exceeds the travel of the order found.
     #[test]
     fn the_travel_bound_is_below_the_order(segs in arb_segments()) {
-        let (front, _) = stage::split(&segs, &plain_material(), "t", DVec2::splat(500.0), FlipAxis::Vertical);
+        let (front, _, _) = stage::split(&segs, &plain_material(), "t", DVec2::splat(500.0), FlipAxis::Vertical);
         let ordered = stage::order(stage::place(front, DVec2::splat(250.0)));
         let device: Vec<_> = ordered.layers.iter().filter(|l| l.cut_by_device).collect();
         let layers: Vec<Vec<_>> = device.iter().map(|l| l.paths.clone()).collect();
@@ -319,7 +336,7 @@ fn ordering_cuts_the_stools_pen_up_travel() {
     .unwrap();
     let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
     let segs = tuckplot::plot::segments(&model);
-    let (front, back) = stage::split(
+    let (front, back, _) = stage::split(
         &segs,
         &profile::material("polypropylene-0.75mm").unwrap(),
         "stool",
@@ -355,9 +372,9 @@ fn unfolded_creases_are_never_scored() {
         .map(|s| (s.a, s.b))
         .collect();
     assert_eq!(unfolded.len(), 72);
-    let material = profile::material("polypropylene-0.75mm").unwrap();
-    assert_eq!(material.flat_creases, profile::FlatCreases::Light);
-    let (front, back) = stage::split(
+    let mut material = profile::material("polypropylene-0.75mm").unwrap();
+    material.flat_creases = profile::FlatCreases::Light;
+    let (front, back, _) = stage::split(
         &segs,
         &material,
         "on-surface",
@@ -387,7 +404,7 @@ fn unfolded_creases_are_never_scored() {
         kind: SegmentKind::Flat,
         fold: 0.3f64.to_radians(),
     }];
-    let (front, _) = stage::split(
+    let (front, _, _) = stage::split(
         &bent,
         &material,
         "t",

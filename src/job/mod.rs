@@ -27,6 +27,39 @@ impl SheetSide {
     }
 }
 
+/// The runs of one sheet, in the order a person runs them: the front's scores, the back's
+/// scores after the flip, then the through-cuts with the sheet still face down, so nothing is
+/// freed from the sheet before its last score.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Step {
+    /// Registration, then the front's scores (sheet face up).
+    Front,
+    /// Check marks, then the back's scores (sheet turned over the flip axis).
+    Back,
+    /// The through-cuts that free the part, in the back's frame (sheet still face down).
+    Cut,
+}
+
+impl Step {
+    /// `front`, `back` or `cut`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Step::Front => "front",
+            Step::Back => "back",
+            Step::Cut => "cut",
+        }
+    }
+
+    /// The side of the sheet that faces up during the step.
+    pub fn side(self) -> SheetSide {
+        match self {
+            Step::Front => SheetSide::Front,
+            Step::Back | Step::Cut => SheetSide::Back,
+        }
+    }
+}
+
 /// The line the sheet is turned over for the back job.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -47,8 +80,13 @@ pub enum Role {
     Valley,
     /// Almost flat creases scored lightly.
     Flat,
-    /// Registration marks (pin holes on the front are cut; check marks on the back are drawn).
+    /// Pin holes cut through the sheet's margin on the front (with the cut tool), to register the
+    /// sheet again after the flip.
+    Pins,
+    /// Check marks drawn on the back where the pin holes must appear after the flip.
     Registration,
+    /// The asymmetric orientation glyph (drawn) that reads right only after the correct flip.
+    Orientation,
     /// Through cuts: the paper outline, run last.
     Cut,
     /// Not for the cutter: the 100 mm reference square, labels, alignment ticks.
@@ -208,8 +246,8 @@ pub struct Job {
     pub name: String,
     /// Sheet width and height, mm.
     pub sheet_mm: DVec2,
-    /// Which side.
-    pub side: SheetSide,
+    /// Which run of the sheet (and so which side faces up).
+    pub step: Step,
     /// The flip axis the back is mirrored about.
     pub flip_axis: FlipAxis,
     /// The tile, when the pattern was split over several sheets.
@@ -219,17 +257,22 @@ pub struct Job {
     /// The one-line caption displays print on the page (PDF); `None`: name, side, tile, "1:1,
     /// print at 100 %" and the sheet size; `Some("")`: none.
     pub caption: Option<String>,
-    /// Layers in run order (cut last).
+    /// Layers in run order.
     pub layers: Vec<Layer>,
 }
 
 impl Job {
-    /// A file-name stem: `name-front`, `name-back-A2`, ...
+    /// A file-name stem: `name-front`, `name-back-A2`, `name-cut`, ...
     pub fn stem(&self) -> String {
         match self.tile {
-            Some(t) => format!("{}-{}-{}", self.name, self.side.as_str(), t.name()),
-            None => format!("{}-{}", self.name, self.side.as_str()),
+            Some(t) => format!("{}-{}-{}", self.name, self.step.as_str(), t.name()),
+            None => format!("{}-{}", self.name, self.step.as_str()),
         }
+    }
+
+    /// The side of the sheet that faces up.
+    pub fn side(&self) -> SheetSide {
+        self.step.side()
     }
 
     /// Apply `f` to every point of every layer (paths and label anchors).

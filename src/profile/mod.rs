@@ -208,6 +208,23 @@ pub struct Device {
     /// Where the head parks after a job, mm (default the origin).
     #[serde(default)]
     pub park_mm: [f64; 2],
+    /// Drag-knife blade offset we compensate on closed cuts, mm: 0 (default) when the device
+    /// does it itself or the knife is tangential.
+    #[serde(default)]
+    pub blade_offset_mm: f64,
+    /// Closed cuts run this far past their start so the loop is cut through, mm.
+    #[serde(default)]
+    pub overcut_mm: f64,
+    /// With a blade offset: corners turning more than this many degrees get a swivel arc.
+    #[serde(default = "swivel_default")]
+    pub swivel_above_deg: f64,
+    /// Seconds a tool lift and plunge takes, for the time estimate.
+    #[serde(default)]
+    pub lift_s: f64,
+}
+
+fn swivel_default() -> f64 {
+    20.0
 }
 
 fn invalid(source_name: &str, text: &str, e: toml::de::Error) -> ProfileError {
@@ -376,6 +393,16 @@ pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
     }
     if !(d.travel_speed_mm_s.is_finite() && d.travel_speed_mm_s > 0.0) {
         return Err(bad(&src, "travel_speed_mm_s must be positive".into()));
+    }
+    for (key, value, max) in [
+        ("blade_offset_mm", d.blade_offset_mm, 2.0),
+        ("overcut_mm", d.overcut_mm, 10.0),
+        ("swivel_above_deg", d.swivel_above_deg, 180.0),
+        ("lift_s", d.lift_s, 10.0),
+    ] {
+        if !(value.is_finite() && (0.0..=max).contains(&value)) {
+            return Err(bad(&src, format!("{key} = {value} must be in [0, {max}]")));
+        }
     }
     Ok(d)
 }

@@ -3,15 +3,19 @@
 //! a hand-made job.
 //!
 //! ```text
-//! segments --split--> front, back (CP frame) --place or tile--> sheet frame(s)
-//!   --mirror(back)--> --register--> --perforate--> --order--> jobs for the writers
+//! segments --split--> front, back, cut (CP frame) --place or tile--> sheet frame(s)
+//!   --mirror(back, cut)--> --register(front, back)--> --perforate--> --order--> jobs
 //! ```
+//!
+//! Run order at the cutter: front (pin holes, then scores), back after the flip (check marks,
+//! then scores), then cut with the sheet still face down.
 //!
 //! Ordering comes after perforation, so the order may cut a perforated crease in pieces where
 //! that saves travel (measured: ordering whole creases and dashing them afterwards cost up to
 //! 14 % more pen-up travel on generated designs).
 
 pub mod order;
+pub mod outline;
 pub mod perforate;
 pub mod place;
 pub mod register;

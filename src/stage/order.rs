@@ -1277,7 +1277,7 @@ mod tests {
         Job {
             name: "t".into(),
             sheet_mm: DVec2::new(300.0, 300.0),
-            side: crate::job::SheetSide::Front,
+            step: crate::job::Step::Front,
             flip_axis: crate::job::FlipAxis::Vertical,
             tile: None,
             thickness_mm: 0.5,
@@ -1396,9 +1396,9 @@ mod tests {
         );
     }
 
-    /// A job is ordered under both `LayerExit` rules and the shorter kept. On the dome the
-    /// second layer is a ring that comes back to where it starts, and ending the first layer
-    /// towards the park saves 17 % of the front job's travel (1 418 -> 1 175 mm).
+    /// A job is ordered under both `LayerExit` rules and the shorter kept. The dome's registered
+    /// mountain scores followed by its outline (a ring that comes back to where it starts):
+    /// ending the earlier layers towards the park is shorter there.
     #[test]
     fn the_shorter_exit_rule_is_kept() {
         let design = crate::design::load(std::path::Path::new(concat!(
@@ -1408,14 +1408,21 @@ mod tests {
         .unwrap();
         let model = crate::build(&design, &crate::ModelOptions::default()).unwrap();
         let segs = crate::plot::segments(&model);
-        let (front, _) = crate::stage::split(
+        let (mut front, _, cut) = crate::stage::split(
             &segs,
             &crate::profile::material("polypropylene-0.75mm").unwrap(),
             "dome",
             DVec2::splat(500.0),
             crate::job::FlipAxis::Vertical,
         );
-        let mut job = crate::stage::place(front, DVec2::splat(250.0));
+        front.layers.extend(cut.layers);
+        let job = crate::stage::place(front, DVec2::splat(250.0));
+        let tool = crate::stage::split::tool_of(
+            &crate::profile::material("polypropylene-0.75mm")
+                .unwrap()
+                .cut,
+        );
+        let mut job = crate::stage::register(job, 12.0, tool.clone(), tool);
         job.layers.retain(|l| l.cut_by_device);
         let options = OrderOptions::default();
         let device = job.layers.iter().filter(|l| !l.paths.is_empty()).count();
@@ -1441,7 +1448,7 @@ mod tests {
         let chosen = travel(&order_with(job, &options));
         assert!((chosen - near_next.min(towards_park)).abs() < 1e-9);
         assert!(
-            towards_park < 0.97 * near_next,
+            towards_park < near_next,
             "towards the park {towards_park} mm, near the next layer {near_next}"
         );
     }

@@ -45,20 +45,16 @@ fn glyph(at: DVec2) -> Vec<Path> {
 pub fn register(mut job: Job, margin: f64, cut: Tool, mark: Tool) -> Job {
     let sheet = job.sheet_mm;
     let pins = pin_positions(sheet, margin);
-    let mut reg = layer(
-        Role::Registration,
-        if job.side == SheetSide::Front {
-            cut
-        } else {
-            mark.clone()
-        },
-    );
-    let mut orient = layer(Role::Registration, mark);
-    orient.name = "Orientation".into();
+    let mut reg = if job.side() == SheetSide::Front {
+        layer(Role::Pins, cut)
+    } else {
+        layer(Role::Registration, mark.clone())
+    };
+    let mut orient = layer(Role::Orientation, mark);
     // The front glyph sits next to the lower-left pin; on the back, the same physical corner is
     // the mirror image, and the glyph there is drawn to read right when the back faces up.
     let front_at = DVec2::new(margin + 2.0, margin / 2.0 - 4.0);
-    match job.side {
+    match job.side() {
         SheetSide::Front => {
             reg.paths
                 .extend(pins.iter().map(|&c| circle(c, PIN_RADIUS_MM)));
@@ -95,14 +91,10 @@ pub fn register(mut job: Job, margin: f64, cut: Tool, mark: Tool) -> Job {
         height: 3.0,
         text: "100 mm".into(),
     });
-    // Registration runs before the outline cut: insert in front of the cut layer.
-    let cut_at = job
-        .layers
-        .iter()
-        .position(|l| l.role == Role::Cut)
-        .unwrap_or(job.layers.len());
-    job.layers.insert(cut_at, orient);
-    job.layers.insert(cut_at, reg);
+    // Registration runs first: the pins before the front's scores, and on the back the check
+    // marks before any score, so a bad flip shows before anything is spoiled.
+    job.layers.insert(0, orient);
+    job.layers.insert(0, reg);
     job.layers.push(reference);
     job
 }

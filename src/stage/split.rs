@@ -1,8 +1,8 @@
 //! Split the crease pattern into the front and the back job (scoring side from the profile),
 //! with stop-short at busy vertices and double scores for creases folded beyond the profile's
-//! angle (thickness accommodation). The outline is the cut layer of the front, run last.
+//! angle (thickness accommodation). The through-cuts are a third job, run after the back.
 
-use crate::job::{FlipAxis, Job, Layer, Path, Role, SheetSide, Tool};
+use crate::job::{FlipAxis, Job, Layer, Path, Role, Step, Tool};
 use crate::profile::{FlatCreases, Material, Operation, ScoringSide};
 use glam::DVec2;
 use std::collections::HashMap;
@@ -52,7 +52,8 @@ pub fn layer(role: Role, tool: Tool) -> Layer {
         Role::Mountain => ("MountainLine", [255, 0, 0], 1),
         Role::Valley => ("ValleyLine", [0, 0, 255], 5),
         Role::Flat => ("FlatLine", [0, 160, 0], 3),
-        Role::Registration => ("Registration", [255, 0, 255], 6),
+        Role::Pins | Role::Registration => ("Registration", [255, 0, 255], 6),
+        Role::Orientation => ("Orientation", [255, 0, 255], 6),
         Role::Cut => ("CutLine", [0, 0, 0], 7),
         Role::Reference => ("Reference", [128, 128, 128], 8),
     };
@@ -75,6 +76,10 @@ pub fn layer(role: Role, tool: Tool) -> Layer {
 /// S10): it is never scored, since a score there only weakens the sheet.
 const UNFOLDED_DEG: f64 = 1e-6;
 
+/// Double scores are at least this far apart, mm: a blade or stylus closer to its last groove
+/// runs in it, scoring one groove twice (which tears paper).
+pub const DOUBLE_SCORE_MIN_MM: f64 = 0.5;
+
 fn key(p: DVec2) -> (i64, i64) {
     ((p.x * 1e4).round() as i64, (p.y * 1e4).round() as i64)
 }
@@ -89,14 +94,16 @@ fn shortened(a: DVec2, b: DVec2, cut_a: f64, cut_b: f64) -> Option<(DVec2, DVec2
     Some((a + d * cut_a, b - d * cut_b))
 }
 
-/// Split segments into (front, back) jobs in the CP frame (mm, unplaced).
+/// Split segments into the (front, back, cut) jobs of a sheet in the CP frame (mm, unplaced):
+/// the scores of each side, and the through-cuts as closed outlines (`outline::chain`) in a
+/// job of their own that runs after the back, so nothing is freed before the last score.
 pub fn split(
     segments: &[Segment],
     material: &Material,
     name: &str,
     sheet_mm: DVec2,
     flip_axis: FlipAxis,
-) -> (Job, Job) {
+) -> (Job, Job, Job) {
     // Crease count per vertex, for stop-short.
     let mut degree: HashMap<(i64, i64), usize> = HashMap::new();
     for s in segments.iter().filter(|s| {
@@ -118,6 +125,7 @@ pub fn split(
     mountain.dash_mm = material.mountain.perforation.map(|p| [p.on_mm, p.off_mm]);
     valley.dash_mm = material.valley.perforation.map(|p| [p.on_mm, p.off_mm]);
     let mut cut = layer(Role::Cut, tool_of(&material.cut));
+    let mut through: Vec<(DVec2, DVec2)> = Vec::new();
     let double_above = material.double_score_above_deg.to_radians();
     for s in segments {
         let (target, op) = match s.kind {
@@ -130,7 +138,7 @@ pub fn split(
                 _ => continue,
             },
             SegmentKind::Boundary | SegmentKind::BlankEdge => {
-                cut.paths.push(Path::open(vec![s.a, s.b]));
+                through.push((s.a, s.b));
                 continue;
             }
         };
@@ -141,7 +149,8 @@ pub fn split(
         };
         if s.fold.abs() > double_above && s.kind != SegmentKind::Flat {
             // Thickness accommodation: two scores one material thickness apart.
-            let n = (b - a).perp().normalize() * (0.5 * material.thickness_mm);
+            let spacing = material.thickness_mm.max(DOUBLE_SCORE_MIN_MM);
+            let n = (b - a).perp().normalize() * (0.5 * spacing);
             target.paths.push(Path::open(vec![a + n, b + n]));
             target.paths.push(Path::open(vec![a - n, b - n]));
         } else {
@@ -153,17 +162,19 @@ pub fn split(
     } else {
         (valley, mountain)
     };
-    let job = |side, layers| Job {
+    cut.paths = super::outline::chain(&through);
+    let job = |step, layers| Job {
         name: name.to_string(),
         sheet_mm,
-        side,
+        step,
         flip_axis,
         tile: None,
         thickness_mm: material.thickness_mm,
         caption: None,
         layers,
     };
-    let front = job(SheetSide::Front, vec![front_scores, flat, cut]);
-    let back = job(SheetSide::Back, vec![back_scores]);
-    (front, back)
+    let front = job(Step::Front, vec![front_scores, flat]);
+    let back = job(Step::Back, vec![back_scores]);
+    let cut = job(Step::Cut, vec![cut]);
+    (front, back, cut)
 }

@@ -65,6 +65,14 @@ pub fn clip(job: &Job, lo: DVec2, hi: DVec2) -> Job {
     for layer in &mut out.layers {
         let mut paths = Vec::new();
         for p in &layer.paths {
+            // A path wholly inside the tile stays as it is (a closed outline stays closed).
+            if p.points
+                .iter()
+                .all(|q| q.cmpge(lo).all() && q.cmple(hi).all())
+            {
+                paths.push(p.clone());
+                continue;
+            }
             let pts = p.drawn_points();
             let mut current: Vec<DVec2> = Vec::new();
             for w in pts.windows(2) {

@@ -24,7 +24,8 @@ pub fn cutting_layer(role: Role) -> (&'static str, u8) {
         Role::Mountain => ("SCORE_MOUNTAIN", 1),
         Role::Valley => ("SCORE_VALLEY", 5),
         Role::Flat => ("SCORE_FLAT", 3),
-        Role::Registration => ("REGISTRATION", 6),
+        Role::Pins | Role::Registration => ("REGISTRATION", 6),
+        Role::Orientation => ("ORIENTATION", 6),
         Role::Cut => ("CUT", 7),
         Role::Reference => ("REFERENCE", 8),
     }
@@ -76,11 +77,6 @@ pub fn write_cutting(job: &Job) -> Result<Vec<u8>, WriteError> {
     fixed_header(&mut d, AcadVersion::R2000);
     for layer in &job.layers {
         let (name, aci) = cutting_layer(layer.role);
-        let name = if layer.name == "Orientation" {
-            "ORIENTATION"
-        } else {
-            name
-        };
         add_layer(&mut d, name, aci);
         for path in &layer.paths {
             let mut poly = LwPolyline::default();

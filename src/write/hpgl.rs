@@ -2,7 +2,7 @@
 //! where the device takes them, one `PU x,y;` and one `PD ...;` run per stroke (passes expanded),
 //! `PU;SP0;` and the park position at the end. Integer plotter units, lower-left origin.
 
-use super::{WriteError, check_finite};
+use super::{WriteError, check_finite, knife};
 use crate::job::{Job, Layer};
 use crate::profile::{Device, Origin};
 use glam::DVec2;
@@ -67,6 +67,11 @@ pub fn write(job: &Job, device: &Device) -> Result<String, WriteError> {
             });
         }
     }
+    let knife = knife::Knife {
+        offset_mm: device.blade_offset_mm,
+        overcut_mm: device.overcut_mm,
+        swivel_above: device.swivel_above_deg.to_radians(),
+    };
     let mut out = String::from("IN;");
     out.push_str(if device.absolute { "PA;\n" } else { "\n" });
     let mut at = (0i64, 0i64);
@@ -85,8 +90,13 @@ pub fn write(job: &Job, device: &Device) -> Result<String, WriteError> {
     {
         layer_header(&mut out, layer, device);
         for path in &layer.paths {
-            let pts: Vec<(i64, i64)> = path
-                .drawn_points()
+            // Closed cuts get the device's overcut and blade handling; scores run as drawn.
+            let drawn = if path.closed {
+                knife::closed_path(&path.points, &knife)
+            } else {
+                path.drawn_points()
+            };
+            let pts: Vec<(i64, i64)> = drawn
                 .iter()
                 .map(|&p| to_device(p, job.sheet_mm, device))
                 .collect();
@@ -116,7 +126,7 @@ pub fn write(job: &Job, device: &Device) -> Result<String, WriteError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::job::{FlipAxis, Path, Role, SheetSide, Tool};
+    use crate::job::{FlipAxis, Path, Role, Step, Tool};
     use crate::stage::split::layer;
 
     fn unit_device() -> Device {
@@ -137,6 +147,10 @@ mod tests {
             travel_speed_mm_s: 100.0,
             max_join_turn_deg: 0.0,
             park_mm: [0.0, 0.0],
+            blade_offset_mm: 0.0,
+            overcut_mm: 0.0,
+            swivel_above_deg: 20.0,
+            lift_s: 0.0,
         }
     }
 
@@ -159,7 +173,7 @@ mod tests {
         Job {
             name: "t".into(),
             sheet_mm: DVec2::new(100.0, 100.0),
-            side: SheetSide::Front,
+            step: Step::Front,
             flip_axis: FlipAxis::Vertical,
             tile: None,
             thickness_mm: 0.5,

@@ -4,6 +4,7 @@
 
 pub mod dxf;
 pub mod hpgl;
+pub mod knife;
 pub mod pdf;
 pub mod svg;
 
@@ -54,7 +55,7 @@ pub fn check_finite(job: &crate::job::Job) -> Result<(), WriteError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::job::{FlipAxis, Job, Path, Role, SheetSide, Tool};
+    use crate::job::{FlipAxis, Job, Path, Role, Step, Tool};
     use crate::stage::split::layer;
     use glam::DVec2;
 
@@ -77,7 +78,7 @@ mod tests {
         Job {
             name: "nan".into(),
             sheet_mm: DVec2::new(100.0, 100.0),
-            side: SheetSide::Front,
+            step: Step::Front,
             flip_axis: FlipAxis::Vertical,
             tile: None,
             thickness_mm: 0.5,

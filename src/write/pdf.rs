@@ -117,7 +117,7 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
             format!(
                 "{} - {} side{} - 1:1, print at 100 % / actual size - sheet {} x {} mm",
                 job.name,
-                job.side.as_str(),
+                job.step.as_str(),
                 job.tile
                     .map(|t| format!(", tile {}", t.name()))
                     .unwrap_or_default(),

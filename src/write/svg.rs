@@ -1,9 +1,88 @@
-//! A job's device strokes as SVG (for comparisons with vpype and other SVG plotter tools): one
-//! Inkscape layer per job layer, one `<path>` per stroke in drawing order, millimetres, the
-//! sheet frame's coordinates unchanged (no Y flip), so distances compare directly.
+//! Jobs as SVG. [`cutter`]: the file hobby-cutter software (Silhouette Studio, Cricut Design
+//! Space, ScanNCut, LightBurn) and Inkscape import: millimetre units (`width="500mm"` with a
+//! matching viewBox), the right way up, one group (an Inkscape layer) per operation with an id
+//! and a colour, closed cuts as `Z`-closed paths, and nothing that is not cut or scored.
+//! [`strokes`]: the device strokes in the sheet frame unchanged (no Y flip), for the travel
+//! comparisons with vpype.
 
-use crate::job::Job;
+use crate::job::{Job, Role};
 use std::fmt::Write as _;
+
+/// The group id and colour of a role in a cutter SVG (`None`: not in the file).
+pub fn cutter_group(role: Role) -> Option<(&'static str, &'static str)> {
+    match role {
+        Role::Mountain => Some(("score-mountain", "#ff0000")),
+        Role::Valley => Some(("score-valley", "#0000ff")),
+        Role::Flat => Some(("score-light", "#00a000")),
+        Role::Pins => Some(("pin-holes", "#000000")),
+        Role::Registration => Some(("check-marks", "#ff00ff")),
+        Role::Orientation => Some(("orientation", "#ff00ff")),
+        Role::Cut => Some(("cut", "#000000")),
+        Role::Reference => None,
+    }
+}
+
+/// Text for XML character data and attribute values.
+pub fn xml_escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// The cutter SVG of a job: its device layers in run order, Y turned up.
+pub fn cutter(job: &Job) -> Result<String, super::WriteError> {
+    super::check_finite(job)?;
+    let (w, h) = (job.sheet_mm.x, job.sheet_mm.y);
+    let mut o = String::new();
+    o.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        o,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" width=\"{w}mm\" height=\"{h}mm\" viewBox=\"0 0 {w} {h}\">"
+    );
+    let _ = writeln!(o, "<title>{}</title>", xml_escape(&job.stem()));
+    let mut seen: Vec<&str> = Vec::new();
+    for layer in job
+        .layers
+        .iter()
+        .filter(|l| l.cut_by_device && !l.paths.is_empty())
+    {
+        let Some((id, colour)) = cutter_group(layer.role) else {
+            continue;
+        };
+        // Ids are unique: a second layer of one role gets a number.
+        let count = seen.iter().filter(|s| **s == id).count();
+        seen.push(id);
+        let id = if count == 0 {
+            id.to_string()
+        } else {
+            format!("{id}-{}", count + 1)
+        };
+        let _ = writeln!(
+            o,
+            "<g id=\"{id}\" inkscape:groupmode=\"layer\" inkscape:label=\"{id}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"0.25\">"
+        );
+        for p in &layer.paths {
+            let mut d = String::new();
+            for (k, q) in p.points.iter().enumerate() {
+                let _ = write!(
+                    d,
+                    "{}{:.4},{:.4}",
+                    if k == 0 { "M" } else { " L" },
+                    q.x,
+                    h - q.y
+                );
+            }
+            if p.closed {
+                d.push_str(" Z");
+            }
+            let _ = writeln!(o, "<path d=\"{d}\"/>");
+        }
+        o.push_str("</g>\n");
+    }
+    o.push_str("</svg>\n");
+    Ok(o)
+}
 
 /// The SVG text of a job's device layers.
 pub fn strokes(job: &Job) -> Result<String, super::WriteError> {

@@ -909,23 +909,295 @@ fn every_tucked_sample_plots_with_a_manifest() {
         let files = manifest["files"].as_array().unwrap();
         assert_eq!(
             files.len(),
-            7,
-            "{sample}: front and back in DXF, HPGL, PDF + interchange DXF"
+            13,
+            "{sample}: front, back and cut in DXF, HPGL, PDF, SVG + interchange DXF"
         );
         for f in files {
             let name = f["file"].as_str().unwrap();
             let bytes = std::fs::metadata(out.join(name)).unwrap().len();
             assert_eq!(bytes, f["bytes"].as_u64().unwrap(), "{name}");
         }
-        let front = files
+        let steps: Vec<&str> = manifest["run_order"]
+            .as_array()
+            .unwrap()
             .iter()
-            .find(|f| f["side"] == "front" && f["format"] == "hpgl")
-            .unwrap();
-        assert!(
-            front["strokes"].as_u64().unwrap() > 0 && front["scored_mm"].as_f64().unwrap() > 0.0
-        );
+            .map(|r| r["step"].as_str().unwrap())
+            .collect();
+        assert_eq!(steps, ["front", "back", "cut"], "{sample}");
+        assert_run_order(&out, &manifest, sample);
+        let entry = |file: String| {
+            files
+                .iter()
+                .find(|f| f["file"] == file.as_str())
+                .unwrap()
+                .clone()
+        };
+        let front = entry(format!("{sample}-front.hpgl"));
+        assert!(front["scored_mm"].as_f64().unwrap() > 0.0);
         assert!(front["estimated_s"].as_f64().unwrap() > 0.0);
+        // The scores and the cut are apart: the front cuts only its four pin holes.
+        let pins = 4.0 * std::f64::consts::TAU * 1.5 * (std::f64::consts::PI / 24.0).sin()
+            / (std::f64::consts::PI / 24.0);
+        let front_cut = front["cut_mm"].as_f64().unwrap();
+        assert!(
+            (front_cut - pins * 2.0).abs() < 0.01,
+            "{sample}: front cut {front_cut}"
+        );
+        let cut = entry(format!("{sample}-cut.hpgl"));
+        assert_eq!(cut["scored_mm"].as_f64().unwrap(), 0.0);
+        assert!(cut["cut_mm"].as_f64().unwrap() > 100.0);
+        // The time estimate counts the lifts (0.15 s each in the shipped device profiles).
+        let lifts = front["tool_lifts"].as_f64().unwrap();
+        assert!(front["estimated_s"].as_f64().unwrap() > 0.15 * lifts);
     }
+}
+
+/// Pen-down runs of an HPGL file (plotter units), each as its points.
+fn hpgl_runs(text: &str) -> Vec<Vec<(i64, i64)>> {
+    hpgl_tool_runs(text)
+        .into_iter()
+        .map(|(_, run)| run)
+        .collect()
+}
+
+/// Pen-down runs of an HPGL file with the tool (`SP`) that runs them.
+fn hpgl_tool_runs(text: &str) -> Vec<(u32, Vec<(i64, i64)>)> {
+    let mut runs = Vec::new();
+    let mut at = (0, 0);
+    let mut tool = 0;
+    for command in text.split(';') {
+        let command = command.trim();
+        if let Some(pen) = command.strip_prefix("SP") {
+            tool = pen.parse().unwrap();
+            continue;
+        }
+        let nums = |s: &str| -> Vec<i64> {
+            s.split(',')
+                .filter(|v| !v.is_empty())
+                .map(|v| v.parse().unwrap())
+                .collect()
+        };
+        if let Some(rest) = command.strip_prefix("PU") {
+            let n = nums(rest);
+            if n.len() >= 2 {
+                at = (n[n.len() - 2], n[n.len() - 1]);
+            }
+        } else if let Some(rest) = command.strip_prefix("PD") {
+            let n = nums(rest);
+            let mut run = vec![at];
+            run.extend(n.chunks(2).map(|c| (c[0], c[1])));
+            at = *run.last().unwrap();
+            runs.push((tool, run));
+        }
+    }
+    runs
+}
+
+/// On every sheet (tile) the through-cuts that free the part (cut-tool runs longer than 20 mm
+/// at 40 units/mm, that is not the 3 mm pin holes) come only after its last valley score, in the
+/// files of the run order (HPGL and cutter SVG).
+fn assert_run_order(out: &std::path::Path, manifest: &Value, sample: &str) {
+    let files = manifest["files"].as_array().unwrap();
+    let mut last_valley = std::collections::BTreeMap::new();
+    let mut first_cut = std::collections::BTreeMap::new();
+    for (k, r) in manifest["run_order"].as_array().unwrap().iter().enumerate() {
+        let job = r["job"].as_str().unwrap();
+        let svg_name = format!("{job}.svg");
+        let tile = files
+            .iter()
+            .find(|f| f["file"] == svg_name.as_str())
+            .unwrap()["tile"]
+            .to_string();
+        let svg = std::fs::read_to_string(out.join(&svg_name)).unwrap();
+        if svg.contains("id=\"score-valley\"") {
+            last_valley.insert(tile.clone(), k);
+        }
+        let svg_cut = svg.contains("id=\"cut\"");
+        let hpgl = std::fs::read_to_string(out.join(format!("{job}.hpgl"))).unwrap();
+        // The cut tool (SP2 in the shipped profiles) on more than the pin holes' 9.4 mm.
+        let hpgl_cut = hpgl_tool_runs(&hpgl).iter().any(|(tool, run)| {
+            let length: f64 = run
+                .windows(2)
+                .map(|w| ((w[1].0 - w[0].0) as f64).hypot((w[1].1 - w[0].1) as f64))
+                .sum();
+            *tool == 2 && length > 20.0 * 40.0
+        });
+        assert_eq!(
+            svg_cut, hpgl_cut,
+            "{sample}: {job}: SVG and HPGL agree on the cut"
+        );
+        if svg_cut {
+            first_cut.entry(tile).or_insert(k);
+        }
+    }
+    assert!(
+        !first_cut.is_empty(),
+        "{sample}: nothing cuts the part free"
+    );
+    for (tile, c) in &first_cut {
+        if let Some(v) = last_valley.get(tile) {
+            assert!(
+                c > v,
+                "{sample} {tile}: cut free (job {c}) before the last valley score (job {v})"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_tiled_stool_and_the_testcut_run_in_order() {
+    let tiled = temp_dir("order-tiled");
+    tuckplot([
+        "plot",
+        "samples/stool.toml",
+        "--sheet",
+        "300x300",
+        "--out",
+        tiled.to_str().unwrap(),
+    ])
+    .ok();
+    let manifest: Value =
+        serde_json::from_str(&std::fs::read_to_string(tiled.join("manifest.json")).unwrap())
+            .unwrap();
+    assert_run_order(&tiled, &manifest, "stool tiled");
+    let testcut = temp_dir("order-testcut");
+    tuckplot([
+        "testcut",
+        "--format",
+        "dxf,hpgl,pdf,svg",
+        "--out",
+        testcut.to_str().unwrap(),
+    ])
+    .ok();
+    let manifest: Value =
+        serde_json::from_str(&std::fs::read_to_string(testcut.join("manifest.json")).unwrap())
+            .unwrap();
+    let steps: Vec<&str> = manifest["run_order"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["step"].as_str().unwrap())
+        .collect();
+    assert_eq!(steps, ["front", "back", "cut"]);
+    assert_run_order(&testcut, &manifest, "testcut");
+}
+
+#[test]
+fn the_stools_outline_is_one_closed_path_per_pass_with_an_overcut() {
+    let out = temp_dir("outline");
+    tuckplot(["plot", "samples/stool.toml", "--out", out.to_str().unwrap()]).ok();
+    let hpgl = std::fs::read_to_string(out.join("stool-cut.hpgl")).unwrap();
+    let runs = hpgl_runs(&hpgl);
+    assert_eq!(runs.len(), 2, "two passes, each one pen-down run");
+    for run in &runs {
+        let n = run.len();
+        // Round once (back to the start), then 1 mm (40 units) on along the first edge.
+        assert_eq!(run[n - 2], run[0]);
+        let over = ((run[n - 1].0 - run[0].0) as f64).hypot((run[n - 1].1 - run[0].1) as f64);
+        assert!((over - 40.0).abs() <= 1.0, "overcut {over} units");
+        // The start is not a corner: the path goes straight on through it.
+        let (a, b, c) = (run[n - 3], run[0], run[1]);
+        let cross = (b.0 - a.0) * (c.1 - b.1) - (b.1 - a.1) * (c.0 - b.0);
+        assert!(
+            cross.abs() <= 2 * 40 * 40,
+            "the start is a corner ({cross})"
+        );
+    }
+    let svg = std::fs::read_to_string(out.join("stool-cut.svg")).unwrap();
+    assert!(svg.contains("width=\"500mm\" height=\"500mm\" viewBox=\"0 0 500 500\""));
+    assert_eq!(svg.matches("<path ").count(), 1);
+    assert!(svg.contains(" Z\"/>"), "the outline is Z-closed");
+    let dxf = std::fs::read_to_string(out.join("stool-cut.dxf")).unwrap();
+    assert_eq!(
+        dxf.matches("\nLWPOLYLINE\r\n").count() + dxf.matches("\nLWPOLYLINE\n").count(),
+        1,
+        "one outline entity"
+    );
+}
+
+#[test]
+fn forces_are_what_the_profile_says_or_the_plot_is_refused() {
+    let out = temp_dir("forces");
+    let o = out.to_str().unwrap();
+    let err = tuckplot([
+        "plot",
+        "samples/stool.toml",
+        "--device",
+        "graphtec-style",
+        "--out",
+        o,
+    ])
+    .user_error()
+    .to_string();
+    assert!(
+        err.contains("cut force of 350 g") && err.contains("217 g"),
+        "{err}"
+    );
+    assert!(!out.join("manifest.json").exists(), "nothing written");
+    let run = tuckplot([
+        "plot",
+        "samples/stool.toml",
+        "--device",
+        "graphtec-style",
+        "--clamp-forces",
+        "--out",
+        o,
+    ]);
+    run.ok();
+    assert!(
+        run.stderr.contains("warning: the cut force of 350 g"),
+        "{}",
+        run.stderr
+    );
+    let manifest: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
+    let cut = manifest["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|f| f["file"] == "stool-cut.hpgl")
+        .unwrap();
+    assert_eq!(cut["forces"][0]["sent"], "FS31");
+    // A device that takes no force command gets one file per force setting, in run order.
+    let roland = temp_dir("roland");
+    let text = tuckplot([
+        "plot",
+        "samples/stool.toml",
+        "--device",
+        "roland-style",
+        "--format",
+        "hpgl",
+        "--out",
+        roland.to_str().unwrap(),
+    ])
+    .ok()
+    .to_string();
+    let mut names: Vec<String> = std::fs::read_dir(&roland)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "manifest.json",
+            "stool-back-1-80g.hpgl",
+            "stool-back-2-200g.hpgl",
+            "stool-cut.hpgl",
+            "stool-front-1-350g.hpgl",
+            "stool-front-2-80g.hpgl",
+            "stool-front-3-180g.hpgl",
+        ]
+    );
+    assert!(
+        text.contains("set 180 g on the panel, then send stool-front-3-180g.hpgl"),
+        "{text}"
+    );
+    assert!(
+        !std::fs::read_to_string(roland.join("stool-front-3-180g.hpgl"))
+            .unwrap()
+            .contains("FS")
+    );
 }
 
 #[test]
