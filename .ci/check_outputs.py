@@ -6,10 +6,17 @@ no errors; cutting DXF in mm with $INSUNITS = 4 and every point on the sheet; in
 R12, LINE only, a colour on every entity); PDF through qpdf --check, pdfinfo (page size = sheet)
 and pdftoppm (renders); HPGL through hp2xx (parses) and a coordinate check against the sheet.
 Prints 'N passed, N failed' and exits non-zero on any failure.
+Second readers: every DXF through LibreCAD (`librecad dxf2pdf`, it must draw the entities),
+every cutter SVG through vpype (page size and drawing bounds at 1:1 in mm) and rsvg-convert.
 """
-import json, os, re, subprocess, sys, tempfile
+import json, os, re, shutil, subprocess, sys, tempfile
 
 import ezdxf
+
+try:
+    import vpype
+except ImportError:  # CI installs it; a local run may go without
+    vpype = None
 
 passed, failed = 0, 0
 
@@ -47,6 +54,19 @@ for folder in sys.argv[1:]:
                 continue
             auditor = doc.audit()
             check(len(auditor.errors) == 0, f"{path}: ezdxf audit errors {[x.message for x in auditor.errors][:3]}")
+            check(len(auditor.fixes) == 0, f"{path}: ezdxf audit fixes {[x.message for x in auditor.fixes][:3]}")
+            if shutil.which("librecad"):
+                with tempfile.TemporaryDirectory() as d:
+                    shutil.copy(path, d)
+                    env = dict(os.environ, QT_QPA_PLATFORM="offscreen")
+                    r = subprocess.run(["librecad", "dxf2pdf", os.path.basename(path)], cwd=d, env=env, capture_output=True, timeout=120)
+                    pdf = os.path.join(d, os.path.basename(path)[:-4] + ".pdf")
+                    q = os.path.join(d, "q.pdf")
+                    drawn = 0
+                    if os.path.exists(pdf):
+                        subprocess.run(["qpdf", "--qdf", "--object-streams=disable", pdf, q], check=True)
+                        drawn = len(re.findall(rb"\n[-\d.]+ [-\d.]+ l\n", open(q, "rb").read()))
+                    check(r.returncode == 0 and drawn > 0, f"{path}: LibreCAD dxf2pdf draws it ({drawn} line ops)")
             if entry["side"] == "crease_pattern":
                 check(doc.dxfversion == "AC1009", f"{path}: interchange DXF is R12")
                 types = {e.dxftype() for e in doc.modelspace()}
@@ -55,9 +75,14 @@ for folder in sys.argv[1:]:
             else:
                 check(doc.header.get("$INSUNITS") == 4, f"{path}: $INSUNITS = 4 (mm)")
                 pts = list(dxf_points(doc))
+                if pts:
+                    lo, hi = doc.header.get("$EXTMIN"), doc.header.get("$EXTMAX")
+                    ext = (min(x for x, _ in pts), min(y for _, y in pts), max(x for x, _ in pts), max(y for _, y in pts))
+                    check(abs(lo[0] - ext[0]) < 1e-6 and abs(lo[1] - ext[1]) < 1e-6 and abs(hi[0] - ext[2]) < 1e-6 and abs(hi[1] - ext[3]) < 1e-6, f"{path}: $EXTMIN/$EXTMAX {lo} {hi} are the extents {ext}")
                 check(pts and all(-1e-6 <= x <= w + 1e-6 and -1e-6 <= y <= h + 1e-6 for x, y in pts), f"{path}: every point on the {w} x {h} mm sheet")
                 if entry["side"] != "cut":
-                    check("REFERENCE" in {l.dxf.name for l in doc.layers}, f"{path}: has the 100 mm reference layer")
+                    check("REFERENCE" in {l.dxf.name for l in doc.layers}, f"{path}: has the reference layer")
+                    check(all(l.dxf.plot == 0 for l in doc.layers if l.dxf.name == "REFERENCE"), f"{path}: the reference layer is not plotted")
                 else:
                     closed = [e for e in doc.modelspace() if e.dxftype() == "LWPOLYLINE" and e.closed]
                     check(len(closed) >= 1 or manifest["tiles"] != [1, 1], f"{path}: the outline is a closed LWPOLYLINE")
@@ -99,6 +124,20 @@ for folder in sys.argv[1:]:
             check(groups and len(groups) == len(set(groups)), f"{path}: one group per operation, unique ids {groups}")
             nums = [float(v) for p in root.iter(ns + "path") for v in re.findall(r"-?[\d.]+", p.get("d"))]
             check(nums and min(nums) >= -1e-6 and max(nums) <= max(w, h) + 1e-6, f"{path}: every point on the sheet")
+            check("reference" not in " ".join(groups).lower(), f"{path}: no reference geometry")
+            if vpype is not None:
+                doc = vpype.read_multilayer_svg(path, quantization=0.05)
+                px = 96 / 25.4
+                pw, ph = doc.page_size
+                check(abs(pw / px - w) < 0.01 and abs(ph / px - h) < 0.01, f"{path}: vpype page {pw / px:.3f} x {ph / px:.3f} mm")
+                xs, ys = nums[0::2], nums[1::2]
+                b = doc.bounds()
+                ok = b is not None and all(abs(u - v) < 0.05 for u, v in zip([c / px for c in b], [min(xs), min(ys), max(xs), max(ys)]))
+                check(ok, f"{path}: vpype reads the drawing at 1:1 ({b})")
+            if shutil.which("rsvg-convert"):
+                with tempfile.TemporaryDirectory() as d:
+                    r = subprocess.run(["rsvg-convert", "-o", os.path.join(d, "o.png"), path], capture_output=True)
+                    check(r.returncode == 0, f"{path}: rsvg-convert renders it")
         elif entry["format"] == "hpgl":
             text = open(path).read()
             check(text.startswith("IN;") and text.rstrip().endswith("PU0,0;"), f"{path}: IN; ... PU;SP0; park")

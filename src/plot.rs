@@ -267,19 +267,34 @@ pub fn plan(segs: &[Segment], name: &str, options: &PlotOptions) -> Result<Plan,
     let mut prepared = Vec::new();
     for [f, b, c] in sheets {
         // A tile with nothing of the part on it gets no jobs.
-        let part = |job: &Job| {
+        let has_part = |job: &Job| {
             job.layers
                 .iter()
                 .any(|l| l.cut_by_device && !l.paths.is_empty())
         };
-        if !(part(&f) || part(&b) || part(&c)) {
+        if !(has_part(&f) || has_part(&b) || has_part(&c)) {
             continue;
         }
-        let register = |job| stage::register(job, m, cut_tool.clone(), mark.clone());
-        prepared.push(stage::perforate(register(f)));
-        prepared.push(stage::perforate(register(stage::mirror(b))));
+        // Everything of the part in the front's frame, and mirrored for the back's.
+        let part: Vec<crate::job::Path> = [&f, &b, &c]
+            .iter()
+            .flat_map(|j| j.layers.iter().filter(|l| l.cut_by_device))
+            .flat_map(|l| l.paths.iter().cloned())
+            .collect();
+        let flip = |mut p: crate::job::Path| {
+            for q in &mut p.points {
+                *q = stage::place::mirror_point(*q, sheet, options.flip_axis);
+            }
+            p
+        };
+        let part_back: Vec<crate::job::Path> = part.iter().cloned().map(flip).collect();
+        let register = |job, part: &[crate::job::Path]| {
+            stage::register(job, m, cut_tool.clone(), mark.clone(), part)
+        };
+        prepared.push(stage::perforate(register(f, &part)));
+        prepared.push(stage::perforate(register(stage::mirror(b), &part_back)));
         // The cut runs with the sheet still face down after the back: the back's frame.
-        if part(&c) {
+        if has_part(&c) {
             prepared.push(stage::perforate(stage::mirror(c)));
         }
     }

@@ -413,3 +413,107 @@ fn unfolded_creases_are_never_scored() {
     );
     assert!(layer_length(&front, Role::Flat) > 49.0);
 }
+
+#[test]
+fn the_reference_square_keeps_clear_of_the_part_on_every_sheet() {
+    // Every tucked sample, whole and tiled: the square (on the non-plotted reference layer) keeps
+    // 3 mm from every score and cut of its job's sheet, and no two labels' boxes overlap.
+    let mut placed = 0;
+    for sample in [
+        "stool",
+        "flap-quad",
+        "hexagon-tuck",
+        "on-surface",
+        "search-rescue",
+        "dome",
+    ] {
+        let design = tuckplot::design::load(&std::path::PathBuf::from(format!(
+            "{}/samples/{sample}.toml",
+            env!("CARGO_MANIFEST_DIR")
+        )))
+        .unwrap();
+        let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
+        let segs = tuckplot::plot::segments(&model);
+        for sheet in [500.0, 300.0] {
+            let p = plan(
+                &segs,
+                sample,
+                &options(profile::material("polypropylene-0.75mm").unwrap(), sheet),
+            )
+            .unwrap();
+            // The part of each sheet in the front's frame: front scores, back scores and cuts
+            // turned back over.
+            for (k, job) in p.jobs.iter().enumerate() {
+                let Some(square) = job
+                    .layers
+                    .iter()
+                    .filter(|l| l.role == Role::Reference)
+                    .flat_map(|l| &l.paths)
+                    .find(|path| path.closed && (path.length() - 400.0).abs() < 1e-9)
+                else {
+                    continue;
+                };
+                placed += 1;
+                let sheet_jobs = p.jobs.iter().filter(|j| j.tile == job.tile);
+                let part: Vec<(DVec2, DVec2)> = sheet_jobs
+                    .flat_map(|j| {
+                        let j = if j.side() == job.side() {
+                            j.clone()
+                        } else {
+                            stage::mirror(j.clone())
+                        };
+                        j.layers
+                            .into_iter()
+                            .filter(|l| {
+                                l.cut_by_device
+                                    && !matches!(
+                                        l.role,
+                                        Role::Pins | Role::Registration | Role::Orientation
+                                    )
+                            })
+                            .flat_map(|l| l.paths)
+                            .flat_map(|path| {
+                                path.drawn_points()
+                                    .windows(2)
+                                    .map(|w| (w[0], w[1]))
+                                    .collect::<Vec<_>>()
+                            })
+                            .collect::<Vec<_>>()
+                    })
+                    .collect();
+                let corners = square.drawn_points();
+                for w in corners.windows(2) {
+                    for t in 0..=100 {
+                        let q = w[0] + (w[1] - w[0]) * (t as f64 / 100.0);
+                        assert!(
+                            !on_some(q, &part, 3.0 - 1e-6),
+                            "{sample} {sheet}: job {k}: the square at {q} is within 3 mm of the part"
+                        );
+                    }
+                }
+                let labels: Vec<(DVec2, DVec2)> = job
+                    .layers
+                    .iter()
+                    .flat_map(|l| &l.labels)
+                    .map(|l| {
+                        (
+                            l.at,
+                            l.at + DVec2::new(0.56 * l.height * l.text.len() as f64, l.height),
+                        )
+                    })
+                    .collect();
+                for (i, a) in labels.iter().enumerate() {
+                    for b in &labels[i + 1..] {
+                        let apart =
+                            a.1.x <= b.0.x || b.1.x <= a.0.x || a.1.y <= b.0.y || b.1.y <= a.0.y;
+                        assert!(
+                            apart,
+                            "{sample} {sheet}: job {k}: labels {a:?} and {b:?} overlap"
+                        );
+                    }
+                }
+            }
+        }
+    }
+    assert!(placed > 10, "squares placed: {placed}");
+}

@@ -1422,7 +1422,7 @@ mod tests {
                 .unwrap()
                 .cut,
         );
-        let mut job = crate::stage::register(job, 12.0, tool.clone(), tool);
+        let mut job = crate::stage::register(job, 12.0, tool.clone(), tool, &[]);
         job.layers.retain(|l| l.cut_by_device);
         let options = OrderOptions::default();
         let device = job.layers.iter().filter(|l| !l.paths.is_empty()).count();

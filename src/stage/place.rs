@@ -33,9 +33,14 @@ pub fn place(job: Job, offset: DVec2) -> Job {
 /// so each point lands on itself after the sheet is turned over. Applying it twice is the
 /// identity.
 pub fn mirror(job: Job) -> Job {
-    let (w, h) = (job.sheet_mm.x, job.sheet_mm.y);
-    match job.flip_axis {
-        FlipAxis::Vertical => job.map_points(|p| DVec2::new(w - p.x, p.y)),
-        FlipAxis::Horizontal => job.map_points(|p| DVec2::new(p.x, h - p.y)),
+    let (sheet, axis) = (job.sheet_mm, job.flip_axis);
+    job.map_points(|p| mirror_point(p, sheet, axis))
+}
+
+/// Where the point `p` of a `sheet` lands after turning it over `axis`.
+pub fn mirror_point(p: DVec2, sheet: DVec2, axis: FlipAxis) -> DVec2 {
+    match axis {
+        FlipAxis::Vertical => DVec2::new(sheet.x - p.x, p.y),
+        FlipAxis::Horizontal => DVec2::new(p.x, sheet.y - p.y),
     }
 }

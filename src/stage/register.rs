@@ -1,7 +1,9 @@
 //! Registration: pin holes cut on the front, check marks on the back at the same places (they
 //! are symmetric about the flip axis, so they coincide after the flip), an asymmetric
 //! orientation glyph ("F") that reads right on each side only after the correct flip, and a
-//! 100 mm reference square on a non-cutting layer.
+//! 100 mm reference square on a non-cutting layer, in a corner of the sheet that the part leaves
+//! free (nothing of it is plotted, but a reader that imports the layer anyway must not cut
+//! across the part).
 
 use super::split::layer;
 use crate::job::{FlipAxis, Job, Label, Path, Role, SheetSide, Tool};
@@ -40,9 +42,58 @@ fn glyph(at: DVec2) -> Vec<Path> {
     ]
 }
 
+/// Side of the reference square, mm.
+pub const REFERENCE_MM: f64 = 100.0;
+/// The least distance between the reference square and the part, mm.
+pub const REFERENCE_CLEARANCE_MM: f64 = 3.0;
+
+/// The lower-left corner of a spot for the reference square inside the margins that keeps
+/// [`REFERENCE_CLEARANCE_MM`] from every path of `part` and lies outside its closed outlines:
+/// the four corners of the usable area in turn; `None` when the part leaves no corner free.
+pub fn reference_spot(sheet: DVec2, margin: f64, part: &[Path]) -> Option<DVec2> {
+    let (lo, hi) = (
+        DVec2::splat(margin),
+        sheet - DVec2::splat(margin + REFERENCE_MM),
+    );
+    if hi.cmplt(lo).any() {
+        return None;
+    }
+    let clear = REFERENCE_CLEARANCE_MM;
+    [lo, DVec2::new(hi.x, lo.y), DVec2::new(lo.x, hi.y), hi]
+        .into_iter()
+        .find(|&at| {
+            let (a, b) = (
+                at - DVec2::splat(clear),
+                at + DVec2::splat(REFERENCE_MM + clear),
+            );
+            let centre = at + DVec2::splat(REFERENCE_MM / 2.0);
+            part.iter().all(|p| {
+                let pts = p.drawn_points();
+                let crosses = pts
+                    .windows(2)
+                    .any(|w| super::tile::clip_segment(w[0], w[1], a, b).is_some());
+                !(crosses || p.closed && inside(centre, &p.points))
+            })
+        })
+}
+
+/// Whether `q` is inside the polygon `poly` (even-odd rule).
+fn inside(q: DVec2, poly: &[DVec2]) -> bool {
+    let mut odd = false;
+    for (i, a) in poly.iter().enumerate() {
+        let b = poly[(i + 1) % poly.len()];
+        if (a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+            odd = !odd;
+        }
+    }
+    odd
+}
+
 /// Add registration to a job in the sheet frame (the back job already mirrored). `cut` and
-/// `mark` are the tools of the pin holes and of the drawn marks.
-pub fn register(mut job: Job, margin: f64, cut: Tool, mark: Tool) -> Job {
+/// `mark` are the tools of the pin holes and of the drawn marks; `part` is everything of the
+/// part in the job's frame (both sides' scores and the cuts), which the reference square keeps
+/// clear of.
+pub fn register(mut job: Job, margin: f64, cut: Tool, mark: Tool, part: &[Path]) -> Job {
     let sheet = job.sheet_mm;
     let pins = pin_positions(sheet, margin);
     let mut reg = if job.side() == SheetSide::Front {
@@ -79,18 +130,20 @@ pub fn register(mut job: Job, margin: f64, cut: Tool, mark: Tool) -> Job {
         }
     }
     let mut reference = layer(Role::Reference, Tool::none());
-    let o = DVec2::new(margin, margin);
-    reference.paths.push(Path::closed(vec![
-        o,
-        o + DVec2::X * 100.0,
-        o + DVec2::new(100.0, 100.0),
-        o + DVec2::Y * 100.0,
-    ]));
-    reference.labels.push(Label {
-        at: o + DVec2::new(2.0, 2.0),
-        height: 3.0,
-        text: "100 mm".into(),
-    });
+    if let Some(o) = reference_spot(sheet, margin, part) {
+        let s = REFERENCE_MM;
+        reference.paths.push(Path::closed(vec![
+            o,
+            o + DVec2::X * s,
+            o + DVec2::new(s, s),
+            o + DVec2::Y * s,
+        ]));
+        reference.labels.push(Label {
+            at: o + DVec2::new(2.0, 2.0),
+            height: 3.0,
+            text: "100 mm".into(),
+        });
+    }
     // Registration runs first: the pins before the front's scores, and on the back the check
     // marks before any score, so a bad flip shows before anything is spoiled.
     job.layers.insert(0, orient);

@@ -3,7 +3,7 @@
 //! every seam. Each tile becomes its own job, placed on its own sheet.
 
 use super::split::layer;
-use crate::job::{Job, Label, Path, Role, TileId, Tool};
+use crate::job::{Job, Path, Role, TileId, Tool};
 use glam::DVec2;
 
 /// The grid of a pattern with CP bounding box `(lo, hi)` on sheets with `usable` area
@@ -107,8 +107,8 @@ pub fn clip(job: &Job, lo: DVec2, hi: DVec2) -> Job {
 }
 
 /// Split CP-frame jobs into tiles. Returns, per tile, the clipped job moved so that the tile's
-/// lower-left corner (band included) sits at `(margin, margin)` of its sheet, with a label and
-/// alignment ticks on a reference layer.
+/// lower-left corner (band included) sits at `(margin, margin)` of its sheet, with alignment
+/// ticks on a reference layer (the tile's name is in the job, its file names and captions).
 pub fn tile(job: &Job, lo: DVec2, hi: DVec2, margin: f64, overlap: f64) -> Vec<Job> {
     let usable = job.sheet_mm - DVec2::splat(2.0 * margin);
     let (cols, rows, step) = grid(lo, hi, usable, overlap);
@@ -121,11 +121,6 @@ pub fn tile(job: &Job, lo: DVec2, hi: DVec2, margin: f64, overlap: f64) -> Vec<J
             piece.tile = Some(TileId { row, col });
             let mut marks = layer(Role::Reference, Tool::none());
             marks.name = "TileMarks".into();
-            marks.labels.push(Label {
-                at: t_lo + DVec2::new(3.0, 3.0),
-                height: 5.0,
-                text: format!("tile {}", TileId { row, col }.name()),
-            });
             // Alignment ticks across every seam (the band edges of the neighbours).
             let tick = 4.0;
             for x in [t_lo.x + overlap, t_hi.x - overlap] {

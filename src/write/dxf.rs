@@ -43,13 +43,14 @@ fn fixed_header(drawing: &mut Drawing, version: AcadVersion) {
     drawing.header.version_guid = uuid::Uuid::nil();
 }
 
-fn add_layer(drawing: &mut Drawing, name: &str, aci: u8) {
+fn add_layer(drawing: &mut Drawing, name: &str, aci: u8, plotted: bool) {
     if drawing.layers().any(|l| l.name == name) {
         return;
     }
     drawing.add_layer(DxfLayer {
         name: name.into(),
         color: Color::from_index(aci),
+        is_layer_plotted: plotted,
         ..Default::default()
     });
 }
@@ -70,14 +71,62 @@ fn save(drawing: &Drawing, job: &str) -> Result<Vec<u8>, WriteError> {
     Ok(bytes)
 }
 
-/// The cutting flavour of one job.
+/// Give every TABLE head of an R2000 file the handle (group 5) and owner (330 = 0) that the
+/// dxf crate leaves out, from `$HANDSEED` on, and move the seed past them: readers such as
+/// ezdxf otherwise repair every table ("invalid table head handle").
+fn with_table_handles(bytes: Vec<u8>, job: &str) -> Result<Vec<u8>, WriteError> {
+    let broken = |what: &str| WriteError::Dxf {
+        job: job.into(),
+        message: format!("unexpected DXF layout from the dxf crate: {what}"),
+    };
+    let text = String::from_utf8(bytes).map_err(|_| broken("not UTF-8"))?;
+    const SEED: &str = "  9\r\n$HANDSEED\r\n  5\r\n";
+    let seed_at = text.find(SEED).ok_or_else(|| broken("no $HANDSEED"))? + SEED.len();
+    let seed_end = seed_at
+        + text[seed_at..]
+            .find("\r\n")
+            .ok_or_else(|| broken("$HANDSEED"))?;
+    let mut handle =
+        u64::from_str_radix(&text[seed_at..seed_end], 16).map_err(|_| broken("$HANDSEED"))?;
+    const HEAD: &str = "  0\r\nTABLE\r\n  2\r\n";
+    let mut out = String::with_capacity(text.len() + 512);
+    let mut rest = text.as_str();
+    while let Some(at) = rest.find(HEAD) {
+        let name_end = at
+            + HEAD.len()
+            + rest[at + HEAD.len()..]
+                .find("\r\n")
+                .ok_or_else(|| broken("TABLE"))?
+            + 2;
+        out.push_str(&rest[..name_end]);
+        out.push_str(&format!("  5\r\n{handle:X}\r\n330\r\n0\r\n"));
+        handle += 1;
+        rest = &rest[name_end..];
+    }
+    out.push_str(rest);
+    let new_seed = format!("{handle:X}");
+    out.replace_range(seed_at..seed_end, &new_seed);
+    Ok(out.into_bytes())
+}
+
+/// The cutting flavour of one job. The reference layer (the 100 mm square, labels) is not
+/// plotted; `$EXTMIN` / `$EXTMAX` are the drawing's extents.
 pub fn write_cutting(job: &Job) -> Result<Vec<u8>, WriteError> {
     check_finite(job)?;
     let mut d = Drawing::new();
     fixed_header(&mut d, AcadVersion::R2000);
+    let (lo, hi) = job
+        .points()
+        .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p), hi.max(p))
+        });
+    if lo.is_finite() && hi.is_finite() {
+        d.header.minimum_drawing_extents = Point::new(lo.x, lo.y, 0.0);
+        d.header.maximum_drawing_extents = Point::new(hi.x, hi.y, 0.0);
+    }
     for layer in &job.layers {
         let (name, aci) = cutting_layer(layer.role);
-        add_layer(&mut d, name, aci);
+        add_layer(&mut d, name, aci, layer.cut_by_device);
         for path in &layer.paths {
             let mut poly = LwPolyline::default();
             poly.set_is_closed(path.closed);
@@ -102,7 +151,7 @@ pub fn write_cutting(job: &Job) -> Result<Vec<u8>, WriteError> {
             d.add_entity(entity(EntityType::Text(text), name, aci));
         }
     }
-    save(&d, &job.stem())
+    with_table_handles(save(&d, &job.stem())?, &job.stem())
 }
 
 /// One segment of the interchange flavour.
@@ -191,7 +240,7 @@ fn interchange_drawing(batch: &[CpLine], name: &str) -> Result<String, WriteErro
         ("CutLine", 3),
         ("AuxLine", 4),
     ] {
-        add_layer(&mut d, layer, aci);
+        add_layer(&mut d, layer, aci, true);
     }
     for l in batch {
         let (layer, aci) = match l.assignment {

@@ -7,6 +7,7 @@
 
 use super::{WriteError, check_finite};
 use crate::job::{Job, Role};
+use glam::DVec2;
 use printpdf::{
     BuiltinFont, Color, Layer as PdfLayer, LayerInternalId, Line, LineDashPattern, LinePoint, Mm,
     Op, PaintMode, PdfDocument, PdfFontHandle, PdfPage, PdfSaveOptions, Point, Polygon,
@@ -24,6 +25,48 @@ fn dash_of(role: Role, dash: Option<[f64; 2]>) -> LineDashPattern {
         (_, Some([on, off])) => LineDashPattern::new(0.0, &[pt(on).0, pt(off).0]),
         _ => LineDashPattern::solid(),
     }
+}
+
+/// Baseline of a page's caption above the bottom edge, mm.
+const CAPTION_Y_MM: f64 = 2.0;
+/// The caption's largest cap height (7 pt), mm.
+const CAPTION_MM: f64 = 7.0 * 25.4 / 72.0;
+/// Helvetica's mean advance, in cap heights (a little wide, so the estimate errs long).
+const CAPTION_ADVANCE: f64 = 0.56;
+
+/// Where the caption goes in the bottom band: the widest stretch of it that no drawn layer
+/// (pin holes, check marks, the orientation glyph) reaches, with the font shrunk to fit it.
+/// Returns (x of the start, font size), mm.
+fn caption_place(job: &Job, caption: &str) -> (f64, f64) {
+    let band = CAPTION_Y_MM + CAPTION_MM + 1.0;
+    let mut taken: Vec<(f64, f64)> = job
+        .layers
+        .iter()
+        .flat_map(|l| l.paths.iter())
+        .filter_map(|p| {
+            let (lo, hi) = p
+                .points
+                .iter()
+                .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), q| {
+                    (lo.min(*q), hi.max(*q))
+                });
+            (lo.y < band).then_some((lo.x - 1.0, hi.x + 1.0))
+        })
+        .collect();
+    taken.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (mut best, mut from) = ((1.0, 1.0), 1.0);
+    for (a, b) in taken
+        .into_iter()
+        .chain([(job.sheet_mm.x - 1.0, f64::INFINITY)])
+    {
+        if a - from > best.1 - best.0 {
+            best = (from, a);
+        }
+        from = from.max(b);
+    }
+    let chars = caption.chars().count().max(1) as f64;
+    let size = CAPTION_MM.min((best.1 - best.0) / (chars * CAPTION_ADVANCE));
+    (best.0, size.max(0.0))
 }
 
 /// Write jobs as a PDF, one page per job.
@@ -135,14 +178,15 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
                     icc_profile: None,
                 }),
             });
+            let (x, size_mm) = caption_place(job, &caption);
             ops.push(Op::SetFont {
                 font: PdfFontHandle::Builtin(BuiltinFont::Helvetica),
-                size: Pt(7.0),
+                size: pt(size_mm),
             });
             ops.push(Op::SetTextCursor {
                 pos: Point {
-                    x: pt(2.0),
-                    y: pt(2.0),
+                    x: pt(x),
+                    y: pt(CAPTION_Y_MM),
                 },
             });
             ops.push(Op::ShowText {
