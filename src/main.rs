@@ -32,7 +32,8 @@ enum Command {
         /// Device profile: a built-in name or a TOML file.
         #[arg(long)]
         device: Option<String>,
-        /// Stock sheet as WxH in mm, e.g. 500x500.
+        /// Stock sheet: WxH in mm (500x500), in inches (12x12in, 12x24in: cutter mats) or a4,
+        /// a3, a2.
         #[arg(long, value_name = "WxH")]
         sheet: Option<String>,
         /// The line the sheet is turned over for the back.
@@ -54,6 +55,10 @@ enum Command {
         /// warning), instead of refusing.
         #[arg(long)]
         clamp_forces: bool,
+        /// Leave this many micro-tabs uncut in every closed outline (the profile's `tabs`
+        /// otherwise; 0 for none), so the part stays in the sheet until snipped.
+        #[arg(long, value_name = "N")]
+        tabs: Option<usize>,
     },
     /// A printable fold guide (PDF): cover with views and notes, the crease pattern at 1:1
     /// tiled over the paper (front, then the back mirrored), and an overview.
@@ -191,17 +196,35 @@ fn user<E: std::fmt::Display>(e: E) -> anyhow::Error {
     UserError(e.to_string()).into()
 }
 
+/// A `--sheet` value: `WxH` in mm (`500x500`, `500x500mm`), in inches (`12x12in`, the hobby
+/// cutters' mats), or an ISO paper name (`a4`, `a3`, `a2`, portrait).
 fn parse_sheet(s: &str) -> anyhow::Result<(f64, f64)> {
     let bad = || {
         user(format!(
-            "--sheet {s}: expected WxH in mm, e.g. 500x500, each side in (0, 10000]"
+            "--sheet {s}: expected WxH in mm (500x500), in inches (12x12in, 12x24in) or a4, a3, a2; each side in (0, 10000] mm"
         ))
     };
-    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
-    let (w, h): (f64, f64) = (
-        w.trim().parse().map_err(|_| bad())?,
-        h.trim().parse().map_err(|_| bad())?,
-    );
+    let lower = s.trim().to_ascii_lowercase();
+    let (w, h) = match lower.as_str() {
+        "a4" => (210.0, 297.0),
+        "a3" => (297.0, 420.0),
+        "a2" => (420.0, 594.0),
+        _ => {
+            let (body, unit) = if let Some(b) = lower.strip_suffix("in") {
+                (b, 25.4)
+            } else {
+                (lower.strip_suffix("mm").unwrap_or(&lower), 1.0)
+            };
+            let (w, h) = body.split_once('x').ok_or_else(bad)?;
+            let (w, h): (f64, f64) = (
+                w.trim().parse().map_err(|_| bad())?,
+                h.trim().parse().map_err(|_| bad())?,
+            );
+            // To the micrometre: 12 in is 304.8 mm, not 304.79999999999995.
+            let mm = |x: f64| (x * unit * 1e3).round() / 1e3;
+            (mm(w), mm(h))
+        }
+    };
     if !(w > 0.0 && h > 0.0 && w <= 10_000.0 && h <= 10_000.0) {
         return Err(bad());
     }
@@ -336,6 +359,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             margin_mm,
             guide,
             clamp_forces,
+            tabs,
         } => {
             let design = tuckplot::design::load(&design).map_err(user)?;
             let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
@@ -346,7 +370,13 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 .or_else(|| fab.as_ref().and_then(|f| f.profile.clone()))
                 .unwrap_or_else(|| "polypropylene-0.75mm".into());
             let device_name = device.unwrap_or_else(|| "generic-hpgl".into());
-            let material = tuckplot::profile::material(&profile_name).map_err(user)?;
+            let mut material = tuckplot::profile::material(&profile_name).map_err(user)?;
+            if let Some(n) = tabs {
+                if n > 64 {
+                    return Err(user(format!("--tabs {n}: at most 64")));
+                }
+                material.tabs = n;
+            }
             let device = tuckplot::profile::device(&device_name).map_err(user)?;
             let (w, h) = match sheet {
                 Some(s) => parse_sheet(&s)?,

@@ -295,7 +295,20 @@ pub fn plan(segs: &[Segment], name: &str, options: &PlotOptions) -> Result<Plan,
         prepared.push(stage::perforate(register(stage::mirror(b), &part_back)));
         // The cut runs with the sheet still face down after the back: the back's frame.
         if has_part(&c) {
-            prepared.push(stage::perforate(stage::mirror(c)));
+            let mut c = stage::mirror(c);
+            let (tabs, width) = (options.material.tabs, options.material.tab_width_mm);
+            for l in c
+                .layers
+                .iter_mut()
+                .filter(|l| l.role == crate::job::Role::Cut)
+            {
+                l.paths = l
+                    .paths
+                    .iter()
+                    .flat_map(|p| stage::outline::with_tabs(p, tabs, width))
+                    .collect();
+            }
+            prepared.push(stage::perforate(c));
         }
     }
     // Ordering dominates on big jobs: the jobs are independent, so two threads (this machine

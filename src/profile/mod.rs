@@ -146,6 +146,13 @@ pub struct Material {
     /// Vertices where at least this many creases meet get `stop_short_mm`.
     #[serde(default = "six")]
     pub stop_short_min_creases: usize,
+    /// Micro-tabs left uncut in every closed outline, evenly spaced (0: none, the default): they
+    /// keep the part in the sheet until the user snips them.
+    #[serde(default)]
+    pub tabs: usize,
+    /// Width of a micro-tab, mm.
+    #[serde(default = "tab_width")]
+    pub tab_width_mm: f64,
     /// Mountain scores.
     pub mountain: Operation,
     /// Valley scores.
@@ -154,6 +161,10 @@ pub struct Material {
     pub flat: Operation,
     /// Through cuts (outline, pin holes).
     pub cut: Operation,
+}
+
+fn tab_width() -> f64 {
+    0.8
 }
 
 fn six() -> usize {
@@ -332,6 +343,15 @@ pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
         return Err(bad(
             &src,
             format!("format = {} is not supported (1)", m.format),
+        ));
+    }
+    if m.tabs > 64 || !(m.tab_width_mm.is_finite() && (0.1..=5.0).contains(&m.tab_width_mm)) {
+        return Err(bad(
+            &src,
+            format!(
+                "tabs = {} must be 0..64 and tab_width_mm = {} in [0.1, 5]",
+                m.tabs, m.tab_width_mm
+            ),
         ));
     }
     if !(m.thickness_mm.is_finite() && m.thickness_mm > 0.0 && m.thickness_mm <= 10.0) {

@@ -67,6 +67,56 @@ pub fn chain(segments: &[(DVec2, DVec2)]) -> Vec<Path> {
     out
 }
 
+/// A closed path cut as `count` open runs with gaps of `width` mm left standing (micro-tabs),
+/// centred at `(k + 1/2) / count` of its length from the start, so none is at the start;
+/// `count = 0` keeps it whole. An open path is kept as it is.
+pub fn with_tabs(path: &Path, count: usize, width: f64) -> Vec<Path> {
+    let total = path.length();
+    if !path.closed || count == 0 || total <= count as f64 * width * 2.0 {
+        return vec![path.clone()];
+    }
+    let pts = path.drawn_points();
+    let mut at = vec![0.0];
+    for w in pts.windows(2) {
+        at.push(at.last().unwrap() + w[0].distance(w[1]));
+    }
+    let point_at = |s: f64| {
+        let i = at.partition_point(|&a| a <= s).clamp(1, pts.len() - 1);
+        let (a, b) = (pts[i - 1], pts[i]);
+        let len = at[i] - at[i - 1];
+        if len <= 0.0 {
+            a
+        } else {
+            a + (b - a) * ((s - at[i - 1]) / len)
+        }
+    };
+    // The runs: from the end of one tab to the start of the next, the last wrapping to the
+    // first tab.
+    let tab = |k: usize| total * (k as f64 + 0.5) / count as f64;
+    (0..count)
+        .map(|k| {
+            let from = tab(k) + width / 2.0;
+            let to = tab(k + 1) - width / 2.0;
+            let mut run = vec![point_at(from % total)];
+            let mut s_points: Vec<(f64, DVec2)> = Vec::new();
+            for (j, &s) in at.iter().enumerate() {
+                for lap in [0.0, total] {
+                    let s = s + lap;
+                    if s > from && s < to {
+                        s_points.push((s, pts[j]));
+                    }
+                }
+            }
+            s_points.sort_by(|a, b| a.0.total_cmp(&b.0));
+            s_points.dedup_by(|a, b| a.1.distance(b.1) < 1e-9);
+            run.extend(s_points.into_iter().map(|(_, p)| p));
+            run.push(point_at(to % total));
+            run.dedup_by(|a, b| a.distance(*b) < 1e-9);
+            Path::open(run)
+        })
+        .collect()
+}
+
 /// A closed path through `points` that starts at the middle of its longest edge.
 fn start_mid_longest(points: Vec<DVec2>) -> Path {
     let n = points.len();
@@ -107,6 +157,41 @@ mod tests {
         // The start is the middle of an edge, not a corner.
         let s = p.points[0];
         assert!(s.x == 5.0 || s.y == 5.0, "{s}");
+    }
+
+    #[test]
+    fn micro_tabs_leave_gaps_of_their_width_off_the_start() {
+        // A 20 x 10 mm rectangle: the tabs fall at 7.5, 22.5, 37.5 and 52.5 mm from the start
+        // (the middle of the bottom edge), each in the middle of an edge.
+        let c = [
+            DVec2::ZERO,
+            DVec2::new(20.0, 0.0),
+            DVec2::new(20.0, 10.0),
+            DVec2::new(0.0, 10.0),
+        ];
+        let segs: Vec<(DVec2, DVec2)> = (0..4).map(|k| (c[k], c[(k + 1) % 4])).collect();
+        let outline = chain(&segs).remove(0);
+        let runs = with_tabs(&outline, 4, 0.8);
+        assert_eq!(runs.len(), 4);
+        let cut: f64 = runs.iter().map(Path::length).sum();
+        assert!((cut - (60.0 - 4.0 * 0.8)).abs() < 1e-9, "{cut}");
+        assert!((runs[0].points[0] - DVec2::new(17.9, 0.0)).length() < 1e-9);
+        // No run starts or ends near the outline's start.
+        let start = outline.points[0];
+        assert!(
+            runs.iter()
+                .all(|r| !r.closed && r.points[0].distance(start) > 1.0)
+        );
+        // Every run ends 0.8 mm (one tab) before the next begins, round the loop.
+        for k in 0..4 {
+            let gap = runs[k]
+                .points
+                .last()
+                .unwrap()
+                .distance(runs[(k + 1) % 4].points[0]);
+            assert!((gap - 0.8).abs() < 1e-9, "{gap}");
+        }
+        assert_eq!(with_tabs(&outline, 0, 0.8), vec![outline.clone()]);
     }
 
     #[test]

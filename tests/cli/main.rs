@@ -1045,6 +1045,48 @@ fn assert_run_order(out: &std::path::Path, manifest: &Value, sample: &str) {
 }
 
 #[test]
+fn sheet_sizes_in_mm_inches_and_paper_names() {
+    for (arg, mm) in [
+        ("500x500", [500.0, 500.0]),
+        ("480x480mm", [480.0, 480.0]),
+        ("12x12in", [304.8, 304.8]),
+        ("12x24in", [304.8, 609.6]),
+        ("a2", [420.0, 594.0]),
+    ] {
+        let out = temp_dir(&format!("sheet-{arg}"));
+        tuckplot([
+            "plot",
+            "samples/dome.toml",
+            "--sheet",
+            arg,
+            "--format",
+            "svg",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .ok();
+        let manifest: Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap())
+                .unwrap();
+        assert_eq!(manifest["sheet_mm"], serde_json::json!(mm), "{arg}");
+        let first = manifest["files"][0]["file"].as_str().unwrap();
+        let svg = std::fs::read_to_string(out.join(first)).unwrap();
+        assert!(
+            svg.contains(&format!("width=\"{}mm\" height=\"{}mm\"", mm[0], mm[1])),
+            "{arg}"
+        );
+    }
+    for bad in ["12x12ft", "a5", "0x10in"] {
+        assert!(
+            tuckplot(["plot", "samples/dome.toml", "--sheet", bad])
+                .user_error()
+                .contains(&format!("--sheet {bad}")),
+            "{bad}"
+        );
+    }
+}
+
+#[test]
 fn the_tiled_stool_and_the_testcut_run_in_order() {
     let tiled = temp_dir("order-tiled");
     tuckplot([
@@ -1113,6 +1155,42 @@ fn the_stools_outline_is_one_closed_path_per_pass_with_an_overcut() {
         1,
         "one outline entity"
     );
+}
+
+#[test]
+fn micro_tabs_keep_the_part_in_the_sheet() {
+    let cut_mm = |dir: &std::path::Path| {
+        let manifest: Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap())
+                .unwrap();
+        manifest["files"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|f| f["file"] == "stool-cut.hpgl")
+            .unwrap()["cut_mm"]
+            .as_f64()
+            .unwrap()
+    };
+    let (whole, tabbed) = (temp_dir("tabs-0"), temp_dir("tabs-6"));
+    for (dir, tabs) in [(&whole, "0"), (&tabbed, "6")] {
+        tuckplot([
+            "plot",
+            "samples/stool.toml",
+            "--format",
+            "hpgl",
+            "--tabs",
+            tabs,
+            "--out",
+            dir.to_str().unwrap(),
+        ])
+        .ok();
+    }
+    let runs = hpgl_runs(&std::fs::read_to_string(tabbed.join("stool-cut.hpgl")).unwrap());
+    assert_eq!(runs.len(), 12, "six runs between six tabs, two passes");
+    // Six 0.8 mm tabs (the profile's width), two passes.
+    let less = cut_mm(&whole) - cut_mm(&tabbed);
+    assert!((less - 6.0 * 0.8 * 2.0).abs() < 1e-6, "{less}");
 }
 
 #[test]
