@@ -100,7 +100,7 @@ enum Command {
         /// Formats to write.
         #[arg(long, value_delimiter = ',', default_value = "dxf,hpgl,pdf,svg")]
         format: Vec<FormatArg>,
-        /// Output folder (default out/testcut-<profile>).
+        /// Output folder (default out/testcut-<profile>-<device>).
         #[arg(long)]
         out: Option<PathBuf>,
         /// Send the nearest force the device has where the profile's is out of its range.
@@ -525,19 +525,18 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         } => {
             let material = tuckplot::profile::material(&profile).map_err(user)?;
             let device = tuckplot::profile::device(&device).map_err(user)?;
-            let name = format!("testcut-{}", material.name);
+            let name = format!("testcut-{}-{}", material.name, device.name);
             let options = PlotOptions {
                 material,
                 device,
-                sheet_mm: glam::DVec2::new(120.0, 120.0),
+                sheet_mm: glam::DVec2::splat(tuckplot::plot::TESTCUT_SHEET_MM),
                 flip_axis: FlipAxis::Vertical,
                 margin_mm: 12.0,
                 overlap_mm: 15.0,
                 clamp_forces,
             };
             let formats: Vec<Format> = format.iter().map(|f| f.format()).collect();
-            let plan = tuckplot::plot::plan(&tuckplot::plot::testcut_segments(), &name, &options)
-                .map_err(user)?;
+            let plan = tuckplot::plot::testcut_plan(&name, &options).map_err(user)?;
             for w in &plan.warnings {
                 eprintln!("warning: {w}");
             }

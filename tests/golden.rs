@@ -5,7 +5,7 @@
 use glam::DVec2;
 use std::path::PathBuf;
 use tuckplot::job::FlipAxis;
-use tuckplot::plot::{Format, PlotOptions, plan, render, testcut_segments};
+use tuckplot::plot::{Format, PlotOptions, TESTCUT_SHEET_MM, render, testcut_plan};
 use tuckplot::profile::{self, Origin};
 
 fn options() -> PlotOptions {
@@ -15,7 +15,7 @@ fn options() -> PlotOptions {
     PlotOptions {
         material: profile::material("paper-160gsm").unwrap(),
         device,
-        sheet_mm: DVec2::new(100.0, 100.0),
+        sheet_mm: DVec2::splat(TESTCUT_SHEET_MM),
         flip_axis: FlipAxis::Vertical,
         margin_mm: 12.0,
         overlap_mm: 15.0,
@@ -25,7 +25,7 @@ fn options() -> PlotOptions {
 
 fn outputs() -> Vec<(String, Vec<u8>)> {
     let o = options();
-    let p = plan(&testcut_segments(), "golden", &o).unwrap();
+    let p = testcut_plan("golden", &o).unwrap();
     render(&p, "golden", &[Format::Dxf, Format::Hpgl, Format::Pdf], &o)
         .unwrap()
         .into_iter()
@@ -68,7 +68,7 @@ fn the_golden_comparison_can_fail() {
     // A changed setting must change the bytes, or the golden test proves nothing.
     let mut o = options();
     o.material.mountain.force_g += 1.0;
-    let p = plan(&testcut_segments(), "golden", &o).unwrap();
+    let p = testcut_plan("golden", &o).unwrap();
     let changed: Vec<(String, Vec<u8>)> = render(&p, "golden", &[Format::Hpgl], &o)
         .unwrap()
         .into_iter()

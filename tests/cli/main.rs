@@ -1525,8 +1525,55 @@ fn profiles_list_show_and_testcut() {
         out.to_str().unwrap(),
     ])
     .ok();
-    let front = std::fs::read_to_string(out.join("testcut-paper-160gsm-front.hpgl")).unwrap();
+    let front =
+        std::fs::read_to_string(out.join("testcut-paper-160gsm-generic-hpgl-front.hpgl")).unwrap();
     assert!(front.starts_with("IN;") && front.trim_end().ends_with("PU;SP0;PU0,0;"));
+    // A ladder per kind: the mountain rungs at 70 % .. 130 % of the profile's 20 g, each with
+    // its own force command, in the manifest too.
+    for fs in ["FS14;", "FS17;", "FS20;", "FS23;", "FS26;"] {
+        assert!(front.contains(fs), "{fs} in\n{front}");
+    }
+    let back =
+        std::fs::read_to_string(out.join("testcut-paper-160gsm-generic-hpgl-back.hpgl")).unwrap();
+    for fs in ["FS18;", "FS21;", "FS25;", "FS29;", "FS33;"] {
+        assert!(back.contains(fs), "{fs} (valley 25 g ladder)");
+    }
+    let manifest: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
+    let forces: Vec<f64> = manifest["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|f| f["file"] == "testcut-paper-160gsm-generic-hpgl-front.hpgl")
+        .unwrap()["forces"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|f| f["layer"] == "mountain")
+        .map(|f| f["force_g"].as_f64().unwrap())
+        .collect();
+    assert_eq!(
+        forces,
+        [20.0, 14.0, 17.0, 20.0, 23.0, 26.0],
+        "the 180 deg crease, then the ladder"
+    );
+    // Per device: the default folder and the names carry the device.
+    let graphtec = temp_dir("testcut-graphtec");
+    tuckplot([
+        "testcut",
+        "--profile",
+        "paper-160gsm",
+        "--device",
+        "graphtec-style",
+        "--out",
+        graphtec.to_str().unwrap(),
+    ])
+    .ok();
+    assert!(
+        graphtec
+            .join("testcut-paper-160gsm-graphtec-style-front.hpgl")
+            .exists()
+    );
 }
 
 #[test]
