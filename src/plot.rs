@@ -261,8 +261,13 @@ fn plan_with(
         (vec![[place(front), place(back), place(cut)]], (1, 1))
     } else {
         let (cols, rows, _) = stage::tile::grid(lo, hi, usable, options.overlap_mm);
-        let tiles = |job: &Job| stage::tile(job, lo, hi, m, options.overlap_mm);
-        let (f, b, c) = (tiles(&front), tiles(&back), tiles(&cut));
+        use stage::tile::{Piece, tile_sheet};
+        let tiles = |job: &Job, piece| tile_sheet(job, lo, hi, m, options.overlap_mm, piece);
+        let (f, b, c) = (
+            tiles(&front, Piece::Scores),
+            tiles(&back, Piece::Scores),
+            tiles(&cut, Piece::Cuts),
+        );
         let sheets = f
             .into_iter()
             .zip(b)

@@ -160,6 +160,18 @@ proptest! {
         let banded = stage::tile(&front, lo, hi, margin, 15.0);
         let total_banded: f64 = banded.iter().map(|t| layer_length(t, Role::Mountain)).sum();
         prop_assert!(total_banded >= length_of(&segs, SegmentKind::Mountain) - 1e-6);
+        // For plotting the band is a glue tab on one side of each seam: the scores of the
+        // pieces add up to the whole again, each line scored once.
+        let plotted = stage::tile::tile_sheet(&front, lo, hi, margin, 15.0, stage::tile::Piece::Scores);
+        let total_plotted: f64 = plotted.iter().map(|t| layer_length(t, Role::Mountain)).sum();
+        prop_assert!((total_plotted - length_of(&segs, SegmentKind::Mountain)).abs() < 1e-6, "{} vs {}", total_plotted, length_of(&segs, SegmentKind::Mountain));
+        // Equal tiles that span the pattern: none is a sliver.
+        let (cols, rows, step) = stage::tile::grid(lo, hi, DVec2::splat(sheet - 2.0 * margin), 15.0);
+        prop_assert!(cols * rows == plotted.len());
+        if cols > 1 {
+            prop_assert!((cols as f64 * step.x + 15.0 - (hi.x - lo.x)).abs() < 1e-9);
+            prop_assert!(step.x + 15.0 <= sheet - 2.0 * margin + 1e-9);
+        }
     }
 
     #[test]
@@ -516,4 +528,56 @@ fn the_reference_square_keeps_clear_of_the_part_on_every_sheet() {
         }
     }
     assert!(placed > 10, "squares placed: {placed}");
+}
+
+#[test]
+fn every_tiled_piece_of_the_stool_is_cut_free_along_its_seams() {
+    // On 480 and 300 mm sheets the stool's pieces: the outline clipped to the tile and the
+    // tile's edges inside the part join into closed loops (every end meets another), so each
+    // piece comes free; the tabs carry no scores.
+    let design = tuckplot::design::load(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/samples/stool.toml"
+    )))
+    .unwrap();
+    let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
+    let segs = tuckplot::plot::segments(&model);
+    for (sheet, tiles) in [(480.0, 4), (300.0, 4)] {
+        let p = plan(
+            &segs,
+            "stool",
+            &options(profile::material("polypropylene-0.75mm").unwrap(), sheet),
+        )
+        .unwrap();
+        let cuts: Vec<&Job> = p.jobs.iter().filter(|j| j.step == Step::Cut).collect();
+        assert_eq!(cuts.len(), tiles, "{sheet}: one cut job per piece");
+        assert_eq!(p.jobs.len(), 3 * tiles, "{sheet}: no job for an empty tile");
+        for job in cuts {
+            let ends: Vec<DVec2> = job
+                .layers
+                .iter()
+                .filter(|l| l.role == Role::Cut)
+                .flat_map(|l| &l.paths)
+                .filter(|p| !p.closed)
+                .flat_map(|p| {
+                    let (a, b) = p.ends();
+                    [a, b]
+                })
+                .collect();
+            assert!(ends.len() >= 4, "{sheet}: {}: seams are cut", job.stem());
+            for (i, e) in ends.iter().enumerate() {
+                let partners = ends
+                    .iter()
+                    .enumerate()
+                    .filter(|(j, f)| *j != i && e.distance(**f) < 1e-6)
+                    .count();
+                assert_eq!(
+                    partners,
+                    1,
+                    "{sheet}: {}: the cut end {e} meets {partners} others",
+                    job.stem()
+                );
+            }
+        }
+    }
 }

@@ -72,13 +72,13 @@ pub fn reference_spot(sheet: DVec2, margin: f64, part: &[Path]) -> Option<DVec2>
                 let crosses = pts
                     .windows(2)
                     .any(|w| super::tile::clip_segment(w[0], w[1], a, b).is_some());
-                !(crosses || p.closed && inside(centre, &p.points))
+                !(crosses || p.closed && inside_polygon(centre, &p.points))
             })
         })
 }
 
 /// Whether `q` is inside the polygon `poly` (even-odd rule).
-fn inside(q: DVec2, poly: &[DVec2]) -> bool {
+pub fn inside_polygon(q: DVec2, poly: &[DVec2]) -> bool {
     let mut odd = false;
     for (i, a) in poly.iter().enumerate() {
         let b = poly[(i + 1) % poly.len()];

@@ -1,6 +1,10 @@
-//! Tiling: a pattern larger than the sheet (minus margins) is split into a grid of tiles with
-//! exact clipping, an overlap band for gluing, a row/column label and alignment ticks across
-//! every seam. Each tile becomes its own job, placed on its own sheet.
+//! Tiling: a pattern larger than the sheet (minus margins) is split into a grid of tiles of equal
+//! size that covers the pattern (not the sheet: no slivers), with exact clipping, an overlap
+//! band and alignment ticks across every seam. Each tile becomes its own job, placed on its own
+//! sheet. For plotting ([`tile_sheet`]) the band is a glue tab: the lower-left piece of a seam
+//! keeps it as plain material under the neighbour (its scores stop at the seam), the neighbour
+//! carries the pattern over it, and both are cut along their tile edges where the part
+//! crosses them, so every piece comes free.
 
 use super::split::layer;
 use crate::job::{Job, Path, Role, TileId, Tool};
@@ -8,20 +12,24 @@ use glam::DVec2;
 
 /// The grid of a pattern with CP bounding box `(lo, hi)` on sheets with `usable` area
 /// (sheet minus margins) and an overlap band of `overlap` mm: (columns, rows, step).
+/// The step is that of equal tiles that span the pattern exactly: a tile is `step + overlap`
+/// wide, at most `usable`.
 pub fn grid(lo: DVec2, hi: DVec2, usable: DVec2, overlap: f64) -> (usize, usize, DVec2) {
     let size = hi - lo;
-    let step = usable - DVec2::splat(overlap);
-    let count = |extent: f64, usable: f64, step: f64| {
+    let count = |extent: f64, usable: f64| {
         if extent <= usable {
             1
         } else {
-            ((extent - overlap) / step).ceil().max(1.0) as usize
+            ((extent - overlap) / (usable - overlap)).ceil().max(1.0) as usize
         }
     };
+    let (cols, rows) = (count(size.x, usable.x), count(size.y, usable.y));
+    // n tiles of width w overlapping by `overlap` span n w - (n - 1) overlap = extent.
+    let step = |n: usize, extent: f64| (extent - overlap) / n as f64;
     (
-        count(size.x, usable.x, step.x),
-        count(size.y, usable.y, step.y),
-        step,
+        cols,
+        rows,
+        DVec2::new(step(cols, size.x), step(rows, size.y)),
     )
 }
 
@@ -110,15 +118,136 @@ pub fn clip(job: &Job, lo: DVec2, hi: DVec2) -> Job {
 /// lower-left corner (band included) sits at `(margin, margin)` of its sheet, with alignment
 /// ticks on a reference layer (the tile's name is in the job, its file names and captions).
 pub fn tile(job: &Job, lo: DVec2, hi: DVec2, margin: f64, overlap: f64) -> Vec<Job> {
+    tiles_with(job, lo, hi, margin, overlap, |piece, _, _| piece)
+}
+
+/// Which job of a sheet [`tile_sheet`] tiles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Piece {
+    /// Scores: they stop at the seam where the tile keeps the glue tab.
+    Scores,
+    /// Through-cuts: the outline in the whole tile, and the tile's edges where they cross the
+    /// part (closed outlines of `job`, CP frame).
+    Cuts,
+}
+
+/// Tile one job of a sheet for plotting: [`tile`], with the glue tabs and seam cuts of
+/// [`Piece`].
+pub fn tile_sheet(
+    job: &Job,
+    lo: DVec2,
+    hi: DVec2,
+    margin: f64,
+    overlap: f64,
+    piece: Piece,
+) -> Vec<Job> {
+    let outlines: Vec<Path> = job
+        .layers
+        .iter()
+        .filter(|l| l.role == Role::Cut)
+        .flat_map(|l| l.paths.iter().filter(|p| p.closed).cloned())
+        .collect();
+    let usable = job.sheet_mm - DVec2::splat(2.0 * margin);
+    let (cols, rows, _) = grid(lo, hi, usable, overlap);
+    tiles_with(
+        job,
+        lo,
+        hi,
+        margin,
+        overlap,
+        |mut clipped, (t_lo, t_hi), id| {
+            // Tabs on the right and top edges of a tile that has a neighbour there.
+            let right = id.col + 1 < cols;
+            let top = id.row + 1 < rows;
+            match piece {
+                Piece::Scores => {
+                    let content_hi = t_hi
+                        - DVec2::new(
+                            if right { overlap } else { 0.0 },
+                            if top { overlap } else { 0.0 },
+                        );
+                    let mut scores = clip(job, t_lo, content_hi);
+                    scores.tile = clipped.tile;
+                    scores
+                }
+                Piece::Cuts => {
+                    let edges = [
+                        (id.col > 0).then_some((t_lo, DVec2::new(t_lo.x, t_hi.y))),
+                        right.then_some((DVec2::new(t_hi.x, t_lo.y), t_hi)),
+                        (id.row > 0).then_some((t_lo, DVec2::new(t_hi.x, t_lo.y))),
+                        top.then_some((DVec2::new(t_lo.x, t_hi.y), t_hi)),
+                    ];
+                    if let Some(cut) = clipped.layers.iter_mut().find(|l| l.role == Role::Cut) {
+                        for (a, b) in edges.into_iter().flatten() {
+                            cut.paths.extend(inside_runs(a, b, &outlines));
+                        }
+                    }
+                    clipped
+                }
+            }
+        },
+    )
+}
+
+/// The parts of the segment `a b` inside the closed `outlines` (even-odd), as open paths.
+fn inside_runs(a: DVec2, b: DVec2, outlines: &[Path]) -> Vec<Path> {
+    let d = b - a;
+    let mut ts = vec![0.0, 1.0];
+    for p in outlines {
+        let n = p.points.len();
+        for i in 0..n {
+            let (c, e) = (p.points[i], p.points[(i + 1) % n]);
+            let f = e - c;
+            let denom = d.perp_dot(f);
+            if denom.abs() < 1e-12 {
+                continue;
+            }
+            let t = (c - a).perp_dot(f) / denom;
+            let u = (c - a).perp_dot(d) / denom;
+            if (0.0..=1.0).contains(&t) && (0.0..1.0).contains(&u) {
+                ts.push(t);
+            }
+        }
+    }
+    ts.sort_by(f64::total_cmp);
+    ts.dedup_by(|x, y| (*x - *y).abs() < 1e-12);
+    let inside = |q: DVec2| {
+        outlines
+            .iter()
+            .filter(|p| super::register::inside_polygon(q, &p.points))
+            .count()
+            % 2
+            == 1
+    };
+    ts.windows(2)
+        .filter(|w| (w[1] - w[0]) * d.length() > 1e-6 && inside(a + d * (0.5 * (w[0] + w[1]))))
+        .map(|w| Path::open(vec![a + d * w[0], a + d * w[1]]))
+        .collect()
+}
+
+/// The tiles of `job`: each clipped to its tile, turned by `finish` (given the clipped job, the
+/// tile's rectangle and id), with alignment ticks, moved onto its sheet.
+fn tiles_with(
+    job: &Job,
+    lo: DVec2,
+    hi: DVec2,
+    margin: f64,
+    overlap: f64,
+    finish: impl Fn(Job, (DVec2, DVec2), TileId) -> Job,
+) -> Vec<Job> {
     let usable = job.sheet_mm - DVec2::splat(2.0 * margin);
     let (cols, rows, step) = grid(lo, hi, usable, overlap);
+    let size = step + DVec2::splat(overlap);
     let mut out = Vec::new();
     for row in 0..rows {
         for col in 0..cols {
             let t_lo = lo + DVec2::new(col as f64 * step.x, row as f64 * step.y);
-            let t_hi = t_lo + usable;
+            let t_hi = t_lo + size;
+            let id = TileId { row, col };
             let mut piece = clip(job, t_lo, t_hi);
-            piece.tile = Some(TileId { row, col });
+            piece.tile = Some(id);
+            let mut piece = finish(piece, (t_lo, t_hi), id);
+            piece.tile = Some(id);
             let mut marks = layer(Role::Reference, Tool::none());
             marks.name = "TileMarks".into();
             // Alignment ticks across every seam (the band edges of the neighbours).
