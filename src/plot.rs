@@ -262,10 +262,13 @@ fn plan_with(
     } else {
         let (cols, rows, _) = stage::tile::grid(lo, hi, usable, options.overlap_mm);
         use stage::tile::{Piece, tile_sheet};
-        let tiles = |job: &Job, piece| tile_sheet(job, lo, hi, m, options.overlap_mm, piece);
+        let outlines = stage::tile::outlines(&cut);
+        let tiles =
+            |job: &Job, piece| tile_sheet(job, (lo, hi), m, options.overlap_mm, piece, &outlines);
+        let mark = stage::split::tool_of(&options.material.flat);
         let (f, b, c) = (
-            tiles(&front, Piece::Scores),
-            tiles(&back, Piece::Scores),
+            tiles(&front, Piece::Front(mark)),
+            tiles(&back, Piece::Back),
             tiles(&cut, Piece::Cuts),
         );
         let sheets = f

@@ -162,7 +162,7 @@ proptest! {
         prop_assert!(total_banded >= length_of(&segs, SegmentKind::Mountain) - 1e-6);
         // For plotting the band is a glue tab on one side of each seam: the scores of the
         // pieces add up to the whole again, each line scored once.
-        let plotted = stage::tile::tile_sheet(&front, lo, hi, margin, 15.0, stage::tile::Piece::Scores);
+        let plotted = stage::tile::tile_sheet(&front, (lo, hi), margin, 15.0, stage::tile::Piece::Back, &[]);
         let total_plotted: f64 = plotted.iter().map(|t| layer_length(t, Role::Mountain)).sum();
         prop_assert!((total_plotted - length_of(&segs, SegmentKind::Mountain)).abs() < 1e-6, "{} vs {}", total_plotted, length_of(&segs, SegmentKind::Mountain));
         // Equal tiles that span the pattern: none is a sliver.
@@ -549,6 +549,27 @@ fn every_tiled_piece_of_the_stool_is_cut_free_along_its_seams() {
             &options(profile::material("polypropylene-0.75mm").unwrap(), sheet),
         )
         .unwrap();
+        // The ids on the tabs: A1 has two (under A2 and B1), A2 and B1 one, B2 none.
+        let drawn = |tile: &str| {
+            let front = p
+                .jobs
+                .iter()
+                .find(|j| j.step == Step::Front && j.stem().ends_with(tile))
+                .unwrap();
+            front
+                .layers
+                .iter()
+                .filter(|l| l.role == Role::Registration)
+                .map(|l| l.paths.len())
+                .sum::<usize>()
+        };
+        let per_id = |text: &str| {
+            tuckplot::stage::lettering::text_paths(text, DVec2::ZERO, DVec2::X, 5.0).len()
+        };
+        assert_eq!(drawn("-A1"), per_id("A1>A2") + per_id("A1>B1"), "{sheet}");
+        assert_eq!(drawn("-A2"), per_id("A2>B2"), "{sheet}");
+        assert_eq!(drawn("-B1"), per_id("B1>B2"), "{sheet}");
+        assert_eq!(drawn("-B2"), 0, "{sheet}");
         let cuts: Vec<&Job> = p.jobs.iter().filter(|j| j.step == Step::Cut).collect();
         assert_eq!(cuts.len(), tiles, "{sheet}: one cut job per piece");
         assert_eq!(p.jobs.len(), 3 * tiles, "{sheet}: no job for an empty tile");

@@ -14,6 +14,7 @@
 //! that saves travel (measured: ordering whole creases and dashing them afterwards cost up to
 //! 14 % more pen-up travel on generated designs).
 
+pub mod lettering;
 pub mod order;
 pub mod outline;
 pub mod perforate;

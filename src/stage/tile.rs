@@ -122,31 +122,38 @@ pub fn tile(job: &Job, lo: DVec2, hi: DVec2, margin: f64, overlap: f64) -> Vec<J
 }
 
 /// Which job of a sheet [`tile_sheet`] tiles.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Piece {
-    /// Scores: they stop at the seam where the tile keeps the glue tab.
-    Scores,
+    /// The front's scores, which stop at the seam where the tile keeps the glue tab, and on
+    /// each tab the piece's id and its neighbour's (`A1>A2`: glue A1's tab under A2), drawn
+    /// with this tool.
+    Front(Tool),
+    /// The back's scores, stopping at the seams as the front's.
+    Back,
     /// Through-cuts: the outline in the whole tile, and the tile's edges where they cross the
     /// part (closed outlines of `job`, CP frame).
     Cuts,
 }
 
-/// Tile one job of a sheet for plotting: [`tile`], with the glue tabs and seam cuts of
-/// [`Piece`].
-pub fn tile_sheet(
-    job: &Job,
-    lo: DVec2,
-    hi: DVec2,
-    margin: f64,
-    overlap: f64,
-    piece: Piece,
-) -> Vec<Job> {
-    let outlines: Vec<Path> = job
-        .layers
+/// The closed outlines of a job's cut layers: where the part is, for [`tile_sheet`].
+pub fn outlines(job: &Job) -> Vec<Path> {
+    job.layers
         .iter()
         .filter(|l| l.role == Role::Cut)
         .flat_map(|l| l.paths.iter().filter(|p| p.closed).cloned())
-        .collect();
+        .collect()
+}
+
+/// Tile one job of a sheet for plotting: [`tile`], with the glue tabs, tab ids and seam cuts of
+/// [`Piece`]; `outlines` are the part's closed outlines (CP frame, [`outlines`] of the cut job).
+pub fn tile_sheet(
+    job: &Job,
+    (lo, hi): (DVec2, DVec2),
+    margin: f64,
+    overlap: f64,
+    piece: Piece,
+    outlines: &[Path],
+) -> Vec<Job> {
     let usable = job.sheet_mm - DVec2::splat(2.0 * margin);
     let (cols, rows, _) = grid(lo, hi, usable, overlap);
     tiles_with(
@@ -159,8 +166,8 @@ pub fn tile_sheet(
             // Tabs on the right and top edges of a tile that has a neighbour there.
             let right = id.col + 1 < cols;
             let top = id.row + 1 < rows;
-            match piece {
-                Piece::Scores => {
+            match &piece {
+                Piece::Front(_) | Piece::Back => {
                     let content_hi = t_hi
                         - DVec2::new(
                             if right { overlap } else { 0.0 },
@@ -168,6 +175,15 @@ pub fn tile_sheet(
                         );
                     let mut scores = clip(job, t_lo, content_hi);
                     scores.tile = clipped.tile;
+                    if let Piece::Front(tool) = &piece {
+                        let marks = tab_marks(id, (t_lo, t_hi), (right, top), overlap, outlines);
+                        if !marks.is_empty() {
+                            // Drawn first, with the other marks.
+                            let mut l = layer(Role::Registration, tool.clone());
+                            l.paths = marks;
+                            scores.layers.insert(0, l);
+                        }
+                    }
                     scores
                 }
                 Piece::Cuts => {
@@ -179,7 +195,7 @@ pub fn tile_sheet(
                     ];
                     if let Some(cut) = clipped.layers.iter_mut().find(|l| l.role == Role::Cut) {
                         for (a, b) in edges.into_iter().flatten() {
-                            cut.paths.extend(inside_runs(a, b, &outlines));
+                            cut.paths.extend(inside_runs(a, b, outlines));
                         }
                     }
                     clipped
@@ -187,6 +203,53 @@ pub fn tile_sheet(
             }
         },
     )
+}
+
+/// The ids on a tile's glue tabs (right and top, where it has a neighbour): `A1>A2` on the tab
+/// that goes under A2, along the tab's centre line.
+fn tab_marks(
+    id: TileId,
+    (t_lo, t_hi): (DVec2, DVec2),
+    (right, top): (bool, bool),
+    band: f64,
+    outlines: &[Path],
+) -> Vec<Path> {
+    let mut out = Vec::new();
+    let name = |row, col| TileId { row, col }.name();
+    if right {
+        let x = t_hi.x - band / 2.0;
+        let text = format!("{}>{}", id.name(), name(id.row, id.col + 1));
+        let line = (DVec2::new(x, t_lo.y), DVec2::new(x, t_hi.y));
+        out.extend(tab_text(&text, line, band, outlines));
+    }
+    if top {
+        let y = t_hi.y - band / 2.0;
+        let text = format!("{}>{}", id.name(), name(id.row + 1, id.col));
+        let line = (DVec2::new(t_lo.x, y), DVec2::new(t_hi.x, y));
+        out.extend(tab_text(&text, line, band, outlines));
+    }
+    out
+}
+
+/// `text` along the centre line `line` of a glue tab `band` mm wide, centred on the longest
+/// stretch of it inside the part, a third of the band high; nothing where it does not fit.
+fn tab_text(text: &str, line: (DVec2, DVec2), band: f64, outlines: &[Path]) -> Vec<Path> {
+    let height = band / 3.0;
+    let length = super::lettering::text_length(text, height);
+    let Some(run) = inside_runs(line.0, line.1, outlines)
+        .into_iter()
+        .max_by(|a, b| a.length().total_cmp(&b.length()))
+    else {
+        return Vec::new();
+    };
+    if run.length() < length + 2.0 * height {
+        return Vec::new();
+    }
+    let (a, b) = run.ends();
+    let dir = (b - a).normalize();
+    // Centred on the line: the baseline half a height to the glyphs' down side.
+    let start = 0.5 * (a + b) - dir * (length / 2.0) - dir.perp() * (height / 2.0);
+    super::lettering::text_paths(text, start, dir, height)
 }
 
 /// The parts of the segment `a b` inside the closed `outlines` (even-odd), as open paths.
