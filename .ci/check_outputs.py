@@ -148,5 +148,56 @@ for folder in sys.argv[1:]:
                 nums = [int(v) for v in re.findall(r"-?\d+", " ".join(re.findall(r"P[UD]([-\d,]*);", text))) if v]
                 check(nums and max(nums) <= max(w, h) * 40 and min(nums) >= 0, f"{path}: coordinates within the sheet at 40 units/mm")
 
+def hpgl_travel(text, units=40.0):
+    pos, travel = (0, 0), 0.0
+    for cmd in text.split(";"):
+        cmd = cmd.strip()
+        if cmd.startswith("PU") and len(cmd) > 2:
+            x, y = map(int, cmd[2:].split(",")[-2:])
+            travel += ((x - pos[0]) ** 2 + (y - pos[1]) ** 2) ** 0.5
+            pos = (x, y)
+        elif cmd.startswith("PD"):
+            n = list(map(int, cmd[2:].split(",")))
+            pos = (n[-2], n[-1])
+    return travel / units
+
+
+# The cut job's pen-up travel against vpype's linemerge linesort on the same strokes (the cutter
+# SVG's paths, once per pass, in the sheet frame): within 10 %.
+if vpype is not None:
+    for folder in sys.argv[1:]:
+        manifest = json.load(open(os.path.join(folder, "manifest.json")))
+        if manifest["tiles"] != [1, 1] or manifest["device"] != "generic-hpgl":
+            continue
+        for entry in manifest["files"]:
+            if entry["side"] != "cut" or entry["format"] != "hpgl":
+                continue
+            stem = entry["file"][:-5]
+            w, h = manifest["sheet_mm"]
+            root = __import__("xml.etree.ElementTree").etree.ElementTree.parse(os.path.join(folder, stem + ".svg")).getroot()
+            strokes = []
+            for p in root.iter("{http://www.w3.org/2000/svg}path"):
+                nums = [float(v) for v in re.findall(r"-?[\d.]+", p.get("d"))]
+                pts = [(nums[i], h - nums[i + 1]) for i in range(0, len(nums), 2)]
+                if p.get("d").rstrip().endswith("Z"):
+                    pts.append(pts[0])
+                strokes.append(pts)
+            passes = max(1, entry["strokes"] // max(1, len(strokes)))
+            with tempfile.TemporaryDirectory() as d:
+                src, out = os.path.join(d, "s.svg"), os.path.join(d, "o.svg")
+                body = "".join('<path d="M' + " L".join(f"{x:.4f},{y:.4f}" for x, y in s) + '" fill="none" stroke="black"/>' for s in strokes * passes)
+                open(src, "w").write(f'<svg xmlns="http://www.w3.org/2000/svg" width="{w}mm" height="{h}mm" viewBox="0 0 {w} {h}">{body}</svg>')
+                subprocess.run(["vpype", "read", src, "linemerge", "linesort", "write", out], check=True, capture_output=True)
+                doc = vpype.read_multilayer_svg(out, quantization=0.05)
+                pos, vp_travel = 0j, 0.0
+                for lid in sorted(doc.layers):
+                    for line in doc.layers[lid]:
+                        vp_travel += abs(line[0] - pos)
+                        pos = line[-1]
+                vp_travel = (vp_travel + abs(pos)) / 96 * 25.4
+            ours = hpgl_travel(open(os.path.join(folder, entry["file"])).read())
+            check(ours <= 1.1 * vp_travel, f"{folder}/{entry['file']}: cut travel {ours:.1f} mm vs vpype {vp_travel:.1f}")
+            print(f"cut travel {entry['file']}: ours {ours:.1f} mm, vpype linemerge linesort {vp_travel:.1f} mm")
+
 print(f"{passed} passed, {failed} failed")
 sys.exit(1 if failed else 0)
