@@ -1026,6 +1026,13 @@ fn assert_run_order(out: &std::path::Path, manifest: &Value, sample: &str) {
             svg_cut, hpgl_cut,
             "{sample}: {job}: SVG and HPGL agree on the cut"
         );
+        // Each tool in one run: once a job leaves a tool it does not come back to it.
+        let mut tools: Vec<u32> = hpgl_tool_runs(&hpgl).into_iter().map(|(t, _)| t).collect();
+        tools.dedup();
+        let mut seen = tools.clone();
+        seen.sort_unstable();
+        seen.dedup();
+        assert_eq!(tools.len(), seen.len(), "{sample}: {job}: tools {tools:?}");
         if svg_cut {
             first_cut.entry(tile).or_insert(k);
         }
