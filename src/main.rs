@@ -405,6 +405,9 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             for w in &plan.warnings {
                 eprintln!("warning: {w}");
             }
+            for n in &plan.notes {
+                eprintln!("note: {n}");
+            }
             let files =
                 tuckplot::plot::render(&plan, &design.name, &formats, &options).map_err(user)?;
             let manifest = Manifest::new(&design.name, &options, &plan, &files);
@@ -539,6 +542,9 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             let plan = tuckplot::plot::testcut_plan(&name, &options).map_err(user)?;
             for w in &plan.warnings {
                 eprintln!("warning: {w}");
+            }
+            for n in &plan.notes {
+                eprintln!("note: {n}");
             }
             let files = tuckplot::plot::render(&plan, &name, &formats, &options).map_err(user)?;
             let manifest = Manifest::new(&name, &options, &plan, &files);

@@ -99,7 +99,7 @@ pub enum PlotError {
 /// The jobs of a plot and the crease pattern lines for the interchange DXF.
 #[derive(Debug, Clone)]
 pub struct Plan {
-    /// Jobs: front and back per tile, in order.
+    /// Jobs: front, back and cut per tile, in run order.
     pub jobs: Vec<Job>,
     /// The whole crease pattern (CP frame, mm).
     pub lines: Vec<CpLine>,
@@ -107,6 +107,8 @@ pub struct Plan {
     pub grid: (usize, usize),
     /// What the user should know (forces clamped).
     pub warnings: Vec<String>,
+    /// Notes: sheets with no room for the 100 mm reference square.
+    pub notes: Vec<String>,
 }
 
 /// The segments of the full crease pattern.
@@ -350,11 +352,27 @@ fn plan_with(
             },
         })
         .collect();
+    let notes = jobs
+        .iter()
+        .filter(|j| j.step == crate::job::Step::Front)
+        .filter(|j| {
+            !j.layers
+                .iter()
+                .any(|l| l.role == Role::Reference && l.paths.iter().any(|p| p.closed))
+        })
+        .map(|j| {
+            format!(
+                "{}: no corner of the sheet is free of the part for the 100 mm reference square; check the scale with the fold guide's 100 mm bar (tuckplot guide)",
+                j.stem()
+            )
+        })
+        .collect();
     Ok(Plan {
         jobs,
         lines,
         grid,
         warnings,
+        notes,
     })
 }
 

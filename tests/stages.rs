@@ -52,6 +52,14 @@ fn arb_segments() -> impl Strategy<Value = Vec<Segment>> {
     })
 }
 
+/// The crease segments of a bundled sample.
+fn sample_segments(sample: &str) -> Vec<Segment> {
+    let file = format!("{}/samples/{sample}.toml", env!("CARGO_MANIFEST_DIR"));
+    let design = tuckplot::design::load(std::path::Path::new(&file)).unwrap();
+    let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
+    tuckplot::plot::segments(&model)
+}
+
 fn length_of(segs: &[Segment], kind: SegmentKind) -> f64 {
     segs.iter()
         .filter(|s| s.kind == kind)
@@ -341,13 +349,7 @@ proptest! {
 fn ordering_cuts_the_stools_pen_up_travel() {
     // Nearest neighbour is a heuristic (it can lose to a lucky input order), so travel is
     // checked on the real piece, not as a property.
-    let design = tuckplot::design::load(std::path::Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/samples/stool.toml"
-    )))
-    .unwrap();
-    let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
-    let segs = tuckplot::plot::segments(&model);
+    let segs = sample_segments("stool");
     let (front, back, _) = stage::split(
         &segs,
         &profile::material("polypropylene-0.75mm").unwrap(),
@@ -371,13 +373,7 @@ fn unfolded_creases_are_never_scored() {
     // The on-surface sample's 72 F creases are exactly flat (among them the 24 mirrored seams
     // p3'p5', p5'p7' of its fins, S10): even with light scores of almost flat creases
     // (polypropylene), no score of either side runs along one of them.
-    let design = tuckplot::design::load(std::path::Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/samples/on-surface.toml"
-    )))
-    .unwrap();
-    let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
-    let segs = tuckplot::plot::segments(&model);
+    let segs = sample_segments("on-surface");
     let unfolded: Vec<(DVec2, DVec2)> = segs
         .iter()
         .filter(|s| s.kind == SegmentKind::Flat && s.fold.abs() < 1e-12)
@@ -439,13 +435,7 @@ fn the_reference_square_keeps_clear_of_the_part_on_every_sheet() {
         "search-rescue",
         "dome",
     ] {
-        let design = tuckplot::design::load(&std::path::PathBuf::from(format!(
-            "{}/samples/{sample}.toml",
-            env!("CARGO_MANIFEST_DIR")
-        )))
-        .unwrap();
-        let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
-        let segs = tuckplot::plot::segments(&model);
+        let segs = sample_segments(sample);
         for sheet in [500.0, 300.0] {
             let p = plan(
                 &segs,
@@ -535,13 +525,7 @@ fn every_tiled_piece_of_the_stool_is_cut_free_along_its_seams() {
     // On 480 and 300 mm sheets the stool's pieces: the outline clipped to the tile and the
     // tile's edges inside the part join into closed loops (every end meets another), so each
     // piece comes free; the tabs carry no scores.
-    let design = tuckplot::design::load(std::path::Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/samples/stool.toml"
-    )))
-    .unwrap();
-    let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
-    let segs = tuckplot::plot::segments(&model);
+    let segs = sample_segments("stool");
     for (sheet, tiles) in [(480.0, 4), (300.0, 4)] {
         let p = plan(
             &segs,

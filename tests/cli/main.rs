@@ -874,6 +874,11 @@ fn a_barely_open_blank_space_warns_of_thin_fin_faces() {
     }
 }
 
+/// The manifest of a plot folder.
+fn manifest_of(dir: &std::path::Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap()).unwrap()
+}
+
 fn temp_dir(tag: &str) -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("tuckplot-{tag}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -903,9 +908,7 @@ fn every_tucked_sample_plots_with_a_manifest() {
             text.contains("strokes") && text.contains("manifest.json"),
             "{text}"
         );
-        let manifest: Value =
-            serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap())
-                .unwrap();
+        let manifest = manifest_of(&out);
         let files = manifest["files"].as_array().unwrap();
         assert_eq!(
             files.len(),
@@ -1072,9 +1075,7 @@ fn sheet_sizes_in_mm_inches_and_paper_names() {
             out.to_str().unwrap(),
         ])
         .ok();
-        let manifest: Value =
-            serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap())
-                .unwrap();
+        let manifest = manifest_of(&out);
         assert_eq!(manifest["sheet_mm"], serde_json::json!(mm), "{arg}");
         let first = manifest["files"][0]["file"].as_str().unwrap();
         let svg = std::fs::read_to_string(out.join(first)).unwrap();
@@ -1105,9 +1106,7 @@ fn the_tiled_stool_and_the_testcut_run_in_order() {
         tiled.to_str().unwrap(),
     ])
     .ok();
-    let manifest: Value =
-        serde_json::from_str(&std::fs::read_to_string(tiled.join("manifest.json")).unwrap())
-            .unwrap();
+    let manifest = manifest_of(&tiled);
     assert_run_order(&tiled, &manifest, "stool tiled");
     let testcut = temp_dir("order-testcut");
     tuckplot([
@@ -1118,9 +1117,7 @@ fn the_tiled_stool_and_the_testcut_run_in_order() {
         testcut.to_str().unwrap(),
     ])
     .ok();
-    let manifest: Value =
-        serde_json::from_str(&std::fs::read_to_string(testcut.join("manifest.json")).unwrap())
-            .unwrap();
+    let manifest = manifest_of(&testcut);
     let steps: Vec<&str> = manifest["run_order"]
         .as_array()
         .unwrap()
@@ -1134,7 +1131,15 @@ fn the_tiled_stool_and_the_testcut_run_in_order() {
 #[test]
 fn the_stools_outline_is_one_closed_path_per_pass_with_an_overcut() {
     let out = temp_dir("outline");
-    tuckplot(["plot", "samples/stool.toml", "--out", out.to_str().unwrap()]).ok();
+    let run = tuckplot(["plot", "samples/stool.toml", "--out", out.to_str().unwrap()]);
+    run.ok();
+    // The stool fills its sheet: no corner for the reference square, and the run says so.
+    assert!(
+        run.stderr
+            .contains("note: stool-front: no corner of the sheet is free"),
+        "{}",
+        run.stderr
+    );
     let hpgl = std::fs::read_to_string(out.join("stool-cut.hpgl")).unwrap();
     let runs = hpgl_runs(&hpgl);
     assert_eq!(runs.len(), 2, "two passes, each one pen-down run");
@@ -1167,9 +1172,7 @@ fn the_stools_outline_is_one_closed_path_per_pass_with_an_overcut() {
 #[test]
 fn micro_tabs_keep_the_part_in_the_sheet() {
     let cut_mm = |dir: &std::path::Path| {
-        let manifest: Value =
-            serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap())
-                .unwrap();
+        let manifest = manifest_of(dir);
         manifest["files"]
             .as_array()
             .unwrap()
@@ -1234,8 +1237,7 @@ fn forces_are_what_the_profile_says_or_the_plot_is_refused() {
         "{}",
         run.stderr
     );
-    let manifest: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
+    let manifest = manifest_of(&out);
     let cut = manifest["files"]
         .as_array()
         .unwrap()
@@ -1345,9 +1347,7 @@ fn plot_options_change_the_output() {
         "300x300",
     ])
     .ok();
-    let manifest: Value =
-        serde_json::from_str(&std::fs::read_to_string(tiled.join("manifest.json")).unwrap())
-            .unwrap();
+    let manifest = manifest_of(&tiled);
     assert_eq!(manifest["tiles"], serde_json::json!([2, 2]));
     assert!(tiled.join("stool-front-A1.hpgl").exists() && tiled.join("stool-back-B2.pdf").exists());
 }
@@ -1545,8 +1545,7 @@ fn profiles_list_show_and_testcut() {
     for fs in ["FS18;", "FS21;", "FS25;", "FS29;", "FS33;"] {
         assert!(back.contains(fs), "{fs} (valley 25 g ladder)");
     }
-    let manifest: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
+    let manifest = manifest_of(&out);
     let forces: Vec<f64> = manifest["files"]
         .as_array()
         .unwrap()
