@@ -7,7 +7,8 @@ R12, LINE only, a colour on every entity); PDF through qpdf --check, pdfinfo (pa
 and pdftoppm (renders); HPGL through hp2xx (parses) and a coordinate check against the sheet.
 Prints 'N passed, N failed' and exits non-zero on any failure.
 Second readers: every DXF through LibreCAD (`librecad dxf2pdf`, it must draw the entities),
-every cutter SVG through vpype (page size and drawing bounds at 1:1 in mm) and rsvg-convert.
+every cutter SVG through vpype (page size and drawing bounds at 1:1 in mm), Inkscape (its
+bounding box at 1:1) and rsvg-convert.
 """
 import json, os, re, shutil, subprocess, sys, tempfile
 
@@ -134,6 +135,17 @@ for folder in sys.argv[1:]:
                 b = doc.bounds()
                 ok = b is not None and all(abs(u - v) < 0.05 for u, v in zip([c / px for c in b], [min(xs), min(ys), max(xs), max(ys)]))
                 check(ok, f"{path}: vpype reads the drawing at 1:1 ({b})")
+            if shutil.which("inkscape"):
+                # Inkscape's visual bounding box of the drawing (96 px per inch), stroke included.
+                r = subprocess.run(["inkscape", "--query-all", path], capture_output=True, text=True, timeout=120)
+                first = [l for l in r.stdout.splitlines() if l.count(",") == 4][:1]
+                ok = False
+                if first:
+                    x, y, bw, bh = (float(v) * 25.4 / 96 for v in first[0].split(",")[1:])
+                    xs, ys = nums[0::2], nums[1::2]
+                    ext = (min(xs), min(ys), max(xs) - min(xs), max(ys) - min(ys))
+                    ok = all(abs(u - v) <= 0.26 for u, v in zip((x, y, bw, bh), (ext[0] - 0.125, ext[1] - 0.125, ext[2] + 0.25, ext[3] + 0.25)))
+                check(ok, f"{path}: Inkscape reads the drawing at 1:1 ({first})")
             if shutil.which("rsvg-convert"):
                 with tempfile.TemporaryDirectory() as d:
                     r = subprocess.run(["rsvg-convert", "-o", os.path.join(d, "o.png"), path], capture_output=True)
