@@ -764,7 +764,7 @@ pub fn testcut_plan(name: &str, options: &PlotOptions) -> Result<Plan, PlotError
         l.paths.push(crate::job::Path::open(vec![a, b]));
         l
     };
-    plan_with(&testcut_segments(), name, options, |[front, back, _]| {
+    let mut plan = plan_with(&testcut_segments(), name, options, |[front, back, _]| {
         let mut labels = stage::split::layer(Role::Reference, crate::job::Tool::none());
         let label = |at: DVec2, text: String| crate::job::Label {
             at,
@@ -803,5 +803,8 @@ pub fn testcut_plan(name: &str, options: &PlotOptions) -> Result<Plan, PlotError
             "180 deg: double score".into(),
         ));
         front.layers.push(labels);
-    })
+    })?;
+    // The square cut out measures 110 mm: a scale check of its own, so no note.
+    plan.notes.clear();
+    Ok(plan)
 }
