@@ -55,6 +55,7 @@ pub mod preview;
 pub mod profile;
 pub mod report;
 pub mod stage;
+pub mod testcut;
 pub mod tolerance;
 pub mod tuck;
 pub mod write;

@@ -532,14 +532,14 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             let options = PlotOptions {
                 material,
                 device,
-                sheet_mm: glam::DVec2::splat(tuckplot::plot::TESTCUT_SHEET_MM),
+                sheet_mm: glam::DVec2::splat(tuckplot::testcut::TESTCUT_SHEET_MM),
                 flip_axis: FlipAxis::Vertical,
                 margin_mm: 12.0,
                 overlap_mm: 15.0,
                 clamp_forces,
             };
             let formats: Vec<Format> = format.iter().map(|f| f.format()).collect();
-            let plan = tuckplot::plot::testcut_plan(&name, &options).map_err(user)?;
+            let plan = tuckplot::testcut::testcut_plan(&name, &options).map_err(user)?;
             for w in &plan.warnings {
                 eprintln!("warning: {w}");
             }

@@ -229,7 +229,7 @@ pub fn plan(segs: &[Segment], name: &str, options: &PlotOptions) -> Result<Plan,
 
 /// [`plan`], with `adjust` run on the sheet's (front, back, cut) jobs in the CP frame before
 /// they are placed (the testcut adds its force ladder there).
-fn plan_with(
+pub(crate) fn plan_with(
     segs: &[Segment],
     name: &str,
     options: &PlotOptions,
@@ -711,100 +711,4 @@ impl Manifest {
             files: files.iter().map(|f| f.entry.clone()).collect(),
         }
     }
-}
-
-/// Force factors of the testcut's ladder: each kind is scored at these multiples of the
-/// profile's force, so one run shows which setting folds cleanly.
-pub const LADDER: [f64; 5] = [0.7, 0.85, 1.0, 1.15, 1.3];
-
-/// The testcut's sheet, mm: room for the 110 mm square and the pins.
-pub const TESTCUT_SHEET_MM: f64 = 160.0;
-
-/// The fixed part of the calibration pattern of `tuckplot testcut`, CP frame (mm, centred on
-/// 0): a 110 mm square cut out and a crease folded to 180 deg (a double score). The ladders of
-/// [`testcut_plan`] go inside the square.
-pub fn testcut_segments() -> Vec<Segment> {
-    let v = |x: f64, y: f64| DVec2::new(x, y);
-    let s = |a: DVec2, b: DVec2, kind: SegmentKind, fold_deg: f64| Segment {
-        a,
-        b,
-        kind,
-        fold: fold_deg.to_radians(),
-    };
-    let c = [
-        v(-55.0, -55.0),
-        v(55.0, -55.0),
-        v(55.0, 55.0),
-        v(-55.0, 55.0),
-    ];
-    let mut out: Vec<Segment> = (0..4)
-        .map(|k| s(c[k], c[(k + 1) % 4], SegmentKind::Boundary, 0.0))
-        .collect();
-    out.push(s(
-        v(-30.0, -45.0),
-        v(30.0, -45.0),
-        SegmentKind::Mountain,
-        -180.0,
-    ));
-    out
-}
-
-/// The plan of `tuckplot testcut`: [`testcut_segments`] plus, inside the square, a ladder of
-/// scores per kind (mountain on the front, valley on the back, light when the profile scores
-/// almost flat creases) at the [`LADDER`] multiples of the profile's force, each rung its own
-/// layer with its own force and a label (`M 180 g`) on the front's reference layer.
-pub fn testcut_plan(name: &str, options: &PlotOptions) -> Result<Plan, PlotError> {
-    let m = &options.material;
-    let rungs_y = [40.0, 28.0, 16.0, 4.0, -8.0];
-    let rung = |role: Role, op: &crate::profile::Operation, k: usize, a: DVec2, b: DVec2| {
-        let mut tool = stage::split::tool_of(op);
-        tool.force = (op.force_g * LADDER[k]).round().max(1.0);
-        let mut l = stage::split::layer(role, tool);
-        l.dash_mm = op.perforation.map(|p| [p.on_mm, p.off_mm]);
-        l.paths.push(crate::job::Path::open(vec![a, b]));
-        l
-    };
-    let mut plan = plan_with(&testcut_segments(), name, options, |[front, back, _]| {
-        let mut labels = stage::split::layer(Role::Reference, crate::job::Tool::none());
-        let label = |at: DVec2, text: String| crate::job::Label {
-            at,
-            height: 2.5,
-            text,
-        };
-        for (k, &y) in rungs_y.iter().enumerate() {
-            let (a, b) = (DVec2::new(-50.0, y), DVec2::new(-20.0, y));
-            let l = rung(Role::Mountain, &m.mountain, k, a, b);
-            labels.labels.push(label(
-                DVec2::new(-18.0, y - 1.0),
-                format!("M {} g", l.tool.force),
-            ));
-            front.layers.push(l);
-            let (a, b) = (DVec2::new(5.0, y), DVec2::new(35.0, y));
-            let l = rung(Role::Valley, &m.valley, k, a, b);
-            labels.labels.push(label(
-                DVec2::new(37.0, y - 1.0),
-                format!("V {} g", l.tool.force),
-            ));
-            back.layers.push(l);
-        }
-        if m.flat_creases == crate::profile::FlatCreases::Light {
-            for k in 0..LADDER.len() {
-                let x = -50.0 + 21.0 * k as f64;
-                let (a, b) = (DVec2::new(x, -24.0), DVec2::new(x + 14.0, -24.0));
-                let l = rung(Role::Flat, &m.flat, k, a, b);
-                labels
-                    .labels
-                    .push(label(DVec2::new(x, -21.0), format!("L {} g", l.tool.force)));
-                front.layers.push(l);
-            }
-        }
-        labels.labels.push(label(
-            DVec2::new(-30.0, -42.0),
-            "180 deg: double score".into(),
-        ));
-        front.layers.push(labels);
-    })?;
-    // The square cut out measures 110 mm: a scale check of its own, so no note.
-    plan.notes.clear();
-    Ok(plan)
 }

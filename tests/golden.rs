@@ -5,8 +5,9 @@
 use glam::DVec2;
 use std::path::PathBuf;
 use tuckplot::job::FlipAxis;
-use tuckplot::plot::{Format, PlotOptions, TESTCUT_SHEET_MM, render, testcut_plan};
+use tuckplot::plot::{Format, PlotOptions, render};
 use tuckplot::profile::{self, Origin};
+use tuckplot::testcut::{TESTCUT_SHEET_MM, testcut_plan};
 
 fn options() -> PlotOptions {
     let mut device = profile::device("generic-hpgl").unwrap();

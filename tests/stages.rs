@@ -209,7 +209,7 @@ proptest! {
 
 #[test]
 fn registration_coincides_after_the_flip() {
-    let segs = tuckplot::plot::testcut_segments();
+    let segs = tuckplot::testcut::testcut_segments();
     for axis in [FlipAxis::Vertical, FlipAxis::Horizontal] {
         let mut o = options(plain_material(), 300.0);
         o.flip_axis = axis;
