@@ -180,6 +180,18 @@ impl FormatArg {
     }
 }
 
+/// The asked formats, each once, in the order first asked (`dxf,dxf` would write one file of
+/// the set twice).
+fn formats_of(asked: &[FormatArg]) -> Vec<Format> {
+    let mut out: Vec<Format> = Vec::new();
+    for f in asked.iter().map(|f| f.format()) {
+        if !out.contains(&f) {
+            out.push(f);
+        }
+    }
+    out
+}
+
 /// A mistake in the user's input: exit code 2.
 #[derive(Debug)]
 struct UserError(String);
@@ -399,7 +411,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 overlap_mm: 15.0,
                 clamp_forces,
             };
-            let formats: Vec<Format> = format.iter().map(|f| f.format()).collect();
+            let formats = formats_of(&format);
             let segs = tuckplot::plot::segments(&model);
             let plan = tuckplot::plot::plan(&segs, &design.name, &options).map_err(user)?;
             for w in &plan.warnings {
@@ -455,6 +467,10 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             }
             let design = tuckplot::design::load(&design).map_err(user)?;
             let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
+            // A guide folds what a plot would cut: an invalid, untucked or penetrating design
+            // has no guide either.
+            tuckplot::plot::check_plottable(&model)
+                .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
             let fab = design.fabrication.clone();
             let material = fab
                 .as_ref()
@@ -538,7 +554,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 overlap_mm: 15.0,
                 clamp_forces,
             };
-            let formats: Vec<Format> = format.iter().map(|f| f.format()).collect();
+            let formats = formats_of(&format);
             let plan = tuckplot::testcut::testcut_plan(&name, &options).map_err(user)?;
             for w in &plan.warnings {
                 eprintln!("warning: {w}");
@@ -601,7 +617,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 let text = tuckplot::preview::obj(&model.pattern, &design.name)
                     .context("internal error")?;
                 tuckplot::output::write_atomic(path, text.as_bytes())
-                    .with_context(|| format!("writing {}", path.display()))?;
+                    .map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
             }
             let mut report = Report::new(&design, &model);
             if segments {

@@ -174,10 +174,15 @@ pub fn check_plottable(model: &Model) -> Result<(), PlotError> {
 /// send is an error, or with `clamp_forces` a warning (returned) and the nearest level is sent.
 pub fn check_forces(options: &PlotOptions) -> Result<Vec<String>, PlotError> {
     let device = &options.device;
-    let (Some(per_level), true) = (device.grams_per_force_level, device.force_command) else {
+    if !device.force_command {
         return Ok(Vec::new());
+    }
+    // A device that takes grams: `FS` is a whole number of grams, at least 1.
+    let per_level = device.grams_per_force_level.unwrap_or(1.0);
+    let max = match device.grams_per_force_level {
+        Some(_) => device.max_force_level.unwrap_or(31),
+        None => u32::MAX,
     };
-    let max = device.max_force_level.unwrap_or(31);
     let m = &options.material;
     let mut warnings = Vec::new();
     for (operation, op) in [

@@ -580,6 +580,19 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
                 }
             };
             let a = ck.finite(v, &field)?;
+            // An angle is meant once round: beyond that the number only loses precision.
+            if a.abs() > 360.0 {
+                return Err(ck.error(
+                    Some(v.span()),
+                    field,
+                    "invalid_input",
+                    if a.abs() < 1e6 {
+                        format!("{a} deg must be in [-360, 360]")
+                    } else {
+                        format!("{a:e} deg must be in [-360, 360]")
+                    },
+                ));
+            }
             free_angles.insert(i, a.to_radians());
         }
     }

@@ -94,9 +94,9 @@ impl ForwardSpec {
                     Some(i),
                 ));
             }
-            if !a.is_finite() {
+            if !(a.is_finite() && a.abs() <= std::f64::consts::TAU) {
                 return Err(bad(
-                    format!("free angle for vertex {i} is not finite"),
+                    format!("free angle for vertex {i} is not in [-360, 360] deg"),
                     Some(i),
                 ));
             }

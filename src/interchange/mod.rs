@@ -176,7 +176,11 @@ pub fn svg(sheet: &Sheet) -> Result<String, NotFinite> {
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.3}mm\" height=\"{:.3}mm\" viewBox=\"0 0 {:.3} {:.3}\">",
         w, h, w, h
     );
-    let _ = writeln!(o, "<title>{} crease pattern</title>", sheet.name);
+    let _ = writeln!(
+        o,
+        "<title>{} crease pattern</title>",
+        crate::write::svg::xml_escape(&sheet.name)
+    );
     for (k, e) in sheet.edges.iter().enumerate() {
         let (a, b) = (sheet.cp[e[0]], sheet.cp[e[1]]);
         let stroke = match sheet.assignment[k] {

@@ -232,10 +232,39 @@ pub struct TileId {
 }
 
 impl TileId {
-    /// `A1`-style name: row letter (from the bottom), column number.
+    /// `A1`-style name: row letters from the bottom (A..Z, then AA, AB, .., as spreadsheet
+    /// columns, so no two rows share a name), column number.
     pub fn name(&self) -> String {
-        let letter = (b'A' + (self.row % 26) as u8) as char;
-        format!("{letter}{}", self.col + 1)
+        let mut letters = Vec::new();
+        let mut n = self.row + 1;
+        while n > 0 {
+            n -= 1;
+            letters.push(b'A' + (n % 26) as u8);
+            n /= 26;
+        }
+        letters.reverse();
+        format!(
+            "{}{}",
+            String::from_utf8(letters).expect("ASCII"),
+            self.col + 1
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tile_rows_past_z_get_two_letters() {
+        let name = |row| TileId { row, col: 0 }.name();
+        assert_eq!(name(0), "A1");
+        assert_eq!(name(25), "Z1");
+        assert_eq!(name(26), "AA1");
+        assert_eq!(name(27), "AB1");
+        assert_eq!(name(26 * 27), "AAA1");
+        let names: std::collections::BTreeSet<String> = (0..2000).map(name).collect();
+        assert_eq!(names.len(), 2000, "every row its own name");
     }
 }
 

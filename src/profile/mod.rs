@@ -391,11 +391,15 @@ pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
             format!("format = {} is not supported (1)", d.format),
         ));
     }
-    if !(d.units_per_mm.is_finite() && d.units_per_mm > 0.0 && d.units_per_mm <= 1000.0) {
+    // Below one unit per mm points a plotter grid apart collapse onto each other.
+    if !(d.units_per_mm.is_finite() && (1.0..=1000.0).contains(&d.units_per_mm)) {
         return Err(bad(
             &src,
-            format!("units_per_mm = {} must be in (0, 1000]", d.units_per_mm),
+            format!("units_per_mm = {} must be in [1, 1000]", d.units_per_mm),
         ));
+    }
+    if d.max_force_level == Some(0) {
+        return Err(bad(&src, "max_force_level must be at least 1".into()));
     }
     if d.range_mm.iter().any(|r| !(r.is_finite() && *r > 0.0)) {
         return Err(bad(&src, "range_mm must be two positive lengths".into()));

@@ -27,7 +27,7 @@ pub fn force_arg(force_g: f64, device: &Device) -> String {
             let max = device.max_force_level.unwrap_or(31) as f64;
             format!("{}", (force_g / g).round().clamp(1.0, max) as i64)
         }
-        None => format!("{}", force_g.round() as i64),
+        None => format!("{}", force_g.round().max(1.0) as i64),
     }
 }
 
@@ -114,12 +114,11 @@ pub fn write(job: &Job, device: &Device) -> Result<String, WriteError> {
             }
         }
     }
+    // Park where the device profile says (the ordering and the time estimate assume it).
+    let (px, py) = to_device(DVec2::from_array(device.park_mm), job.sheet_mm, device);
     out.push_str("PU;SP0;");
-    out.push_str(if device.absolute {
-        "PU0,0;\n"
-    } else {
-        "PA;PU0,0;\n"
-    });
+    out.push_str(if device.absolute { "PU" } else { "PA;PU" });
+    let _ = writeln!(out, "{px},{py};");
     Ok(out)
 }
 
@@ -219,6 +218,18 @@ mod tests {
                 |d| d.units_per_mm = 40.0,
                 1,
                 "IN;PA;\nPU;SP2;VS10;FS150;\nPU400,800;PD1200,800,1200,2000;\nPU;SP0;PU0,0;\n",
+            ),
+            (
+                // The head parks where the profile says.
+                |d| d.park_mm = [5.0, 60.0],
+                1,
+                "IN;PA;\nPU;SP2;VS10;FS150;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU5,60;\n",
+            ),
+            (
+                // Scores (open paths) get no overcut: only closed cuts do.
+                |d| d.overcut_mm = 2.0,
+                1,
+                "IN;PA;\nPU;SP2;VS10;FS150;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n",
             ),
         ];
         for (k, (change, passes, expected)) in cases.into_iter().enumerate() {

@@ -220,6 +220,14 @@ fn flat_threshold_is_configurable() {
 /// (file in tests/bad, substrings the message must contain).
 const BAD: &[(&str, &[&str])] = &[
     ("malformed.toml", &["malformed.toml:6", "toml_syntax"]),
+    (
+        "free-angle-1e308.toml",
+        &[
+            "free-angle-1e308.toml:7",
+            "shape.free_angles_deg.3",
+            "must be in [-360, 360]",
+        ],
+    ),
     ("unknown-key.toml", &["unknown-key.toml:6", "radius_mm"]),
     (
         "unknown-table-key.toml",
@@ -1170,6 +1178,68 @@ fn the_stools_outline_is_one_closed_path_per_pass_with_an_overcut() {
 }
 
 #[test]
+fn a_format_asked_twice_is_written_once() {
+    let out = temp_dir("dup-format");
+    tuckplot([
+        "plot",
+        "samples/dome.toml",
+        "--format",
+        "hpgl,dxf,hpgl",
+        "--out",
+        out.to_str().unwrap(),
+    ])
+    .ok();
+    let manifest = manifest_of(&out);
+    let files: Vec<&str> = manifest["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["file"].as_str().unwrap())
+        .collect();
+    let unique: std::collections::BTreeSet<&&str> = files.iter().collect();
+    assert_eq!(unique.len(), files.len(), "{files:?}");
+    assert_eq!(
+        files.len(),
+        3 * 2 + 1,
+        "front, back, cut in HPGL and DXF + interchange"
+    );
+}
+
+#[test]
+fn names_are_escaped_in_xml_and_a_bad_obj_path_is_a_user_error() {
+    let dir = temp_dir("xml-name");
+    let design = dir.join("rd.toml");
+    let text = std::fs::read_to_string(path("samples/dome.toml")).unwrap();
+    std::fs::write(
+        &design,
+        text.replace("name = \"dome\"", "name = \"R&D <dome>\""),
+    )
+    .unwrap();
+    let svg = dir.join("rd.svg");
+    tuckplot([
+        "export",
+        design.to_str().unwrap(),
+        "--format",
+        "svg",
+        "--out",
+        svg.to_str().unwrap(),
+    ])
+    .ok();
+    let svg = std::fs::read_to_string(svg).unwrap();
+    assert!(
+        svg.contains("<title>R&amp;D &lt;dome&gt; crease pattern</title>"),
+        "{svg}"
+    );
+    let run = tuckplot([
+        "inspect",
+        "samples/dome.toml",
+        "--obj",
+        "/nonexistent/x.obj",
+    ]);
+    assert!(run.user_error().contains("/nonexistent/x.obj"));
+}
+
+#[test]
 fn micro_tabs_keep_the_part_in_the_sheet() {
     let cut_mm = |dir: &std::path::Path| {
         let manifest = manifest_of(dir);
@@ -1395,6 +1465,21 @@ const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
         &["profile-truncated.toml:8", "missing field `tool`"],
     ),
     ("device-zero-units.toml", "--device", &["units_per_mm = 0"]),
+    (
+        "device-units-collapse.toml",
+        "--device",
+        &["units_per_mm = 0.000000001 must be in [1, 1000]"],
+    ),
+    (
+        "profile-force-below-1g.toml",
+        "--profile",
+        &["mountain force of 0.3 g is below what device generic-hpgl can send"],
+    ),
+    (
+        "device-max-level-0.toml",
+        "--device",
+        &["max_force_level must be at least 1"],
+    ),
     (
         "device-negative-travel.toml",
         "--device",
@@ -1631,14 +1716,24 @@ fn every_sample_exports_and_has_a_guide() {
             r["mesh"]["faces"].as_u64().unwrap()
         );
         let guide = out.join(format!("{stem}-guide.pdf"));
-        tuckplot([
+        let run = tuckplot([
             "guide",
             sample.to_str().unwrap(),
             "--out",
             guide.to_str().unwrap(),
-        ])
-        .ok();
-        assert!(std::fs::read(&guide).unwrap().starts_with(b"%PDF"));
+        ]);
+        // Only a design that can be plotted has a guide.
+        if ["invalid-overlap", "quad-blank-even", "quad-blank-odd"].contains(&stem.as_str()) {
+            let err = run.user_error().to_string();
+            assert!(
+                err.contains("invalid_crease_pattern") || err.contains("untucked_blank"),
+                "{stem}: {err}"
+            );
+            assert!(!guide.exists(), "{stem}: no guide written");
+        } else {
+            run.ok();
+            assert!(std::fs::read(&guide).unwrap().starts_with(b"%PDF"));
+        }
     }
 }
 
