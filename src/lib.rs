@@ -49,6 +49,7 @@ pub mod guide;
 pub mod interchange;
 pub mod job;
 pub mod model;
+pub mod name;
 pub mod output;
 pub mod plot;
 pub mod preview;

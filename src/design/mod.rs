@@ -292,20 +292,23 @@ pub fn parse(file: &Path, source: &str) -> Result<Design, DesignError> {
     let name = match &raw.name {
         Some(n) => {
             let s = n.get_ref().trim().to_string();
-            if s.is_empty() || s.chars().any(|c| c.is_control() || c == '/' || c == '\\') {
+            if let Err(why) = crate::name::check(&s) {
                 return Err(ck.error(
                     Some(n.span()),
                     "name",
                     "invalid_input",
-                    "name must be non-empty, without control characters or path separators",
+                    format!("name {s:?} {why}: it names the output files"),
                 ));
             }
             s
         }
-        None => file
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "design".into()),
+        // The file's own name is the user's, not the design's author's: cleaned, not refused.
+        None => crate::name::from_stem(
+            &file
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default(),
+        ),
     };
     let shape = shape(&ck, &raw.shape)?;
     let n = shape.radii.len();

@@ -286,6 +286,11 @@ fn text_of(
     })
 }
 
+/// A profile's name names the testcut's files and folder: the path-name rule of [`crate::name`].
+fn check_name(src: &str, name: &str) -> Result<(), ProfileError> {
+    crate::name::check(name).map_err(|why| bad(src, format!("name {name:?} {why}")))
+}
+
 fn check_operation(src: &str, label: &str, op: &Operation) -> Result<(), ProfileError> {
     if !(op.force_g.is_finite() && op.force_g > 0.0 && op.force_g <= 10_000.0) {
         return Err(bad(
@@ -339,6 +344,7 @@ fn check_operation(src: &str, label: &str, op: &Operation) -> Result<(), Profile
 pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
     let (src, text) = text_of("profile", name_or_path, MATERIALS)?;
     let m: Material = toml::from_str(&text).map_err(|e| invalid(&src, &text, e))?;
+    check_name(&src, &m.name)?;
     if m.format != 1 {
         return Err(bad(
             &src,
@@ -385,6 +391,7 @@ pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
 pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
     let (src, text) = text_of("device", name_or_path, DEVICES)?;
     let d: Device = toml::from_str(&text).map_err(|e| invalid(&src, &text, e))?;
+    check_name(&src, &d.name)?;
     if d.format != 1 {
         return Err(bad(
             &src,

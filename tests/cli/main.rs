@@ -221,6 +221,10 @@ fn flat_threshold_is_configurable() {
 const BAD: &[(&str, &[&str])] = &[
     ("malformed.toml", &["malformed.toml:6", "toml_syntax"]),
     (
+        "design-name-dotdot.toml",
+        &["design-name-dotdot.toml:3", "name \"..\" starts with a dot"],
+    ),
+    (
         "free-angle-1e308.toml",
         &[
             "free-angle-1e308.toml:7",
@@ -1240,6 +1244,33 @@ fn names_are_escaped_in_xml_and_a_bad_obj_path_is_a_user_error() {
 }
 
 #[test]
+fn a_file_stem_becomes_a_safe_name() {
+    // Designs without `name` take their file's stem: `...toml` (stem "..") and a stem with a
+    // newline must neither leave the output folder nor inject lines into the OBJ.
+    let dir = temp_dir("stems");
+    let text = std::fs::read_to_string(path("samples/dome.toml"))
+        .unwrap()
+        .replace("name = \"dome\"\n", "");
+    for stem in ["..", "a\nv 1 2 3"] {
+        let design = dir.join(format!("{stem}.toml"));
+        std::fs::write(&design, &text).unwrap();
+        let obj = dir.join("out.obj");
+        let run = inspect(&design, &["--json", "--obj", obj.to_str().unwrap()]);
+        let r: Value = serde_json::from_str(run.ok()).unwrap();
+        let name = r["name"].as_str().unwrap();
+        assert!(
+            !name.starts_with('.') && !name.contains('\n'),
+            "{stem:?} -> {name:?}"
+        );
+        let obj = std::fs::read_to_string(&obj).unwrap();
+        assert!(
+            !obj.lines().any(|l| l == "v 1 2 3"),
+            "{stem:?}: injected OBJ line"
+        );
+    }
+}
+
+#[test]
 fn micro_tabs_keep_the_part_in_the_sheet() {
     let cut_mm = |dir: &std::path::Path| {
         let manifest = manifest_of(dir);
@@ -1469,6 +1500,11 @@ const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
         "device-units-collapse.toml",
         "--device",
         &["units_per_mm = 0.000000001 must be in [1, 1000]"],
+    ),
+    (
+        "profile-name-escape.toml",
+        "--profile",
+        &["name \"/../../x\" holds a control character or a path separator"],
     ),
     (
         "profile-force-below-1g.toml",
