@@ -243,6 +243,22 @@ fn parse_sheet(s: &str) -> anyhow::Result<(f64, f64)> {
     Ok((w, h))
 }
 
+/// Refuse an output path that is one of the inputs (it would replace the design).
+fn not_an_input(out: &std::path::Path, inputs: &[&std::path::Path]) -> anyhow::Result<()> {
+    let same = |a: &std::path::Path, b: &std::path::Path| match (a.canonicalize(), b.canonicalize())
+    {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    };
+    if inputs.iter().any(|i| same(out, i)) {
+        return Err(user(format!(
+            "--out {}: that is an input file; choose another output",
+            out.display()
+        )));
+    }
+    Ok(())
+}
+
 /// Write one output file (creating its folder) through a temporary file, and say so.
 fn write_single(path: &std::path::Path, bytes: &[u8]) -> anyhow::Result<()> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
@@ -394,9 +410,10 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 Some(s) => parse_sheet(&s)?,
                 None => fab.and_then(|f| f.sheet_mm).unwrap_or((500.0, 500.0)),
             };
-            if !(margin_mm.is_finite() && margin_mm >= 3.0) {
+            let min_margin = tuckplot::stage::register::min_margin_mm();
+            if !(margin_mm.is_finite() && margin_mm >= min_margin) {
                 return Err(user(format!(
-                    "--margin-mm {margin_mm}: at least 3 mm (the pin holes live in it)"
+                    "--margin-mm {margin_mm}: at least {min_margin} mm (the pin holes, check marks and the orientation glyph live in it)"
                 )));
             }
             let options = PlotOptions {
@@ -483,6 +500,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                     .join(&design.name)
                     .join(format!("{}-guide.pdf", design.name))
             });
+            not_an_input(&path, &[&design.file])?;
             write_single(&path, &bytes)?;
         }
         Command::Export {
@@ -507,6 +525,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                     .join(&design.name)
                     .join(format!("{}.{ext}", design.name))
             });
+            not_an_input(&path, &[&design.file])?;
             write_single(&path, text.as_bytes())?;
         }
         Command::Profiles { what } => match what {
@@ -614,6 +633,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 return Ok(());
             }
             if let Some(path) = &obj {
+                not_an_input(path, &[&design.file])?;
                 let text = tuckplot::preview::obj(&model.pattern, &design.name)
                     .context("internal error")?;
                 tuckplot::output::write_atomic(path, text.as_bytes())

@@ -73,6 +73,26 @@ pub enum PlotError {
         /// Margin.
         margin: f64,
     },
+    /// The pattern would need more sheets than a plot may have (checked before any work).
+    #[error(
+        "too_many_sheets: the pattern needs {cols} x {rows} = {sheets} sheets of {w} x {h} mm with {margin} mm margins, over the limit of {limit}; use a larger --sheet or a smaller --margin-mm"
+    )]
+    TooManySheets {
+        /// Columns.
+        cols: usize,
+        /// Rows.
+        rows: usize,
+        /// Their product.
+        sheets: usize,
+        /// Sheet width.
+        w: f64,
+        /// Sheet height.
+        h: f64,
+        /// Margin.
+        margin: f64,
+        /// [`MAX_SHEETS`].
+        limit: usize,
+    },
     /// A profile force the device cannot send.
     #[error(
         "force_out_of_range: profile {profile}: the {operation} force of {force_g} g is {what} what device {device} can send ({limit}); change the profile, or pass --clamp-forces to send the nearest it can"
@@ -227,6 +247,10 @@ pub fn check_forces(options: &PlotOptions) -> Result<Vec<String>, PlotError> {
     Ok(warnings)
 }
 
+/// The most sheets (tiles) one plot may use: a budget checked before tiling, since a margin
+/// that leaves a few millimetres of a sheet would otherwise ask for thousands of jobs.
+pub const MAX_SHEETS: usize = 100;
+
 /// Plan the jobs of a set of crease segments.
 pub fn plan(segs: &[Segment], name: &str, options: &PlotOptions) -> Result<Plan, PlotError> {
     plan_with(segs, name, options, |_| {})
@@ -268,6 +292,17 @@ pub(crate) fn plan_with(
         (vec![[place(front), place(back), place(cut)]], (1, 1))
     } else {
         let (cols, rows, _) = stage::tile::grid(lo, hi, usable, options.overlap_mm);
+        if cols.saturating_mul(rows) > MAX_SHEETS {
+            return Err(PlotError::TooManySheets {
+                cols,
+                rows,
+                sheets: cols.saturating_mul(rows),
+                w: sheet.x,
+                h: sheet.y,
+                margin: m,
+                limit: MAX_SHEETS,
+            });
+        }
         use stage::tile::{Piece, tile_sheet};
         let outlines = stage::tile::outlines(&cut);
         let tiles =

@@ -33,6 +33,16 @@ fn circle(c: DVec2, r: f64) -> Path {
     )
 }
 
+/// Height of the orientation glyph, mm; it is centred on the row of pins.
+pub const GLYPH_MM: f64 = 8.0;
+
+/// The smallest margin that holds the marks, mm: the pins and the back's check marks sit on a
+/// line half a margin in from the edge, and the glyph is centred on it, so half the margin must
+/// take half the largest of them (8 mm for the glyph).
+pub fn min_margin_mm() -> f64 {
+    (2.0 * CHECK_MM).max(2.0 * PIN_RADIUS_MM).max(GLYPH_MM)
+}
+
 /// An "F", 8 mm high and 5 mm wide, with its lower left corner at `at`.
 fn glyph(at: DVec2) -> Vec<Path> {
     let s = |x: f64, y: f64| at + DVec2::new(x, y);

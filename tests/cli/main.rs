@@ -1271,6 +1271,60 @@ fn a_file_stem_becomes_a_safe_name() {
 }
 
 #[test]
+fn margins_hold_the_marks_sheets_are_budgeted_and_inputs_are_never_outputs() {
+    let out = temp_dir("margins");
+    let o = out.to_str().unwrap();
+    // The glyph (8 mm) is centred half a margin in: 5 mm put it off the sheet.
+    let err = tuckplot(["plot", "samples/dome.toml", "--margin-mm", "5", "--out", o])
+        .user_error()
+        .to_string();
+    assert!(err.contains("--margin-mm 5: at least 8 mm"), "{err}");
+    tuckplot(["plot", "samples/dome.toml", "--margin-mm", "8", "--out", o]).ok();
+    for f in manifest_of(&out)["files"].as_array().unwrap() {
+        let name = f["file"].as_str().unwrap();
+        if name.ends_with(".hpgl") {
+            let text = std::fs::read_to_string(out.join(name)).unwrap();
+            for run in hpgl_runs(&text) {
+                assert!(
+                    run.iter()
+                        .all(|&(x, y)| (0..=20_000).contains(&x) && (0..=20_000).contains(&y)),
+                    "{name}: off the 500 mm sheet"
+                );
+            }
+        }
+    }
+    // A margin that leaves 20 mm of a sheet would need 8 281 sheets: refused before the work.
+    let err = tuckplot([
+        "plot",
+        "samples/stool.toml",
+        "--margin-mm",
+        "240",
+        "--out",
+        o,
+    ])
+    .user_error()
+    .to_string();
+    assert!(
+        err.contains("too_many_sheets") && err.contains("limit of 100"),
+        "{err}"
+    );
+    // An output that is the input is refused, and the design stays as it was.
+    let design = out.join("d.toml");
+    std::fs::copy(path("samples/dome.toml"), &design).unwrap();
+    let before = std::fs::read(&design).unwrap();
+    let d = design.to_str().unwrap();
+    for args in [
+        vec!["export", d, "--format", "svg", "--out", d],
+        vec!["guide", d, "--out", d],
+        vec!["inspect", d, "--obj", d],
+    ] {
+        let err = tuckplot(&args).user_error().to_string();
+        assert!(err.contains("that is an input file"), "{args:?}: {err}");
+        assert_eq!(std::fs::read(&design).unwrap(), before, "{args:?}");
+    }
+}
+
+#[test]
 fn micro_tabs_keep_the_part_in_the_sheet() {
     let cut_mm = |dir: &std::path::Path| {
         let manifest = manifest_of(dir);
