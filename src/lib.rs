@@ -46,6 +46,7 @@ pub mod crease;
 pub mod design;
 pub mod geometry;
 pub mod guide;
+pub mod input;
 pub mod interchange;
 pub mod job;
 pub mod model;

@@ -394,8 +394,24 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             tuckplot::plot::check_plottable(&model)
                 .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
             let fab = design.fabrication.clone();
+            // A profile file named in the design is found beside the design, not in the
+            // working folder (the command line's is the user's own, relative to where they are).
+            let from_design = |name: String| {
+                let is_file = name.ends_with(".toml") || name.contains('/');
+                let beside = design.file.parent().map(|d| d.join(&name));
+                match beside {
+                    Some(p) if is_file && std::path::Path::new(&name).is_relative() => {
+                        p.to_string_lossy().into_owned()
+                    }
+                    _ => name,
+                }
+            };
             let profile_name = profile
-                .or_else(|| fab.as_ref().and_then(|f| f.profile.clone()))
+                .or_else(|| {
+                    fab.as_ref()
+                        .and_then(|f| f.profile.clone())
+                        .map(from_design)
+                })
                 .unwrap_or_else(|| "polypropylene-0.75mm".into());
             let device_name = device.unwrap_or_else(|| "generic-hpgl".into());
             let mut material = tuckplot::profile::material(&profile_name).map_err(user)?;

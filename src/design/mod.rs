@@ -243,13 +243,15 @@ impl Checker<'_> {
 
 /// Read and validate a design file.
 pub fn load(file: &Path) -> Result<Design, DesignError> {
-    let source = std::fs::read_to_string(file).map_err(|e| DesignError {
-        file: file.to_path_buf(),
-        line: None,
-        column: None,
-        field: String::new(),
-        kind: "io",
-        message: format!("cannot read the design file: {e}"),
+    let source = crate::input::read_capped(file, crate::input::MAX_DESIGN_BYTES).map_err(|e| {
+        DesignError {
+            file: file.to_path_buf(),
+            line: None,
+            column: None,
+            field: String::new(),
+            kind: "io",
+            message: format!("cannot read the design file: {e}"),
+        }
     })?;
     parse(file, &source)
 }

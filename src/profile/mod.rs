@@ -271,7 +271,7 @@ fn text_of(
     }
     let path = Path::new(name_or_path);
     if path.extension().is_some_and(|e| e == "toml") || name_or_path.contains('/') {
-        let text = std::fs::read_to_string(path)
+        let text = crate::input::read_capped(path, crate::input::MAX_PROFILE_BYTES)
             .map_err(|e| bad(name_or_path, format!("cannot read: {e}")))?;
         return Ok((name_or_path.to_string(), text));
     }

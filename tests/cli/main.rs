@@ -1889,6 +1889,54 @@ fn a_million_radii_is_refused_quickly_by_count() {
 }
 
 #[test]
+fn a_profile_named_in_the_design_is_found_beside_it() {
+    let dir = temp_dir("beside");
+    let profile = std::fs::read_to_string(path("profiles/paper-160gsm.toml"))
+        .unwrap()
+        .replace("name = \"paper-160gsm\"", "name = \"my-paper\"");
+    std::fs::write(dir.join("my-paper.toml"), profile).unwrap();
+    let mut design = std::fs::read_to_string(path("samples/dome.toml")).unwrap();
+    design.push_str("\n[fabrication]\nprofile = \"my-paper.toml\"\n");
+    let file = dir.join("d.toml");
+    std::fs::write(&file, design).unwrap();
+    let out = dir.join("out");
+    // The binary runs in the repository root, not beside the design.
+    tuckplot([
+        "plot",
+        file.to_str().unwrap(),
+        "--format",
+        "hpgl",
+        "--out",
+        out.to_str().unwrap(),
+    ])
+    .ok();
+    assert_eq!(manifest_of(&out)["profile"], "my-paper");
+}
+
+#[test]
+fn input_files_are_read_only_up_to_their_limits() {
+    // A profile that never ends and a design file over 16 MiB are refused before validation,
+    // naming the file and the limit.
+    let err = tuckplot(["plot", "samples/dome.toml", "--profile", "/dev/zero"])
+        .user_error()
+        .to_string();
+    assert!(
+        err.contains("/dev/zero") && err.contains("over the limit of 1048576 bytes"),
+        "{err}"
+    );
+    let dir = temp_dir("huge-design");
+    let p = dir.join("huge.toml");
+    let mut text = std::fs::read_to_string(path("samples/dome.toml")).unwrap();
+    text.push_str(&format!("# {}\n", "x".repeat(17 << 20)));
+    std::fs::write(&p, text).unwrap();
+    let err = inspect(&p, &[]).user_error().to_string();
+    assert!(
+        err.contains("huge.toml") && err.contains("over the limit of 16777216 bytes"),
+        "{err}"
+    );
+}
+
+#[test]
 fn a_full_disk_leaves_the_output_folder_as_it_was() {
     let out = temp_dir("disk-full");
     let o = out.to_str().unwrap();
