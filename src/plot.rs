@@ -222,7 +222,11 @@ pub fn check_forces(options: &PlotOptions) -> Result<Vec<String>, PlotError> {
                 max,
             )
         } else if level < 1.0 {
-            ("below", format!("level 1 = {per_level} g"), 1)
+            let least = match device.grams_per_force_level {
+                Some(g) => format!("level 1 = {g} g"),
+                None => "1 g".to_string(),
+            };
+            ("below", least, 1)
         } else {
             continue;
         };
@@ -238,7 +242,7 @@ pub fn check_forces(options: &PlotOptions) -> Result<Vec<String>, PlotError> {
             return Err(error);
         }
         warnings.push(format!(
-            "the {operation} force of {} g is {what} the range of {}: sending level {sent} ({} g)",
+            "the {operation} force of {} g is {what} the range of {}: sending FS{sent} ({} g)",
             op.force_g,
             device.name,
             sent as f64 * per_level

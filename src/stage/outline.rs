@@ -117,6 +117,18 @@ pub fn with_tabs(path: &Path, count: usize, width: f64) -> Vec<Path> {
         .collect()
 }
 
+/// Whether `q` is inside the polygon `poly` (even-odd rule).
+pub fn inside(q: DVec2, poly: &[DVec2]) -> bool {
+    let mut odd = false;
+    for (i, a) in poly.iter().enumerate() {
+        let b = poly[(i + 1) % poly.len()];
+        if (a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+            odd = !odd;
+        }
+    }
+    odd
+}
+
 /// A closed path through `points` that starts at the middle of its longest edge.
 fn start_mid_longest(points: Vec<DVec2>) -> Path {
     let n = points.len();

@@ -82,21 +82,9 @@ pub fn reference_spot(sheet: DVec2, margin: f64, part: &[Path]) -> Option<DVec2>
                 let crosses = pts
                     .windows(2)
                     .any(|w| super::tile::clip_segment(w[0], w[1], a, b).is_some());
-                !(crosses || p.closed && inside_polygon(centre, &p.points))
+                !(crosses || p.closed && super::outline::inside(centre, &p.points))
             })
         })
-}
-
-/// Whether `q` is inside the polygon `poly` (even-odd rule).
-pub fn inside_polygon(q: DVec2, poly: &[DVec2]) -> bool {
-    let mut odd = false;
-    for (i, a) in poly.iter().enumerate() {
-        let b = poly[(i + 1) % poly.len()];
-        if (a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x) {
-            odd = !odd;
-        }
-    }
-    odd
 }
 
 /// Add registration to a job in the sheet frame (the back job already mirrored). `cut` and

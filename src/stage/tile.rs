@@ -118,7 +118,9 @@ pub fn clip(job: &Job, lo: DVec2, hi: DVec2) -> Job {
 /// lower-left corner (band included) sits at `(margin, margin)` of its sheet, with alignment
 /// ticks on a reference layer (the tile's name is in the job, its file names and captions).
 pub fn tile(job: &Job, lo: DVec2, hi: DVec2, margin: f64, overlap: f64) -> Vec<Job> {
-    tiles_with(job, lo, hi, margin, overlap, |piece, _, _| piece)
+    tiles_with(job, lo, hi, margin, overlap, |(t_lo, t_hi), _| {
+        clip(job, t_lo, t_hi)
+    })
 }
 
 /// Which job of a sheet [`tile_sheet`] tiles.
@@ -156,53 +158,46 @@ pub fn tile_sheet(
 ) -> Vec<Job> {
     let usable = job.sheet_mm - DVec2::splat(2.0 * margin);
     let (cols, rows, _) = grid(lo, hi, usable, overlap);
-    tiles_with(
-        job,
-        lo,
-        hi,
-        margin,
-        overlap,
-        |mut clipped, (t_lo, t_hi), id| {
-            // Tabs on the right and top edges of a tile that has a neighbour there.
-            let right = id.col + 1 < cols;
-            let top = id.row + 1 < rows;
-            match &piece {
-                Piece::Front(_) | Piece::Back => {
-                    let content_hi = t_hi
-                        - DVec2::new(
-                            if right { overlap } else { 0.0 },
-                            if top { overlap } else { 0.0 },
-                        );
-                    let mut scores = clip(job, t_lo, content_hi);
-                    scores.tile = clipped.tile;
-                    if let Piece::Front(tool) = &piece {
-                        let marks = tab_marks(id, (t_lo, t_hi), (right, top), overlap, outlines);
-                        if !marks.is_empty() {
-                            // Drawn first, with the other marks.
-                            let mut l = layer(Role::Registration, tool.clone());
-                            l.paths = marks;
-                            scores.layers.insert(0, l);
-                        }
+    tiles_with(job, lo, hi, margin, overlap, |(t_lo, t_hi), id| {
+        // Tabs on the right and top edges of a tile that has a neighbour there.
+        let right = id.col + 1 < cols;
+        let top = id.row + 1 < rows;
+        match &piece {
+            Piece::Front(_) | Piece::Back => {
+                let content_hi = t_hi
+                    - DVec2::new(
+                        if right { overlap } else { 0.0 },
+                        if top { overlap } else { 0.0 },
+                    );
+                let mut scores = clip(job, t_lo, content_hi);
+                if let Piece::Front(tool) = &piece {
+                    let marks = tab_marks(id, (t_lo, t_hi), (right, top), overlap, outlines);
+                    if !marks.is_empty() {
+                        // Drawn first, with the other marks.
+                        let mut l = layer(Role::Registration, tool.clone());
+                        l.paths = marks;
+                        scores.layers.insert(0, l);
                     }
-                    scores
                 }
-                Piece::Cuts => {
-                    let edges = [
-                        (id.col > 0).then_some((t_lo, DVec2::new(t_lo.x, t_hi.y))),
-                        right.then_some((DVec2::new(t_hi.x, t_lo.y), t_hi)),
-                        (id.row > 0).then_some((t_lo, DVec2::new(t_hi.x, t_lo.y))),
-                        top.then_some((DVec2::new(t_lo.x, t_hi.y), t_hi)),
-                    ];
-                    if let Some(cut) = clipped.layers.iter_mut().find(|l| l.role == Role::Cut) {
-                        for (a, b) in edges.into_iter().flatten() {
-                            cut.paths.extend(inside_runs(a, b, outlines));
-                        }
-                    }
-                    clipped
-                }
+                scores
             }
-        },
-    )
+            Piece::Cuts => {
+                let edges = [
+                    (id.col > 0).then_some((t_lo, DVec2::new(t_lo.x, t_hi.y))),
+                    right.then_some((DVec2::new(t_hi.x, t_lo.y), t_hi)),
+                    (id.row > 0).then_some((t_lo, DVec2::new(t_hi.x, t_lo.y))),
+                    top.then_some((DVec2::new(t_lo.x, t_hi.y), t_hi)),
+                ];
+                let mut clipped = clip(job, t_lo, t_hi);
+                if let Some(cut) = clipped.layers.iter_mut().find(|l| l.role == Role::Cut) {
+                    for (a, b) in edges.into_iter().flatten() {
+                        cut.paths.extend(inside_runs(a, b, outlines));
+                    }
+                }
+                clipped
+            }
+        }
+    })
 }
 
 /// The ids on a tile's glue tabs (right and top, where it has a neighbour): `A1>A2` on the tab
@@ -277,7 +272,7 @@ fn inside_runs(a: DVec2, b: DVec2, outlines: &[Path]) -> Vec<Path> {
     let inside = |q: DVec2| {
         outlines
             .iter()
-            .filter(|p| super::register::inside_polygon(q, &p.points))
+            .filter(|p| super::outline::inside(q, &p.points))
             .count()
             % 2
             == 1
@@ -288,15 +283,15 @@ fn inside_runs(a: DVec2, b: DVec2, outlines: &[Path]) -> Vec<Path> {
         .collect()
 }
 
-/// The tiles of `job`: each clipped to its tile, turned by `finish` (given the clipped job, the
-/// tile's rectangle and id), with alignment ticks, moved onto its sheet.
+/// The tiles of `job`: each made by `finish` from the tile's rectangle and id (the job clipped
+/// to it, as it needs), with alignment ticks, moved onto its sheet.
 fn tiles_with(
     job: &Job,
     lo: DVec2,
     hi: DVec2,
     margin: f64,
     overlap: f64,
-    finish: impl Fn(Job, (DVec2, DVec2), TileId) -> Job,
+    finish: impl Fn((DVec2, DVec2), TileId) -> Job,
 ) -> Vec<Job> {
     let usable = job.sheet_mm - DVec2::splat(2.0 * margin);
     let (cols, rows, step) = grid(lo, hi, usable, overlap);
@@ -307,9 +302,7 @@ fn tiles_with(
             let t_lo = lo + DVec2::new(col as f64 * step.x, row as f64 * step.y);
             let t_hi = t_lo + size;
             let id = TileId { row, col };
-            let mut piece = clip(job, t_lo, t_hi);
-            piece.tile = Some(id);
-            let mut piece = finish(piece, (t_lo, t_hi), id);
+            let mut piece = finish((t_lo, t_hi), id);
             piece.tile = Some(id);
             let mut marks = layer(Role::Reference, Tool::none());
             marks.name = "TileMarks".into();
