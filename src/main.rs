@@ -280,6 +280,7 @@ fn write_plot(
     out: &std::path::Path,
     files: &[tuckplot::plot::OutputFile],
     manifest: &Manifest,
+    inputs: &[&std::path::Path],
 ) -> anyhow::Result<()> {
     std::fs::create_dir_all(out).map_err(|e| {
         user(format!(
@@ -295,7 +296,21 @@ fn write_plot(
         .map(|f| (f.name.clone(), f.bytes.as_slice()))
         .collect();
     set.push(("manifest.json".into(), json.as_bytes()));
-    tuckplot::output::write_all_atomic(out, &set).map_err(|e| {
+    for (name, _) in &set {
+        not_an_input(&out.join(name), inputs)?;
+    }
+    // Files an earlier plot into this folder made and this one does not (a sheet fewer, a
+    // format dropped) go in the same step, so the folder never holds jobs of two plots.
+    let earlier = |dir: &std::path::Path| {
+        let manifest = dir.join("manifest.json");
+        std::fs::symlink_metadata(&manifest)
+            .ok()
+            .filter(|m| m.is_file())
+            .and_then(|_| tuckplot::input::read_capped(&manifest, 1 << 20).ok())
+            .map(|text| Manifest::listed_files(&text))
+            .unwrap_or_default()
+    };
+    tuckplot::output::commit(out, &set, earlier).map_err(|e| {
         user(format!(
             "cannot write the files into {}: {e}",
             out.display()
@@ -482,7 +497,12 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 manifest.files.push(entry.clone());
                 files.push(tuckplot::plot::OutputFile { name, bytes, entry });
             }
-            write_plot(&out, &files, &manifest)?;
+            let inputs = [
+                design.file.as_path(),
+                std::path::Path::new(&profile_name),
+                std::path::Path::new(&device_name),
+            ];
+            write_plot(&out, &files, &manifest, &inputs)?;
         }
         Command::Guide { design, paper, out } => {
             let paper = match paper.to_ascii_lowercase().as_str() {
@@ -577,6 +597,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             out,
             clamp_forces,
         } => {
+            let inputs = [PathBuf::from(&profile), PathBuf::from(&device)];
             let material = tuckplot::profile::material(&profile).map_err(user)?;
             let device = tuckplot::profile::device(&device).map_err(user)?;
             let name = format!("testcut-{}-{}", material.name, device.name);
@@ -600,7 +621,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             let files = tuckplot::plot::render(&plan, &name, &formats, &options).map_err(user)?;
             let manifest = Manifest::new(&name, &options, &plan, &files);
             let out = out.unwrap_or_else(|| PathBuf::from("out").join(&name));
-            write_plot(&out, &files, &manifest)?;
+            write_plot(&out, &files, &manifest, &[&inputs[0], &inputs[1]])?;
         }
         Command::Inspect {
             design,

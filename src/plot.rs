@@ -755,4 +755,28 @@ impl Manifest {
             files: files.iter().map(|f| f.entry.clone()).collect(),
         }
     }
+
+    /// The job files an earlier manifest (its JSON text) lists: the outputs a new plot into the
+    /// same folder removes when it does not make them again. Only plain names with the
+    /// extensions a plot writes are taken, so a manifest someone else put there cannot name a
+    /// file that is not an output.
+    pub fn listed_files(json: &str) -> Vec<String> {
+        let Ok(value) = serde_json::from_str::<serde_json::Value>(json) else {
+            return Vec::new();
+        };
+        let Some(files) = value.get("files").and_then(|f| f.as_array()) else {
+            return Vec::new();
+        };
+        files
+            .iter()
+            .filter_map(|f| f.get("file")?.as_str())
+            .filter(|n| crate::name::check(n).is_ok())
+            .filter(|n| {
+                [".dxf", ".hpgl", ".pdf", ".svg"]
+                    .iter()
+                    .any(|e| n.ends_with(e))
+            })
+            .map(str::to_string)
+            .collect()
+    }
 }

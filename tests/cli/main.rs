@@ -2039,3 +2039,270 @@ fn a_read_only_folder_is_left_as_it_was() {
     );
     assert!(after == before, "the read-only folder changed");
 }
+
+/// Put a folder back to a snapshot (every entry replaced).
+fn restore(dir: &std::path::Path, snap: &[(String, Vec<u8>)]) {
+    let _ = std::fs::remove_dir_all(dir);
+    std::fs::create_dir_all(dir).unwrap();
+    for (name, bytes) in snap {
+        std::fs::write(dir.join(name), bytes).unwrap();
+    }
+}
+
+#[test]
+fn a_run_killed_at_any_step_leaves_the_old_set_or_the_new() {
+    // Old: the stool as HPGL + SVG for the generic device. New: HPGL + PDF for another device,
+    // so files are replaced (HPGL, manifest), added (PDF) and removed (SVG) in one commit.
+    let old_dir = temp_dir("killed-old");
+    let new_dir = temp_dir("killed-new");
+    let out = temp_dir("killed");
+    let o = out.to_str().unwrap();
+    let old_args = |d: &str| {
+        tuckplot([
+            "plot",
+            "samples/stool.toml",
+            "--format",
+            "hpgl,svg",
+            "--out",
+            d,
+        ])
+        .ok();
+    };
+    old_args(old_dir.to_str().unwrap());
+    let new_args = [
+        "plot",
+        "samples/stool.toml",
+        "--device",
+        "roland-style",
+        "--format",
+        "hpgl,pdf",
+        "--out",
+    ];
+    let mut args: Vec<&str> = new_args.to_vec();
+    args.push(new_dir.to_str().unwrap());
+    tuckplot_env(&args, &[]).ok();
+    let old = snapshot(&old_dir);
+    let new = snapshot(&new_dir);
+    assert!(
+        old.iter().any(|(n, _)| n.ends_with(".svg"))
+            && new.iter().any(|(n, _)| n.ends_with(".pdf"))
+    );
+    let mut args: Vec<&str> = new_args.to_vec();
+    args.push(o);
+    let (mut olds, mut news) = (0, 0);
+    for k in 1.. {
+        restore(&out, &old);
+        let kill_at = k.to_string();
+        let run = tuckplot_env(&args, &[("TUCKPLOT_TEST_KILL_AT_STEP", &kill_at)]);
+        if run.code == Some(0) {
+            assert!(snapshot(&out) == new, "step {k}: a run that was not killed");
+            assert!(k > 10, "only {k} steps");
+            break;
+        }
+        assert_eq!(run.code, None, "step {k}: {}", run.stderr);
+        // At every instant each output holds its old or its new content (or is not there
+        // when only one of the sets has it).
+        let now = snapshot(&out);
+        for (name, bytes) in now.iter().filter(|(n, _)| !n.starts_with('.')) {
+            let in_old = old.iter().find(|(n, _)| n == name).map(|(_, b)| b);
+            let in_new = new.iter().find(|(n, _)| n == name).map(|(_, b)| b);
+            assert!(
+                in_old == Some(bytes) || in_new == Some(bytes),
+                "step {k}: {name} is neither"
+            );
+        }
+        for (name, _) in old.iter().filter(|(n, _)| new.iter().any(|(m, _)| m == n)) {
+            assert!(
+                now.iter().any(|(n, _)| n == name),
+                "step {k}: {name} missing"
+            );
+        }
+        // The next run plays the journal back: exactly the old set or the new one.
+        assert!(
+            tuckplot::output::recover(&out).unwrap(),
+            "step {k}: no journal"
+        );
+        let after = snapshot(&out);
+        if after == old {
+            assert_eq!(news, 0, "step {k}: old again after new");
+            olds += 1;
+        } else {
+            assert!(
+                after == new,
+                "step {k}: a mix: {:?}",
+                after.iter().map(|(n, _)| n).collect::<Vec<_>>()
+            );
+            news += 1;
+        }
+        // And a plain run after a kill ends with the new set and no leftovers.
+        if k % 7 == 3 {
+            restore(&out, &old);
+            let run = tuckplot_env(&args, &[("TUCKPLOT_TEST_KILL_AT_STEP", &kill_at)]);
+            assert_eq!(run.code, None);
+            tuckplot_env(&args, &[]).ok();
+            let got = snapshot(&out);
+            let names = |s: &[(String, Vec<u8>)]| {
+                s.iter()
+                    .map(|(n, b)| format!("{n}:{}", b.len()))
+                    .collect::<Vec<_>>()
+            };
+            assert!(
+                got == new,
+                "step {k}: the run after a kill: {:?} vs {:?}",
+                names(&got),
+                names(&new)
+            );
+        }
+    }
+    assert!(olds > 5 && news > 0, "{olds} old, {news} new");
+}
+
+#[test]
+fn outputs_never_go_through_links_fifos_or_devices() {
+    let dir = temp_dir("special-out");
+    let d = dir.to_str().unwrap();
+    tuckplot(["plot", "samples/stool.toml", "--format", "hpgl", "--out", d]).ok();
+    // A planted link where a job goes: refused, and the file it points at is untouched.
+    let victim = dir.join("victim.txt");
+    std::fs::write(&victim, "precious").unwrap();
+    let job = dir.join("stool-front.hpgl");
+    std::fs::remove_file(&job).unwrap();
+    std::os::unix::fs::symlink(&victim, &job).unwrap();
+    let err = tuckplot(["plot", "samples/stool.toml", "--format", "hpgl", "--out", d])
+        .user_error()
+        .to_string();
+    assert!(err.contains("stool-front.hpgl is a symbolic link"), "{err}");
+    assert_eq!(std::fs::read_to_string(&victim).unwrap(), "precious");
+    assert!(job.symlink_metadata().unwrap().file_type().is_symlink());
+    // --out onto a FIFO or a device, and onto a link, for the single-file commands.
+    let fifo = dir.join("pipe.fold");
+    assert!(
+        std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap()
+            .success()
+    );
+    let link = dir.join("link.svg");
+    std::os::unix::fs::symlink(&victim, &link).unwrap();
+    for (args, what) in [
+        (
+            vec![
+                "export",
+                "samples/stool.toml",
+                "--format",
+                "fold",
+                "--out",
+                fifo.to_str().unwrap(),
+            ],
+            "a FIFO",
+        ),
+        (
+            vec![
+                "export",
+                "samples/stool.toml",
+                "--format",
+                "svg",
+                "--out",
+                link.to_str().unwrap(),
+            ],
+            "a symbolic link",
+        ),
+        (
+            vec![
+                "export",
+                "samples/stool.toml",
+                "--format",
+                "fold",
+                "--out",
+                "/dev/null",
+            ],
+            "a device",
+        ),
+        (
+            vec![
+                "guide",
+                "samples/stool.toml",
+                "--out",
+                link.to_str().unwrap(),
+            ],
+            "a symbolic link",
+        ),
+        (
+            vec![
+                "inspect",
+                "samples/stool.toml",
+                "--obj",
+                fifo.to_str().unwrap(),
+            ],
+            "a FIFO",
+        ),
+    ] {
+        let err = tuckplot_env(&args, &[]).user_error().to_string();
+        assert!(
+            err.contains(&format!("is {what}, not a regular file")),
+            "{args:?}: {err}"
+        );
+    }
+    assert!(fifo.symlink_metadata().unwrap().file_type().is_fifo());
+    assert_eq!(std::fs::read_to_string(&victim).unwrap(), "precious");
+    use std::os::unix::fs::FileTypeExt;
+}
+
+#[test]
+fn a_new_plot_removes_the_jobs_of_the_last_one_it_does_not_make_again() {
+    let dir = temp_dir("stale-jobs");
+    let d = dir.to_str().unwrap();
+    tuckplot([
+        "plot",
+        "samples/stool.toml",
+        "--format",
+        "hpgl,svg",
+        "--out",
+        d,
+    ])
+    .ok();
+    std::fs::write(dir.join("notes.txt"), "mine").unwrap();
+    tuckplot(["plot", "samples/stool.toml", "--format", "hpgl", "--out", d]).ok();
+    let names: Vec<String> = snapshot(&dir).into_iter().map(|(n, _)| n).collect();
+    assert!(!names.iter().any(|n| n.ends_with(".svg")), "{names:?}");
+    assert!(
+        names.contains(&"notes.txt".to_string()),
+        "a file not listed stays: {names:?}"
+    );
+    let listed: Vec<String> = manifest_of(&dir)["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["file"].as_str().unwrap().to_string())
+        .collect();
+    let mut on_disk: Vec<String> = names
+        .into_iter()
+        .filter(|n| n != "manifest.json" && n != "notes.txt")
+        .collect();
+    on_disk.sort();
+    let mut listed_sorted = listed.clone();
+    listed_sorted.sort();
+    assert_eq!(on_disk, listed_sorted);
+}
+
+#[test]
+fn a_plot_whose_output_would_be_an_input_is_refused() {
+    // A design file called manifest.json, plotted into its own folder.
+    let dir = temp_dir("out-is-input");
+    let design = dir.join("manifest.json");
+    std::fs::copy(path("samples/stool.toml"), &design).unwrap();
+    let before = std::fs::read(&design).unwrap();
+    let err = tuckplot([
+        "plot",
+        design.to_str().unwrap(),
+        "--format",
+        "hpgl",
+        "--out",
+        dir.to_str().unwrap(),
+    ])
+    .user_error()
+    .to_string();
+    assert!(err.contains("that is an input file"), "{err}");
+    assert_eq!(std::fs::read(&design).unwrap(), before);
+}

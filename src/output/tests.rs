@@ -1,0 +1,248 @@
+use super::*;
+
+/// A fresh folder for one test.
+fn folder(tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("tuckplot-output-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Every name in the folder, hidden ones too, with its content.
+fn listing(dir: &Path) -> Vec<(String, String)> {
+    let mut v: Vec<(String, String)> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| {
+            let e = e.unwrap();
+            let text = std::fs::read_to_string(e.path()).unwrap_or_else(|_| "?".into());
+            (e.file_name().to_string_lossy().into_owned(), text)
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+fn pairs(v: &[(&str, &str)]) -> Vec<(String, String)> {
+    v.iter()
+        .map(|(a, b)| (a.to_string(), b.to_string()))
+        .collect()
+}
+
+#[test]
+fn a_failing_set_leaves_the_folder_as_it_was() {
+    let dir = folder("fail");
+    std::fs::write(dir.join("a.txt"), "old").unwrap();
+    // The second name cannot be an output file name: nothing is written.
+    let files: Vec<(String, &[u8])> =
+        vec![("a.txt".into(), b"new"), ("missing/b.txt".into(), b"x")];
+    assert!(matches!(
+        write_all_atomic(&dir, &files),
+        Err(OutputError::BadName { .. })
+    ));
+    assert_eq!(listing(&dir), pairs(&[("a.txt", "old")]));
+    // A write failing half-way (a full disk) is the CLI tests' (`TUCKPLOT_TEST_DISK_FULL_AFTER`).
+    let ok: Vec<(String, &[u8])> = vec![("a.txt".into(), b"new"), ("c.txt".into(), b"c")];
+    write_all_atomic(&dir, &ok).unwrap();
+    assert_eq!(listing(&dir), pairs(&[("a.txt", "new"), ("c.txt", "c")]));
+    // A name twice in one set is refused before anything is written.
+    let twice: Vec<(String, &[u8])> = vec![("a.txt".into(), b"1"), ("a.txt".into(), b"2")];
+    assert!(matches!(
+        write_all_atomic(&dir, &twice),
+        Err(OutputError::Twice { .. })
+    ));
+    assert_eq!(listing(&dir), pairs(&[("a.txt", "new"), ("c.txt", "c")]));
+}
+
+#[test]
+fn links_folders_fifos_and_sockets_at_a_destination_are_refused_and_left_alone() {
+    let dir = folder("special");
+    std::fs::write(dir.join("victim"), "precious").unwrap();
+    std::os::unix::fs::symlink(dir.join("victim"), dir.join("link.hpgl")).unwrap();
+    std::fs::create_dir(dir.join("folder.hpgl")).unwrap();
+    let fifo = std::process::Command::new("mkfifo")
+        .arg(dir.join("fifo.hpgl"))
+        .status()
+        .unwrap();
+    assert!(fifo.success());
+    let _socket = std::os::unix::net::UnixListener::bind(dir.join("socket.hpgl")).unwrap();
+    for (name, what) in [
+        ("link.hpgl", "a symbolic link"),
+        ("folder.hpgl", "a folder"),
+        ("fifo.hpgl", "a FIFO"),
+        ("socket.hpgl", "a socket or special file"),
+    ] {
+        let files: Vec<(String, &[u8])> = vec![("ok.hpgl".into(), b"new"), (name.into(), b"x")];
+        match write_all_atomic(&dir, &files) {
+            Err(OutputError::NotARegularFile { what: w, .. }) => assert_eq!(w, what),
+            other => panic!("{name}: {other:?}"),
+        }
+        assert!(!dir.join("ok.hpgl").exists(), "{name}");
+    }
+    assert_eq!(
+        std::fs::read_to_string(dir.join("victim")).unwrap(),
+        "precious"
+    );
+    assert!(
+        dir.join("link.hpgl")
+            .symlink_metadata()
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    // A symlink planted as a would-be temporary name cannot catch the write: names are
+    // unpredictable and created exclusively. A device as a single output is refused too.
+    assert!(matches!(
+        write_atomic(Path::new("/dev/null"), b"x"),
+        Err(OutputError::NotARegularFile {
+            what: "a device",
+            ..
+        })
+    ));
+}
+
+#[test]
+fn a_run_holding_the_folder_makes_another_wait() {
+    let dir = folder("busy");
+    let held = std::fs::OpenOptions::new()
+        .create_new(true)
+        .write(true)
+        .open(dir.join(journal::FILE))
+        .unwrap();
+    held.lock().unwrap();
+    let files: Vec<(String, &[u8])> = vec![("a.txt".into(), b"new")];
+    assert!(matches!(
+        write_all_atomic(&dir, &files),
+        Err(OutputError::Busy { .. })
+    ));
+    assert!(!dir.join("a.txt").exists());
+    drop(held);
+    // Its holder gone, the (empty) journal is played back and the write goes ahead.
+    write_all_atomic(&dir, &files).unwrap();
+    assert_eq!(listing(&dir), pairs(&[("a.txt", "new")]));
+}
+
+#[test]
+fn stale_outputs_go_with_the_commit() {
+    let dir = folder("stale");
+    std::fs::write(dir.join("x-1.hpgl"), "old 1").unwrap();
+    std::fs::write(dir.join("x-2.hpgl"), "old 2").unwrap();
+    let files: Vec<(String, &[u8])> = vec![("x-1.hpgl".into(), b"new 1")];
+    commit(&dir, &files, |_| {
+        vec!["x-1.hpgl".into(), "x-2.hpgl".into(), "x-3.hpgl".into()]
+    })
+    .unwrap();
+    assert_eq!(listing(&dir), pairs(&[("x-1.hpgl", "new 1")]));
+}
+
+/// The folder in each state a kill can leave, played back by the next run.
+#[test]
+fn a_journal_left_by_a_killed_run_is_played_back() {
+    let entries = |dir: &Path| {
+        let _ = dir;
+        vec![
+            Entry {
+                target: "a".into(),
+                temp: Some(".tuckplot-t1.tmp".into()),
+                backup: Some(".tuckplot-b1.bak".into()),
+                hash: journal::fnv1a(b"new a"),
+            },
+            Entry {
+                target: "n".into(),
+                temp: Some(".tuckplot-t2.tmp".into()),
+                backup: None,
+                hash: journal::fnv1a(b"new n"),
+            },
+            Entry {
+                target: "s".into(),
+                temp: None,
+                backup: Some(".tuckplot-b3.bak".into()),
+                hash: 0,
+            },
+        ]
+    };
+    let old = pairs(&[("a", "old a"), ("s", "old s")]);
+    let new = pairs(&[("a", "new a"), ("n", "new n")]);
+    // (files present at the kill, committed?, what the playback leaves)
+    let cases: Vec<(Vec<(&str, &str)>, bool, &Vec<(String, String)>)> = vec![
+        // killed while staging
+        (
+            vec![("a", "old a"), ("s", "old s"), (".tuckplot-t1.tmp", "new")],
+            false,
+            &old,
+        ),
+        // a kept as a link, not yet replaced
+        (
+            vec![
+                ("a", "old a"),
+                ("s", "old s"),
+                (".tuckplot-b1.bak", "old a"),
+                (".tuckplot-t1.tmp", "new a"),
+                (".tuckplot-t2.tmp", "new n"),
+            ],
+            false,
+            &old,
+        ),
+        // a replaced, n placed, s not yet removed
+        (
+            vec![
+                ("a", "new a"),
+                ("n", "new n"),
+                ("s", "old s"),
+                (".tuckplot-b1.bak", "old a"),
+            ],
+            false,
+            &old,
+        ),
+        // a stepped aside (no links), not yet replaced
+        (
+            vec![
+                ("s", "old s"),
+                (".tuckplot-b1.bak", "old a"),
+                (".tuckplot-t1.tmp", "new a"),
+            ],
+            false,
+            &old,
+        ),
+        // all placed, not committed
+        (
+            vec![
+                ("a", "new a"),
+                ("n", "new n"),
+                (".tuckplot-b1.bak", "old a"),
+                (".tuckplot-b3.bak", "old s"),
+            ],
+            false,
+            &old,
+        ),
+        // committed, kept files not yet removed
+        (
+            vec![
+                ("a", "new a"),
+                ("n", "new n"),
+                (".tuckplot-b3.bak", "old s"),
+            ],
+            true,
+            &new,
+        ),
+    ];
+    for (k, (present, committed, expect)) in cases.into_iter().enumerate() {
+        let dir = folder(&format!("replay{k}"));
+        for (name, text) in &present {
+            std::fs::write(dir.join(name), text).unwrap();
+        }
+        let mut text = journal::render(&entries(&dir));
+        if committed {
+            text.push_str(&journal::commit_line());
+        }
+        std::fs::write(dir.join(journal::FILE), text).unwrap();
+        assert!(recover(&dir).unwrap(), "{k}");
+        assert_eq!(&listing(&dir), expect, "case {k}");
+        // A new output someone else has put in place since is not ours to remove.
+        assert!(!recover(&dir).unwrap());
+    }
+    let dir = folder("replay-foreign");
+    std::fs::write(dir.join("n"), "someone else's").unwrap();
+    std::fs::write(dir.join(journal::FILE), journal::render(&entries(&dir))).unwrap();
+    recover(&dir).unwrap();
+    assert_eq!(listing(&dir), pairs(&[("n", "someone else's")]));
+}
