@@ -32,6 +32,43 @@ pub struct GuideInfo {
 /// A map from the folded 3D shape to a drawing plane.
 type Projection = Box<dyn Fn(DVec3) -> DVec2>;
 
+/// The most pages one guide may have: a budget checked before any page is drawn (a pattern of
+/// a few metres on A4 would otherwise ask for thousands).
+pub const MAX_PAGES: usize = 200;
+
+/// Why a guide cannot be made.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GuideError {
+    /// More pages than [`MAX_PAGES`].
+    #[error(
+        "too_many_pages: the crease pattern ({w:.0} x {h:.0} mm) needs {pages} pages of {pw} x {ph} mm, over the limit of {limit}; use a larger --paper (a3, or WxH in mm)"
+    )]
+    TooManyPages {
+        /// Pages it would need.
+        pages: usize,
+        /// [`MAX_PAGES`].
+        limit: usize,
+        /// Pattern size, mm.
+        w: f64,
+        /// Pattern size, mm.
+        h: f64,
+        /// Paper, mm.
+        pw: f64,
+        /// Paper, mm.
+        ph: f64,
+    },
+    /// More creases than a plot may take.
+    #[error(
+        "too_many_strokes: the crease pattern has {strokes} segments, over the limit of {limit}; a pattern that dense cannot be folded by hand (fewer rings or a lower order N)"
+    )]
+    TooManyStrokes {
+        /// Creases of the pattern.
+        strokes: usize,
+        /// The plot's limit.
+        limit: usize,
+    },
+}
+
 /// Margin of guide pages, mm.
 pub const PAGE_MARGIN_MM: f64 = 10.0;
 /// Overlap band between tiled pages, mm.
@@ -175,14 +212,35 @@ fn view(
     layers
 }
 
-/// The pages of the guide.
-pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Job> {
+/// The pages of the guide: the cover (and the page map on a page of its own when it does not
+/// fit the cover), the front's tiles, the back's, the overview.
+pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Result<Vec<Job>, GuideError> {
     let paper = info.paper_mm;
     let (lo, hi) = pattern.bbox_cp();
     let cx = (lo.x + hi.x) / 2.0;
     let usable = paper - DVec2::splat(2.0 * PAGE_MARGIN_MM);
     let (cols, rows, _) = stage::tile::grid(lo, hi, usable, PAGE_OVERLAP_MM);
-    let mut out = vec![cover(pattern, info, (cols, rows))];
+    if pattern.creases.len() > crate::plot::MAX_STROKES {
+        return Err(GuideError::TooManyStrokes {
+            strokes: pattern.creases.len(),
+            limit: crate::plot::MAX_STROKES,
+        });
+    }
+    let count = cols
+        .saturating_mul(rows)
+        .saturating_mul(2)
+        .saturating_add(3);
+    if count > MAX_PAGES {
+        return Err(GuideError::TooManyPages {
+            pages: count,
+            limit: MAX_PAGES,
+            w: hi.x - lo.x,
+            h: hi.y - lo.y,
+            pw: paper.x,
+            ph: paper.y,
+        });
+    }
+    let mut out = cover(pattern, info, (cols, rows));
     for (side, mirror) in [(SheetSide::Front, None), (SheetSide::Back, Some(cx))] {
         let cp = cp_job(pattern, info, mirror);
         let (blo, bhi) = match mirror {
@@ -246,7 +304,7 @@ pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Job> {
         }
     }
     out.push(overview(pattern, info));
-    out
+    Ok(out)
 }
 
 fn legend(at: DVec2) -> Vec<Layer> {
@@ -269,7 +327,50 @@ fn legend(at: DVec2) -> Vec<Layer> {
     layers
 }
 
-fn cover(pattern: &CreasePattern, info: &GuideInfo, (cols, rows): (usize, usize)) -> Job {
+/// Smallest page-map cell on the cover, mm: a map that would need smaller cells gets a page of
+/// its own.
+const MIN_COVER_CELL_MM: f64 = 8.0;
+
+/// The page map (a cell per tile page, labelled as the pages are) in the box `lo..lo + size`,
+/// with cells of at most 12 mm, right-aligned at the bottom of the box.
+fn page_map(lo: DVec2, size: DVec2, (cols, rows): (usize, usize)) -> Layer {
+    let mut map = layer(Role::Reference, Tool::none());
+    map.name = "PageMap".into();
+    let cell = 12f64
+        .min(size.x / cols as f64)
+        .min((size.y - 5.0) / rows as f64);
+    let origin = DVec2::new(lo.x + size.x - cols as f64 * cell, lo.y);
+    for r in 0..rows {
+        for c in 0..cols {
+            let at = origin + DVec2::new(c as f64 * cell, r as f64 * cell);
+            map.paths.push(Path::closed(vec![
+                at,
+                at + DVec2::X * cell,
+                at + DVec2::splat(cell),
+                at + DVec2::Y * cell,
+            ]));
+            let name = crate::job::TileId { row: r, col: c }.name();
+            // A label fits its cell: about 0.6 of the height per character.
+            let height = (cell * 0.3)
+                .min(0.8 * cell / (0.6 * name.len() as f64))
+                .min(3.5);
+            map.labels.push(text(
+                at + DVec2::new(0.15 * cell, 0.33 * cell),
+                height,
+                name,
+            ));
+        }
+    }
+    map.labels.push(text(
+        origin + DVec2::new(0.0, rows as f64 * cell + 2.0),
+        3.0,
+        "page map",
+    ));
+    map
+}
+
+/// The cover, and the page map's own page when the map does not fit the cover.
+fn cover(pattern: &CreasePattern, info: &GuideInfo, (cols, rows): (usize, usize)) -> Vec<Job> {
     let paper = info.paper_mm;
     let w = (paper.x - 2.0 * PAGE_MARGIN_MM - 10.0) / 3.0;
     let top = paper.y - 25.0 - w;
@@ -301,6 +402,15 @@ fn cover(pattern: &CreasePattern, info: &GuideInfo, (cols, rows): (usize, usize)
     let mut y = top - 10.0;
     layers.extend(legend(DVec2::new(PAGE_MARGIN_MM, y)));
     y -= 30.0;
+    // The map goes between the notes and the scale bar if its cells can be 8 mm there.
+    let notes_lines = 7 + info.fins.len();
+    let map_lo = DVec2::new(PAGE_MARGIN_MM, 64.0);
+    let map_size = DVec2::new(
+        paper.x - 2.0 * PAGE_MARGIN_MM,
+        (y - 5.0 * notes_lines as f64 - 4.0) - map_lo.y,
+    );
+    let on_cover = map_size.x / cols as f64 >= MIN_COVER_CELL_MM
+        && (map_size.y - 5.0) / rows as f64 >= MIN_COVER_CELL_MM;
     let mut line = |s: String| {
         notes
             .labels
@@ -312,7 +422,12 @@ fn cover(pattern: &CreasePattern, info: &GuideInfo, (cols, rows): (usize, usize)
         info.material, info.sheet_mm.x, info.sheet_mm.y, info.outside
     ));
     line(format!(
-        "crease pattern pages: {rows} row(s) x {cols} column(s) (map below), then the back mirrored, then an overview"
+        "crease pattern pages: {rows} row(s) x {cols} column(s) (map {}), then the back mirrored, then an overview",
+        if on_cover {
+            "below"
+        } else {
+            "on the next page"
+        }
     ));
     line(
         "PRINT AT 100 % / ACTUAL SIZE - check the 100 mm bar and the 40 mm test square below"
@@ -340,32 +455,6 @@ fn cover(pattern: &CreasePattern, info: &GuideInfo, (cols, rows): (usize, usize)
             line(format!("   region {region}: {what}"));
         }
     }
-    // Page map.
-    let mut map = layer(Role::Reference, Tool::none());
-    map.name = "PageMap".into();
-    let cell = 12.0;
-    let origin = DVec2::new(paper.x - PAGE_MARGIN_MM - cols as f64 * cell, 70.0);
-    for r in 0..rows {
-        for c in 0..cols {
-            let lo = origin + DVec2::new(c as f64 * cell, r as f64 * cell);
-            map.paths.push(Path::closed(vec![
-                lo,
-                lo + DVec2::X * cell,
-                lo + DVec2::splat(cell),
-                lo + DVec2::Y * cell,
-            ]));
-            map.labels.push(text(
-                lo + DVec2::new(2.5, 4.0),
-                3.5,
-                crate::job::TileId { row: r, col: c }.name(),
-            ));
-        }
-    }
-    map.labels.push(text(
-        origin + DVec2::new(0.0, rows as f64 * cell + 3.0),
-        3.0,
-        "page map",
-    ));
     // 100 mm scale bar with 10 mm ticks, and a 40 mm test square.
     let mut scale = layer(Role::Cut, Tool::none());
     scale.name = "ScaleBar".into();
@@ -394,14 +483,33 @@ fn cover(pattern: &CreasePattern, info: &GuideInfo, (cols, rows): (usize, usize)
         .labels
         .push(text(sq + DVec2::new(2.0, 2.0), 3.0, "40 mm test square"));
     layers.push(notes);
-    layers.push(map);
+    if on_cover {
+        layers.push(page_map(map_lo, map_size, (cols, rows)));
+    }
     layers.push(scale);
     let mut cover = page(info, SheetSide::Front, layers);
     cover.caption = Some(format!(
         "{} fold guide - print at 100 % / actual size",
         info.name
     ));
-    cover
+    let mut out = vec![cover];
+    if !on_cover {
+        let mut title = layer(Role::Reference, Tool::none());
+        title.name = "PageMapTitle".into();
+        title.labels.push(text(
+            DVec2::new(PAGE_MARGIN_MM, paper.y - 17.0),
+            7.0,
+            format!("{} - page map ({rows} x {cols} pages per side)", info.name),
+        ));
+        let lo = DVec2::splat(PAGE_MARGIN_MM);
+        let size = paper - DVec2::new(2.0 * PAGE_MARGIN_MM, 2.0 * PAGE_MARGIN_MM + 15.0);
+        out.push(page(
+            info,
+            SheetSide::Front,
+            vec![title, page_map(lo, size, (cols, rows))],
+        ));
+    }
+    out
 }
 
 fn overview(pattern: &CreasePattern, info: &GuideInfo) -> Job {
@@ -457,7 +565,7 @@ mod tests {
     fn every_crease_appears_whole_on_the_pages_it_crosses() {
         let pattern = stool();
         let info = info();
-        let pages = pages(&pattern, &info);
+        let pages = pages(&pattern, &info).unwrap();
         let (lo, hi) = pattern.bbox_cp();
         let usable = info.paper_mm - DVec2::splat(2.0 * PAGE_MARGIN_MM);
         let (cols, rows, step) = stage::tile::grid(lo, hi, usable, PAGE_OVERLAP_MM);
@@ -510,7 +618,7 @@ mod tests {
 
     #[test]
     fn the_cover_has_a_100_mm_bar_and_the_overview_says_not_to_scale() {
-        let pages = pages(&stool(), &info());
+        let pages = pages(&stool(), &info()).unwrap();
         let cover = &pages[0];
         let bar = cover.layers.iter().find(|l| l.name == "ScaleBar").unwrap();
         assert!((bar.paths[0].length() - 100.0).abs() < 1e-12);

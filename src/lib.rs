@@ -56,6 +56,7 @@ pub mod plot;
 pub mod preview;
 pub mod profile;
 pub mod report;
+pub mod spatial;
 pub mod stage;
 pub mod testcut;
 pub mod tolerance;

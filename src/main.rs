@@ -243,6 +243,22 @@ fn parse_sheet(s: &str) -> anyhow::Result<(f64, f64)> {
     Ok((w, h))
 }
 
+/// Say so when a name has characters the PDFs' font cannot show (they are written as U+XXXX).
+fn warn_pdf_text(name: &str) {
+    if !name.chars().all(tuckplot::write::pdf::shows) {
+        eprintln!(
+            "warning: the PDFs' font (Helvetica, Latin-1) cannot show every character of {name:?}; the PDFs write it as {:?}",
+            tuckplot::write::pdf::printable(name)
+        );
+    }
+}
+
+/// The smallest line a printed guide shows (a hundredth of a millimetre, under a printer's dot).
+const GUIDE_STEP_MM: f64 = 0.01;
+/// The smallest line an export keeps apart (its writers give a micrometre or finer, the SVG
+/// size a micrometre).
+const EXPORT_STEP_MM: f64 = 0.001;
+
 /// Refuse an output path that is one of the inputs (it would replace the design).
 fn not_an_input(out: &std::path::Path, inputs: &[&std::path::Path]) -> anyhow::Result<()> {
     let same = |a: &std::path::Path, b: &std::path::Path| match (a.canonicalize(), b.canonicalize())
@@ -384,7 +400,8 @@ fn guide_pdf(
             .collect(),
         outside: model.outside.as_str().to_string(),
     };
-    let pages = tuckplot::guide::pages(&model.pattern, &info);
+    let pages = tuckplot::guide::pages(&model.pattern, &info)
+        .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
     let refs: Vec<&tuckplot::job::Job> = pages.iter().collect();
     tuckplot::write::pdf::write(&refs, &format!("{} fold guide", design.name)).map_err(user)
 }
@@ -460,7 +477,14 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 clamp_forces,
             };
             let formats = formats_of(&format);
+            if guide || formats.contains(&Format::Pdf) {
+                warn_pdf_text(&design.name);
+            }
             let segs = tuckplot::plot::segments(&model);
+            let in_file = |e| user(format!("{}: {e}", design.file.display()));
+            tuckplot::plot::check_size(&segs).map_err(in_file)?;
+            let step = 1.0 / options.device.units_per_mm;
+            tuckplot::plot::check_resolution(&segs, step, &options.device.name).map_err(in_file)?;
             let plan = tuckplot::plot::plan(&segs, &design.name, &options).map_err(user)?;
             for w in &plan.warnings {
                 eprintln!("warning: {w}");
@@ -524,12 +548,16 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             // has no guide either.
             tuckplot::plot::check_plottable(&model)
                 .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
+            let segs = tuckplot::plot::segments(&model);
+            tuckplot::plot::check_resolution(&segs, GUIDE_STEP_MM, "the printed guide")
+                .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
             let fab = design.fabrication.clone();
             let material = fab
                 .as_ref()
                 .and_then(|f| f.profile.clone())
                 .unwrap_or_else(|| "polypropylene-0.75mm".into());
             let sheet = fab.and_then(|f| f.sheet_mm).unwrap_or((500.0, 500.0));
+            warn_pdf_text(&design.name);
             let bytes = guide_pdf(&design, &model, paper, &material, sheet, FlipAxis::Vertical)?;
             let path = out.unwrap_or_else(|| {
                 PathBuf::from("out")
@@ -546,6 +574,9 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         } => {
             let design = tuckplot::design::load(&design).map_err(user)?;
             let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
+            let segs = tuckplot::plot::segments(&model);
+            tuckplot::plot::check_resolution(&segs, EXPORT_STEP_MM, "the exported numbers")
+                .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
             let sheet = tuckplot::interchange::Sheet::new(&design.name, &model.pattern);
             let (ext, text) = match format {
                 ExportFormat::Fold => ("fold", tuckplot::interchange::fold(&sheet)),
@@ -579,14 +610,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 write_stdout(&text)?;
             }
             Some(ProfilesCommand::Show { name }) => {
-                let text = match tuckplot::profile::material(&name) {
-                    Ok(m) => toml::to_string_pretty(&m).context("formatting")?,
-                    Err(tuckplot::profile::ProfileError::Unknown { .. }) => {
-                        toml::to_string_pretty(&tuckplot::profile::device(&name).map_err(user)?)
-                            .context("formatting")?
-                    }
-                    Err(e) => return Err(user(e)),
-                };
+                let text = tuckplot::profile::show(&name).map_err(user)?;
                 write_stdout(&text)?;
             }
         },
@@ -611,6 +635,9 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 clamp_forces,
             };
             let formats = formats_of(&format);
+            if formats.contains(&Format::Pdf) {
+                warn_pdf_text(&name);
+            }
             let plan = tuckplot::testcut::testcut_plan(&name, &options).map_err(user)?;
             for w in &plan.warnings {
                 eprintln!("warning: {w}");

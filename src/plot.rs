@@ -111,6 +111,31 @@ pub enum PlotError {
         /// The limit, in words.
         limit: String,
     },
+    /// More crease segments than one plot may score and cut.
+    #[error(
+        "too_many_strokes: the crease pattern has {strokes} segments to score or cut, over the limit of {limit} per plot; a pattern that dense cannot be folded by hand (fewer rings or a lower order N)"
+    )]
+    TooManyStrokes {
+        /// Segments of the pattern.
+        strokes: usize,
+        /// [`MAX_STROKES`].
+        limit: usize,
+    },
+    /// A line of the pattern shorter than one step of the device.
+    #[error(
+        "collapsed_geometry: a crease line at ({:.6}, {:.6}) mm is {length_mm:.3e} mm long, shorter than the resolution of {of} ({step_mm} mm); the design is too small (are the radii in mm?)",
+        at[0], at[1]
+    )]
+    Collapsed {
+        /// Its length.
+        length_mm: f64,
+        /// Its start, CP frame.
+        at: [f64; 2],
+        /// The resolution.
+        step_mm: f64,
+        /// What has that resolution.
+        of: String,
+    },
     /// A writer refused a job.
     #[error(transparent)]
     Write(#[from] WriteError),
@@ -254,6 +279,43 @@ pub fn check_forces(options: &PlotOptions) -> Result<Vec<String>, PlotError> {
 /// The most sheets (tiles) one plot may use: a budget checked before tiling, since a margin
 /// that leaves a few millimetres of a sheet would otherwise ask for thousands of jobs.
 pub const MAX_SHEETS: usize = 100;
+
+/// The most crease segments one plot (or guide) may take: with [`MAX_SHEETS`] it bounds the
+/// work and the output of any design (README, "Hardening"). Ordering costs most per stroke on
+/// many small sheets, which sets the figure.
+pub const MAX_STROKES: usize = 20_000;
+
+/// Refuse, before any planning, a pattern over the stroke budget. The commands call it; the
+/// benchmarks plan bigger patterns on purpose.
+pub fn check_size(segs: &[Segment]) -> Result<(), PlotError> {
+    if segs.len() > MAX_STROKES {
+        return Err(PlotError::TooManyStrokes {
+            strokes: segs.len(),
+            limit: MAX_STROKES,
+        });
+    }
+    Ok(())
+}
+
+/// Refuse a pattern with a line shorter than `step_mm`, the resolution of what it is written
+/// for (`of`: a device, the guide's print, an export's number format): a collapsed design
+/// whose points would land on one or two positions.
+pub fn check_resolution(segs: &[Segment], step_mm: f64, of: &str) -> Result<(), PlotError> {
+    let length = |s: &Segment| (s.b - s.a).length();
+    let shortest = segs
+        .iter()
+        .filter(|s| s.kind != SegmentKind::BlankEdge)
+        .min_by(|p, q| length(p).total_cmp(&length(q)));
+    match shortest {
+        Some(s) if !(length(s) >= step_mm) => Err(PlotError::Collapsed {
+            length_mm: length(s),
+            at: s.a.to_array(),
+            step_mm,
+            of: of.to_string(),
+        }),
+        _ => Ok(()),
+    }
+}
 
 /// Plan the jobs of a set of crease segments.
 pub fn plan(segs: &[Segment], name: &str, options: &PlotOptions) -> Result<Plan, PlotError> {

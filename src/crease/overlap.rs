@@ -66,10 +66,20 @@ pub fn face_overlaps(pattern: &CreasePattern, probes: &[usize], eps: f64) -> Vec
     let near: Vec<usize> = (0..pattern.faces.len())
         .filter(|&f| boxes_meet(boxes[f], region, -eps))
         .collect();
+    let index = crate::spatial::BoxIndex::new(
+        near.iter()
+            .map(|&f| (boxes[f].0.to_array(), boxes[f].1.to_array())),
+    );
     let mut hits = Vec::new();
     for &p in probes {
         let tp = pattern.face2(p);
-        for &o in &near {
+        // Boxes overlapping by more than eps meet the probe's box; `near` is in face order.
+        let grow = DVec2::splat((-eps).max(0.0));
+        let meeting = index.meeting(
+            (boxes[p].0 - grow).to_array(),
+            (boxes[p].1 + grow).to_array(),
+        );
+        for o in meeting.into_iter().map(|k| near[k]) {
             if o == p || !boxes_meet(boxes[p], boxes[o], eps) {
                 continue;
             }

@@ -9,7 +9,6 @@ pub mod error;
 pub use error::DesignError;
 
 use crate::geometry::{Edit, EditMode, ForwardSpec};
-use error::line_column;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::ops::Range;
@@ -18,6 +17,9 @@ use toml::Spanned;
 
 /// Largest order of symmetry accepted (a size budget: the mesh has `2 N (n - 1)` faces).
 pub const MAX_ORDER: usize = 360;
+/// Most `[[edit]]` (and, separately, `[[tuck]]`) tables accepted: a size budget (each edit is
+/// applied to the whole strip in turn).
+pub const MAX_TABLES: usize = 10_000;
 /// Largest number of radii accepted (size budget, see [`MAX_ORDER`]).
 pub const MAX_RADII: usize = 2000;
 /// Largest `N x n` accepted (size budget: about 3 N n crease segments before fins). Measured on
@@ -131,6 +133,10 @@ pub struct Design {
 #[derive(Deserialize)]
 struct FormatProbe {
     format: Option<Spanned<toml::Value>>,
+    shape: Option<Spanned<toml::Value>>,
+    fabrication: Option<Spanned<toml::Value>>,
+    edit: Option<Spanned<toml::Value>>,
+    tuck: Option<Spanned<toml::Value>>,
 }
 
 #[derive(Deserialize)]
@@ -195,6 +201,9 @@ struct RawFabrication {
 struct Checker<'a> {
     file: &'a Path,
     source: &'a str,
+    /// Byte offsets where lines start: a place is found by bisection, so validating many
+    /// tables stays linear in the file.
+    line_starts: Vec<usize>,
 }
 
 impl Checker<'_> {
@@ -207,7 +216,7 @@ impl Checker<'_> {
     ) -> DesignError {
         let (line, column) = match span {
             Some(s) => {
-                let (l, c) = line_column(self.source, s.start);
+                let (l, c) = self.place(s.start);
                 (Some(l), Some(c))
             }
             None => (None, None),
@@ -222,8 +231,16 @@ impl Checker<'_> {
         }
     }
 
+    /// Line and column (1-based, the column in characters) of a byte offset.
+    fn place(&self, offset: usize) -> (usize, usize) {
+        let offset = self.source.floor_char_boundary(offset.min(self.source.len()));
+        let line = self.line_starts.partition_point(|&start| start <= offset);
+        let start = self.line_starts[line - 1];
+        (line, self.source[start..offset].chars().count() + 1)
+    }
+
     fn line_of(&self, span: &Range<usize>) -> usize {
-        line_column(self.source, span.start).0
+        self.place(span.start).0
     }
 
     fn finite(&self, v: &Spanned<f64>, field: &str) -> Result<f64, DesignError> {
@@ -258,7 +275,13 @@ pub fn load(file: &Path) -> Result<Design, DesignError> {
 
 /// Validate design text; `file` is used for messages and the default name.
 pub fn parse(file: &Path, source: &str) -> Result<Design, DesignError> {
-    let ck = Checker { file, source };
+    let ck = Checker {
+        file,
+        source,
+        line_starts: std::iter::once(0)
+            .chain(source.match_indices('\n').map(|(k, _)| k + 1))
+            .collect(),
+    };
     let toml_error = |e: toml::de::Error, kind: &'static str| {
         // A missing key is reported at its table, whose first line names some other key.
         let field = match e.span() {
@@ -289,6 +312,50 @@ pub fn parse(file: &Path, source: &str) -> Result<Design, DesignError> {
                 ));
             }
         },
+    }
+    // A table written as an array of tables (or the other way round) would otherwise be read
+    // field by field in order and reported as a type error of some unnamed field.
+    for (key, value, table) in [
+        ("shape", &probe.shape, true),
+        ("fabrication", &probe.fabrication, true),
+        ("edit", &probe.edit, false),
+        ("tuck", &probe.tuck, false),
+    ] {
+        let Some(v) = value else { continue };
+        let ok = match v.get_ref() {
+            toml::Value::Table(_) => table,
+            toml::Value::Array(items) => !table && items.iter().all(|i| i.is_table()),
+            _ => false,
+        };
+        if !ok {
+            let want = if table {
+                format!("one table `[{key}]`")
+            } else {
+                format!("tables `[[{key}]]`")
+            };
+            return Err(ck.error(
+                Some(v.span()),
+                key,
+                "invalid_field",
+                format!("`{key}` must be {want}, not {}", v.get_ref().type_str()),
+            ));
+        }
+    }
+    for (key, value) in [("edit", &probe.edit), ("tuck", &probe.tuck)] {
+        if let Some(v) = value
+            && let toml::Value::Array(items) = v.get_ref()
+            && items.len() > MAX_TABLES
+        {
+            return Err(ck.error(
+                Some(v.span()),
+                key,
+                "invalid_input",
+                format!(
+                    "{} [[{key}]] tables; at most {MAX_TABLES} are accepted (a size budget)",
+                    items.len()
+                ),
+            ));
+        }
     }
     let raw: RawDesign = toml::from_str(source).map_err(|e| toml_error(e, "invalid_field"))?;
     let name = match &raw.name {
@@ -423,7 +490,9 @@ fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {
         ));
     }
     let phi = ck.finite(&raw.phi_deg, "shape.phi_deg")?;
-    if !(phi > 0.0 && phi < 180.0) {
+    // In radians too: 5e-324 deg is 0 rad.
+    let rad = phi.to_radians();
+    if !(phi > 0.0 && phi < 180.0 && rad > 0.0 && rad < std::f64::consts::PI) {
         return Err(ck.error(
             Some(raw.phi_deg.span()),
             "shape.phi_deg",

@@ -8,6 +8,8 @@ use serde::{Deserialize, Serialize};
 use std::path::Path;
 use thiserror::Error;
 
+mod place;
+
 /// The built-in material profiles: (name, TOML text).
 pub const MATERIALS: &[(&str, &str)] = &[
     (
@@ -261,19 +263,45 @@ fn bad(source_name: &str, message: String) -> ProfileError {
     }
 }
 
+/// A profile's text and what to call it in messages.
+struct Source {
+    name: String,
+    text: String,
+}
+
+impl Source {
+    /// A bad value, placed at the line of `key` (`table.key` for a key of a table).
+    fn bad(&self, key: &str, message: String) -> ProfileError {
+        let place = place::line_of(&self.text, key)
+            .map(|(l, c)| format!(":{l}:{c}"))
+            .unwrap_or_default();
+        ProfileError::Invalid {
+            source_name: self.name.clone(),
+            place,
+            message,
+        }
+    }
+}
+
 fn text_of(
     what: &'static str,
     name_or_path: &str,
     builtins: &[(&str, &str)],
-) -> Result<(String, String), ProfileError> {
+) -> Result<Source, ProfileError> {
     if let Some((n, t)) = builtins.iter().find(|(n, _)| *n == name_or_path) {
-        return Ok((format!("built-in {what} {n}"), t.to_string()));
+        return Ok(Source {
+            name: format!("built-in {what} {n}"),
+            text: t.to_string(),
+        });
     }
     let path = Path::new(name_or_path);
     if path.extension().is_some_and(|e| e == "toml") || name_or_path.contains('/') {
         let text = crate::input::read_capped(path, crate::input::MAX_PROFILE_BYTES)
             .map_err(|e| bad(name_or_path, format!("cannot read: {e}")))?;
-        return Ok((name_or_path.to_string(), text));
+        return Ok(Source {
+            name: name_or_path.to_string(),
+            text,
+        });
     }
     Err(ProfileError::Unknown {
         what,
@@ -287,20 +315,20 @@ fn text_of(
 }
 
 /// A profile's name names the testcut's files and folder: the path-name rule of [`crate::name`].
-fn check_name(src: &str, name: &str) -> Result<(), ProfileError> {
-    crate::name::check(name).map_err(|why| bad(src, format!("name {name:?} {why}")))
+fn check_name(src: &Source, name: &str) -> Result<(), ProfileError> {
+    crate::name::check(name).map_err(|why| src.bad("name", format!("name {name:?} {why}")))
 }
 
-fn check_operation(src: &str, label: &str, op: &Operation) -> Result<(), ProfileError> {
+fn check_operation(src: &Source, label: &str, op: &Operation) -> Result<(), ProfileError> {
     if !(op.force_g.is_finite() && op.force_g > 0.0 && op.force_g <= 10_000.0) {
-        return Err(bad(
-            src,
+        return Err(src.bad(
+            &format!("{label}.force_g"),
             format!("{label}.force_g = {} must be in (0, 10000] g", op.force_g),
         ));
     }
     if !(op.speed_mm_s.is_finite() && op.speed_mm_s > 0.0 && op.speed_mm_s <= 2000.0) {
-        return Err(bad(
-            src,
+        return Err(src.bad(
+            &format!("{label}.speed_mm_s"),
             format!(
                 "{label}.speed_mm_s = {} must be in (0, 2000]",
                 op.speed_mm_s
@@ -308,14 +336,14 @@ fn check_operation(src: &str, label: &str, op: &Operation) -> Result<(), Profile
         ));
     }
     if op.passes == 0 || op.passes > 20 {
-        return Err(bad(
-            src,
+        return Err(src.bad(
+            &format!("{label}.passes"),
             format!("{label}.passes = {} must be 1..20", op.passes),
         ));
     }
     if !(op.stop_short_mm.is_finite() && (0.0..=20.0).contains(&op.stop_short_mm)) {
-        return Err(bad(
-            src,
+        return Err(src.bad(
+            &format!("{label}.stop_short_mm"),
             format!(
                 "{label}.stop_short_mm = {} must be in [0, 20]",
                 op.stop_short_mm
@@ -329,8 +357,8 @@ fn check_operation(src: &str, label: &str, op: &Operation) -> Result<(), Profile
             && p.off_mm > 0.0
             && p.on_mm + p.off_mm >= 0.1)
     {
-        return Err(bad(
-            src,
+        return Err(src.bad(
+            &format!("{label}.perforation"),
             format!(
                 "{label}.perforation needs positive on_mm and off_mm, got {} / {}",
                 p.on_mm, p.off_mm
@@ -342,18 +370,18 @@ fn check_operation(src: &str, label: &str, op: &Operation) -> Result<(), Profile
 
 /// Load a material profile by built-in name or path.
 pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
-    let (src, text) = text_of("profile", name_or_path, MATERIALS)?;
-    let m: Material = toml::from_str(&text).map_err(|e| invalid(&src, &text, e))?;
+    let src = text_of("profile", name_or_path, MATERIALS)?;
+    let m: Material = toml::from_str(&src.text).map_err(|e| invalid(&src.name, &src.text, e))?;
     check_name(&src, &m.name)?;
     if m.format != 1 {
-        return Err(bad(
-            &src,
+        return Err(src.bad(
+            "format",
             format!("format = {} is not supported (1)", m.format),
         ));
     }
     if m.tabs > 64 || !(m.tab_width_mm.is_finite() && (0.1..=5.0).contains(&m.tab_width_mm)) {
-        return Err(bad(
-            &src,
+        return Err(src.bad(
+            "tabs",
             format!(
                 "tabs = {} must be 0..64 and tab_width_mm = {} in [0.1, 5]",
                 m.tabs, m.tab_width_mm
@@ -361,15 +389,15 @@ pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
         ));
     }
     if !(m.thickness_mm.is_finite() && m.thickness_mm > 0.0 && m.thickness_mm <= 10.0) {
-        return Err(bad(
-            &src,
+        return Err(src.bad(
+            "thickness_mm",
             format!("thickness_mm = {} must be in (0, 10]", m.thickness_mm),
         ));
     }
     if !(m.double_score_above_deg.is_finite() && (0.0..=180.0).contains(&m.double_score_above_deg))
     {
-        return Err(bad(
-            &src,
+        return Err(src.bad(
+            "double_score_above_deg",
             format!(
                 "double_score_above_deg = {} must be in [0, 180]",
                 m.double_score_above_deg
@@ -389,41 +417,41 @@ pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
 
 /// Load a device profile by built-in name or path.
 pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
-    let (src, text) = text_of("device", name_or_path, DEVICES)?;
-    let d: Device = toml::from_str(&text).map_err(|e| invalid(&src, &text, e))?;
+    let src = text_of("device", name_or_path, DEVICES)?;
+    let d: Device = toml::from_str(&src.text).map_err(|e| invalid(&src.name, &src.text, e))?;
     check_name(&src, &d.name)?;
     if d.format != 1 {
-        return Err(bad(
-            &src,
+        return Err(src.bad(
+            "format",
             format!("format = {} is not supported (1)", d.format),
         ));
     }
     // Below one unit per mm points a plotter grid apart collapse onto each other.
     if !(d.units_per_mm.is_finite() && (1.0..=1000.0).contains(&d.units_per_mm)) {
-        return Err(bad(
-            &src,
+        return Err(src.bad(
+            "units_per_mm",
             format!("units_per_mm = {} must be in [1, 1000]", d.units_per_mm),
         ));
     }
     if d.max_force_level == Some(0) {
-        return Err(bad(&src, "max_force_level must be at least 1".into()));
+        return Err(src.bad("max_force_level", "max_force_level must be at least 1".into()));
     }
     if d.range_mm.iter().any(|r| !(r.is_finite() && *r > 0.0)) {
-        return Err(bad(&src, "range_mm must be two positive lengths".into()));
+        return Err(src.bad("range_mm", "range_mm must be two positive lengths".into()));
     }
     if let Some(g) = d.grams_per_force_level
         && !(g.is_finite() && g > 0.0)
     {
-        return Err(bad(&src, "grams_per_force_level must be positive".into()));
+        return Err(src.bad("grams_per_force_level", "grams_per_force_level must be positive".into()));
     }
     if !(d.max_join_turn_deg.is_finite() && (0.0..=180.0).contains(&d.max_join_turn_deg)) {
-        return Err(bad(&src, "max_join_turn_deg must be in [0, 180]".into()));
+        return Err(src.bad("max_join_turn_deg", "max_join_turn_deg must be in [0, 180]".into()));
     }
     if d.park_mm.iter().any(|p| !p.is_finite() || *p < 0.0) {
-        return Err(bad(&src, "park_mm must be two non-negative lengths".into()));
+        return Err(src.bad("park_mm", "park_mm must be two non-negative lengths".into()));
     }
     if !(d.travel_speed_mm_s.is_finite() && d.travel_speed_mm_s > 0.0) {
-        return Err(bad(&src, "travel_speed_mm_s must be positive".into()));
+        return Err(src.bad("travel_speed_mm_s", "travel_speed_mm_s must be positive".into()));
     }
     for (key, value, max) in [
         ("blade_offset_mm", d.blade_offset_mm, 2.0),
@@ -432,10 +460,37 @@ pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
         ("lift_s", d.lift_s, 10.0),
     ] {
         if !(value.is_finite() && (0.0..=max).contains(&value)) {
-            return Err(bad(&src, format!("{key} = {value} must be in [0, {max}]")));
+            return Err(src.bad(key, format!("{key} = {value} must be in [0, {max}]")));
         }
     }
     Ok(d)
+}
+
+/// A profile's settings as TOML (every value, defaults filled in), for `profiles show`: a
+/// built-in material or device, or a file of either kind (a device profile is the one that
+/// sets `units_per_mm`).
+pub fn show(name_or_path: &str) -> Result<String, ProfileError> {
+    let is_device = if DEVICES.iter().any(|(n, _)| *n == name_or_path) {
+        true
+    } else if MATERIALS.iter().any(|(n, _)| *n == name_or_path) {
+        false
+    } else {
+        let all: Vec<(&str, &str)> = MATERIALS.iter().chain(DEVICES).copied().collect();
+        let src = text_of("profile", name_or_path, &all)?;
+        toml::from_str::<toml::Table>(&src.text)
+            .map_err(|e| invalid(&src.name, &src.text, e))?
+            .contains_key("units_per_mm")
+    };
+    let text = if is_device {
+        toml::to_string_pretty(&device(name_or_path)?)
+    } else {
+        toml::to_string_pretty(&material(name_or_path)?)
+    };
+    text.map_err(|e| ProfileError::Invalid {
+        source_name: name_or_path.into(),
+        place: String::new(),
+        message: format!("cannot be shown: {e}"),
+    })
 }
 
 #[cfg(test)]

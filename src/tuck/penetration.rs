@@ -4,6 +4,7 @@ use super::contact::{Contact, triangle_contact};
 use super::fin::{Fin, FinClass};
 use crate::geometry::Strip;
 use crate::geometry::frame::{ccw_triangle, rotate_z};
+use crate::spatial::BoxIndex;
 use crate::tolerance::Tolerances;
 use glam::DVec3;
 use serde::Serialize;
@@ -69,7 +70,12 @@ pub struct Hit {
 #[derive(Debug, Clone)]
 pub struct SurfaceSet {
     items: Vec<(Piece, Boxed)>,
+    index: BoxIndex<[f64; 3]>,
     tol: f64,
+}
+
+fn corners(b: &Boxed, tol: f64) -> ([f64; 3], [f64; 3]) {
+    ((b.lo - tol).to_array(), (b.hi + tol).to_array())
 }
 
 impl SurfaceSet {
@@ -92,15 +98,39 @@ impl SurfaceSet {
                 }
             }
         }
+        let index = BoxIndex::new(items.iter().map(|(_, b)| corners(b, 0.0)));
         SurfaceSet {
             items,
+            index,
             tol: tol.tri_rel * strip.scale(),
         }
     }
 
-    /// S11 `surface_self`: every surface face of wedge 0 against all surface faces.
+    /// The surface triangles whose boxes come within the tolerance of `b`, in order.
+    fn near(&self, b: &Boxed) -> impl Iterator<Item = &(Piece, Boxed)> {
+        let (lo, hi) = corners(b, self.tol);
+        self.index
+            .meeting(lo, hi)
+            .into_iter()
+            .map(|k| &self.items[k])
+    }
+
+    /// S11 `surface_self`: every surface face of wedge 0 against all surface faces, each
+    /// unordered pair once (two wedge-0 faces as (earlier, later)).
     pub fn self_hits(&self) -> Vec<Hit> {
-        pair_hits(&self.items, &[], self.tol)
+        let mut hits = Vec::new();
+        for (i, (probe, pb)) in self.items.iter().enumerate() {
+            if !probe.in_wedge0() {
+                continue;
+            }
+            let (lo, hi) = corners(pb, self.tol);
+            let others = self.index.meeting(lo, hi).into_iter();
+            let untested = others
+                .filter(|&j| j > i || !self.items[j].0.in_wedge0())
+                .map(|j| &self.items[j]);
+            contacts(*probe, pb, untested, self.tol, &mut hits);
+        }
+        hits
     }
 }
 
@@ -114,10 +144,33 @@ impl Piece {
     }
 }
 
-/// Every contact of a wedge-0 triangle of `items` with `fixed` and with the rest of `items`,
-/// each unordered pair once (S11 counts pairs): two wedge-0 triangles are tested only as
-/// (earlier, later).
-fn pair_hits(items: &[(Piece, Boxed)], fixed: &[(Piece, Boxed)], tol: f64) -> Vec<Hit> {
+/// The contacts of one probe with `others`, in their order.
+fn contacts<'a>(
+    probe: Piece,
+    pb: &Boxed,
+    others: impl Iterator<Item = &'a (Piece, Boxed)>,
+    tol: f64,
+    hits: &mut Vec<Hit>,
+) {
+    for (other, ob) in others {
+        if !pb.near(ob, tol) {
+            continue;
+        }
+        let c = triangle_contact(&pb.tri, &ob.tri, tol);
+        if c != Contact::None {
+            hits.push(Hit {
+                probe,
+                other: *other,
+                contact: c,
+            });
+        }
+    }
+}
+
+/// Every contact of a wedge-0 triangle of `items` with the surface and with the rest of
+/// `items`, each unordered pair once (S11 counts pairs): two wedge-0 triangles are tested only
+/// as (earlier, later).
+fn pair_hits(items: &[(Piece, Boxed)], surface: &SurfaceSet) -> Vec<Hit> {
     let mut hits = Vec::new();
     for (i, (probe, pb)) in items.iter().enumerate() {
         if !probe.in_wedge0() {
@@ -128,19 +181,13 @@ fn pair_hits(items: &[(Piece, Boxed)], fixed: &[(Piece, Boxed)], tol: f64) -> Ve
             .enumerate()
             .filter(|(j, (other, _))| *j > i || !other.in_wedge0())
             .map(|(_, item)| item);
-        for (other, ob) in fixed.iter().chain(untested) {
-            if !pb.near(ob, tol) {
-                continue;
-            }
-            let c = triangle_contact(&pb.tri, &ob.tri, tol);
-            if c != Contact::None {
-                hits.push(Hit {
-                    probe: *probe,
-                    other: *other,
-                    contact: c,
-                });
-            }
-        }
+        contacts(
+            *probe,
+            pb,
+            surface.near(pb).chain(untested),
+            surface.tol,
+            &mut hits,
+        );
     }
     hits
 }
@@ -174,7 +221,7 @@ pub fn fin_hits(strip: &Strip, surface: &SurfaceSet, fins: &[&Fin]) -> Vec<Hit> 
         .enumerate()
         .flat_map(|(k, f)| fin_pieces(strip, k, f))
         .collect();
-    pair_hits(&pieces, &surface.items, surface.tol)
+    pair_hits(&pieces, surface)
 }
 
 /// A fin set is penetration-free if no contact is a crossing, no fin is `mixed` (a mixed fin

@@ -69,6 +69,30 @@ fn caption_place(job: &Job, caption: &str) -> (f64, f64) {
     (best.0, size.max(0.0))
 }
 
+/// Whether the PDF's font (built-in Helvetica, WinAnsi encoded: Latin-1 and some punctuation)
+/// has the character.
+pub fn shows(c: char) -> bool {
+    (0x20u8..=0xFF).any(|b| printpdf::win_ansi_char(b) == c)
+}
+
+/// Text as the PDF writes it: a character the font does not have becomes `<U+XXXX>` (which
+/// a reader can look up), not the `?` the encoding would print.
+pub fn printable(text: &str) -> std::borrow::Cow<'_, str> {
+    if text.chars().all(shows) {
+        return text.into();
+    }
+    text.chars()
+        .map(|c| {
+            if shows(c) {
+                c.to_string()
+            } else {
+                format!("<U+{:04X}>", c as u32)
+            }
+        })
+        .collect::<String>()
+        .into()
+}
+
 /// Write jobs as a PDF, one page per job.
 pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
     let mut doc = PdfDocument::new(title);
@@ -149,7 +173,7 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
                     },
                 });
                 ops.push(Op::ShowText {
-                    items: vec![TextItem::Text(label.text.clone())],
+                    items: vec![TextItem::Text(printable(&label.text).into_owned())],
                 });
                 ops.push(Op::EndTextSection);
             }
@@ -168,6 +192,7 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
                 job.sheet_mm.y
             )
         });
+        let caption = printable(&caption).into_owned();
         if !caption.is_empty() {
             ops.push(Op::StartTextSection);
             ops.push(Op::SetFillColor {

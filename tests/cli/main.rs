@@ -2306,3 +2306,26 @@ fn a_plot_whose_output_would_be_an_input_is_refused() {
     assert!(err.contains("that is an input file"), "{err}");
     assert_eq!(std::fs::read(&design).unwrap(), before);
 }
+
+#[test]
+fn an_unwritable_standard_output_is_exit_1_and_a_closed_pipe_is_not_an_error() {
+    let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_tuckplot"))
+        .args(["inspect", "samples/stool.toml"])
+        .current_dir(path(""))
+        .stdout(full)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("writing to standard output"), "{err}");
+    // A reader that stops early (`| head -1`).
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_tuckplot"))
+        .args(["inspect", "samples/stool.toml", "--json", "--segments"])
+        .current_dir(path(""))
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    assert_eq!(child.wait().unwrap().code(), Some(0));
+}
