@@ -212,6 +212,17 @@ fn view(
     layers
 }
 
+/// How many pages the guide has (counted without drawing them): the cover, the map's page if
+/// the map does not fit the cover, the tiles of both sides, the overview.
+pub fn page_count(pattern: &CreasePattern, info: &GuideInfo) -> usize {
+    let (lo, hi) = pattern.bbox_cp();
+    let usable = info.paper_mm - DVec2::splat(2.0 * PAGE_MARGIN_MM);
+    let (cols, rows, _) = stage::tile::grid(lo, hi, usable, PAGE_OVERLAP_MM);
+    cols.saturating_mul(rows)
+        .saturating_mul(2)
+        .saturating_add(2 + usize::from(!map_on_cover(info, (cols, rows))))
+}
+
 /// The pages of the guide: the cover (and the page map on a page of its own when it does not
 /// fit the cover), the front's tiles, the back's, the overview.
 pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Result<Vec<Job>, GuideError> {
@@ -369,11 +380,35 @@ fn page_map(lo: DVec2, size: DVec2, (cols, rows): (usize, usize)) -> Layer {
     map
 }
 
+/// The cover's layout: the top of the three views (their size is a third of the page width).
+fn cover_views_top(paper: DVec2) -> (f64, f64) {
+    let w = (paper.x - 2.0 * PAGE_MARGIN_MM - 10.0) / 3.0;
+    (w, paper.y - 25.0 - w)
+}
+
+/// The box of the page map on the cover: between the notes (from `notes_top` down, 5 mm a
+/// line) and the scale bar.
+fn cover_map_box(info: &GuideInfo, notes_top: f64) -> (DVec2, DVec2) {
+    let notes_lines = 7 + info.fins.len();
+    let lo = DVec2::new(PAGE_MARGIN_MM, 64.0);
+    let size = DVec2::new(
+        info.paper_mm.x - 2.0 * PAGE_MARGIN_MM,
+        (notes_top - 5.0 * notes_lines as f64 - 4.0) - lo.y,
+    );
+    (lo, size)
+}
+
+/// Whether the page map goes on the cover: if its cells can be [`MIN_COVER_CELL_MM`] there.
+fn map_on_cover(info: &GuideInfo, (cols, rows): (usize, usize)) -> bool {
+    let (_, top) = cover_views_top(info.paper_mm);
+    let (_, size) = cover_map_box(info, top - 40.0);
+    size.x / cols as f64 >= MIN_COVER_CELL_MM && (size.y - 5.0) / rows as f64 >= MIN_COVER_CELL_MM
+}
+
 /// The cover, and the page map's own page when the map does not fit the cover.
 fn cover(pattern: &CreasePattern, info: &GuideInfo, (cols, rows): (usize, usize)) -> Vec<Job> {
     let paper = info.paper_mm;
-    let w = (paper.x - 2.0 * PAGE_MARGIN_MM - 10.0) / 3.0;
-    let top = paper.y - 25.0 - w;
+    let (w, top) = cover_views_top(paper);
     let mut layers = Vec::new();
     let views: [(&str, Projection); 3] = [
         ("top", Box::new(|p: DVec3| DVec2::new(p.x, p.y))),
@@ -402,15 +437,8 @@ fn cover(pattern: &CreasePattern, info: &GuideInfo, (cols, rows): (usize, usize)
     let mut y = top - 10.0;
     layers.extend(legend(DVec2::new(PAGE_MARGIN_MM, y)));
     y -= 30.0;
-    // The map goes between the notes and the scale bar if its cells can be 8 mm there.
-    let notes_lines = 7 + info.fins.len();
-    let map_lo = DVec2::new(PAGE_MARGIN_MM, 64.0);
-    let map_size = DVec2::new(
-        paper.x - 2.0 * PAGE_MARGIN_MM,
-        (y - 5.0 * notes_lines as f64 - 4.0) - map_lo.y,
-    );
-    let on_cover = map_size.x / cols as f64 >= MIN_COVER_CELL_MM
-        && (map_size.y - 5.0) / rows as f64 >= MIN_COVER_CELL_MM;
+    let (map_lo, map_size) = cover_map_box(info, y);
+    let on_cover = map_on_cover(info, (cols, rows));
     let mut line = |s: String| {
         notes
             .labels
@@ -496,10 +524,14 @@ fn cover(pattern: &CreasePattern, info: &GuideInfo, (cols, rows): (usize, usize)
     if !on_cover {
         let mut title = layer(Role::Reference, Tool::none());
         title.name = "PageMapTitle".into();
+        let words = format!("{} - page map ({rows} x {cols} pages per side)", info.name);
+        // As large as 7 mm, as small as the page's width needs (Helvetica: ~0.55 em a char).
+        let height =
+            7f64.min((paper.x - 2.0 * PAGE_MARGIN_MM) / (0.55 * words.chars().count() as f64));
         title.labels.push(text(
             DVec2::new(PAGE_MARGIN_MM, paper.y - 17.0),
-            7.0,
-            format!("{} - page map ({rows} x {cols} pages per side)", info.name),
+            height,
+            words,
         ));
         let lo = DVec2::splat(PAGE_MARGIN_MM);
         let size = paper - DVec2::new(2.0 * PAGE_MARGIN_MM, 2.0 * PAGE_MARGIN_MM + 15.0);
@@ -630,5 +662,90 @@ mod tests {
             .filter(|p| p.side() == SheetSide::Front && p.tile.is_some())
             .count();
         assert_eq!(back, front, "the back is tiled like the front");
+    }
+
+    /// Every point of a layer's paths, and every label's anchor.
+    fn points(l: &Layer) -> Vec<DVec2> {
+        l.paths
+            .iter()
+            .flat_map(|p| p.points.iter().copied())
+            .chain(l.labels.iter().map(|t| t.at))
+            .collect()
+    }
+
+    #[test]
+    fn the_page_map_stays_clear_of_the_notes_or_gets_its_own_page() {
+        let pattern = stool();
+        let info = info();
+        // A small grid: on the cover, between the scale bar and the lowest line of the notes.
+        let small = cover(&pattern, &info, (3, 2));
+        assert_eq!(small.len(), 1);
+        let notes = small[0].layers.iter().find(|l| l.name == "Cover").unwrap();
+        let lowest_note = notes
+            .labels
+            .iter()
+            .map(|t| t.at.y)
+            .fold(f64::INFINITY, f64::min);
+        let map = small[0]
+            .layers
+            .iter()
+            .find(|l| l.name == "PageMap")
+            .unwrap();
+        let top = points(map)
+            .iter()
+            .map(|p| p.y)
+            .fold(f64::NEG_INFINITY, f64::max);
+        // Labels are anchored at their baseline: the "page map" title rises 3 mm above it.
+        assert!(
+            top + 3.0 < lowest_note,
+            "map top {top} vs notes {lowest_note}"
+        );
+        let bar = small[0]
+            .layers
+            .iter()
+            .find(|l| l.name == "ScaleBar")
+            .unwrap();
+        let bar_top = points(bar)
+            .iter()
+            .map(|p| p.y)
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!(
+            points(map).iter().all(|p| p.y > bar_top),
+            "map over the scale bar"
+        );
+        // A big grid: a page of its own, every cell on the page, labels up to the last tile.
+        for grid in [(12, 9), (24, 6), (3, 30)] {
+            let big = cover(&pattern, &info, grid);
+            assert_eq!(big.len(), 2, "{grid:?}");
+            assert!(big[0].layers.iter().all(|l| l.name != "PageMap"));
+            let map = big[1].layers.iter().find(|l| l.name == "PageMap").unwrap();
+            let paper = info.paper_mm;
+            for p in points(map) {
+                assert!(
+                    p.cmpge(DVec2::splat(PAGE_MARGIN_MM - 1e-9)).all()
+                        && p.cmple(paper - PAGE_MARGIN_MM + 1e-9).all(),
+                    "{grid:?}: {p} off the page"
+                );
+            }
+            let last = crate::job::TileId {
+                row: grid.1 - 1,
+                col: grid.0 - 1,
+            };
+            assert!(map.labels.iter().any(|t| t.text == last.name()), "{grid:?}");
+            assert_eq!(map.paths.len(), grid.0 * grid.1);
+        }
+    }
+
+    #[test]
+    fn the_page_count_checked_is_the_page_count_made() {
+        let pattern = stool();
+        let mut info = info();
+        // The stool on A4: 3 x 2 pages a side, the map on the cover.
+        assert_eq!(pages(&pattern, &info).unwrap().len(), 14);
+        assert_eq!(page_count(&pattern, &info), 14);
+        // On 100 x 140 mm: 7 x 5 a side, and the map on a page of its own.
+        info.paper_mm = DVec2::new(100.0, 140.0);
+        assert_eq!(pages(&pattern, &info).unwrap().len(), 73);
+        assert_eq!(page_count(&pattern, &info), 73);
     }
 }

@@ -307,7 +307,7 @@ pub fn check_resolution(segs: &[Segment], step_mm: f64, of: &str) -> Result<(), 
         .filter(|s| s.kind != SegmentKind::BlankEdge)
         .min_by(|p, q| length(p).total_cmp(&length(q)));
     match shortest {
-        Some(s) if !(length(s) >= step_mm) => Err(PlotError::Collapsed {
+        Some(s) if length(s) < step_mm || length(s).is_nan() => Err(PlotError::Collapsed {
             length_mm: length(s),
             at: s.a.to_array(),
             step_mm,

@@ -233,7 +233,9 @@ impl Checker<'_> {
 
     /// Line and column (1-based, the column in characters) of a byte offset.
     fn place(&self, offset: usize) -> (usize, usize) {
-        let offset = self.source.floor_char_boundary(offset.min(self.source.len()));
+        let offset = self
+            .source
+            .floor_char_boundary(offset.min(self.source.len()));
         let line = self.line_starts.partition_point(|&start| start <= offset);
         let start = self.line_starts[line - 1];
         (line, self.source[start..offset].chars().count() + 1)

@@ -164,7 +164,15 @@ pub fn commit(
         .collect::<std::collections::BTreeSet<_>>()
         .into_iter()
         .collect();
-    let result = commit_locked(dir, &lock, files, &stale);
+    // Until the journal is complete nothing else is written: a failure there leaves no trace.
+    let entries = match plan_entries(dir, files, &stale) {
+        Ok(entries) => entries,
+        Err(e) => {
+            let _ = std::fs::remove_file(&lock.path);
+            return Err(e);
+        }
+    };
+    let result = commit_locked(dir, &lock, files, &entries);
     drop(lock);
     result
 }
@@ -239,12 +247,13 @@ fn sync_dir(dir: &Path) -> Result<(), OutputError> {
         .map_err(io(dir))
 }
 
-fn commit_locked(
+/// The journal's entries: a temporary name per new file, a backup name per file it replaces or
+/// removes; refuses destinations that are not regular files.
+fn plan_entries(
     dir: &Path,
-    lock: &Lock,
     files: &[(String, &[u8])],
     stale: &[String],
-) -> Result<(), OutputError> {
+) -> Result<Vec<Entry>, OutputError> {
     let mut entries = Vec::with_capacity(files.len() + stale.len());
     let present = |name: &str| -> Result<bool, OutputError> {
         let path = dir.join(name);
@@ -275,11 +284,23 @@ fn commit_locked(
             });
         }
     }
+    Ok(entries)
+}
+
+fn commit_locked(
+    dir: &Path,
+    lock: &Lock,
+    files: &[(String, &[u8])],
+    entries: &[Entry],
+) -> Result<(), OutputError> {
     let mut journal_file = &lock.file;
-    journal_file
-        .write_all(journal::render(&entries).as_bytes())
-        .and_then(|_| lock.file.sync_all())
-        .map_err(io(&lock.path))?;
+    let journaled = journal_file
+        .write_all(journal::render(entries).as_bytes())
+        .and_then(|_| lock.file.sync_all());
+    if let Err(e) = journaled {
+        let _ = std::fs::remove_file(&lock.path);
+        return Err(io(&lock.path)(e));
+    }
     let placed = (|| {
         for (e, (_, bytes)) in entries.iter().zip(files) {
             let tmp = dir.join(e.temp.as_deref().unwrap_or_default());
@@ -293,7 +314,7 @@ fn commit_locked(
                 .and_then(|_| f.sync_all())
                 .map_err(io(&tmp))?;
         }
-        for e in &entries {
+        for e in entries {
             let target = dir.join(&e.target);
             if let Some(b) = &e.backup {
                 let kept = dir.join(b);
@@ -318,14 +339,14 @@ fn commit_locked(
             .map_err(io(&lock.path))
     })();
     let committed = placed.is_ok();
-    for e in &entries {
+    for e in entries {
         if committed && let Some(b) = &e.backup {
             step();
             let _ = std::fs::remove_file(dir.join(b));
         }
     }
     // A rollback that failed keeps its journal, so the next run finishes it.
-    let undone = journal::recover(dir, &entries, committed).map_err(io(dir));
+    let undone = journal::recover(dir, entries, committed).map_err(io(dir));
     if undone.is_ok() {
         step();
         let _ = std::fs::remove_file(&lock.path);

@@ -163,7 +163,9 @@ fn a_journal_left_by_a_killed_run_is_played_back() {
     let old = pairs(&[("a", "old a"), ("s", "old s")]);
     let new = pairs(&[("a", "new a"), ("n", "new n")]);
     // (files present at the kill, committed?, what the playback leaves)
-    let cases: Vec<(Vec<(&str, &str)>, bool, &Vec<(String, String)>)> = vec![
+    /// (files present at the kill, committed?, what the playback leaves)
+    type Case<'a> = (Vec<(&'a str, &'a str)>, bool, &'a Vec<(String, String)>);
+    let cases: Vec<Case> = vec![
         // killed while staging
         (
             vec![("a", "old a"), ("s", "old s"), (".tuckplot-t1.tmp", "new")],

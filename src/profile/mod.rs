@@ -434,7 +434,10 @@ pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
         ));
     }
     if d.max_force_level == Some(0) {
-        return Err(src.bad("max_force_level", "max_force_level must be at least 1".into()));
+        return Err(src.bad(
+            "max_force_level",
+            "max_force_level must be at least 1".into(),
+        ));
     }
     if d.range_mm.iter().any(|r| !(r.is_finite() && *r > 0.0)) {
         return Err(src.bad("range_mm", "range_mm must be two positive lengths".into()));
@@ -442,16 +445,25 @@ pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
     if let Some(g) = d.grams_per_force_level
         && !(g.is_finite() && g > 0.0)
     {
-        return Err(src.bad("grams_per_force_level", "grams_per_force_level must be positive".into()));
+        return Err(src.bad(
+            "grams_per_force_level",
+            "grams_per_force_level must be positive".into(),
+        ));
     }
     if !(d.max_join_turn_deg.is_finite() && (0.0..=180.0).contains(&d.max_join_turn_deg)) {
-        return Err(src.bad("max_join_turn_deg", "max_join_turn_deg must be in [0, 180]".into()));
+        return Err(src.bad(
+            "max_join_turn_deg",
+            "max_join_turn_deg must be in [0, 180]".into(),
+        ));
     }
     if d.park_mm.iter().any(|p| !p.is_finite() || *p < 0.0) {
         return Err(src.bad("park_mm", "park_mm must be two non-negative lengths".into()));
     }
     if !(d.travel_speed_mm_s.is_finite() && d.travel_speed_mm_s > 0.0) {
-        return Err(src.bad("travel_speed_mm_s", "travel_speed_mm_s must be positive".into()));
+        return Err(src.bad(
+            "travel_speed_mm_s",
+            "travel_speed_mm_s must be positive".into(),
+        ));
     }
     for (key, value, max) in [
         ("blade_offset_mm", d.blade_offset_mm, 2.0),

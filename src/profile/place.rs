@@ -71,6 +71,9 @@ mod tests {
         assert_eq!(line_of(top, "flat.speed_mm_s"), Some((2, 10)));
         assert_eq!(line_of(text, "lift_s"), None);
         // A key that begins another is not it.
-        assert_eq!(line_of("units = 1\nunits_per_mm = 2\n", "units_per_mm"), Some((2, 1)));
+        assert_eq!(
+            line_of("units = 1\nunits_per_mm = 2\n", "units_per_mm"),
+            Some((2, 1))
+        );
     }
 }

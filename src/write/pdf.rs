@@ -313,3 +313,45 @@ fn fnv(data: &[u8]) -> u64 {
         (h ^ b as u64).wrapping_mul(0x100000001b3)
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::job::{FlipAxis, Label, Step, Tool};
+
+    #[test]
+    fn text_the_font_lacks_is_written_as_code_points() {
+        assert!(shows('A') && shows('é') && shows('€') && shows('—'));
+        assert!(!shows('テ') && !shows('Ω') && !shows('\u{7}'));
+        assert_eq!(printable("Hocker für R&D — 1 €"), "Hocker für R&D — 1 €");
+        assert_eq!(
+            printable("テスト Hocker"),
+            "<U+30C6><U+30B9><U+30C8> Hocker"
+        );
+        let mut notes = crate::stage::split::layer(Role::Reference, Tool::none());
+        notes.labels.push(Label {
+            at: DVec2::new(10.0, 10.0),
+            height: 3.0,
+            text: "Ωmega stool".into(),
+        });
+        let job = Job {
+            name: "テスト".into(),
+            sheet_mm: DVec2::new(210.0, 297.0),
+            step: Step::Front,
+            flip_axis: FlipAxis::Vertical,
+            tile: None,
+            thickness_mm: 0.0,
+            caption: None,
+            layers: vec![notes],
+        };
+        let bytes = write(&[&job], "テスト").unwrap();
+        let doc = lopdf::Document::load_mem(&bytes).unwrap();
+        let text = doc.extract_text(&[1]).unwrap();
+        assert!(text.contains("<U+03A9>mega stool"), "{text}");
+        assert!(
+            text.contains("<U+30C6><U+30B9><U+30C8> - front side"),
+            "{text}"
+        );
+        assert!(!text.contains('?'), "{text}");
+    }
+}

@@ -1,5 +1,6 @@
 //! Integration tests: the `tuckplot` binary on every sample and on bad inputs.
 
+mod names;
 mod util;
 
 use serde_json::Value;
@@ -440,6 +441,28 @@ const BAD: &[(&str, &[&str])] = &[
     (
         "shape-not-table.toml",
         &["shape-not-table.toml:2", "shape", "integer"],
+    ),
+    (
+        "phi-denormal.toml",
+        &[
+            "phi-denormal.toml:7:11",
+            "shape.phi_deg",
+            "phi = 5e-324 deg",
+        ],
+    ),
+    (
+        "shape-array-of-tables.toml",
+        &[
+            "shape-array-of-tables.toml:3:1",
+            "`shape` must be one table `[shape]`, not array",
+        ],
+    ),
+    (
+        "edit-not-tables.toml",
+        &[
+            "edit-not-tables.toml:3",
+            "`edit` must be tables `[[edit]]`, not integer",
+        ],
     ),
     (
         "duplicate-key.toml",
@@ -1512,12 +1535,31 @@ const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
     (
         "profile-negative-force.toml",
         "--profile",
-        &["mountain.force_g = -20"],
+        &["profile-negative-force.toml:10:1", "mountain.force_g = -20"],
     ),
     (
         "profile-zero-speed.toml",
         "--profile",
-        &["mountain.speed_mm_s = 0"],
+        &["profile-zero-speed.toml:", "mountain.speed_mm_s = 0"],
+    ),
+    (
+        "radii-collapsed.toml",
+        "",
+        &[
+            "radii-collapsed.toml",
+            "collapsed_geometry",
+            "shorter than the resolution of generic-hpgl (0.025 mm)",
+        ],
+    ),
+    (
+        "too-many-strokes.toml",
+        "",
+        &[
+            "too-many-strokes.toml",
+            "too_many_strokes",
+            "31680 segments",
+            "limit of 20000",
+        ],
     ),
     (
         "profile-unknown-key.toml",
@@ -1549,11 +1591,18 @@ const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
         "--profile",
         &["profile-truncated.toml:8", "missing field `tool`"],
     ),
-    ("device-zero-units.toml", "--device", &["units_per_mm = 0"]),
+    (
+        "device-zero-units.toml",
+        "--device",
+        &["device-zero-units.toml:4:1", "units_per_mm = 0"],
+    ),
     (
         "device-units-collapse.toml",
         "--device",
-        &["units_per_mm = 0.000000001 must be in [1, 1000]"],
+        &[
+            "device-units-collapse.toml:4:1",
+            "units_per_mm = 0.000000001 must be in [1, 1000]",
+        ],
     ),
     (
         "profile-name-escape.toml",
@@ -1568,12 +1617,18 @@ const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
     (
         "device-max-level-0.toml",
         "--device",
-        &["max_force_level must be at least 1"],
+        &[
+            "device-max-level-0.toml:9:1",
+            "max_force_level must be at least 1",
+        ],
     ),
     (
         "device-negative-travel.toml",
         "--device",
-        &["travel_speed_mm_s must be positive"],
+        &[
+            "device-negative-travel.toml:11:1",
+            "travel_speed_mm_s must be positive",
+        ],
     ),
     // Not a profile: a design that builds (inspect exits 0) but must not be plotted.
     (
@@ -2309,7 +2364,10 @@ fn a_plot_whose_output_would_be_an_input_is_refused() {
 
 #[test]
 fn an_unwritable_standard_output_is_exit_1_and_a_closed_pipe_is_not_an_error() {
-    let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_tuckplot"))
         .args(["inspect", "samples/stool.toml"])
         .current_dir(path(""))
@@ -2328,4 +2386,122 @@ fn an_unwritable_standard_output_is_exit_1_and_a_closed_pipe_is_not_an_error() {
         .unwrap();
     drop(child.stdout.take());
     assert_eq!(child.wait().unwrap().code(), Some(0));
+}
+
+/// The dome's design text (no edits, no tucks) with every radius multiplied by `k`.
+fn dome_scaled(k: f64) -> String {
+    let text = std::fs::read_to_string(path("samples/dome.toml")).unwrap();
+    text.lines()
+        .map(|l| match l.strip_prefix("radii_mm = [") {
+            Some(rest) => {
+                let radii: Vec<String> = rest
+                    .trim_end_matches(']')
+                    .split(',')
+                    .map(|r| format!("{}", r.trim().parse::<f64>().unwrap() * k))
+                    .collect();
+                format!("radii_mm = [{}]", radii.join(", "))
+            }
+            None => l.to_string(),
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn a_guide_over_its_page_budget_is_refused_before_any_page_is_drawn() {
+    let dir = temp_dir("guide-budget");
+    let design = dir.join("big.toml");
+    // 2 872 mm across: on A4 (178 x 265 mm a page past the 12 mm overlap) 17 x 11 pages a
+    // side: 17 x 11 x 2 + 3 = 377 with the cover, the map (its own page) and the overview.
+    std::fs::write(&design, dome_scaled(8.0)).unwrap();
+    let out = dir.join("g.pdf");
+    let args = [
+        "guide",
+        design.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    let err = tuckplot(args).user_error().to_string();
+    assert!(
+        err.contains("big.toml")
+            && err.contains("too_many_pages")
+            && err.contains("377 pages")
+            && err.contains("limit of 200")
+            && err.contains("--paper"),
+        "{err}"
+    );
+    assert!(!out.exists());
+    // On A2 the same pattern fits the budget.
+    let mut a2 = args.to_vec();
+    a2.extend(["--paper", "420x594"]);
+    tuckplot(a2).ok();
+    assert!(out.exists());
+}
+
+#[test]
+fn profiles_show_reads_device_and_material_files() {
+    let d = tuckplot(["profiles", "show", "profiles/device-roland-style.toml"]);
+    assert!(d.ok().contains("units_per_mm = "), "{}", d.stdout);
+    let m = tuckplot(["profiles", "show", "profiles/paper-160gsm.toml"]);
+    assert!(m.ok().contains("thickness_mm = "), "{}", m.stdout);
+    let bad = tuckplot(["profiles", "show", "tests/bad/device-max-level-0.toml"]);
+    assert!(
+        bad.user_error().contains("device-max-level-0.toml:9:1"),
+        "{}",
+        bad.stderr
+    );
+    let unknown = tuckplot(["profiles", "show", "balsa"]);
+    let err = unknown.user_error();
+    assert!(
+        err.contains("polypropylene-0.75mm") && err.contains("roland-style"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_name_the_pdf_font_cannot_show_is_written_as_code_points_with_a_warning() {
+    let dir = temp_dir("pdf-name");
+    let design = dir.join("jp.toml");
+    let text = std::fs::read_to_string(path("samples/flap-quad.toml"))
+        .unwrap()
+        .replace("name = \"flap-quad\"", "name = \"テスト Hocker\"");
+    std::fs::write(&design, text).unwrap();
+    let out = dir.join("g.pdf");
+    let run = tuckplot([
+        "guide",
+        design.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    run.ok();
+    assert!(
+        run.stderr
+            .contains("cannot show every character of \"テスト Hocker\"")
+            && run.stderr.contains("<U+30C6><U+30B9><U+30C8> Hocker"),
+        "{}",
+        run.stderr
+    );
+    // A Latin-1 name says nothing.
+    let run = tuckplot([
+        "guide",
+        "samples/flap-quad.toml",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!run.stderr.contains("warning"), "{}", run.stderr);
+}
+
+#[test]
+fn a_design_with_too_many_edit_tables_is_refused_at_the_first_of_them() {
+    let dir = temp_dir("many-edits");
+    let design = dir.join("edits.toml");
+    let head = std::fs::read_to_string(path("samples/flap-quad.toml")).unwrap();
+    let head = head.split("[[edit]]").next().unwrap().to_string();
+    let text = head + &"[[edit]]\nvertex = 4\ndu_mm = -0.0001\n".repeat(10_001);
+    std::fs::write(&design, text).unwrap();
+    let err = inspect(&design, &[]).user_error().to_string();
+    assert!(
+        err.contains("edits.toml:21:1") && err.contains("10001 [[edit]] tables; at most 10000"),
+        "{err}"
+    );
 }
