@@ -34,6 +34,7 @@ fn options(sheet: f64) -> PlotOptions {
         margin_mm: 12.0,
         overlap_mm: 15.0,
         clamp_forces: false,
+        max_strokes: usize::MAX,
     }
 }
 

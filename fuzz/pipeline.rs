@@ -42,6 +42,7 @@ pub fn pipeline(text: &str) -> bool {
         margin_mm: 12.0,
         overlap_mm: 15.0,
         clamp_forces: false,
+        max_strokes: tuckplot::plot::MAX_STROKES,
     };
     let segs = tuckplot::plot::segments(&model);
     let Ok(plan) = tuckplot::plot::plan(&segs, &design.name, &options) else {

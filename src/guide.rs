@@ -59,7 +59,7 @@ pub enum GuideError {
     },
     /// More creases than a plot may take.
     #[error(
-        "too_many_strokes: the crease pattern has {strokes} segments, over the limit of {limit}; a pattern that dense cannot be folded by hand (fewer rings or a lower order N)"
+        "too_many_segments: the crease pattern has {strokes} segments, over the limit of {limit}; a pattern that dense cannot be folded by hand (fewer rings or a lower order N)"
     )]
     TooManyStrokes {
         /// Creases of the pattern.
@@ -231,10 +231,10 @@ pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Result<Vec<Job>, Guid
     let cx = (lo.x + hi.x) / 2.0;
     let usable = paper - DVec2::splat(2.0 * PAGE_MARGIN_MM);
     let (cols, rows, _) = stage::tile::grid(lo, hi, usable, PAGE_OVERLAP_MM);
-    if pattern.creases.len() > crate::plot::MAX_STROKES {
+    if pattern.creases.len() > crate::plot::MAX_SEGMENTS {
         return Err(GuideError::TooManyStrokes {
             strokes: pattern.creases.len(),
-            limit: crate::plot::MAX_STROKES,
+            limit: crate::plot::MAX_SEGMENTS,
         });
     }
     let count = cols

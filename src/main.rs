@@ -475,6 +475,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 margin_mm,
                 overlap_mm: 15.0,
                 clamp_forces,
+                max_strokes: tuckplot::plot::MAX_STROKES,
             };
             let formats = formats_of(&format);
             if guide || formats.contains(&Format::Pdf) {
@@ -485,7 +486,11 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             tuckplot::plot::check_size(&segs).map_err(in_file)?;
             let step = 1.0 / options.device.units_per_mm;
             tuckplot::plot::check_resolution(&segs, step, &options.device.name).map_err(in_file)?;
-            let plan = tuckplot::plot::plan(&segs, &design.name, &options).map_err(user)?;
+            let plan =
+                tuckplot::plot::plan(&segs, &design.name, &options).map_err(|e| match e {
+                    e @ tuckplot::plot::PlotError::TooManyStrokes { .. } => in_file(e),
+                    e => user(e),
+                })?;
             for w in &plan.warnings {
                 eprintln!("warning: {w}");
             }
@@ -633,6 +638,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 margin_mm: 12.0,
                 overlap_mm: 15.0,
                 clamp_forces,
+                max_strokes: tuckplot::plot::MAX_STROKES,
             };
             let formats = formats_of(&format);
             if formats.contains(&Format::Pdf) {

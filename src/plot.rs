@@ -43,6 +43,9 @@ pub struct PlotOptions {
     /// Send the nearest force the device has where a profile's force is out of its range (with
     /// a warning) instead of refusing the plot.
     pub clamp_forces: bool,
+    /// The most strokes the plan may order (all sheets, crease pieces, seam cuts and marks):
+    /// [`MAX_STROKES`] for the commands; the benchmarks raise it.
+    pub max_strokes: usize,
 }
 
 /// Why a model cannot be plotted.
@@ -113,12 +116,24 @@ pub enum PlotError {
     },
     /// More crease segments than one plot may score and cut.
     #[error(
-        "too_many_strokes: the crease pattern has {strokes} segments to score or cut, over the limit of {limit} per plot; a pattern that dense cannot be folded by hand (fewer rings or a lower order N)"
+        "too_many_segments: the crease pattern has {segments} segments, over the limit of {limit}; a pattern that dense cannot be folded by hand (fewer rings or a lower order N)"
+    )]
+    TooManySegments {
+        /// Segments of the pattern.
+        segments: usize,
+        /// [`MAX_SEGMENTS`].
+        limit: usize,
+    },
+    /// More strokes than one plot may order and send.
+    #[error(
+        "too_many_strokes: the plot would send {strokes} strokes to the cutter (crease lines, seam cuts and marks on {sheets} sheet(s)), over the limit of {limit}; use a larger --sheet, or a design with fewer rings or a lower order N"
     )]
     TooManyStrokes {
-        /// Segments of the pattern.
+        /// Strokes of all jobs.
         strokes: usize,
-        /// [`MAX_STROKES`].
+        /// Sheets they are on.
+        sheets: usize,
+        /// [`PlotOptions::max_strokes`].
         limit: usize,
     },
     /// A line of the pattern shorter than one step of the device.
@@ -280,18 +295,22 @@ pub fn check_forces(options: &PlotOptions) -> Result<Vec<String>, PlotError> {
 /// that leaves a few millimetres of a sheet would otherwise ask for thousands of jobs.
 pub const MAX_SHEETS: usize = 100;
 
-/// The most crease segments one plot (or guide) may take: with [`MAX_SHEETS`] it bounds the
-/// work and the output of any design (README, "Hardening"). Ordering costs most per stroke on
-/// many small sheets, which sets the figure.
-pub const MAX_STROKES: usize = 20_000;
+/// The most crease segments a plot or guide starts from: a first, cheap budget (it bounds the
+/// tiling and the guide's pages' content).
+pub const MAX_SEGMENTS: usize = 20_000;
 
-/// Refuse, before any planning, a pattern over the stroke budget. The commands call it; the
+/// The most strokes one plot may order (after tiling, before ordering): ordering is the
+/// expensive stage, dearest per stroke on the small jobs of many sheets, which sets the figure
+/// (README, "Hardening").
+pub const MAX_STROKES: usize = 8_000;
+
+/// Refuse, before any planning, a pattern over the segment budget. The commands call it; the
 /// benchmarks plan bigger patterns on purpose.
 pub fn check_size(segs: &[Segment]) -> Result<(), PlotError> {
-    if segs.len() > MAX_STROKES {
-        return Err(PlotError::TooManyStrokes {
-            strokes: segs.len(),
-            limit: MAX_STROKES,
+    if segs.len() > MAX_SEGMENTS {
+        return Err(PlotError::TooManySegments {
+            segments: segs.len(),
+            limit: MAX_SEGMENTS,
         });
     }
     Ok(())
@@ -440,6 +459,21 @@ pub(crate) fn plan_with(
             }
             prepared.push(stage::perforate(c));
         }
+    }
+    let strokes: usize = prepared
+        .iter()
+        .flat_map(|j| j.layers.iter().filter(|l| l.cut_by_device))
+        .map(|l| l.paths.len())
+        .sum();
+    if strokes > options.max_strokes {
+        return Err(PlotError::TooManyStrokes {
+            strokes,
+            sheets: prepared
+                .iter()
+                .filter(|j| j.step == crate::job::Step::Front)
+                .count(),
+            limit: options.max_strokes,
+        });
     }
     // Ordering dominates on big jobs: the jobs are independent, so two threads (this machine
     // has two cores) order them; the result does not depend on the threads.

@@ -21,6 +21,7 @@ fn options() -> PlotOptions {
         margin_mm: 12.0,
         overlap_mm: 15.0,
         clamp_forces: false,
+        max_strokes: tuckplot::plot::MAX_STROKES,
     }
 }
 

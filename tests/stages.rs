@@ -84,6 +84,7 @@ fn options(material: Material, sheet: f64) -> PlotOptions {
         margin_mm: 12.0,
         overlap_mm: 15.0,
         clamp_forces: false,
+        max_strokes: tuckplot::plot::MAX_STROKES,
     }
 }
 

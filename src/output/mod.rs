@@ -156,6 +156,13 @@ pub fn commit(
             return Err(OutputError::Twice { name: name.clone() });
         }
     }
+    // Refused destinations are refused before the folder is touched (again under the lock).
+    for (name, _) in files {
+        let path = dir.join(name);
+        if let Some(what) = path.symlink_metadata().ok().as_ref().and_then(not_regular) {
+            return Err(OutputError::NotARegularFile { path, what });
+        }
+    }
     let lock = lock(dir)?;
     let stale: Vec<String> = earlier(dir)
         .into_iter()

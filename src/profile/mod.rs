@@ -459,6 +459,15 @@ pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
     if d.park_mm.iter().any(|p| !p.is_finite() || *p < 0.0) {
         return Err(src.bad("park_mm", "park_mm must be two non-negative lengths".into()));
     }
+    if d.park_mm[0] > d.range_mm[0] || d.park_mm[1] > d.range_mm[1] {
+        return Err(src.bad(
+            "park_mm",
+            format!(
+                "park_mm = [{}, {}] lies outside the device range {} x {} mm",
+                d.park_mm[0], d.park_mm[1], d.range_mm[0], d.range_mm[1]
+            ),
+        ));
+    }
     if !(d.travel_speed_mm_s.is_finite() && d.travel_speed_mm_s > 0.0) {
         return Err(src.bad(
             "travel_speed_mm_s",

@@ -1552,13 +1552,24 @@ const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
         ],
     ),
     (
+        "too-many-segments.toml",
+        "",
+        &[
+            "too-many-segments.toml",
+            "too_many_segments",
+            "31680 segments",
+            "limit of 20000",
+        ],
+    ),
+    (
         "too-many-strokes.toml",
         "",
         &[
             "too-many-strokes.toml",
             "too_many_strokes",
-            "31680 segments",
-            "limit of 20000",
+            "12371 strokes",
+            "77 sheet(s)",
+            "limit of 8000",
         ],
     ),
     (
@@ -1613,6 +1624,14 @@ const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
         "profile-force-below-1g.toml",
         "--profile",
         &["mountain force of 0.3 g is below what device generic-hpgl can send"],
+    ),
+    (
+        "device-park-off.toml",
+        "--device",
+        &[
+            "device-park-off.toml:16:1",
+            "park_mm = [900, 10] lies outside the device range 610 x 2000 mm",
+        ],
     ),
     (
         "device-max-level-0.toml",
