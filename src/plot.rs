@@ -300,9 +300,9 @@ pub const MAX_SHEETS: usize = 100;
 pub const MAX_SEGMENTS: usize = 20_000;
 
 /// The most strokes one plot may order (after tiling, before ordering): ordering is the
-/// expensive stage, dearest per stroke on the small jobs of many sheets, which sets the figure
-/// (README, "Hardening").
-pub const MAX_STROKES: usize = 8_000;
+/// expensive stage, and the strokes of many sheets (seam cuts, marks) count as much as the
+/// creases (README, "Hardening").
+pub const MAX_STROKES: usize = 20_000;
 
 /// Refuse, before any planning, a pattern over the segment budget. The commands call it; the
 /// benchmarks plan bigger patterns on purpose.

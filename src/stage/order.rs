@@ -339,8 +339,19 @@ impl Grid {
                 return;
             }
             // Rows of the ring inside the grid only: a query from far outside a long, thin
-            // grid would otherwise step through thousands of empty rows per ring.
-            for r in (r0 - ring).max(0)..=(r0 + ring).min(self.rows - 1) {
+            // grid would otherwise step through thousands of empty rows per ring. Where the
+            // ring's side columns are both off the grid (a tall, narrow grid), only its top and
+            // bottom rows hold cells: the rows between are skipped, not stepped through.
+            // (The first and last rows in range are then the only ones visited; one that is
+            // not an edge row of the ring holds none of its cells.)
+            let sides = ring == 0 || c0 - ring >= 0 || c0 + ring < self.cols;
+            let (lo, hi) = ((r0 - ring).max(0), (r0 + ring).min(self.rows - 1));
+            let step = if sides || hi <= lo {
+                1
+            } else {
+                (hi - lo) as usize
+            };
+            for r in (lo..=hi).step_by(step) {
                 let mut cell = |c: i64| {
                     for &id in &self.cells[(r * self.cols + c) as usize] {
                         visit(id, &mut f);
@@ -1067,6 +1078,38 @@ pub fn travel_lower_bound(layers: &[Vec<Path>], origin: DVec2, park: DVec2) -> f
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn nearest_points_on_tall_and_wide_grids_match_the_brute_force() {
+        // A column of points (a tall grid of one column, 4097 rows) and a row of them: the
+        // rings skip the rows between a ring's top and bottom when its sides are off the grid.
+        for transpose in [false, true] {
+            let points: Vec<DVec2> = (0..34)
+                .map(|k| {
+                    let v = DVec2::new(0.0, (k as f64 * 7.3).powf(1.3));
+                    if transpose { DVec2::new(v.y, v.x) } else { v }
+                })
+                .collect();
+            let grid = Grid::new(&points);
+            let mut got = Vec::new();
+            for (p, &at) in points.iter().enumerate() {
+                grid.k_nearest(&points, at, 10, |q| q as usize != p, &mut got);
+                let mut want: Vec<(f64, u32)> = (0..points.len() as u32)
+                    .filter(|&q| q as usize != p)
+                    .map(|q| (points[q as usize].distance_squared(at), q))
+                    .collect();
+                want.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                want.truncate(10);
+                assert_eq!(got, want, "point {p}, transposed {transpose}");
+                let nearest = grid.nearest_distance(&points, at + DVec2::splat(0.5));
+                let brute = points
+                    .iter()
+                    .map(|q| q.distance(at + DVec2::splat(0.5)))
+                    .fold(f64::INFINITY, f64::min);
+                assert_eq!(nearest, brute);
+            }
+        }
+    }
 
     #[test]
     fn collinear_pieces_join_and_others_do_not() {

@@ -1567,9 +1567,9 @@ const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
         &[
             "too-many-strokes.toml",
             "too_many_strokes",
-            "12371 strokes",
+            "22175 strokes",
             "77 sheet(s)",
-            "limit of 8000",
+            "limit of 20000",
         ],
     ),
     (
