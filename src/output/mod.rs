@@ -15,7 +15,8 @@
 //! Testing hooks: `TUCKPLOT_TEST_DISK_FULL_AFTER=N` makes writes fail with ENOSPC once this
 //! process has written N bytes (after writing up to N, so a partial temporary exists);
 //! `TUCKPLOT_TEST_KILL_AT_STEP=K` aborts the process (no cleanup runs, as with SIGKILL) just
-//! before the K-th step that changes the folder once the journal is written (1-based).
+//! before the K-th step that changes the folder from the journal's link into place on
+//! (1-based).
 
 pub mod journal;
 
@@ -190,26 +191,48 @@ struct Lock {
     path: PathBuf,
 }
 
-/// Take the folder's journal, playing back one left by a killed run first.
+/// Take the folder's journal, playing back one left by a killed run first. The journal is
+/// created and locked under a hidden name of its own, then linked into place: it is never
+/// visible unlocked, so another run cannot take a live journal for a dead one.
 fn lock(dir: &Path) -> Result<Lock, OutputError> {
     let path = dir.join(journal::FILE);
     for _ in 0..3 {
-        match std::fs::OpenOptions::new()
+        let fresh = dir.join(unpredictable("lock"));
+        let file = std::fs::OpenOptions::new()
             .read(true)
             .append(true)
             .create_new(true)
-            .open(&path)
-        {
-            Ok(file) => {
-                file.try_lock().map_err(|_| OutputError::Busy {
-                    dir: dir.to_path_buf(),
-                })?;
+            .open(&fresh)
+            .map_err(io(&fresh))?;
+        if file.try_lock().is_err() {
+            let _ = std::fs::remove_file(&fresh);
+            return Err(OutputError::Busy {
+                dir: dir.to_path_buf(),
+            });
+        }
+        step();
+        let placed = std::fs::hard_link(&fresh, &path);
+        match placed {
+            Ok(()) => {
+                let _ = std::fs::remove_file(&fresh);
+                let _ = sweep_dead_locks(dir);
                 return Ok(Lock { file, path });
             }
             Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                let _ = std::fs::remove_file(&fresh);
                 recover(dir)?;
             }
-            Err(e) => return Err(io(&path)(e)),
+            // No hard links here (FAT): the locked file is renamed into place unless a journal
+            // is there already.
+            Err(_) if !path.exists() => {
+                std::fs::rename(&fresh, &path).map_err(io(&path))?;
+                let _ = sweep_dead_locks(dir);
+                return Ok(Lock { file, path });
+            }
+            Err(_) => {
+                let _ = std::fs::remove_file(&fresh);
+                recover(dir)?;
+            }
         }
     }
     Err(OutputError::Busy {
@@ -217,14 +240,38 @@ fn lock(dir: &Path) -> Result<Lock, OutputError> {
     })
 }
 
+/// Remove the lock files of runs killed before their journal was in place (no journal names
+/// them): those nobody holds. Called with the folder's journal held.
+fn sweep_dead_locks(dir: &Path) -> bool {
+    let mut swept = false;
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return swept;
+    };
+    for e in entries.flatten() {
+        let name = e.file_name();
+        let name = name.to_string_lossy();
+        if !(name.starts_with(journal::PREFIX) && name.ends_with(".lock")) {
+            continue;
+        }
+        let path = e.path();
+        let regular = path.symlink_metadata().is_ok_and(|m| m.is_file());
+        if regular && std::fs::File::open(&path).is_ok_and(|f| f.try_lock().is_ok()) {
+            swept |= std::fs::remove_file(&path).is_ok();
+        }
+    }
+    swept
+}
+
 /// Play back the journal a killed run left in `dir`, if any: the folder then holds that run's
 /// old set (not committed) or its new set (committed), and no temporary or kept file of it.
-/// Returns whether there was one. Refuses while another run holds it.
+/// Also removes the lock file of a run killed before its journal was in place. Returns whether
+/// there was anything to play back or remove. Refuses while another run holds the journal.
 pub fn recover(dir: &Path) -> Result<bool, OutputError> {
     let path = dir.join(journal::FILE);
     let meta = match path.symlink_metadata() {
         Ok(m) => m,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(false),
+        // No journal: at most the lock file of a run killed before it linked its journal.
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(sweep_dead_locks(dir)),
         Err(e) => return Err(io(&path)(e)),
     };
     if let Some(what) = not_regular(&meta) {

@@ -122,6 +122,20 @@ fn a_run_holding_the_folder_makes_another_wait() {
 }
 
 #[test]
+fn a_lock_file_left_by_a_run_killed_before_its_journal_is_removed() {
+    let dir = folder("dead-lock");
+    std::fs::write(dir.join(".tuckplot-0123456789abcdef.lock"), "").unwrap();
+    // One still held by a live run stays.
+    let live = dir.join(".tuckplot-fedcba9876543210.lock");
+    let held = std::fs::File::create(&live).unwrap();
+    held.lock().unwrap();
+    let files: Vec<(String, &[u8])> = vec![("a.txt".into(), b"new")];
+    write_all_atomic(&dir, &files).unwrap();
+    let names: Vec<String> = listing(&dir).into_iter().map(|(n, _)| n).collect();
+    assert_eq!(names, [".tuckplot-fedcba9876543210.lock", "a.txt"]);
+}
+
+#[test]
 fn stale_outputs_go_with_the_commit() {
     let dir = folder("stale");
     std::fs::write(dir.join("x-1.hpgl"), "old 1").unwrap();

@@ -2114,6 +2114,19 @@ fn a_read_only_folder_is_left_as_it_was() {
     assert!(after == before, "the read-only folder changed");
 }
 
+/// Plot the stool in `formats` into `out` (the run must succeed).
+fn plot_stool(formats: &str, out: &str) {
+    tuckplot([
+        "plot",
+        "samples/stool.toml",
+        "--format",
+        formats,
+        "--out",
+        out,
+    ])
+    .ok();
+}
+
 /// Put a folder back to a snapshot (every entry replaced).
 fn restore(dir: &std::path::Path, snap: &[(String, Vec<u8>)]) {
     let _ = std::fs::remove_dir_all(dir);
@@ -2131,18 +2144,7 @@ fn a_run_killed_at_any_step_leaves_the_old_set_or_the_new() {
     let new_dir = temp_dir("killed-new");
     let out = temp_dir("killed");
     let o = out.to_str().unwrap();
-    let old_args = |d: &str| {
-        tuckplot([
-            "plot",
-            "samples/stool.toml",
-            "--format",
-            "hpgl,svg",
-            "--out",
-            d,
-        ])
-        .ok();
-    };
-    old_args(old_dir.to_str().unwrap());
+    plot_stool("hpgl,svg", old_dir.to_str().unwrap());
     let new_args = [
         "plot",
         "samples/stool.toml",
@@ -2327,17 +2329,9 @@ fn outputs_never_go_through_links_fifos_or_devices() {
 fn a_new_plot_removes_the_jobs_of_the_last_one_it_does_not_make_again() {
     let dir = temp_dir("stale-jobs");
     let d = dir.to_str().unwrap();
-    tuckplot([
-        "plot",
-        "samples/stool.toml",
-        "--format",
-        "hpgl,svg",
-        "--out",
-        d,
-    ])
-    .ok();
+    plot_stool("hpgl,svg", d);
     std::fs::write(dir.join("notes.txt"), "mine").unwrap();
-    tuckplot(["plot", "samples/stool.toml", "--format", "hpgl", "--out", d]).ok();
+    plot_stool("hpgl", d);
     let names: Vec<String> = snapshot(&dir).into_iter().map(|(n, _)| n).collect();
     assert!(!names.iter().any(|n| n.ends_with(".svg")), "{names:?}");
     assert!(
