@@ -1,0 +1,201 @@
+//! What the commands share: the user-error type (exit 2), argument parsing helpers, and the
+//! steps that write files or standard output.
+
+use anyhow::Context;
+use std::io::Write;
+use tuckplot::plot::Manifest;
+
+/// A mistake in the user's input: exit code 2.
+#[derive(Debug)]
+pub struct UserError(pub String);
+
+impl std::fmt::Display for UserError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for UserError {}
+
+pub fn user<E: std::fmt::Display>(e: E) -> anyhow::Error {
+    UserError(e.to_string()).into()
+}
+
+/// A `--sheet` value: `WxH` in mm (`500x500`, `500x500mm`), in inches (`12x12in`, the hobby
+/// cutters' mats), or an ISO paper name (`a4`, `a3`, `a2`, portrait).
+pub fn parse_sheet(s: &str) -> anyhow::Result<(f64, f64)> {
+    let bad = || {
+        user(format!(
+            "--sheet {s}: expected WxH in mm (500x500), in inches (12x12in, 12x24in) or a4, a3, a2; each side in (0, 10000] mm"
+        ))
+    };
+    let lower = s.trim().to_ascii_lowercase();
+    let (w, h) = match lower.as_str() {
+        "a4" => (210.0, 297.0),
+        "a3" => (297.0, 420.0),
+        "a2" => (420.0, 594.0),
+        _ => {
+            let (body, unit) = if let Some(b) = lower.strip_suffix("in") {
+                (b, 25.4)
+            } else {
+                (lower.strip_suffix("mm").unwrap_or(&lower), 1.0)
+            };
+            let (w, h) = body.split_once('x').ok_or_else(bad)?;
+            let (w, h): (f64, f64) = (
+                w.trim().parse().map_err(|_| bad())?,
+                h.trim().parse().map_err(|_| bad())?,
+            );
+            // To the micrometre: 12 in is 304.8 mm, not 304.79999999999995.
+            let mm = |x: f64| (x * unit * 1e3).round() / 1e3;
+            (mm(w), mm(h))
+        }
+    };
+    if !(w > 0.0 && h > 0.0 && w <= 10_000.0 && h <= 10_000.0) {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+/// Say so when a name has characters the PDFs' font cannot show (they are written as U+XXXX).
+pub fn warn_pdf_text(name: &str) {
+    if !name.chars().all(tuckplot::write::pdf::shows) {
+        eprintln!(
+            "warning: the PDFs' font (Helvetica, Latin-1) cannot show every character of {name:?}; the PDFs write it as {:?}",
+            tuckplot::write::pdf::printable(name)
+        );
+    }
+}
+
+/// The smallest line a printed guide shows (a hundredth of a millimetre, under a printer's dot).
+pub const GUIDE_STEP_MM: f64 = 0.01;
+/// The smallest line an export keeps apart (its writers give a micrometre or finer, the SVG
+/// size a micrometre).
+pub const EXPORT_STEP_MM: f64 = 0.001;
+
+/// Refuse an output path that is one of the inputs (it would replace the design).
+pub fn not_an_input(out: &std::path::Path, inputs: &[&std::path::Path]) -> anyhow::Result<()> {
+    let same = |a: &std::path::Path, b: &std::path::Path| match (a.canonicalize(), b.canonicalize())
+    {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    };
+    if inputs.iter().any(|i| same(out, i)) {
+        return Err(user(format!(
+            "--out {}: that is an input file; choose another output",
+            out.display()
+        )));
+    }
+    Ok(())
+}
+
+/// Write one output file (creating its folder) through a temporary file, and say so.
+pub fn write_single(path: &std::path::Path, bytes: &[u8]) -> anyhow::Result<()> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| {
+            user(format!(
+                "cannot create the output folder {}: {e}",
+                dir.display()
+            ))
+        })?;
+    }
+    tuckplot::output::write_atomic(path, bytes)
+        .map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
+    write_stdout(&format!("wrote {}\n", path.display()))
+}
+
+/// Write the files of a plot into `out` (each through a temporary file) with its manifest, and
+/// print a summary line per job.
+pub fn write_plot(
+    out: &std::path::Path,
+    files: &[tuckplot::plot::OutputFile],
+    manifest: &Manifest,
+    inputs: &[&std::path::Path],
+) -> anyhow::Result<()> {
+    std::fs::create_dir_all(out).map_err(|e| {
+        user(format!(
+            "cannot create the output folder {}: {e}",
+            out.display()
+        ))
+    })?;
+    let mut json = serde_json::to_string_pretty(manifest).context("serialising the manifest")?;
+    json.push('\n');
+    // All files and the manifest land together, or none does.
+    let mut set: Vec<(String, &[u8])> = files
+        .iter()
+        .map(|f| (f.name.clone(), f.bytes.as_slice()))
+        .collect();
+    set.push(("manifest.json".into(), json.as_bytes()));
+    for (name, _) in &set {
+        not_an_input(&out.join(name), inputs)?;
+    }
+    // Files an earlier plot into this folder made and this one does not (a sheet fewer, a
+    // format dropped) go in the same step, so the folder never holds jobs of two plots.
+    let earlier = |dir: &std::path::Path| {
+        let manifest = dir.join("manifest.json");
+        std::fs::symlink_metadata(&manifest)
+            .ok()
+            .filter(|m| m.is_file())
+            .and_then(|_| tuckplot::input::read_capped(&manifest, 1 << 20).ok())
+            .map(|text| Manifest::listed_files(&text))
+            .unwrap_or_default()
+    };
+    tuckplot::output::commit(out, &set, earlier).map_err(|e| {
+        user(format!(
+            "cannot write the files into {}: {e}",
+            out.display()
+        ))
+    })?;
+    let mut text = String::new();
+    let mut seen = std::collections::BTreeSet::new();
+    for e in &manifest.files {
+        let Some(s) = &e.summary else { continue };
+        let stem = e
+            .file
+            .rsplit_once('.')
+            .map_or(e.file.as_str(), |(a, _)| a)
+            .to_string();
+        if !seen.insert(stem.clone()) {
+            continue;
+        }
+        text.push_str(&format!(
+            "{stem}: {} strokes, scored {:.1} mm, cut {:.1} mm, travel {:.1} mm, {} tool lifts, about {:.0} s\n",
+            s.strokes, s.scored_mm, s.cut_mm, s.travel_mm, s.tool_lifts, s.estimated_s
+        ));
+    }
+    text.push_str("run order:\n");
+    for (k, r) in manifest.run_order.iter().enumerate() {
+        text.push_str(&format!("  {}. {}: {}\n", k + 1, r.job, r.what));
+        // A device without a force command runs one file per force, set on its panel.
+        let of_job = |file: &str| {
+            file.strip_prefix(r.job.as_str()).is_some_and(|rest| {
+                rest == ".hpgl"
+                    || rest
+                        .strip_prefix('-')
+                        .is_some_and(|n| n.starts_with(|c: char| c.is_ascii_digit()))
+            })
+        };
+        for e in manifest.files.iter().filter(|e| of_job(&e.file)) {
+            if let (Some(g), true) = (e.dial_force_g, e.file.ends_with(".hpgl")) {
+                text.push_str(&format!(
+                    "     set {g} g on the panel, then send {}\n",
+                    e.file
+                ));
+            }
+        }
+    }
+    text.push_str(&format!(
+        "{} files and manifest.json in {}\n",
+        files.len(),
+        out.display()
+    ));
+    write_stdout(&text)
+}
+
+/// Write to standard output; a closed pipe (`| head`) is not an error.
+pub fn write_stdout(text: &str) -> anyhow::Result<()> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        other => other.context("writing to standard output"),
+    }
+}

@@ -1,0 +1,78 @@
+//! `tuckplot guide`: the printable fold guide of a design.
+
+use super::args::GuideArgs;
+use super::common::*;
+use std::path::PathBuf;
+use tuckplot::ModelOptions;
+use tuckplot::job::FlipAxis;
+
+/// Run `tuckplot guide`.
+pub fn run(args: GuideArgs) -> anyhow::Result<()> {
+    let GuideArgs { design, paper, out } = args;
+    let paper = match paper.to_ascii_lowercase().as_str() {
+        "a4" => (210.0, 297.0),
+        "a3" => (297.0, 420.0),
+        "letter" => (215.9, 279.4),
+        other => parse_sheet(other)
+            .map_err(|_| user(format!("--paper {paper}: a4, letter, a3 or WxH in mm")))?,
+    };
+    if paper.0 < 100.0 || paper.1 < 140.0 {
+        return Err(user(format!(
+            "--paper {} x {} mm: a guide page needs at least 100 x 140 mm",
+            paper.0, paper.1
+        )));
+    }
+    let design = tuckplot::design::load(&design).map_err(user)?;
+    let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
+    // A guide folds what a plot would cut: an invalid, untucked or penetrating design
+    // has no guide either.
+    tuckplot::plot::check_plottable(&model)
+        .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
+    let segs = tuckplot::plot::segments(&model);
+    tuckplot::plot::check_resolution(&segs, GUIDE_STEP_MM, "the printed guide")
+        .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
+    let fab = design.fabrication.clone();
+    let material = fab
+        .as_ref()
+        .and_then(|f| f.profile.clone())
+        .unwrap_or_else(|| "polypropylene-0.75mm".into());
+    let sheet = fab.and_then(|f| f.sheet_mm).unwrap_or((500.0, 500.0));
+    warn_pdf_text(&design.name);
+    let bytes = guide_pdf(&design, &model, paper, &material, sheet, FlipAxis::Vertical)?;
+    let path = out.unwrap_or_else(|| {
+        PathBuf::from("out")
+            .join(&design.name)
+            .join(format!("{}-guide.pdf", design.name))
+    });
+    not_an_input(&path, &[&design.file])?;
+    write_single(&path, &bytes)?;
+    Ok(())
+}
+
+/// The fold guide PDF of a built model.
+pub fn guide_pdf(
+    design: &tuckplot::Design,
+    model: &tuckplot::Model,
+    paper: (f64, f64),
+    material: &str,
+    sheet: (f64, f64),
+    flip_axis: FlipAxis,
+) -> anyhow::Result<Vec<u8>> {
+    let info = tuckplot::guide::GuideInfo {
+        name: design.name.clone(),
+        paper_mm: glam::DVec2::new(paper.0, paper.1),
+        material: material.to_string(),
+        sheet_mm: glam::DVec2::new(sheet.0, sheet.1),
+        flip_axis,
+        fins: model
+            .fins
+            .iter()
+            .map(|f| (f.fin.region.clone(), f.fin.class.as_str().to_string()))
+            .collect(),
+        outside: model.outside.as_str().to_string(),
+    };
+    let pages = tuckplot::guide::pages(&model.pattern, &info)
+        .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
+    let refs: Vec<&tuckplot::job::Job> = pages.iter().collect();
+    tuckplot::write::pdf::write(&refs, &format!("{} fold guide", design.name)).map_err(user)
+}

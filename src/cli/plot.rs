@@ -1,0 +1,136 @@
+//! `tuckplot plot`: a design to plotter jobs (front, back, cut per sheet) and a manifest.
+
+use super::args::*;
+use super::common::*;
+use super::guide::guide_pdf;
+use std::path::PathBuf;
+use tuckplot::ModelOptions;
+use tuckplot::job::FlipAxis;
+use tuckplot::plot::{Format, Manifest, PlotOptions};
+
+/// Run `tuckplot plot`.
+pub fn run(args: PlotArgs) -> anyhow::Result<()> {
+    let PlotArgs {
+        design,
+        profile,
+        device,
+        sheet,
+        flip_axis,
+        format,
+        out,
+        margin_mm,
+        guide,
+        clamp_forces,
+        tabs,
+    } = args;
+    let design = tuckplot::design::load(&design).map_err(user)?;
+    let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
+    tuckplot::plot::check_plottable(&model)
+        .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
+    let fab = design.fabrication.clone();
+    // A profile file named in the design is found beside the design, not in the
+    // working folder (the command line's is the user's own, relative to where they are).
+    let from_design = |name: String| {
+        let is_file = name.ends_with(".toml") || name.contains('/');
+        let beside = design.file.parent().map(|d| d.join(&name));
+        match beside {
+            Some(p) if is_file && std::path::Path::new(&name).is_relative() => {
+                p.to_string_lossy().into_owned()
+            }
+            _ => name,
+        }
+    };
+    let profile_name = profile
+        .or_else(|| {
+            fab.as_ref()
+                .and_then(|f| f.profile.clone())
+                .map(from_design)
+        })
+        .unwrap_or_else(|| "polypropylene-0.75mm".into());
+    let device_name = device.unwrap_or_else(|| "generic-hpgl".into());
+    let mut material = tuckplot::profile::material(&profile_name).map_err(user)?;
+    if let Some(n) = tabs {
+        if n > 64 {
+            return Err(user(format!("--tabs {n}: at most 64")));
+        }
+        material.tabs = n;
+    }
+    let device = tuckplot::profile::device(&device_name).map_err(user)?;
+    let (w, h) = match sheet {
+        Some(s) => parse_sheet(&s)?,
+        None => fab.and_then(|f| f.sheet_mm).unwrap_or((500.0, 500.0)),
+    };
+    let min_margin = tuckplot::stage::register::min_margin_mm();
+    if !(margin_mm.is_finite() && margin_mm >= min_margin) {
+        return Err(user(format!(
+            "--margin-mm {margin_mm}: at least {min_margin} mm (the pin holes, check marks and the orientation glyph live in it)"
+        )));
+    }
+    let options = PlotOptions {
+        material,
+        device,
+        sheet_mm: glam::DVec2::new(w, h),
+        flip_axis: match flip_axis {
+            FlipArg::Vertical => FlipAxis::Vertical,
+            FlipArg::Horizontal => FlipAxis::Horizontal,
+        },
+        margin_mm,
+        overlap_mm: 15.0,
+        clamp_forces,
+        max_strokes: tuckplot::plot::MAX_STROKES,
+    };
+    let formats = formats_of(&format);
+    if guide || formats.contains(&Format::Pdf) {
+        warn_pdf_text(&design.name);
+    }
+    let segs = tuckplot::plot::segments(&model);
+    let in_file = |e| user(format!("{}: {e}", design.file.display()));
+    tuckplot::plot::check_size(&segs).map_err(in_file)?;
+    let step = 1.0 / options.device.units_per_mm;
+    tuckplot::plot::check_resolution(&segs, step, &options.device.name).map_err(in_file)?;
+    let plan = tuckplot::plot::plan(&segs, &design.name, &options).map_err(|e| match e {
+        e @ tuckplot::plot::PlotError::TooManyStrokes { .. } => in_file(e),
+        e => user(e),
+    })?;
+    for w in &plan.warnings {
+        eprintln!("warning: {w}");
+    }
+    for n in &plan.notes {
+        eprintln!("note: {n}");
+    }
+    let files = tuckplot::plot::render(&plan, &design.name, &formats, &options).map_err(user)?;
+    let manifest = Manifest::new(&design.name, &options, &plan, &files);
+    let out = out.unwrap_or_else(|| PathBuf::from("out").join(&design.name));
+    let mut files = files;
+    let mut manifest = manifest;
+    if guide {
+        let bytes = guide_pdf(
+            &design,
+            &model,
+            (210.0, 297.0),
+            &options.material.name,
+            (w, h),
+            options.flip_axis,
+        )?;
+        let name = format!("{}-guide.pdf", design.name);
+        let entry = tuckplot::plot::ManifestEntry {
+            file: name.clone(),
+            format: Format::Pdf,
+            side: "guide".into(),
+            tile: None,
+            bytes: bytes.len(),
+            dial_force_g: None,
+            forces: Vec::new(),
+            summary: None,
+        };
+        manifest.files.push(entry.clone());
+        files.push(tuckplot::plot::OutputFile { name, bytes, entry });
+    }
+    let inputs = [
+        design.file.as_path(),
+        std::path::Path::new(&profile_name),
+        std::path::Path::new(&device_name),
+    ];
+    write_plot(&out, &files, &manifest, &inputs)?;
+    Ok(())
+}
