@@ -29,6 +29,35 @@ pub struct GuideInfo {
     pub outside: String,
 }
 
+/// A4 portrait, mm: the guide's default paper.
+pub const A4_MM: (f64, f64) = (210.0, 297.0);
+
+impl GuideInfo {
+    /// What the guide of a built model says besides its crease pattern.
+    pub fn of(
+        name: &str,
+        model: &crate::model::Model,
+        paper_mm: (f64, f64),
+        material: &str,
+        sheet_mm: (f64, f64),
+        flip_axis: FlipAxis,
+    ) -> GuideInfo {
+        GuideInfo {
+            name: name.to_string(),
+            paper_mm: DVec2::new(paper_mm.0, paper_mm.1),
+            material: material.to_string(),
+            sheet_mm: DVec2::new(sheet_mm.0, sheet_mm.1),
+            flip_axis,
+            fins: model
+                .fins
+                .iter()
+                .map(|f| (f.fin.region.clone(), f.fin.class.as_str().to_string()))
+                .collect(),
+            outside: model.outside.as_str().to_string(),
+        }
+    }
+}
+
 /// A map from the folded 3D shape to a drawing plane.
 type Projection = Box<dyn Fn(DVec3) -> DVec2>;
 

@@ -25,6 +25,17 @@ pub enum Format {
     Svg,
 }
 
+/// The material profile when neither the command line nor the design names one.
+pub const DEFAULT_PROFILE: &str = "polypropylene-0.75mm";
+/// The device profile when the command line names none.
+pub const DEFAULT_DEVICE: &str = "generic-hpgl";
+/// The stock sheet when neither the command line nor the design gives one, mm.
+pub const DEFAULT_SHEET_MM: (f64, f64) = (500.0, 500.0);
+/// The margin on every side of a sheet by default, mm.
+pub const DEFAULT_MARGIN_MM: f64 = 12.0;
+/// The glue band between tiles, mm.
+pub const OVERLAP_MM: f64 = 15.0;
+
 /// Settings of a plot.
 #[derive(Debug, Clone)]
 pub struct PlotOptions {
@@ -563,6 +574,23 @@ pub struct OutputFile {
     pub bytes: Vec<u8>,
     /// Its entry in the manifest.
     pub entry: ManifestEntry,
+}
+
+impl OutputFile {
+    /// The fold guide written beside a plot's jobs, with its manifest line.
+    pub fn guide(name: String, bytes: Vec<u8>) -> OutputFile {
+        let entry = ManifestEntry {
+            file: name.clone(),
+            format: Format::Pdf,
+            side: "guide".into(),
+            tile: None,
+            bytes: bytes.len(),
+            dial_force_g: None,
+            forces: Vec::new(),
+            summary: None,
+        };
+        OutputFile { name, bytes, entry }
+    }
 }
 
 /// A manifest line.

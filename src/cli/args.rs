@@ -112,7 +112,7 @@ pub struct PlotArgs {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Margin on every side of the sheet, mm.
-    #[arg(long, default_value_t = 12.0)]
+    #[arg(long, default_value_t = tuckplot::plot::DEFAULT_MARGIN_MM)]
     pub margin_mm: f64,
     /// Also write the fold guide PDF (A4) beside the jobs.
     #[arg(long)]
@@ -164,10 +164,10 @@ pub struct ProfilesArgs {
 #[derive(clap::Args)]
 pub struct TestcutArgs {
     /// Material profile to tune.
-    #[arg(long, default_value = "polypropylene-0.75mm")]
+    #[arg(long, default_value = tuckplot::plot::DEFAULT_PROFILE)]
     pub profile: String,
     /// Device profile.
-    #[arg(long, default_value = "generic-hpgl")]
+    #[arg(long, default_value = tuckplot::plot::DEFAULT_DEVICE)]
     pub device: String,
     /// Formats to write.
     #[arg(long, value_delimiter = ',', default_value = "dxf,hpgl,pdf,svg")]

@@ -10,7 +10,7 @@ use tuckplot::job::FlipAxis;
 pub fn run(args: GuideArgs) -> anyhow::Result<()> {
     let GuideArgs { design, paper, out } = args;
     let paper = match paper.to_ascii_lowercase().as_str() {
-        "a4" => (210.0, 297.0),
+        "a4" => tuckplot::guide::A4_MM,
         "a3" => (297.0, 420.0),
         "letter" => (215.9, 279.4),
         other => parse_sheet(other)
@@ -31,12 +31,15 @@ pub fn run(args: GuideArgs) -> anyhow::Result<()> {
     let segs = tuckplot::plot::segments(&model);
     tuckplot::plot::check_resolution(&segs, GUIDE_STEP_MM, "the printed guide")
         .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
-    let fab = design.fabrication.clone();
-    let material = fab
+    // The cover names the profile as the design writes it.
+    let material = design
+        .fabrication
         .as_ref()
         .and_then(|f| f.profile.clone())
-        .unwrap_or_else(|| "polypropylene-0.75mm".into());
-    let sheet = fab.and_then(|f| f.sheet_mm).unwrap_or((500.0, 500.0));
+        .unwrap_or_else(|| tuckplot::plot::DEFAULT_PROFILE.into());
+    let sheet = design
+        .sheet_mm()
+        .unwrap_or(tuckplot::plot::DEFAULT_SHEET_MM);
     warn_pdf_text(&design.name);
     let bytes = guide_pdf(&design, &model, paper, &material, sheet, FlipAxis::Vertical)?;
     let path = out.unwrap_or_else(|| {
@@ -58,19 +61,8 @@ pub fn guide_pdf(
     sheet: (f64, f64),
     flip_axis: FlipAxis,
 ) -> anyhow::Result<Vec<u8>> {
-    let info = tuckplot::guide::GuideInfo {
-        name: design.name.clone(),
-        paper_mm: glam::DVec2::new(paper.0, paper.1),
-        material: material.to_string(),
-        sheet_mm: glam::DVec2::new(sheet.0, sheet.1),
-        flip_axis,
-        fins: model
-            .fins
-            .iter()
-            .map(|f| (f.fin.region.clone(), f.fin.class.as_str().to_string()))
-            .collect(),
-        outside: model.outside.as_str().to_string(),
-    };
+    let info =
+        tuckplot::guide::GuideInfo::of(&design.name, model, paper, material, sheet, flip_axis);
     let pages = tuckplot::guide::pages(&model.pattern, &info)
         .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
     let refs: Vec<&tuckplot::job::Job> = pages.iter().collect();

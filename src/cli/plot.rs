@@ -27,27 +27,12 @@ pub fn run(args: PlotArgs) -> anyhow::Result<()> {
     let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
     tuckplot::plot::check_plottable(&model)
         .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
-    let fab = design.fabrication.clone();
-    // A profile file named in the design is found beside the design, not in the
-    // working folder (the command line's is the user's own, relative to where they are).
-    let from_design = |name: String| {
-        let is_file = name.ends_with(".toml") || name.contains('/');
-        let beside = design.file.parent().map(|d| d.join(&name));
-        match beside {
-            Some(p) if is_file && std::path::Path::new(&name).is_relative() => {
-                p.to_string_lossy().into_owned()
-            }
-            _ => name,
-        }
-    };
+    // The command line's profile is the user's own (relative to where they are); the design's
+    // is found beside the design.
     let profile_name = profile
-        .or_else(|| {
-            fab.as_ref()
-                .and_then(|f| f.profile.clone())
-                .map(from_design)
-        })
-        .unwrap_or_else(|| "polypropylene-0.75mm".into());
-    let device_name = device.unwrap_or_else(|| "generic-hpgl".into());
+        .or_else(|| design.profile())
+        .unwrap_or_else(|| tuckplot::plot::DEFAULT_PROFILE.into());
+    let device_name = device.unwrap_or_else(|| tuckplot::plot::DEFAULT_DEVICE.into());
     let mut material = tuckplot::profile::material(&profile_name).map_err(user)?;
     if let Some(n) = tabs {
         if n > 64 {
@@ -58,7 +43,9 @@ pub fn run(args: PlotArgs) -> anyhow::Result<()> {
     let device = tuckplot::profile::device(&device_name).map_err(user)?;
     let (w, h) = match sheet {
         Some(s) => parse_sheet(&s)?,
-        None => fab.and_then(|f| f.sheet_mm).unwrap_or((500.0, 500.0)),
+        None => design
+            .sheet_mm()
+            .unwrap_or(tuckplot::plot::DEFAULT_SHEET_MM),
     };
     let min_margin = tuckplot::stage::register::min_margin_mm();
     if !(margin_mm.is_finite() && margin_mm >= min_margin) {
@@ -75,7 +62,7 @@ pub fn run(args: PlotArgs) -> anyhow::Result<()> {
             FlipArg::Horizontal => FlipAxis::Horizontal,
         },
         margin_mm,
-        overlap_mm: 15.0,
+        overlap_mm: tuckplot::plot::OVERLAP_MM,
         clamp_forces,
         max_strokes: tuckplot::plot::MAX_STROKES,
     };
@@ -107,24 +94,14 @@ pub fn run(args: PlotArgs) -> anyhow::Result<()> {
         let bytes = guide_pdf(
             &design,
             &model,
-            (210.0, 297.0),
+            tuckplot::guide::A4_MM,
             &options.material.name,
             (w, h),
             options.flip_axis,
         )?;
-        let name = format!("{}-guide.pdf", design.name);
-        let entry = tuckplot::plot::ManifestEntry {
-            file: name.clone(),
-            format: Format::Pdf,
-            side: "guide".into(),
-            tile: None,
-            bytes: bytes.len(),
-            dial_force_g: None,
-            forces: Vec::new(),
-            summary: None,
-        };
-        manifest.files.push(entry.clone());
-        files.push(tuckplot::plot::OutputFile { name, bytes, entry });
+        let file = tuckplot::plot::OutputFile::guide(format!("{}-guide.pdf", design.name), bytes);
+        manifest.files.push(file.entry.clone());
+        files.push(file);
     }
     let inputs = [
         design.file.as_path(),

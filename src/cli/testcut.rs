@@ -24,8 +24,8 @@ pub fn run(args: TestcutArgs) -> anyhow::Result<()> {
         device,
         sheet_mm: glam::DVec2::splat(tuckplot::testcut::TESTCUT_SHEET_MM),
         flip_axis: FlipAxis::Vertical,
-        margin_mm: 12.0,
-        overlap_mm: 15.0,
+        margin_mm: tuckplot::plot::DEFAULT_MARGIN_MM,
+        overlap_mm: tuckplot::plot::OVERLAP_MM,
         clamp_forces,
         max_strokes: tuckplot::plot::MAX_STROKES,
     };

@@ -130,6 +130,26 @@ pub struct Design {
     pub fabrication: Option<Fabrication>,
 }
 
+impl Design {
+    /// The material profile `[fabrication]` names, if any: a built-in name as written, a
+    /// relative file found beside the design (not in the working folder: designs are shared).
+    pub fn profile(&self) -> Option<String> {
+        let name = self.fabrication.as_ref()?.profile.clone()?;
+        let is_file = name.ends_with(".toml") || name.contains('/');
+        match self.file.parent() {
+            Some(dir) if is_file && Path::new(&name).is_relative() => {
+                Some(dir.join(&name).to_string_lossy().into_owned())
+            }
+            _ => Some(name),
+        }
+    }
+
+    /// The stock sheet `[fabrication]` names, if any.
+    pub fn sheet_mm(&self) -> Option<(f64, f64)> {
+        self.fabrication.as_ref()?.sheet_mm
+    }
+}
+
 #[derive(Deserialize)]
 struct FormatProbe {
     format: Option<Spanned<toml::Value>>,
