@@ -699,9 +699,8 @@ fn hpgl_files(job: &Job, options: &PlotOptions) -> Result<Vec<Rendered>, PlotErr
 ///
 /// Two threads: the DXF and HPGL of every job and then the interchange DXF on a helper
 /// thread, every PDF on this one (printpdf keeps a process-wide id counter, so the PDFs stay on
-/// one thread, in job order). Neither waits for the other between jobs: on the 98 800-segment
-/// design (DXF files 555 ms alone, PDFs 500 ms) rendering took 703 ms when the threads met
-/// after every job and takes 570 ms so. The files come out in job order whatever the timing.
+/// one thread, in job order). Neither waits for the other between jobs (meeting after every job
+/// cost time: `docs/measurements.md`). The files come out in job order whatever the timing.
 pub fn render(
     plan: &Plan,
     name: &str,

@@ -22,9 +22,8 @@ pub const MAX_ORDER: usize = 360;
 pub const MAX_TABLES: usize = 10_000;
 /// Largest number of radii accepted (size budget, see [`MAX_ORDER`]).
 pub const MAX_RADII: usize = 2000;
-/// Largest `N x n` accepted (size budget: about 3 N n crease segments before fins). Measured on
-/// the 2-core development machine: `N x n` = 166 912 (500 224 segments) plots in about 11 s
-/// with a 1.9 GB peak; at 360 x 2000 (no budget) `inspect` alone took 25 s and 680 MB.
+/// Largest `N x n` accepted (size budget: about 3 N n crease segments before fins; the figures
+/// behind it are in `docs/measurements.md`).
 pub const MAX_ORDER_TIMES_RADII: usize = 200_000;
 /// With `flat_centre = true`, `rho_2` within this distance of `rho_1 / cos theta` is snapped.
 pub const FLAT_CENTRE_SNAP_MM: f64 = 0.01;

@@ -11,8 +11,8 @@
 //! then scores), then cut with the sheet still face down.
 //!
 //! Ordering comes after perforation, so the order may cut a perforated crease in pieces where
-//! that saves travel (measured: ordering whole creases and dashing them afterwards cost up to
-//! 14 % more pen-up travel on generated designs).
+//! that saves travel (ordering whole creases and dashing them afterwards costs more pen-up
+//! travel: `docs/measurements.md`).
 
 pub mod lettering;
 pub mod order;

@@ -87,11 +87,8 @@ fn max_move_span(strokes: usize) -> usize {
 /// Jobs with more strokes than this get the fast settings (short moves, smaller budget, no
 /// Lin-Kernighan search). The search on larger layers shortens the travel, but costs more per
 /// stroke there than below (its reversals are O(sqrt(n)) on the two-level tour, and it starts
-/// from the fast settings' rougher order), which the scale sweep would show as a step: on the
-/// 49 984-segment sweep design (a layer of 25 984 strokes) the travel 1.2 % shorter for 5.5 x
-/// the ordering time (535 ms against 97); on the 98 800-segment design 3.0 % shorter with the
-/// plot at 1.86-1.93 s instead of 1.65-1.72 s; at 10^6 segments, ordering 14.8 s instead of
-/// 5.5 s.
+/// from the fast settings' rougher order), which the scale sweep would show as a step
+/// (`docs/measurements.md`).
 const LARGE_JOB: usize = 25_000;
 
 /// Budget of the Lin-Kernighan descent: candidate evaluations per stroke (it usually ends, at
@@ -99,19 +96,17 @@ const LARGE_JOB: usize = 25_000;
 const LK_EVALUATIONS_PER_STROKE: usize = 1_000;
 
 /// Layers with at most this many strokes get kicks after the Lin-Kernighan descent (one per
-/// stroke, `KICK_EVALUATIONS_PER_STROKE` candidate evaluations each on average): on such layers
-/// they cost a few ten milliseconds and shorten the travel by up to 8 %; on larger ones the
-/// time grows faster than the gain.
+/// stroke, `KICK_EVALUATIONS_PER_STROKE` candidate evaluations each on average): on larger
+/// layers their time grows faster than their gain (`docs/measurements.md`).
 const KICK_LAYER: usize = 1_000;
 
 /// Candidate evaluations per kick, on average.
 const KICK_EVALUATIONS_PER_STROKE: usize = 300;
 
 /// Jobs with at most this many strokes get the matching-and-patching construction and have
-/// every construction improved. Above it (a sheet of the 10^5-segment design has layers of
-/// 11 000 to 36 000 strokes) the extra searches would take that plot past 2 s, and on the
-/// generated 64 x 200 design (20 096 strokes) the search from the patched order ends 1.2 %
-/// longer than from nearest neighbour.
+/// every construction improved. Above it the extra searches cost more than they give: they
+/// slow big plots down, and from the patched order the search can end longer than from nearest
+/// neighbour (`docs/measurements.md`).
 const SMALL_JOB: usize = 10_000;
 
 fn key(p: DVec2) -> (i64, i64) {

@@ -42,8 +42,8 @@ const MAX_CANDIDATES: usize = 32;
 const KICK_SPAN: usize = 500;
 
 /// Tours of at least this many nodes (stroke ends, start and finish) are two-level lists,
-/// whose reversals cost O(sqrt(n)); smaller ones arrays, whose `succ` is cheaper (on a layer
-/// of 8 512 strokes the two-level list took 313 ms against the array's 298).
+/// whose reversals cost O(sqrt(n)); smaller ones arrays, whose `succ` is cheaper
+/// (`docs/measurements.md`).
 pub(super) const TWO_LEVEL_NODES: usize = 20_000;
 
 /// Gains at or below this (mm) are treated as none (rounding).

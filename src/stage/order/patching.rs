@@ -9,9 +9,8 @@
 //! stopping short of their vertices) it strands ends that must then leave the cluster by long
 //! legs; matching first keeps every short leg and pays only for joining the cycles, each
 //! joined by exchanging two legs between them (either way round, the two cycles become one).
-//! Measured on the generated 16 x 60 design, before any local search: nearest neighbour
-//! 3 353 mm, greedy edge 3 839, patched 2 948; after the search, 3 064 from the best of the
-//! first two, 2 883 from the patched order (LKH-3: 2 883 to 2 891).
+//! On clustered designs the patched order is the shortest construction and the best start for
+//! the local search (figures: `docs/measurements.md`).
 
 use super::lin_kernighan::mate;
 use super::{Grid, NearestEnds};

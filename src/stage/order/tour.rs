@@ -11,10 +11,9 @@
 //!   flipping their bits and relinking them: O(sqrt(n)) instead of O(n). `succ` and `pred`
 //!   stay O(1), a few lookups more than the array's.
 //!
-//! On a layer of 20 096 strokes (40 194 nodes) the array's reversals took the ordering from
-//! 0.24 s to 0.76 s once they were allowed any length, so they used to be cut off at 3 000
-//! nodes there; the two-level list allows any length in 0.28 s, and the travel is 0.6 %
-//! shorter (36 820 -> 36 595 mm).
+//! On long tours the array's reversals made any-length moves too dear, so they were cut off;
+//! the two-level list allows any length at little cost and gives shorter travel
+//! (`docs/measurements.md`).
 //!
 //! Invariants of `TwoLevelTour` (checked by `check` in the tests):
 //! * every segment holds at least one node; `first` and `last` are its ends in its own
