@@ -2,7 +2,7 @@
 //! tucks (fins, penetration, search) and the full crease pattern.
 
 use crate::crease::{self, CreasePattern, FaceOverlap, Side};
-use crate::design::{Design, OutsideChoice, Prefer, TMode, TuckSpec};
+use crate::design::{Design, OutsideChoice};
 use crate::geometry::orientation::outside_sign;
 use crate::geometry::{
     EditWarning, GeometryError, Region, Strip, VertexClass, angle_sums, apply_edit, classify,
@@ -10,7 +10,7 @@ use crate::geometry::{
 };
 use crate::tolerance::Tolerances;
 use crate::tuck::{
-    self, Contact, Fin, FinClass, Hit, Placement, PreferClass, SearchResult, SurfaceSet, TuckError,
+    self, Contact, Fin, Hit, PreferClass, SearchResult, SurfaceSet, TuckError, TuckedFin,
 };
 use glam::DVec3;
 use thiserror::Error;
@@ -130,30 +130,6 @@ pub struct ModelOptions {
     pub tol: Tolerances,
 }
 
-/// The other root combinations of a fin with the same t-points (reported beside the choice).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Alternative {
-    /// The roots.
-    pub roots: Vec<i8>,
-    /// The `T_j` and class, or the S13 kind of the failure.
-    pub outcome: Result<(Vec<DVec3>, FinClass), &'static str>,
-}
-
-/// A fin of the model, with how it was chosen.
-#[derive(Debug, Clone, PartialEq)]
-pub struct TuckedFin {
-    /// The fin.
-    pub fin: Fin,
-    /// Index of its `[[tuck]]` table.
-    pub spec: usize,
-    /// The search table, with `search = true`.
-    pub search: Option<SearchResult>,
-    /// The other root combinations for the chosen t-points.
-    pub alternatives: Vec<Alternative>,
-    /// With `search = true` and an explicit choice that did not work: why it was replaced.
-    pub replaced: Option<String>,
-}
-
 /// Everything the geometry core knows about a design.
 #[derive(Debug, Clone)]
 pub struct Model {
@@ -251,173 +227,6 @@ fn shaped_strip(
     Ok((strip, warnings))
 }
 
-fn placement_of(spec: &TuckSpec) -> Placement {
-    match spec.t_mode {
-        TMode::Extend => Placement::Extend,
-        TMode::S => Placement::S(spec.s.clone()),
-    }
-}
-
-/// Build (or search for) the fin of one `[[tuck]]` table.
-fn tucked_fin(
-    strip: &Strip,
-    regions: &[Region],
-    spec: &TuckSpec,
-    index: usize,
-    surface: &SurfaceSet,
-    sigma_out: f64,
-    tol: &Tolerances,
-) -> Result<TuckedFin, TuckError> {
-    let region = regions
-        .iter()
-        .find(|r| r.id() == spec.region)
-        .ok_or_else(|| {
-            let known: Vec<String> = regions
-                .iter()
-                .map(|r| format!("{} ({})", r.id(), r.kind.as_str()))
-                .collect();
-            TuckError::InvalidTuck {
-                region: spec.region.clone(),
-                reason: if known.is_empty() {
-                    "the design has no blank region (every chain vertex is on its line)".into()
-                } else {
-                    format!("no such region; the design has {}", known.join(", "))
-                },
-            }
-        })?;
-    if region.kind != crate::geometry::RegionKind::Blank {
-        return Err(TuckError::NotAClosedBlankPolygon {
-            region: region.id(),
-            region_kind: region.kind.as_str(),
-        });
-    }
-    // With `search = true` and an explicit choice, the choice is kept when it is buildable,
-    // penetration-free and not mixed; otherwise the search replaces it (and says why).
-    let mut replaced = None;
-    if spec.search && (!spec.s.is_empty() || !spec.roots.is_empty() || spec.t_mode == TMode::Extend)
-    {
-        match tuck::build_fin(
-            strip,
-            region,
-            &placement_of(spec),
-            &spec.roots,
-            sigma_out,
-            tol,
-        ) {
-            Ok(fin) => {
-                let hits = tuck::fin_hits(strip, surface, &[&fin]);
-                if tuck::penetration_free(&[&fin], &hits) {
-                    let alternatives = alternatives_of(strip, region, &fin, spec, sigma_out, tol);
-                    return Ok(TuckedFin {
-                        fin,
-                        spec: index,
-                        search: None,
-                        alternatives,
-                        replaced: None,
-                    });
-                }
-                replaced = Some(format!(
-                    "the given choice is a {} fin that penetrates",
-                    fin.class.as_str()
-                ));
-            }
-            Err(e) => replaced = Some(format!("the given choice fails: {e}")),
-        }
-    }
-    let (fin, search) = if spec.search {
-        let prefer = spec.prefer.map(|p| match p {
-            Prefer::Tuck => PreferClass::Tuck,
-            Prefer::Flap => PreferClass::Flap,
-        });
-        let result = tuck::search(
-            strip,
-            region,
-            spec.t_mode == TMode::Extend,
-            surface,
-            sigma_out,
-            prefer,
-            tol,
-        );
-        let Some(best) = result.best else {
-            return Err(TuckError::SearchNoSolution {
-                region: region.id(),
-                tried: result.tried,
-                counts: format!(
-                    "flap {}, tuck {}, on_surface {}, mixed {}, not buildable {}",
-                    result.flap,
-                    result.tuck,
-                    result.on_surface,
-                    result.mixed,
-                    result.tried - result.flap - result.tuck - result.on_surface - result.mixed
-                ),
-            });
-        };
-        let entry = &result.entries[best];
-        let placement = if spec.t_mode == TMode::Extend {
-            Placement::Extend
-        } else {
-            Placement::S(entry.s.clone())
-        };
-        let fin = tuck::build_fin(strip, region, &placement, &entry.roots, sigma_out, tol)?;
-        (fin, Some(result))
-    } else {
-        (
-            tuck::build_fin(
-                strip,
-                region,
-                &placement_of(spec),
-                &spec.roots,
-                sigma_out,
-                tol,
-            )?,
-            None,
-        )
-    };
-    let alternatives = alternatives_of(strip, region, &fin, spec, sigma_out, tol);
-    let replaced = replaced.map(|why| {
-        format!(
-            "{why}; the search chose s = {:?}, roots = {:?} ({})",
-            fin.s,
-            fin.roots,
-            fin.class.as_str()
-        )
-    });
-    Ok(TuckedFin {
-        fin,
-        spec: index,
-        search,
-        alternatives,
-        replaced,
-    })
-}
-
-/// The other root combinations for the t-points of `fin`.
-fn alternatives_of(
-    strip: &Strip,
-    region: &Region,
-    fin: &Fin,
-    spec: &TuckSpec,
-    sigma_out: f64,
-    tol: &Tolerances,
-) -> Vec<Alternative> {
-    let m = fin.m();
-    let placement = if spec.t_mode == TMode::Extend {
-        Placement::Extend
-    } else {
-        Placement::S(fin.s.clone())
-    };
-    tuck::search::root_combos(m)
-        .into_iter()
-        .filter(|r| *r != fin.roots)
-        .map(|roots| {
-            let outcome = tuck::build_fin(strip, region, &placement, &roots, sigma_out, tol)
-                .map(|f| (f.big_t.clone(), f.class))
-                .map_err(|e| e.kind());
-            Alternative { roots, outcome }
-        })
-        .collect()
-}
-
 /// Build the model of a design (S3-S12).
 pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildError> {
     let tol = options.tol;
@@ -448,7 +257,7 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
         OutsideChoice::Front => (Side::Front, false),
         OutsideChoice::Back => (Side::Back, false),
     };
-    let sigma_out = if outside == Side::Front { 1.0 } else { -1.0 };
+    let sigma_out = outside.sign();
     // Tucks.
     let surface = SurfaceSet::new(&strip, &tol);
     let mut fins: Vec<TuckedFin> = Vec::with_capacity(design.tucks.len());
@@ -464,7 +273,7 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
             };
             return Err(fail(spec.line, place, e.into()));
         }
-        let tf = tucked_fin(&strip, &regions, spec, k, &surface, sigma_out, &tol)
+        let tf = tuck::choice::choose(&strip, &regions, spec, k, &surface, sigma_out, &tol)
             .map_err(|e| fail(spec.line, place, e.into()))?;
         if let Some(why) = &tf.replaced {
             warnings.push(Warning::TuckReplaced {
@@ -544,38 +353,9 @@ pub fn search_region(
     extend: bool,
     prefer: Option<PreferClass>,
 ) -> Result<SearchResult, TuckError> {
-    let region = model
-        .regions
-        .iter()
-        .find(|r| r.id() == region_id)
-        .ok_or_else(|| TuckError::InvalidTuck {
-            region: region_id.to_string(),
-            reason: format!(
-                "no such region; the design has {}",
-                if model.regions.is_empty() {
-                    "none".to_string()
-                } else {
-                    model
-                        .regions
-                        .iter()
-                        .map(|r| format!("{} ({})", r.id(), r.kind.as_str()))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                }
-            ),
-        })?;
-    if region.kind != crate::geometry::RegionKind::Blank {
-        return Err(TuckError::NotAClosedBlankPolygon {
-            region: region.id(),
-            region_kind: region.kind.as_str(),
-        });
-    }
+    let region = tuck::choice::blank_region(&model.regions, region_id)?;
     let surface = SurfaceSet::new(&model.strip, &model.tol);
-    let sigma_out = if model.outside == Side::Front {
-        1.0
-    } else {
-        -1.0
-    };
+    let sigma_out = model.outside.sign();
     Ok(tuck::search(
         &model.strip,
         region,

@@ -13,6 +13,14 @@ pub enum Side {
 }
 
 impl Side {
+    /// `sigma_out` of S8-S11 for the outside on this side: +1 front, -1 back.
+    pub fn sign(self) -> f64 {
+        match self {
+            Side::Front => 1.0,
+            Side::Back => -1.0,
+        }
+    }
+
     /// The name the report prints.
     pub fn as_str(self) -> &'static str {
         match self {

@@ -199,7 +199,7 @@ pub struct MeshSize {
     pub edges: usize,
 }
 
-fn fin_report(tf: &crate::model::TuckedFin) -> FinReport {
+fn fin_report(tf: &crate::tuck::TuckedFin) -> FinReport {
     let f = &tf.fin;
     let r3 = |v: &glam::DVec3| v.to_array().map(round);
     FinReport {

@@ -2,6 +2,7 @@
 //! flaps outside or tucks inside; fins are tested for penetration; a search can choose the
 //! t-points and roots.
 
+pub mod choice;
 pub mod contact;
 pub mod error;
 pub mod fin;
@@ -9,6 +10,7 @@ pub mod penetration;
 pub mod search;
 pub mod trilateration;
 
+pub use choice::{Alternative, TuckedFin};
 pub use contact::Contact;
 pub use error::TuckError;
 pub use fin::{Fin, FinClass, FinFace, FinVertex, Placement, Seam, SeamSide, Tip, build_fin};
