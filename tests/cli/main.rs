@@ -27,35 +27,117 @@ fn region_ids(r: &Value) -> Vec<(String, String)> {
 
 #[test]
 fn every_sample_inspects_as_table_and_json() {
+    // The report of every sample, as reviewed (a change to any figure is a change of the
+    // geometry and must show here): name, N, cp_valid, creases M / V / F / boundary, the fins'
+    // classes, the CP's width in mm.
+    type Expected = (
+        &'static str,
+        u64,
+        bool,
+        [u64; 4],
+        &'static [&'static str],
+        f64,
+    );
+    const EXPECTED: &[Expected] = &[
+        ("dome", 8, true, [80, 40, 64, 16], &[], 359.00),
+        ("flap-quad", 8, true, [112, 104, 16, 16], &["flap"], 359.00),
+        (
+            "hexagon-tuck",
+            8,
+            true,
+            [120, 176, 32, 16],
+            &["tuck"],
+            330.00,
+        ),
+        ("invalid-overlap", 8, false, [88, 48, 32, 16], &[], 359.00),
+        (
+            "on-surface",
+            12,
+            true,
+            [180, 240, 72, 24],
+            &["flap"],
+            299.40,
+        ),
+        ("quad-blank-even", 8, true, [80, 72, 16, 16], &[], 359.00),
+        ("quad-blank-odd", 8, true, [88, 48, 32, 16], &[], 359.00),
+        (
+            "search-rescue",
+            8,
+            true,
+            [112, 104, 16, 16],
+            &["flap"],
+            359.00,
+        ),
+        ("stool", 8, true, [168, 136, 24, 16], &["tuck"], 468.62),
+    ];
     let samples = tomls("samples");
-    assert!(
-        samples.len() >= 5,
-        "samples/ holds the five designs of the geometry issue"
+    assert_eq!(
+        samples.len(),
+        EXPECTED.len(),
+        "a sample without an expectation"
     );
     for s in samples {
-        let table = inspect(&s, &[]);
-        assert!(table.ok().contains("crease pattern:"), "{}", s.display());
-        let json: Value = serde_json::from_str(inspect(&s, &["--json"]).ok()).unwrap();
-        for key in [
-            "name",
-            "order",
-            "phi_deg",
-            "vertices",
-            "regions",
-            "fins",
-            "creases",
-            "penetration_free",
-            "outside",
-            "cp_valid",
-            "bbox_cp_mm",
-            "bbox_3d_mm",
-        ] {
-            assert!(
-                json.get(key).is_some(),
-                "{}: report lacks `{key}`",
-                s.display()
+        let json: Value =
+            serde_json::from_str(inspect(&s, &["--json", "--segments"]).ok()).unwrap();
+        let name = json["name"].as_str().unwrap();
+        let &(_, order, valid, kinds, classes, width) = EXPECTED
+            .iter()
+            .find(|e| e.0 == name)
+            .unwrap_or_else(|| panic!("{name}: no expectation"));
+        assert_eq!(json["order"], order, "{name}");
+        assert_eq!(json["cp_valid"], valid, "{name}");
+        let c = &json["creases"];
+        let counts = ["M", "V", "F", "boundary"].map(|k| c[k].as_u64().unwrap());
+        assert_eq!(counts, kinds, "{name}: creases M V F boundary");
+        let fins: Vec<&str> = json["fins"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|f| f["class"].as_str().unwrap())
+            .collect();
+        assert_eq!(fins, classes, "{name}: fin classes");
+        let size = json["size_cp_mm"][0].as_f64().unwrap();
+        assert!((size - width).abs() < 0.005, "{name}: CP width {size}");
+        // The D_N symmetry: every kind comes in N (on a mirror line) or 2N copies.
+        for (k, n) in counts.iter().enumerate() {
+            assert_eq!(
+                n % order,
+                0,
+                "{name}: kind {k} count {n} not a multiple of N"
             );
         }
+        // The counts are those of the listed segments, and the CP's box is theirs.
+        let segments = json["segments"].as_array().unwrap();
+        for (k, kind) in ["M", "V", "F", "boundary"].iter().enumerate() {
+            let listed = segments.iter().filter(|g| g[4] == *kind).count() as u64;
+            assert_eq!(listed, counts[k], "{name}: {kind} segments");
+        }
+        let xs = segments
+            .iter()
+            .flat_map(|g| [g[0].as_f64().unwrap(), g[2].as_f64().unwrap()]);
+        let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(x), b.max(x))
+        });
+        assert!(
+            (hi - lo - size).abs() < 0.01,
+            "{name}: box {lo}..{hi} vs {size}"
+        );
+        // The table says the same.
+        let table = inspect(&s, &[]).ok().to_string();
+        let line = format!(
+            "M {}  V {}  F {} (|fold| < 1 deg)  boundary {}",
+            counts[0], counts[1], counts[2], counts[3]
+        );
+        assert!(table.contains(&line), "{name}: the table lacks `{line}`");
+        let verdict = if valid {
+            "crease pattern: valid"
+        } else {
+            "crease pattern: INVALID"
+        };
+        assert!(
+            table.contains(verdict),
+            "{name}: the table lacks `{verdict}`"
+        );
     }
 }
 
