@@ -79,16 +79,19 @@ pub fn choose(
     // With `search = true` and an explicit choice, the choice is kept when it is buildable,
     // penetration-free and not mixed; otherwise the search replaces it (and says why).
     let mut replaced = None;
-    if spec.search && (!spec.s.is_empty() || !spec.roots.is_empty() || spec.t_mode == TMode::Extend)
-    {
-        match super::build_fin(
+    let given = || {
+        super::build_fin(
             strip,
             region,
             &placement_of(spec),
             &spec.roots,
             sigma_out,
             tol,
-        ) {
+        )
+    };
+    if spec.search && (!spec.s.is_empty() || !spec.roots.is_empty() || spec.t_mode == TMode::Extend)
+    {
+        match given() {
             Ok(fin) => {
                 let hits = super::fin_hits(strip, surface, &[&fin]);
                 if super::penetration_free(&[&fin], &hits) {
@@ -146,17 +149,7 @@ pub fn choose(
         let fin = super::build_fin(strip, region, &placement, &entry.roots, sigma_out, tol)?;
         (fin, Some(result))
     } else {
-        (
-            super::build_fin(
-                strip,
-                region,
-                &placement_of(spec),
-                &spec.roots,
-                sigma_out,
-                tol,
-            )?,
-            None,
-        )
+        (given()?, None)
     };
     let alternatives = alternatives_of(strip, region, &fin, spec, sigma_out, tol);
     let replaced = replaced.map(|why| {
