@@ -7,6 +7,9 @@
 //!   what an interactive editor does per mouse move.
 //! * the full S12 search on the stool's hexagonal region R:2-8 (m = 2, 144 entries: every
 //!   entry trilaterated, classified and tested for penetration against the whole surface).
+//! * the studio's answer to one drag update of the stool: its document with P_6's edit moved,
+//!   as design text, parsed, built (tucks and penetration test included), the page's view made
+//!   and written as JSON, on one core.
 
 use std::hint::black_box;
 use std::path::Path;
@@ -94,4 +97,23 @@ fn main() {
         black_box(result);
     });
     println!("S12 search of the stool's hexagon R:2-8 (144 entries): min {min:?}, median {med:?}");
+
+    let stool_text = std::fs::read_to_string(&stool.file).expect("the stool sample reads");
+    let mut doc = tuckplot::studio::doc::DesignDoc::of_text(&stool_text).expect("a document");
+    let mut k = 0u32;
+    let (min, med) = measure(300, || {
+        k += 1;
+        let e = doc
+            .edit
+            .iter_mut()
+            .find(|e| e.vertex == 6)
+            .expect("the stool edits P6");
+        e.du_mm = Some(15.29 + 0.001 * f64::from(k % 100));
+        let (_, _, view) =
+            tuckplot::studio::view::build_view(&stool.file, black_box(&doc.to_toml())).unwrap();
+        black_box(serde_json::to_vec(&view).unwrap());
+    });
+    println!(
+        "studio drag update of the stool (text, build, view, JSON): min {min:?}, median {med:?}"
+    );
 }

@@ -254,7 +254,7 @@ fn travel_export(dir: &Path) {
         let lower = if std::env::var("NOBOUND").is_ok() {
             0.0
         } else {
-            stage::order::travel_lower_bound(&layers, DVec2::ZERO, DVec2::ZERO)
+            travel_bound::travel_lower_bound(&layers, DVec2::ZERO, DVec2::ZERO)
         };
         let bound_s = t.elapsed().as_secs_f64();
         // A pen may turn at joins: lifts for the pen-device comparison.
@@ -268,14 +268,10 @@ fn travel_export(dir: &Path) {
         let pen_lifts = stage::summarize(&pen, 300.0).tool_lifts;
         std::fs::write(
             dir.join(format!("{name}.svg")),
-            tuckplot::write::svg::strokes(&shuffled(&ours)).unwrap(),
+            stroke_svg(&shuffled(&ours)),
         )
         .unwrap();
-        std::fs::write(
-            dir.join(format!("{name}-ours.svg")),
-            tuckplot::write::svg::strokes(&ours).unwrap(),
-        )
-        .unwrap();
+        std::fs::write(dir.join(format!("{name}-ours.svg")), stroke_svg(&ours)).unwrap();
         let s = stage::summarize(&ours, 300.0);
         std::fs::write(
             dir.join(format!("{name}.json")),
@@ -370,4 +366,35 @@ fn main() {
         .status()
         .unwrap();
     assert!(status.success());
+}
+
+/// The device layers of a job as plain SVG (sheet coordinates, one path per stroke, in order):
+/// what `vs_vpype.sh` and `vs_lkh*.py` read.
+fn stroke_svg(job: &tuckplot::job::Job) -> String {
+    use std::fmt::Write;
+    let (w, h) = (job.sheet_mm.x, job.sheet_mm.y);
+    let mut o = String::new();
+    let _ = writeln!(
+        o,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" width=\"{w}mm\" height=\"{h}mm\" viewBox=\"0 0 {w} {h}\">"
+    );
+    for (k, layer) in job.layers.iter().filter(|l| l.cut_by_device).enumerate() {
+        let _ = writeln!(
+            o,
+            "<g inkscape:groupmode=\"layer\" inkscape:label=\"{:?}\" id=\"layer{}\">",
+            layer.role,
+            k + 1
+        );
+        for p in &layer.paths {
+            let pts = p.drawn_points();
+            let mut d = format!("M{:.4},{:.4}", pts[0].x, pts[0].y);
+            for q in &pts[1..] {
+                let _ = write!(d, " L{:.4},{:.4}", q.x, q.y);
+            }
+            let _ = writeln!(o, "<path d=\"{d}\" fill=\"none\" stroke=\"black\"/>");
+        }
+        o.push_str("</g>\n");
+    }
+    o.push_str("</svg>\n");
+    o
 }

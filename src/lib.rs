@@ -52,16 +52,22 @@ pub mod job;
 pub mod model;
 pub mod name;
 pub mod output;
+mod parallel;
 pub mod plot;
 pub mod preview;
 pub mod profile;
+pub mod render;
 pub mod report;
 pub mod spatial;
 pub mod stage;
+pub mod studio;
 pub mod testcut;
 pub mod tolerance;
 pub mod tuck;
 pub mod write;
+
+#[cfg(test)]
+mod test_support;
 
 pub use design::{Design, DesignError};
 pub use model::{BuildError, Model, ModelOptions, Warning, build};

@@ -15,6 +15,7 @@ fn main() -> ExitCode {
         Command::Profiles(args) => cli::profiles::run(args),
         Command::Testcut(args) => cli::testcut::run(args),
         Command::Inspect(args) => cli::inspect::run(args),
+        Command::Studio(args) => cli::studio::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

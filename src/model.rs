@@ -3,14 +3,14 @@
 
 use crate::crease::{self, CreasePattern, FaceOverlap, Side};
 use crate::design::{Design, OutsideChoice};
-use crate::geometry::orientation::outside_sign;
+use crate::geometry::orientation;
 use crate::geometry::{
     EditWarning, GeometryError, Region, Strip, VertexClass, angle_sums, apply_edit, classify,
     find_regions, forward_traced,
 };
 use crate::tolerance::Tolerances;
 use crate::tuck::{
-    self, Contact, Fin, Hit, PreferClass, SearchResult, SurfaceSet, TuckError, TuckedFin,
+    self, Contact, Fin, Hit, Prefer, SearchResult, SurfaceSet, TuckError, TuckedFin,
 };
 use glam::DVec3;
 use thiserror::Error;
@@ -246,18 +246,10 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
     classes.resize(n + 1, VertexClass::Boundary);
     let regions = find_regions(&strip, &tol);
     let (outside, outside_detected) = match design.outside {
-        OutsideChoice::Auto => (
-            if outside_sign(&strip) > 0.0 {
-                Side::Front
-            } else {
-                Side::Back
-            },
-            true,
-        ),
+        OutsideChoice::Auto => (orientation::outside(&strip), true),
         OutsideChoice::Front => (Side::Front, false),
         OutsideChoice::Back => (Side::Back, false),
     };
-    let sigma_out = outside.sign();
     // Tucks.
     let surface = SurfaceSet::new(&strip, &tol);
     let mut fins: Vec<TuckedFin> = Vec::with_capacity(design.tucks.len());
@@ -273,7 +265,7 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
             };
             return Err(fail(spec.line, place, e.into()));
         }
-        let tf = tuck::choice::choose(&strip, &regions, spec, k, &surface, sigma_out, &tol)
+        let tf = tuck::choice::choose(&strip, &regions, spec, k, &surface, outside, &tol)
             .map_err(|e| fail(spec.line, place, e.into()))?;
         if let Some(why) = &tf.replaced {
             warnings.push(Warning::TuckReplaced {
@@ -308,12 +300,7 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
             tol.flat_deg.to_radians(),
         )
         .map_err(mesh_fail)?;
-    crease::apply_fin_folds(
-        &mut pattern,
-        &fin_refs,
-        sigma_out,
-        tol.flat_deg.to_radians(),
-    );
+    crease::apply_fin_folds(&mut pattern, &fin_refs, outside, tol.flat_deg.to_radians());
     let probes = crease::wedge0_faces(&pattern);
     let overlaps = crease::face_overlaps(&pattern, &probes, tol.tri_rel * strip.scale());
     let fin_hits = tuck::fin_hits(&strip, &surface, &fin_refs);
@@ -351,17 +338,17 @@ pub fn search_region(
     model: &Model,
     region_id: &str,
     extend: bool,
-    prefer: Option<PreferClass>,
+    prefer: Option<Prefer>,
 ) -> Result<SearchResult, TuckError> {
     let region = tuck::choice::blank_region(&model.regions, region_id)?;
     let surface = SurfaceSet::new(&model.strip, &model.tol);
-    let sigma_out = model.outside.sign();
+    let outside = model.outside;
     Ok(tuck::search(
         &model.strip,
         region,
         extend,
         &surface,
-        sigma_out,
+        outside,
         prefer,
         &model.tol,
     ))

@@ -1,9 +1,10 @@
 //! The calibration pattern of `tuckplot testcut`: a force ladder per kind inside a square cut
 //! out, planned like any plot (front, back, cut).
 
-use crate::job::Role;
+use crate::crease::CreaseKind;
+use crate::job::{Layer, Role, Segment};
 use crate::plot::{Plan, PlotError, PlotOptions, plan_with};
-use crate::stage::{self, Segment, SegmentKind};
+use crate::stage;
 use glam::DVec2;
 
 /// Force factors of the testcut's ladder: each kind is scored at these multiples of the
@@ -18,7 +19,7 @@ pub const TESTCUT_SHEET_MM: f64 = 160.0;
 /// [`testcut_plan`] go inside the square.
 pub fn testcut_segments() -> Vec<Segment> {
     let v = |x: f64, y: f64| DVec2::new(x, y);
-    let s = |a: DVec2, b: DVec2, kind: SegmentKind, fold_deg: f64| Segment {
+    let s = |a: DVec2, b: DVec2, kind: CreaseKind, fold_deg: f64| Segment {
         a,
         b,
         kind,
@@ -31,12 +32,12 @@ pub fn testcut_segments() -> Vec<Segment> {
         v(-55.0, 55.0),
     ];
     let mut out: Vec<Segment> = (0..4)
-        .map(|k| s(c[k], c[(k + 1) % 4], SegmentKind::Boundary, 0.0))
+        .map(|k| s(c[k], c[(k + 1) % 4], CreaseKind::Boundary, 0.0))
         .collect();
     out.push(s(
         v(-30.0, -45.0),
         v(30.0, -45.0),
-        SegmentKind::Mountain,
+        CreaseKind::Mountain,
         -180.0,
     ));
     out
@@ -52,13 +53,13 @@ pub fn testcut_plan(name: &str, options: &PlotOptions) -> Result<Plan, PlotError
     let rung = |role: Role, op: &crate::profile::Operation, k: usize, a: DVec2, b: DVec2| {
         let mut tool = stage::split::tool_of(op);
         tool.force = (op.force_g * LADDER[k]).round().max(1.0);
-        let mut l = stage::split::layer(role, tool);
+        let mut l = Layer::new(role, tool);
         l.dash_mm = op.perforation.map(|p| [p.on_mm, p.off_mm]);
         l.paths.push(crate::job::Path::open(vec![a, b]));
         l
     };
     let mut plan = plan_with(&testcut_segments(), name, options, |[front, back, _]| {
-        let mut labels = stage::split::layer(Role::Reference, crate::job::Tool::none());
+        let mut labels = Layer::new(Role::Reference, crate::job::Tool::none());
         let label = |at: DVec2, text: String| crate::job::Label {
             at,
             height: 2.5,

@@ -4,7 +4,7 @@ use glam::{DVec2, DVec3};
 use proptest::prelude::*;
 use std::collections::BTreeMap;
 use tuckplot::crease::{self, CreaseKind, CreasePattern};
-use tuckplot::geometry::fold::{fold_angle, fold_angle_alt};
+use tuckplot::geometry::fold::fold_angle;
 use tuckplot::geometry::frame::ccw_triangle;
 use tuckplot::geometry::{
     Edit, EditMode, EditWarning, ForwardSpec, GeometryError, Parity, RegionKind, Strip,
@@ -109,7 +109,8 @@ fn check_edges(strip: &Strip) -> Result<(), TestCaseError> {
 fn check_planes(strip: &Strip) -> Result<(), TestCaseError> {
     let l = strip.scale();
     for i in 1..=strip.last() {
-        let off = strip.plane_offset(i);
+        // P_i . n: zero by construction.
+        let off = strip.folded[i].dot(strip.frame().n(Parity::of(i)));
         prop_assert!(off.abs() <= 1e-12 * l, "P{i} off its plane by {off}");
     }
     prop_assert_eq!(strip.folded[0], DVec3::ZERO);
@@ -243,9 +244,22 @@ fn check_fold_formulas(pattern: &CreasePattern) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// The crease pattern of the untucked surface.
 fn full_pattern(strip: &Strip) -> CreasePattern {
     let regions = find_regions(strip, &tol());
-    crease::build_surface(strip, &regions, &tol(), 1f64.to_radians()).expect("mesh assembles")
+    crease::surface_builder(strip, &tol())
+        .and_then(|b| b.finish(&crease::edge_context(strip, &regions), 1f64.to_radians()))
+        .expect("mesh assembles")
+}
+
+/// The second formula of S10, `rho = atan2((n2 x n1).e, n1.n2)` with `e` the unit crease
+/// vector from `u` to `w`. An independent check of
+/// [`fold_angle`]: agrees with it away from `|rho| = 180 deg`.
+fn fold_angle_alt(u: DVec3, w: DVec3, c: DVec3, d: DVec3) -> f64 {
+    let n1 = (w - u).cross(c - u).normalize();
+    let n2 = (u - w).cross(d - w).normalize();
+    let e = (w - u).normalize();
+    n2.cross(n1).dot(e).atan2(n1.dot(n2))
 }
 
 proptest! {
@@ -497,7 +511,7 @@ proptest! {
 
     #[test]
     fn tucked_fins_satisfy_the_invariants((spec, edits, s) in arb_tuck_case()) {
-        use tuckplot::geometry::orientation::outside_sign;
+        use tuckplot::geometry::orientation::outside;
         use tuckplot::tuck::{Placement, TuckError, build_fin};
         let t = tol();
         let mut strip = build_or_reject!(forward(&spec, &t));
@@ -515,7 +529,7 @@ proptest! {
         // warns about such fins (`thin_fin_face`). Here the blank is a real one.
         prop_assume!(region.offsets.iter().all(|&o| o > 1e-4 * strip.scale()));
         prop_assume!(s.len() == 1 || s[1] - s[0] > 0.02);
-        let sigma = outside_sign(&strip);
+        let sigma = outside(&strip);
         let mut fins = Vec::new();
         for roots in [vec![1i8; s.len()], vec![-1i8; s.len()]] {
             match build_fin(&strip, region, &Placement::S(s.clone()), &roots, sigma, &t) {
@@ -552,8 +566,8 @@ proptest! {
             use tuckplot::tuck::{FinClass, Tip};
             prop_assert_eq!(f.tip_consistent, f.class != FinClass::Mixed, "{:?} fin, tip consistent {}", f.class, f.tip_consistent);
             if matches!(f.class, FinClass::Flap | FinClass::Tuck) {
-                let expect_m = (f.class == FinClass::Flap) == (sigma > 0.0);
-                prop_assert_eq!(f.tip == Tip::Mountain, expect_m, "tip of a {:?} with sigma {}", f.class, sigma);
+                let expect_m = (f.class == FinClass::Flap) == (sigma == tuckplot::crease::Side::Front);
+                prop_assert_eq!(f.tip == Tip::Mountain, expect_m, "tip of a {:?} with the {:?} outside", f.class, sigma);
             }
         }
         // The tucked mesh: developable interior vertices, no CP overlap, D_N symmetry.
@@ -590,7 +604,7 @@ fn a_sharp_fold_at_a_seam_gives_the_outside_wedge_next_to_s() {
     // other wedge; taking "the wedge the normal points into" literally called the fin a flap
     // whose tips disagreed. The outside wedge is the one next to S on its normal's side: the
     // seam is inside, the fin is mixed, and its tips disagree as S13 says they must.
-    use tuckplot::geometry::orientation::outside_sign;
+    use tuckplot::geometry::orientation::outside;
     use tuckplot::tuck::{FinClass, Placement, SeamSide, build_fin, penetration_free};
     let spec = ForwardSpec {
         order: 9,
@@ -620,7 +634,7 @@ fn a_sharp_fold_at_a_seam_gives_the_outside_wedge_next_to_s() {
     };
     let (strip, _) = apply_edit(&strip, &edit, &t).unwrap();
     let regions = find_regions(&strip, &t);
-    let sigma = outside_sign(&strip);
+    let sigma = outside(&strip);
     let fin = build_fin(
         &strip,
         &regions[0],

@@ -2,10 +2,11 @@
 
 use glam::DVec2;
 use proptest::prelude::*;
-use tuckplot::job::{FlipAxis, Job, Path, Role, SheetSide, Step};
+use tuckplot::crease::CreaseKind;
+use tuckplot::job::{FlipAxis, Job, Path, Role, Segment, Side, Step};
 use tuckplot::plot::{PlotOptions, plan};
 use tuckplot::profile::{self, Material};
-use tuckplot::stage::{self, Segment, SegmentKind};
+use tuckplot::stage;
 
 fn plain_material() -> Material {
     // No stop-short, no double scores, no perforation: lengths must be kept exactly.
@@ -36,10 +37,10 @@ fn arb_segments() -> impl Strategy<Value = Vec<Segment>> {
             .filter(|(x1, y1, x2, y2, ..)| (x1 - x2).abs() + (y1 - y2).abs() > 0.5)
             .map(|(x1, y1, x2, y2, k, f)| {
                 let (kind, fold) = match k {
-                    0 => (SegmentKind::Mountain, -f),
-                    1 => (SegmentKind::Valley, f),
-                    2 => (SegmentKind::Flat, 0.3),
-                    _ => (SegmentKind::Boundary, 0.0),
+                    0 => (CreaseKind::Mountain, -f),
+                    1 => (CreaseKind::Valley, f),
+                    2 => (CreaseKind::Flat, 0.3),
+                    _ => (CreaseKind::Boundary, 0.0),
                 };
                 Segment {
                     a: DVec2::new(x1, y1),
@@ -60,7 +61,7 @@ fn sample_segments(sample: &str) -> Vec<Segment> {
     tuckplot::plot::segments(&model)
 }
 
-fn length_of(segs: &[Segment], kind: SegmentKind) -> f64 {
+fn length_of(segs: &[Segment], kind: CreaseKind) -> f64 {
     segs.iter()
         .filter(|s| s.kind == kind)
         .map(|s| (s.b - s.a).length())
@@ -106,12 +107,12 @@ proptest! {
         let (front, back, cut) = stage::split(&segs, &m, "t", DVec2::splat(500.0), FlipAxis::Vertical);
         prop_assert_eq!(front.step, Step::Front);
         prop_assert_eq!(cut.step, Step::Cut);
-        prop_assert!((layer_length(&front, Role::Mountain) - length_of(&segs, SegmentKind::Mountain)).abs() < 1e-9);
-        prop_assert!((layer_length(&back, Role::Valley) - length_of(&segs, SegmentKind::Valley)).abs() < 1e-9);
+        prop_assert!((layer_length(&front, Role::Mountain) - length_of(&segs, CreaseKind::Mountain)).abs() < 1e-9);
+        prop_assert!((layer_length(&back, Role::Valley) - length_of(&segs, CreaseKind::Valley)).abs() < 1e-9);
         // Through-cuts are their own job, chained into outlines of the same length.
-        prop_assert!((layer_length(&cut, Role::Cut) - length_of(&segs, SegmentKind::Boundary)).abs() < 1e-9);
+        prop_assert!((layer_length(&cut, Role::Cut) - length_of(&segs, CreaseKind::Boundary)).abs() < 1e-9);
         prop_assert_eq!(layer_length(&front, Role::Cut), 0.0);
-        prop_assert!((layer_length(&front, Role::Flat) - length_of(&segs, SegmentKind::Flat)).abs() < 1e-9);
+        prop_assert!((layer_length(&front, Role::Flat) - length_of(&segs, CreaseKind::Flat)).abs() < 1e-9);
         prop_assert_eq!(layer_length(&back, Role::Mountain), 0.0);
         prop_assert_eq!(layer_length(&front, Role::Valley), 0.0);
     }
@@ -134,7 +135,7 @@ proptest! {
         prop_assume!(p.grid == (1, 1));
         let (lo, hi) = segs.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), s| (lo.min(s.a).min(s.b), hi.max(s.a).max(s.b)));
         let offset = stage::place::centring(lo, hi, o.sheet_mm);
-        let valleys: Vec<(DVec2, DVec2)> = segs.iter().filter(|s| s.kind == SegmentKind::Valley).map(|s| (s.a, s.b)).collect();
+        let valleys: Vec<(DVec2, DVec2)> = segs.iter().filter(|s| s.kind == CreaseKind::Valley).map(|s| (s.a, s.b)).collect();
         let back = p.jobs.iter().find(|j| j.step == Step::Back).unwrap();
         // Turn the sheet back over and undo the placement: every score point is on a valley.
         let flipped = stage::mirror(back.clone());
@@ -145,7 +146,7 @@ proptest! {
                 }
             }
         }
-        prop_assert!((layer_length(back, Role::Valley) - length_of(&segs, SegmentKind::Valley)).abs() < 1e-6);
+        prop_assert!((layer_length(back, Role::Valley) - length_of(&segs, CreaseKind::Valley)).abs() < 1e-6);
     }
 
     #[test]
@@ -157,7 +158,7 @@ proptest! {
         // Without an overlap band the pieces add up to the whole; every piece is on its sheet.
         let tiles = stage::tile(&front, lo, hi, margin, 0.0);
         let total: f64 = tiles.iter().map(|t| layer_length(t, Role::Mountain)).sum();
-        prop_assert!((total - length_of(&segs, SegmentKind::Mountain)).abs() < 1e-6, "{} vs {}", total, length_of(&segs, SegmentKind::Mountain));
+        prop_assert!((total - length_of(&segs, CreaseKind::Mountain)).abs() < 1e-6, "{} vs {}", total, length_of(&segs, CreaseKind::Mountain));
         for t in &tiles {
             for l in t.layers.iter().filter(|l| l.role != Role::Reference) {
                 for q in l.paths.iter().flat_map(|p| p.points.iter()) {
@@ -168,12 +169,12 @@ proptest! {
         // With a band, every line is still covered (content repeated in the overlap).
         let banded = stage::tile(&front, lo, hi, margin, 15.0);
         let total_banded: f64 = banded.iter().map(|t| layer_length(t, Role::Mountain)).sum();
-        prop_assert!(total_banded >= length_of(&segs, SegmentKind::Mountain) - 1e-6);
+        prop_assert!(total_banded >= length_of(&segs, CreaseKind::Mountain) - 1e-6);
         // For plotting the band is a glue tab on one side of each seam: the scores of the
         // pieces add up to the whole again, each line scored once.
         let plotted = stage::tile::tile_sheet(&front, (lo, hi), margin, 15.0, stage::tile::Piece::Back, &[]);
         let total_plotted: f64 = plotted.iter().map(|t| layer_length(t, Role::Mountain)).sum();
-        prop_assert!((total_plotted - length_of(&segs, SegmentKind::Mountain)).abs() < 1e-6, "{} vs {}", total_plotted, length_of(&segs, SegmentKind::Mountain));
+        prop_assert!((total_plotted - length_of(&segs, CreaseKind::Mountain)).abs() < 1e-6, "{} vs {}", total_plotted, length_of(&segs, CreaseKind::Mountain));
         // Equal tiles that span the pattern: none is a sliver.
         let (cols, rows, step) = stage::tile::grid(lo, hi, DVec2::splat(sheet - 2.0 * margin), 15.0);
         prop_assert!(cols * rows == plotted.len());
@@ -219,9 +220,9 @@ fn registration_coincides_after_the_flip() {
             let l = job
                 .layers
                 .iter()
-                .find(|l| l.name == "Registration")
+                .find(|l| matches!(l.role, Role::Pins | Role::Registration))
                 .unwrap();
-            let mut pts: Vec<DVec2> = if job.side() == SheetSide::Front {
+            let mut pts: Vec<DVec2> = if job.side() == Side::Front {
                 l.paths
                     .iter()
                     .map(|p| p.points.iter().copied().sum::<DVec2>() / p.points.len() as f64)
@@ -251,7 +252,7 @@ fn double_scores_are_one_thickness_apart() {
     let segs = vec![Segment {
         a: DVec2::new(0.0, 0.0),
         b: DVec2::new(50.0, 0.0),
-        kind: SegmentKind::Mountain,
+        kind: CreaseKind::Mountain,
         fold: -std::f64::consts::PI,
     }];
     let (front, _, _) = stage::split(&segs, &m, "t", DVec2::splat(200.0), FlipAxis::Vertical);
@@ -288,7 +289,7 @@ fn stop_short_at_busy_vertices_only() {
             Segment {
                 a: DVec2::ZERO,
                 b: d * 40.0,
-                kind: SegmentKind::Mountain,
+                kind: CreaseKind::Mountain,
                 fold: -1.0,
             }
         })
@@ -333,7 +334,7 @@ proptest! {
         let ordered = stage::order(stage::place(front, DVec2::splat(250.0)));
         let device: Vec<_> = ordered.layers.iter().filter(|l| l.cut_by_device).collect();
         let layers: Vec<Vec<_>> = device.iter().map(|l| l.paths.clone()).collect();
-        let bound = stage::order::travel_lower_bound(&layers, DVec2::ZERO, DVec2::ZERO);
+        let bound = travel_bound::travel_lower_bound(&layers, DVec2::ZERO, DVec2::ZERO);
         let mut at = DVec2::ZERO;
         let mut travel = 0.0;
         for p in device.iter().flat_map(|l| &l.paths) {
@@ -377,7 +378,7 @@ fn unfolded_creases_are_never_scored() {
     let segs = sample_segments("on-surface");
     let unfolded: Vec<(DVec2, DVec2)> = segs
         .iter()
-        .filter(|s| s.kind == SegmentKind::Flat && s.fold.abs() < 1e-12)
+        .filter(|s| s.kind == CreaseKind::Flat && s.fold.abs() < 1e-12)
         .map(|s| (s.a, s.b))
         .collect();
     assert_eq!(unfolded.len(), 72);
@@ -410,7 +411,7 @@ fn unfolded_creases_are_never_scored() {
     let bent = [Segment {
         a: DVec2::ZERO,
         b: DVec2::new(50.0, 0.0),
-        kind: SegmentKind::Flat,
+        kind: CreaseKind::Flat,
         fold: 0.3f64.to_radians(),
     }];
     let (front, _, _) = stage::split(

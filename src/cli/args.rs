@@ -3,6 +3,7 @@
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
+use tuckplot::interchange::ExportFormat;
 use tuckplot::plot::Format;
 
 /// Fabrication pipeline for tucked axisymmetric origami on cutting plotters.
@@ -30,6 +31,9 @@ pub enum Command {
     Testcut(TestcutArgs),
     /// Build a design and print its vertices, regions, creases and sizes.
     Inspect(InspectArgs),
+    /// Edit a design in the browser: drag vertices in 3D, see the crease pattern and tucks at
+    /// once, save, plot (a local web page on 127.0.0.1 only).
+    Studio(StudioArgs),
 }
 
 #[derive(Subcommand)]
@@ -39,15 +43,6 @@ pub enum ProfilesCommand {
         /// The profile.
         name: String,
     },
-}
-
-#[derive(Clone, Copy, clap::ValueEnum)]
-pub enum ExportFormat {
-    Fold,
-    Svg,
-    Cp,
-    Obj,
-    Stl,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -151,6 +146,19 @@ pub struct ExportArgs {
     /// Output file (default out/<name>/<name>.<ext>).
     #[arg(long)]
     pub out: Option<PathBuf>,
+}
+
+/// The arguments of `tuckplot studio`.
+#[derive(clap::Args)]
+pub struct StudioArgs {
+    /// The design file to edit (saved in place).
+    pub design: PathBuf,
+    /// Port on 127.0.0.1 (0: any free one).
+    #[arg(long, default_value_t = 0)]
+    pub port: u16,
+    /// Print the address but do not open a browser.
+    #[arg(long)]
+    pub no_open: bool,
 }
 
 /// The arguments of `tuckplot profiles`.

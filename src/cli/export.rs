@@ -5,6 +5,7 @@ use super::common::*;
 use anyhow::Context;
 use std::path::PathBuf;
 use tuckplot::ModelOptions;
+use tuckplot::interchange::ExportFormat;
 
 /// Run `tuckplot export`.
 pub fn run(args: ExportArgs) -> anyhow::Result<()> {
@@ -19,12 +20,14 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     tuckplot::plot::check_resolution(&segs, EXPORT_STEP_MM, "the exported numbers")
         .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
     let sheet = tuckplot::interchange::Sheet::new(&design.name, &model.pattern);
-    let (ext, text) = match format {
-        ExportFormat::Fold => ("fold", tuckplot::interchange::fold(&sheet)),
-        ExportFormat::Svg => ("svg", tuckplot::interchange::svg(&sheet)),
-        ExportFormat::Cp => ("cp", tuckplot::interchange::cp(&sheet)),
-        ExportFormat::Obj => ("obj", tuckplot::preview::obj(&model.pattern, &design.name)),
-        ExportFormat::Stl => ("stl", tuckplot::interchange::stl(&sheet)),
+    let ext = format.extension();
+    let text = match format {
+        ExportFormat::Fold => tuckplot::interchange::fold(&sheet),
+        ExportFormat::Svg => tuckplot::interchange::svg(&sheet),
+        ExportFormat::Cp => tuckplot::interchange::cp(&sheet),
+        ExportFormat::Obj => tuckplot::preview::obj(&model.pattern, &design.name),
+        ExportFormat::Stl => tuckplot::interchange::stl(&sheet),
+        ExportFormat::Svg3d => Ok(shaded_svg(&design.name, &model)),
     };
     // A non-finite number is a bug upstream, not the user's: exit 1, nothing written.
     let text = text.context("internal error")?;
@@ -36,4 +39,12 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     not_an_input(&path, &[&design.file])?;
     write_single(&path, text.as_bytes())?;
     Ok(())
+}
+
+/// The folded form shaded and seen obliquely, 160 mm wide.
+fn shaded_svg(name: &str, model: &tuckplot::Model) -> String {
+    let classes: Vec<&str> = model.fins.iter().map(|f| f.fin.class.as_str()).collect();
+    let view = tuckplot::render::View::oblique(35f64.to_radians(), 30f64.to_radians());
+    let picture = tuckplot::render::picture(&model.pattern, &classes, view);
+    tuckplot::render::svg(&picture, 160.0, &format!("{name}, folded"))
 }

@@ -3,7 +3,7 @@
 use super::args::InspectArgs;
 use super::common::*;
 use anyhow::Context;
-use tuckplot::tuck::PreferClass;
+use tuckplot::tuck::Prefer;
 use tuckplot::{ModelOptions, Report, Tolerances};
 
 /// Run `tuckplot inspect`.
@@ -32,9 +32,9 @@ pub fn run(args: InspectArgs) -> anyhow::Result<()> {
     if let Some(region) = search {
         let prefer = prefer.as_deref().map(|p| {
             if p == "tuck" {
-                PreferClass::Tuck
+                Prefer::Tuck
             } else {
-                PreferClass::Flap
+                Prefer::Flap
             }
         });
         let result = tuckplot::model::search_region(&model, &region, extend, prefer)

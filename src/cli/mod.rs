@@ -9,4 +9,5 @@ pub mod guide;
 pub mod inspect;
 pub mod plot;
 pub mod profiles;
+pub mod studio;
 pub mod testcut;

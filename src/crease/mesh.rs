@@ -4,35 +4,10 @@
 use crate::geometry::GeometryError;
 use crate::geometry::fold::fold_angle;
 use crate::tolerance::Tolerances;
+pub use crate::tuck::FaceOrigin;
 use glam::{DVec2, DVec3};
 use serde::Serialize;
 use std::collections::{BTreeSet, HashMap};
-
-/// Where a face of the mesh comes from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum FaceOrigin {
-    /// Copy `(copy, mirrored)` of strip triangle `T_triangle`.
-    Surface {
-        /// `i` of `T_i`.
-        triangle: usize,
-        /// `k` of the rotation `Rot(2 k theta)`.
-        copy: usize,
-        /// Whether the copy is mirrored (`M_B` before the rotation).
-        mirrored: bool,
-    },
-    /// Face `face` of fin `fin`, rotation `copy`; `mirrored` is the half across the
-    /// symmetry line (same 3D points, reversed order).
-    Fin {
-        /// Index of the fin in the model.
-        fin: usize,
-        /// Face index within the fin's half.
-        face: usize,
-        /// Rotation index.
-        copy: usize,
-        /// The mirrored half.
-        mirrored: bool,
-    },
-}
 
 /// The `strip` entry of a fin's t-point (t-points are not strip vertices).
 pub const T_POINT: usize = usize::MAX;

@@ -5,13 +5,12 @@
 //! The tucking stage adds its fin faces to the same [`MeshBuilder`] before `finish`.
 
 pub mod mesh;
-pub mod orientation;
 pub mod overlap;
 
+pub use crate::geometry::orientation::Side;
 pub use mesh::{
     Crease, CreaseKind, CreasePattern, EdgeContext, Face, FaceOrigin, MeshBuilder, T_POINT,
 };
-pub use orientation::Side;
 pub use overlap::{FaceOverlap, face_overlaps};
 
 use crate::geometry::angles::angle_at;
@@ -70,16 +69,6 @@ pub fn edge_context(strip: &Strip, regions: &[Region]) -> EdgeContext {
     context
 }
 
-/// The full crease pattern of the untucked surface (`flat` in radians).
-pub fn build_surface(
-    strip: &Strip,
-    regions: &[Region],
-    tol: &Tolerances,
-    flat: f64,
-) -> Result<CreasePattern, GeometryError> {
-    surface_builder(strip, tol)?.finish(&edge_context(strip, regions), flat)
-}
-
 /// The faces of wedge 0 (copy `k = 0`, both halves, fins included): the probes of the overlap
 /// test.
 pub fn wedge0_faces(pattern: &CreasePattern) -> Vec<usize> {
@@ -87,12 +76,7 @@ pub fn wedge0_faces(pattern: &CreasePattern) -> Vec<usize> {
         .faces
         .iter()
         .enumerate()
-        .filter(|(_, f)| {
-            matches!(
-                f.origin,
-                FaceOrigin::Surface { copy: 0, .. } | FaceOrigin::Fin { copy: 0, .. }
-            )
-        })
+        .filter(|(_, f)| f.origin.in_wedge0())
         .map(|(i, _)| i)
         .collect()
 }
@@ -114,35 +98,24 @@ pub fn add_fin(
                 FinVertex::T(_) => T_POINT,
             });
             let folded = f.folded.map(|x| rotate_z(x, angle));
-            builder.add_face(
-                f.cp.map(|p| rot.rotate(p)),
-                folded,
-                strip_idx,
-                FaceOrigin::Fin {
+            for mirrored in [false, true] {
+                let (mut cp, mut folded, mut strip_idx) = (f.cp, folded, strip_idx);
+                // The mirrored half: CP mirrored in the line, the same 3D points, reversed
+                // order.
+                if mirrored {
+                    cp = cp.map(|p| frame.mirror2(fin.line, p));
+                    cp.reverse();
+                    folded.reverse();
+                    strip_idx.reverse();
+                }
+                let origin = FaceOrigin::Fin {
                     fin: index,
                     face,
                     copy,
-                    mirrored: false,
-                },
-            )?;
-            // The mirrored half: CP mirrored in the line, the same 3D points, reversed order.
-            let mut cp = f.cp.map(|p| rot.rotate(frame.mirror2(fin.line, p)));
-            let mut folded = folded;
-            let mut strip_idx = strip_idx;
-            cp.reverse();
-            folded.reverse();
-            strip_idx.reverse();
-            builder.add_face(
-                cp,
-                folded,
-                strip_idx,
-                FaceOrigin::Fin {
-                    fin: index,
-                    face,
-                    copy,
-                    mirrored: true,
-                },
-            )?;
+                    mirrored,
+                };
+                builder.add_face(cp.map(|p| rot.rotate(p)), folded, strip_idx, origin)?;
+            }
         }
     }
     Ok(())
@@ -151,8 +124,8 @@ pub fn add_fin(
 /// The folds that the dihedral cannot give (S10): the tip crease on the symmetry line (the two
 /// halves coincide) takes the fin's stacking-rule value, and a seam crease whose fin face lies in
 /// the plane of its surface face (wedge test `on`) is told apart by [`on_seam_fold`].
-/// `sigma_out > 0`: the front is the outside; `flat` (radians) is the almost-flat threshold.
-pub fn apply_fin_folds(pattern: &mut CreasePattern, fins: &[&Fin], sigma_out: f64, flat: f64) {
+/// `outside > 0`: the front is the outside; `flat` (radians) is the almost-flat threshold.
+pub fn apply_fin_folds(pattern: &mut CreasePattern, fins: &[&Fin], outside: Side, flat: f64) {
     let faces = &pattern.faces;
     let folded = &pattern.folded;
     for c in pattern.creases.iter_mut() {
@@ -176,10 +149,10 @@ pub fn apply_fin_folds(pattern: &mut CreasePattern, fins: &[&Fin], sigma_out: f6
                 },
             ) if fa == fb && ka == kb && ma != mb => Some(fins[fa].tip.fold()),
             (FaceOrigin::Surface { .. }, FaceOrigin::Fin { fin, .. }) => {
-                on_seam_fold(folded, &a, &b, c.v, fins[fin], sigma_out)
+                on_seam_fold(folded, &a, &b, c.v, fins[fin], outside)
             }
             (FaceOrigin::Fin { fin, .. }, FaceOrigin::Surface { .. }) => {
-                on_seam_fold(folded, &b, &a, c.v, fins[fin], sigma_out)
+                on_seam_fold(folded, &b, &a, c.v, fins[fin], outside)
             }
             _ => None,
         };
@@ -202,7 +175,7 @@ fn on_seam_fold(
     fin_face: &Face,
     v: [usize; 2],
     fin: &Fin,
-    sigma_out: f64,
+    outside: Side,
 ) -> Option<f64> {
     let strip_of = |m: usize| {
         surface
@@ -231,7 +204,7 @@ fn on_seam_fold(
         return Some(0.0);
     }
     let against_outside = fin.class != FinClass::Tuck;
-    let against_front = against_outside == (sigma_out > 0.0);
+    let against_front = against_outside == (outside == Side::Front);
     Some(if against_front {
         std::f64::consts::PI
     } else {
@@ -288,7 +261,9 @@ mod tests {
     fn pattern(strip: &Strip) -> (Vec<Region>, CreasePattern) {
         let tol = Tolerances::default();
         let regions = find_regions(strip, &tol);
-        let p = build_surface(strip, &regions, &tol, 1f64.to_radians()).unwrap();
+        let p = surface_builder(strip, &tol)
+            .and_then(|b| b.finish(&edge_context(strip, &regions), 1f64.to_radians()))
+            .unwrap();
         (regions, p)
     }
 
@@ -316,28 +291,23 @@ mod tests {
             branch: vec![1, 1, 1, -1, 1, 1, 1, 1, 1, 1, 1],
             free_angles: BTreeMap::from([(3, 165f64.to_radians())]),
         };
-        let mut strip = forward(&spec, &tol).unwrap();
-        for (vertex, du, dv) in [
-            (5, 2.5773098927080706, 42.80711473501805),
-            (7, -59.630033826738284, 9.778527655560376),
-        ] {
-            let edit = Edit {
-                vertex,
-                du,
-                dv,
-                mode: EditMode::Propagate,
-            };
-            strip = apply_edit(&strip, &edit, &tol).unwrap().0;
-        }
+        let strip = crate::test_support::edited_strip(
+            &spec,
+            &[
+                (5, 2.5773098927080706, 42.80711473501805),
+                (7, -59.630033826738284, 9.778527655560376),
+            ],
+            &tol,
+        );
         let regions = find_regions(&strip, &tol);
         assert_eq!(regions.len(), 1);
-        let sigma_out = crate::geometry::orientation::outside_sign(&strip);
+        let outside = crate::geometry::orientation::outside(&strip);
         let fin = crate::tuck::build_fin(
             &strip,
             &regions[0],
             &crate::tuck::Placement::Extend,
             &[1, 1],
-            sigma_out,
+            outside,
             &tol,
         )
         .unwrap();
@@ -349,7 +319,7 @@ mod tests {
         let mut p = builder
             .finish(&edge_context(&strip, &regions), flat)
             .unwrap();
-        apply_fin_folds(&mut p, &[&fin], sigma_out, flat);
+        apply_fin_folds(&mut p, &[&fin], outside, flat);
         (fin, p)
     }
 

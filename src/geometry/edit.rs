@@ -117,25 +117,13 @@ fn propagate(
     cp[k] = place_cp_vertex(&cp, k, r2, r1, scale, tol)?;
     // 2. Re-derive P_{k+1..n} from the (partly new) CP distances, closest to the old P_j.
     for j in k + 1..=n {
-        let ra = (cp[j] - cp[j - 2]).length();
-        let rb = (cp[j] - cp[j - 1]).length();
         let old_pj = old.folded[j];
-        let roots = candidates(
-            &frame,
-            &Step {
-                i: j,
-                prev2: folded[j - 2],
-                prev1: folded[j - 1],
-                r_prev2: ra,
-                r_prev1: rb,
-            },
-            scale,
-            tol,
-        )
-        .map_err(|f| GeometryError::PropagationNoSolution {
-            vertex: j,
-            reason: f.reason,
-            value: f.value,
+        let roots = candidates(&frame, &Step::of(j, &cp, &folded), scale, tol).map_err(|f| {
+            GeometryError::PropagationNoSolution {
+                vertex: j,
+                reason: f.reason,
+                value: f.value,
+            }
         })?;
         let x = match roots {
             StepRoots::Points(c) if c.len() == 1 => c[0],

@@ -19,15 +19,6 @@ pub fn fold_angle(u: DVec3, w: DVec3, c: DVec3, d: DVec3) -> f64 {
     }
 }
 
-/// The second formula of S10, `rho = atan2((n2 x n1).e, n1.n2)` with `e` the unit crease
-/// vector from `u` to `w`. Agrees with [`fold_angle`] away from `|rho| = 180 deg`.
-pub fn fold_angle_alt(u: DVec3, w: DVec3, c: DVec3, d: DVec3) -> f64 {
-    let n1 = (w - u).cross(c - u).normalize();
-    let n2 = (u - w).cross(d - w).normalize();
-    let e = (w - u).normalize();
-    n2.cross(n1).dot(e).atan2(n1.dot(n2))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -41,10 +32,8 @@ mod tests {
             let a = deg.to_radians();
             let d = DVec3::new(0.5, -a.cos(), a.sin());
             assert!((fold_angle(u, w, c, d) - a).abs() < 1e-12, "{deg}");
-            assert!((fold_angle_alt(u, w, c, d) - a).abs() < 1e-12, "{deg}");
             let d = DVec3::new(0.5, -a.cos(), -a.sin());
             assert!((fold_angle(u, w, c, d) + a).abs() < 1e-12, "{deg}");
-            assert!((fold_angle_alt(u, w, c, d) + a).abs() < 1e-12, "{deg}");
         }
     }
 

@@ -143,24 +143,12 @@ pub fn forward_traced(
     folded.push(DVec3::ZERO);
     folded.push(frame.plane_point(Parity::Odd, spec.phi.sin(), spec.phi.cos()) * spec.radii[0]);
     for i in 2..=n {
-        let ra = (cp[i] - cp[i - 2]).length();
-        let rb = (cp[i] - cp[i - 1]).length();
-        let roots = candidates(
-            &frame,
-            &Step {
-                i,
-                prev2: folded[i - 2],
-                prev1: folded[i - 1],
-                r_prev2: ra,
-                r_prev1: rb,
-            },
-            scale,
-            tol,
-        )
-        .map_err(|f| GeometryError::ForwardNoSolution {
-            vertex: i,
-            reason: f.reason,
-            value: f.value,
+        let roots = candidates(&frame, &Step::of(i, &cp, &folded), scale, tol).map_err(|f| {
+            GeometryError::ForwardNoSolution {
+                vertex: i,
+                reason: f.reason,
+                value: f.value,
+            }
         })?;
         let x = match roots {
             StepRoots::Points(c) => pick_branch(&frame, i, &folded, &c, spec.branch_of(i)),
@@ -193,19 +181,19 @@ pub fn check_not_behind_axis(
     Ok(())
 }
 
-/// The closed form of S3.3 for `P_2` (both roots), used to check the general step.
-pub fn p2_closed_form(frame: &Frame, phi: f64, rho2: f64) -> [DVec3; 2] {
-    let theta = frame.theta();
-    let alpha0 = (phi.sin() * theta.cos()).atan2(phi.cos());
-    let rr = (phi.cos().powi(2) + phi.sin().powi(2) * theta.cos().powi(2)).sqrt();
-    let spread = (theta.cos() / rr).clamp(-1.0, 1.0).acos();
-    [alpha0 + spread, alpha0 - spread]
-        .map(|psi| frame.plane_point(Parity::Even, psi.sin(), psi.cos()) * rho2)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The closed form of S3.3 for `P_2` (both roots), used to check the general step.
+    fn p2_closed_form(frame: &Frame, phi: f64, rho2: f64) -> [DVec3; 2] {
+        let theta = frame.theta();
+        let alpha0 = (phi.sin() * theta.cos()).atan2(phi.cos());
+        let rr = (phi.cos().powi(2) + phi.sin().powi(2) * theta.cos().powi(2)).sqrt();
+        let spread = (theta.cos() / rr).clamp(-1.0, 1.0).acos();
+        [alpha0 + spread, alpha0 - spread]
+            .map(|psi| frame.plane_point(Parity::Even, psi.sin(), psi.cos()) * rho2)
+    }
     use crate::geometry::angles::angle_sums;
 
     fn spec(order: usize, phi_deg: f64, radii: &[f64]) -> ForwardSpec {

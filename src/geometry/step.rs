@@ -48,6 +48,20 @@ pub struct Step {
     pub r_prev1: f64,
 }
 
+impl Step {
+    /// The step that places `P_i` after `folded[..i]`, its distances from the crease pattern
+    /// `cp` (the strip keeps its CP while its 3D points are found again).
+    pub fn of(i: usize, cp: &[DVec2], folded: &[DVec3]) -> Step {
+        Step {
+            i,
+            prev2: folded[i - 2],
+            prev1: folded[i - 1],
+            r_prev2: (cp[i] - cp[i - 2]).length(),
+            r_prev1: (cp[i] - cp[i - 1]).length(),
+        }
+    }
+}
+
 /// Candidates for `P_i` (S3.3); `scale` is `L`.
 pub fn candidates(
     frame: &Frame,

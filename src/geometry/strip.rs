@@ -59,14 +59,6 @@ impl Strip {
         cross2(b - a, c - a)
     }
 
-    /// Offset of `P_i` from its symmetry plane (`P_i . n`), zero by construction.
-    pub fn plane_offset(&self, i: usize) -> f64 {
-        if i == 0 {
-            return self.folded[0].length();
-        }
-        self.folded[i].dot(self.frame.n(Parity::of(i)))
-    }
-
     /// Radial coordinate `u_i = P_i . h` of `P_i` in its plane.
     pub fn radial(&self, i: usize) -> f64 {
         self.folded[i].dot(self.frame.h(Parity::of(i)))

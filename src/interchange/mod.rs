@@ -8,6 +8,57 @@ use serde_json::json;
 use std::fmt::Write as _;
 use thiserror::Error;
 
+/// What `export` writes (and the studio's Export button): the formats of this module, the
+/// OBJ preview, and the shaded picture of the folded form.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ExportFormat {
+    Fold,
+    Svg,
+    Cp,
+    Obj,
+    Stl,
+    /// The folded form shaded, seen obliquely (what the guide's cover and the README show).
+    #[value(name = "svg-3d")]
+    Svg3d,
+}
+
+impl ExportFormat {
+    /// Every format, in the order the help lists them.
+    pub const ALL: [ExportFormat; 6] = [
+        ExportFormat::Fold,
+        ExportFormat::Svg,
+        ExportFormat::Cp,
+        ExportFormat::Obj,
+        ExportFormat::Stl,
+        ExportFormat::Svg3d,
+    ];
+
+    /// Its name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            ExportFormat::Fold => "fold",
+            ExportFormat::Svg => "svg",
+            ExportFormat::Cp => "cp",
+            ExportFormat::Obj => "obj",
+            ExportFormat::Stl => "stl",
+            ExportFormat::Svg3d => "svg-3d",
+        }
+    }
+
+    /// The file's extension (`NAME.EXT`).
+    pub fn extension(self) -> &'static str {
+        match self {
+            ExportFormat::Svg3d => "3d.svg",
+            other => other.name(),
+        }
+    }
+
+    /// The format of a name.
+    pub fn of(name: &str) -> Option<ExportFormat> {
+        ExportFormat::ALL.into_iter().find(|f| f.name() == name)
+    }
+}
+
 /// A coordinate or angle that is not a finite number: never written (a bug upstream; the
 /// geometry is supposed to fail with its own error first).
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -58,8 +109,8 @@ pub struct Sheet {
     pub folded: Vec<[f64; 3]>,
     /// Edges: vertex pairs.
     pub edges: Vec<[usize; 2]>,
-    /// `M`, `V`, `F` or `B` per edge.
-    pub assignment: Vec<char>,
+    /// The kind of every edge.
+    pub kind: Vec<CreaseKind>,
     /// Signed fold angle per edge, degrees (valley > 0); 0 for boundaries.
     pub fold_deg: Vec<f64>,
     /// Faces, counter-clockwise in the CP.
@@ -76,16 +127,7 @@ impl Sheet {
             cp: p.cp.iter().map(|v| v.to_array()).collect(),
             folded: p.folded.iter().map(|v| v.to_array()).collect(),
             edges: p.creases.iter().map(|c| c.v).collect(),
-            assignment: p
-                .creases
-                .iter()
-                .map(|c| match c.kind {
-                    CreaseKind::Mountain => 'M',
-                    CreaseKind::Valley => 'V',
-                    CreaseKind::Flat => 'F',
-                    CreaseKind::Boundary | CreaseKind::BlankEdge => 'B',
-                })
-                .collect(),
+            kind: p.creases.iter().map(|c| c.kind).collect(),
             fold_deg: p.creases.iter().map(|c| c.fold.to_degrees()).collect(),
             faces: p.faces.iter().map(|f| f.v).collect(),
             face_group: p
@@ -119,6 +161,18 @@ fn num(x: f64) -> f64 {
     if r == 0.0 { 0.0 } else { r }
 }
 
+/// The FOLD assignment of a crease kind (also SVG's `data-assignment`): `M`, `V`, `F`, or `B`
+/// for the paper's border, which an untucked blank space's edge is too (the paper has a hole
+/// there).
+fn assignment(kind: CreaseKind) -> &'static str {
+    match kind {
+        CreaseKind::Mountain => "M",
+        CreaseKind::Valley => "V",
+        CreaseKind::Flat => "F",
+        CreaseKind::Boundary | CreaseKind::BlankEdge => "B",
+    }
+}
+
 /// FOLD 1.2: the crease pattern frame (mm, M/V/F/B, fold angles, faces) and a second frame with
 /// the folded 3D coordinates.
 pub fn fold(sheet: &Sheet) -> Result<String, NotFinite> {
@@ -129,7 +183,7 @@ pub fn fold(sheet: &Sheet) -> Result<String, NotFinite> {
         .iter()
         .map(|p| [num(p[0]), num(p[1]), num(p[2])])
         .collect();
-    let assignment: Vec<String> = sheet.assignment.iter().map(|c| c.to_string()).collect();
+    let assignment: Vec<&str> = sheet.kind.iter().map(|&k| assignment(k)).collect();
     let angles: Vec<f64> = sheet.fold_deg.iter().map(|&a| num(a)).collect();
     let v = json!({
         "file_spec": 1.2,
@@ -183,11 +237,11 @@ pub fn svg(sheet: &Sheet) -> Result<String, NotFinite> {
     );
     for (k, e) in sheet.edges.iter().enumerate() {
         let (a, b) = (sheet.cp[e[0]], sheet.cp[e[1]]);
-        let stroke = match sheet.assignment[k] {
-            'M' => "#ff0000",
-            'V' => "#0000ff",
-            'F' => "#00ff00",
-            _ => "#000000",
+        let stroke = match sheet.kind[k] {
+            CreaseKind::Mountain => "#ff0000",
+            CreaseKind::Valley => "#0000ff",
+            CreaseKind::Flat => "#00ff00",
+            CreaseKind::Boundary | CreaseKind::BlankEdge => "#000000",
         };
         let _ = writeln!(
             o,
@@ -196,7 +250,7 @@ pub fn svg(sheet: &Sheet) -> Result<String, NotFinite> {
             num(hi[1] - a[1]),
             num(b[0] - lo[0]),
             num(hi[1] - b[1]),
-            sheet.assignment[k],
+            assignment(sheet.kind[k]),
             num(sheet.fold_deg[k])
         );
     }
@@ -211,12 +265,12 @@ pub fn cp(sheet: &Sheet) -> Result<String, NotFinite> {
     let mut o = String::new();
     for (k, e) in sheet.edges.iter().enumerate() {
         let (a, b) = (sheet.cp[e[0]], sheet.cp[e[1]]);
-        let t = match sheet.assignment[k] {
-            'M' => 2,
-            'V' => 3,
-            'F' if sheet.fold_deg[k] < 0.0 => 2,
-            'F' => 3,
-            _ => 1,
+        let t = match sheet.kind[k] {
+            CreaseKind::Mountain => 2,
+            CreaseKind::Valley => 3,
+            CreaseKind::Flat if sheet.fold_deg[k] < 0.0 => 2,
+            CreaseKind::Flat => 3,
+            CreaseKind::Boundary | CreaseKind::BlankEdge => 1,
         };
         let _ = writeln!(
             o,
@@ -274,7 +328,7 @@ mod tests {
             cp: vec![[0.0, 0.0], [10.0, 0.0], [0.0, 10.0]],
             folded: vec![[0.0, 0.0, 0.0], [10.0, 0.0, 0.0], [0.0, 10.0, 0.0]],
             edges: vec![[0, 1], [1, 2], [2, 0]],
-            assignment: vec!['B', 'B', 'B'],
+            kind: vec![CreaseKind::Boundary; 3],
             fold_deg: vec![0.0, 0.0, 0.0],
             faces: vec![[0, 1, 2]],
             face_group: vec![0],

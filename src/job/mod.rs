@@ -4,27 +4,22 @@
 //!
 //! Writers import this module and nothing above it.
 
+use crate::crease::CreaseKind;
+pub use crate::crease::Side;
 use glam::DVec2;
 use serde::Serialize;
 
-/// Which side of the stock sheet a job works on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum SheetSide {
-    /// The side the crease pattern is drawn on (seen from +z).
-    Front,
-    /// The reverse, after turning the sheet over the flip axis.
-    Back,
-}
-
-impl SheetSide {
-    /// `front` or `back`.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            SheetSide::Front => "front",
-            SheetSide::Back => "back",
-        }
-    }
+/// One segment of the full crease pattern (CP mm; fold in radians, valley > 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    /// Start.
+    pub a: DVec2,
+    /// End.
+    pub b: DVec2,
+    /// Kind, as the crease stage classifies it.
+    pub kind: CreaseKind,
+    /// Signed fold angle, radians.
+    pub fold: f64,
 }
 
 /// The runs of one sheet, in the order a person runs them: the front's scores, the back's
@@ -52,10 +47,10 @@ impl Step {
     }
 
     /// The side of the sheet that faces up during the step.
-    pub fn side(self) -> SheetSide {
+    pub fn side(self) -> Side {
         match self {
-            Step::Front => SheetSide::Front,
-            Step::Back | Step::Cut => SheetSide::Back,
+            Step::Front => Side::Front,
+            Step::Back | Step::Cut => Side::Back,
         }
     }
 }
@@ -190,32 +185,58 @@ pub struct Label {
     pub text: String,
 }
 
-/// One layer of a job.
+/// One layer of a job. What it is, is its role: every writer names and colours a layer by its
+/// role in its own format's terms (DXF layers, SVG groups, PDF layers).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Layer {
-    /// Layer name (DXF layer, PDF group).
-    pub name: String,
+    /// A name of its own where one role has several layers (the parts of a guide page); the
+    /// writers that show names use it instead of the role's.
+    pub label: Option<&'static str>,
     /// What it is.
     pub role: Role,
     /// Whether the cutter runs it (false for reference geometry).
     pub cut_by_device: bool,
     /// Tool settings (for `cut_by_device` layers).
     pub tool: Tool,
-    /// Display colour (RGB 0-255) for PDF, and the DXF colour index.
-    pub rgb: [u8; 3],
-    /// DXF ACI colour.
-    pub aci: u8,
     /// Dash pattern for display (mm on, mm off), e.g. perforated lines in the PDF.
     pub dash_mm: Option<[f64; 2]>,
     /// Fill colour of closed paths in displays (PDF), e.g. shaded fins in a guide's views.
     pub fill_rgb: Option<[u8; 3]>,
     /// The geometry.
     pub paths: Vec<Path>,
+    /// Pictures for display only (a shaded view): drawn after `paths`, in order, each with its
+    /// own colours. The cutter writers leave them out.
+    pub shapes: Vec<Shape>,
     /// Texts.
     pub labels: Vec<Label>,
 }
 
+/// A filled polygon or a coloured line of a picture, in sheet millimetres.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Shape {
+    pub path: Path,
+    /// Fill colour (RGB 0-255) of a closed path.
+    pub fill: Option<[u8; 3]>,
+    /// Line colour and width (mm).
+    pub stroke: Option<([u8; 3], f64)>,
+}
+
 impl Layer {
+    /// An empty layer of `role` run with `tool` (reference layers are not run).
+    pub fn new(role: Role, tool: Tool) -> Layer {
+        Layer {
+            label: None,
+            role,
+            cut_by_device: role != Role::Reference,
+            tool,
+            dash_mm: None,
+            fill_rgb: None,
+            paths: Vec::new(),
+            shapes: Vec::new(),
+            labels: Vec::new(),
+        }
+    }
+
     /// Total drawn length of the layer's paths, mm (one pass).
     pub fn length(&self) -> f64 {
         self.paths.iter().map(Path::length).sum()
@@ -300,7 +321,7 @@ impl Job {
     }
 
     /// The side of the sheet that faces up.
-    pub fn side(&self) -> SheetSide {
+    pub fn side(&self) -> Side {
         self.step.side()
     }
 

@@ -12,7 +12,7 @@
 //!
 //! Ordering comes after perforation, so the order may cut a perforated crease in pieces where
 //! that saves travel (ordering whole creases and dashing them afterwards costs more pen-up
-//! travel: `docs/measurements.md`).
+//! travel: `docs/ordering.md`).
 
 pub mod lettering;
 pub mod order;
@@ -28,6 +28,6 @@ pub use order::order;
 pub use perforate::perforate;
 pub use place::{PlaceError, mirror, place};
 pub use register::register;
-pub use split::{Segment, SegmentKind, split};
+pub use split::split;
 pub use summary::{JobSummary, summarize};
 pub use tile::tile;

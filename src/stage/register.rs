@@ -5,8 +5,7 @@
 //! free (nothing of it is plotted, but a reader that imports the layer anyway must not cut
 //! across the part).
 
-use super::split::layer;
-use crate::job::{FlipAxis, Job, Label, Path, Role, SheetSide, Tool};
+use crate::job::{FlipAxis, Job, Label, Layer, Path, Role, Side, Tool};
 use glam::DVec2;
 
 /// Radius of the pin holes, mm.
@@ -94,22 +93,22 @@ pub fn reference_spot(sheet: DVec2, margin: f64, part: &[Path]) -> Option<DVec2>
 pub fn register(mut job: Job, margin: f64, cut: Tool, mark: Tool, part: &[Path]) -> Job {
     let sheet = job.sheet_mm;
     let pins = pin_positions(sheet, margin);
-    let mut reg = if job.side() == SheetSide::Front {
-        layer(Role::Pins, cut)
+    let mut reg = if job.side() == Side::Front {
+        Layer::new(Role::Pins, cut)
     } else {
-        layer(Role::Registration, mark.clone())
+        Layer::new(Role::Registration, mark.clone())
     };
-    let mut orient = layer(Role::Orientation, mark);
+    let mut orient = Layer::new(Role::Orientation, mark);
     // The front glyph sits next to the lower-left pin; on the back, the same physical corner is
     // the mirror image, and the glyph there is drawn to read right when the back faces up.
     let front_at = DVec2::new(margin + 2.0, margin / 2.0 - 4.0);
     match job.side() {
-        SheetSide::Front => {
+        Side::Front => {
             reg.paths
                 .extend(pins.iter().map(|&c| circle(c, PIN_RADIUS_MM)));
             orient.paths.extend(glyph(front_at));
         }
-        SheetSide::Back => {
+        Side::Back => {
             for c in pins {
                 reg.paths.push(Path::open(vec![
                     c - DVec2::X * CHECK_MM,
@@ -127,7 +126,7 @@ pub fn register(mut job: Job, margin: f64, cut: Tool, mark: Tool, part: &[Path])
             orient.paths.extend(glyph(at));
         }
     }
-    let mut reference = layer(Role::Reference, Tool::none());
+    let mut reference = Layer::new(Role::Reference, Tool::none());
     if let Some(o) = reference_spot(sheet, margin, part) {
         let s = REFERENCE_MM;
         reference.paths.push(Path::closed(vec![

@@ -2,38 +2,11 @@
 //! with stop-short at busy vertices and double scores for creases folded beyond the profile's
 //! angle (thickness accommodation). The through-cuts are a third job, run after the back.
 
-use crate::job::{FlipAxis, Job, Layer, Path, Role, Step, Tool};
+use crate::crease::CreaseKind;
+use crate::job::{FlipAxis, Job, Layer, Path, Role, Segment, Step, Tool};
 use crate::profile::{FlatCreases, Material, Operation, ScoringSide};
 use glam::DVec2;
 use std::collections::HashMap;
-
-/// The kind of a crease-pattern segment, as the crease stage classifies it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum SegmentKind {
-    /// Mountain (fold < -flat).
-    Mountain,
-    /// Valley (fold > flat).
-    Valley,
-    /// Almost flat; `fold` keeps its sign.
-    Flat,
-    /// Paper outline.
-    Boundary,
-    /// Untucked blank edge (a design that should not be plotted).
-    BlankEdge,
-}
-
-/// One segment of the full crease pattern (CP mm; fold in radians, valley > 0).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Segment {
-    /// Start.
-    pub a: DVec2,
-    /// End.
-    pub b: DVec2,
-    /// Kind.
-    pub kind: SegmentKind,
-    /// Signed fold angle, radians.
-    pub fold: f64,
-}
 
 /// Resolve an operation's tool settings (force in grams; the HPGL writer converts to levels).
 pub fn tool_of(op: &Operation) -> Tool {
@@ -43,31 +16,6 @@ pub fn tool_of(op: &Operation) -> Tool {
         force_unit: "g".into(),
         speed_mm_s: op.speed_mm_s,
         passes: op.passes,
-    }
-}
-
-/// A layer with the conventional name and colour of its role.
-pub fn layer(role: Role, tool: Tool) -> Layer {
-    let (name, rgb, aci) = match role {
-        Role::Mountain => ("MountainLine", [255, 0, 0], 1),
-        Role::Valley => ("ValleyLine", [0, 0, 255], 5),
-        Role::Flat => ("FlatLine", [0, 160, 0], 3),
-        Role::Pins | Role::Registration => ("Registration", [255, 0, 255], 6),
-        Role::Orientation => ("Orientation", [255, 0, 255], 6),
-        Role::Cut => ("CutLine", [0, 0, 0], 7),
-        Role::Reference => ("Reference", [128, 128, 128], 8),
-    };
-    Layer {
-        name: name.into(),
-        role,
-        cut_by_device: role != Role::Reference,
-        tool,
-        rgb,
-        aci,
-        dash_mm: None,
-        fill_rgb: None,
-        paths: Vec::new(),
-        labels: Vec::new(),
     }
 }
 
@@ -109,7 +57,7 @@ pub fn split(
     for s in segments.iter().filter(|s| {
         matches!(
             s.kind,
-            SegmentKind::Mountain | SegmentKind::Valley | SegmentKind::Flat
+            CreaseKind::Mountain | CreaseKind::Valley | CreaseKind::Flat
         )
     }) {
         *degree.entry(key(s.a)).or_default() += 1;
@@ -118,26 +66,26 @@ pub fn split(
     let busy =
         |p: DVec2| degree.get(&key(p)).copied().unwrap_or(0) >= material.stop_short_min_creases;
     let mountains_in_front = material.scoring_side == ScoringSide::Convex;
-    let mut mountain = layer(Role::Mountain, tool_of(&material.mountain));
-    let mut valley = layer(Role::Valley, tool_of(&material.valley));
-    let mut flat = layer(Role::Flat, tool_of(&material.flat));
+    let mut mountain = Layer::new(Role::Mountain, tool_of(&material.mountain));
+    let mut valley = Layer::new(Role::Valley, tool_of(&material.valley));
+    let mut flat = Layer::new(Role::Flat, tool_of(&material.flat));
     flat.dash_mm = material.flat.perforation.map(|p| [p.on_mm, p.off_mm]);
     mountain.dash_mm = material.mountain.perforation.map(|p| [p.on_mm, p.off_mm]);
     valley.dash_mm = material.valley.perforation.map(|p| [p.on_mm, p.off_mm]);
-    let mut cut = layer(Role::Cut, tool_of(&material.cut));
+    let mut cut = Layer::new(Role::Cut, tool_of(&material.cut));
     let mut through: Vec<(DVec2, DVec2)> = Vec::new();
     let double_above = material.double_score_above_deg.to_radians();
     for s in segments {
         let (target, op) = match s.kind {
-            SegmentKind::Mountain => (&mut mountain, &material.mountain),
-            SegmentKind::Valley => (&mut valley, &material.valley),
-            SegmentKind::Flat => match material.flat_creases {
+            CreaseKind::Mountain => (&mut mountain, &material.mountain),
+            CreaseKind::Valley => (&mut valley, &material.valley),
+            CreaseKind::Flat => match material.flat_creases {
                 FlatCreases::Light if s.fold.abs() > UNFOLDED_DEG.to_radians() => {
                     (&mut flat, &material.flat)
                 }
                 _ => continue,
             },
-            SegmentKind::Boundary | SegmentKind::BlankEdge => {
+            CreaseKind::Boundary | CreaseKind::BlankEdge => {
                 through.push((s.a, s.b));
                 continue;
             }
@@ -147,7 +95,7 @@ pub fn split(
         let Some((a, b)) = shortened(s.a, s.b, cut_a, cut_b) else {
             continue;
         };
-        if s.fold.abs() > double_above && s.kind != SegmentKind::Flat {
+        if s.fold.abs() > double_above && s.kind != CreaseKind::Flat {
             // Thickness accommodation: two scores one material thickness apart.
             let spacing = material.thickness_mm.max(DOUBLE_SCORE_MIN_MM);
             let n = (b - a).perp().normalize() * (0.5 * spacing);

@@ -6,8 +6,7 @@
 //! carries the pattern over it, and both are cut along their tile edges where the part
 //! crosses them, so every piece comes free.
 
-use super::split::layer;
-use crate::job::{Job, Path, Role, TileId, Tool};
+use crate::job::{Job, Layer, Path, Role, TileId, Tool};
 use glam::DVec2;
 
 /// The grid of a pattern with CP bounding box `(lo, hi)` on sheets with `usable` area
@@ -174,7 +173,7 @@ pub fn tile_sheet(
                     let marks = tab_marks(id, (t_lo, t_hi), (right, top), overlap, outlines);
                     if !marks.is_empty() {
                         // Drawn first, with the other marks.
-                        let mut l = layer(Role::Registration, tool.clone());
+                        let mut l = Layer::new(Role::Registration, tool.clone());
                         l.paths = marks;
                         scores.layers.insert(0, l);
                     }
@@ -304,8 +303,8 @@ fn tiles_with(
             let id = TileId { row, col };
             let mut piece = finish((t_lo, t_hi), id);
             piece.tile = Some(id);
-            let mut marks = layer(Role::Reference, Tool::none());
-            marks.name = "TileMarks".into();
+            let mut marks = Layer::new(Role::Reference, Tool::none());
+            marks.label = Some("TileMarks");
             // Alignment ticks across every seam (the band edges of the neighbours).
             let tick = 4.0;
             for x in [t_lo.x + overlap, t_hi.x - overlap] {

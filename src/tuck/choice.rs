@@ -2,8 +2,9 @@
 //! (S12) when it asks for one or its choice fails; with the other root combinations reported
 //! beside it.
 
-use super::{Fin, FinClass, Placement, PreferClass, SearchResult, SurfaceSet, TuckError};
-use crate::design::{Prefer, TMode, TuckSpec};
+use super::{Fin, FinClass, Placement, SearchResult, SurfaceSet, TuckError};
+use crate::design::{TMode, TuckSpec};
+use crate::geometry::orientation::Side;
 use crate::geometry::{Region, RegionKind, Strip};
 use crate::tolerance::Tolerances;
 use glam::DVec3;
@@ -72,7 +73,7 @@ pub fn choose(
     spec: &TuckSpec,
     index: usize,
     surface: &SurfaceSet,
-    sigma_out: f64,
+    outside: Side,
     tol: &Tolerances,
 ) -> Result<TuckedFin, TuckError> {
     let region = blank_region(regions, &spec.region)?;
@@ -85,7 +86,7 @@ pub fn choose(
             region,
             &placement_of(spec),
             &spec.roots,
-            sigma_out,
+            outside,
             tol,
         )
     };
@@ -95,7 +96,7 @@ pub fn choose(
             Ok(fin) => {
                 let hits = super::fin_hits(strip, surface, &[&fin]);
                 if super::penetration_free(&[&fin], &hits) {
-                    let alternatives = alternatives_of(strip, region, &fin, spec, sigma_out, tol);
+                    let alternatives = alternatives_of(strip, region, &fin, spec, outside, tol);
                     return Ok(TuckedFin {
                         fin,
                         spec: index,
@@ -113,16 +114,13 @@ pub fn choose(
         }
     }
     let (fin, search) = if spec.search {
-        let prefer = spec.prefer.map(|p| match p {
-            Prefer::Tuck => PreferClass::Tuck,
-            Prefer::Flap => PreferClass::Flap,
-        });
+        let prefer = spec.prefer;
         let result = super::search(
             strip,
             region,
             spec.t_mode == TMode::Extend,
             surface,
-            sigma_out,
+            outside,
             prefer,
             tol,
         );
@@ -146,12 +144,12 @@ pub fn choose(
         } else {
             Placement::S(entry.s.clone())
         };
-        let fin = super::build_fin(strip, region, &placement, &entry.roots, sigma_out, tol)?;
+        let fin = super::build_fin(strip, region, &placement, &entry.roots, outside, tol)?;
         (fin, Some(result))
     } else {
         (given()?, None)
     };
-    let alternatives = alternatives_of(strip, region, &fin, spec, sigma_out, tol);
+    let alternatives = alternatives_of(strip, region, &fin, spec, outside, tol);
     let replaced = replaced.map(|why| {
         format!(
             "{why}; the search chose s = {:?}, roots = {:?} ({})",
@@ -175,7 +173,7 @@ fn alternatives_of(
     region: &Region,
     fin: &Fin,
     spec: &TuckSpec,
-    sigma_out: f64,
+    outside: Side,
     tol: &Tolerances,
 ) -> Vec<Alternative> {
     let m = fin.m();
@@ -188,7 +186,7 @@ fn alternatives_of(
         .into_iter()
         .filter(|r| *r != fin.roots)
         .map(|roots| {
-            let outcome = super::build_fin(strip, region, &placement, &roots, sigma_out, tol)
+            let outcome = super::build_fin(strip, region, &placement, &roots, outside, tol)
                 .map(|f| (f.big_t.clone(), f.class))
                 .map_err(|e| e.kind());
             Alternative { roots, outcome }

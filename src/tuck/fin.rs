@@ -6,14 +6,15 @@
 //! other half is its mirror image in the line. In 3D both halves coincide (the crease on the
 //! line folds to 180 deg) and every `T_j` follows by trilateration.
 
+use super::classify::{classify, seam_tests, tip_fold};
 use super::error::TuckError;
 use super::trilateration::{TriFailure, TriRoots, trilaterate};
 use crate::geometry::frame::cross2;
+use crate::geometry::orientation::Side;
 use crate::geometry::{Parity, Region, RegionKind, Strip};
 use crate::tolerance::Tolerances;
 use glam::{DVec2, DVec3};
 use serde::Serialize;
-use std::f64::consts::TAU;
 
 /// How the t-points are placed.
 #[derive(Debug, Clone, PartialEq)]
@@ -270,13 +271,13 @@ fn zigzag(m: usize, chain_vertex: impl Fn(usize) -> FinVertex) -> Vec<[FinVertex
 }
 
 /// Build the fin of a closed blank region (S8) with the given t-points and roots.
-/// `sigma_out` is `+1` when the front is the outside.
+/// `outside` is `+1` when the front is the outside.
 pub fn build_fin(
     strip: &Strip,
     region: &Region,
     placement: &Placement,
     roots: &[i8],
-    sigma_out: f64,
+    outside: Side,
     tol: &Tolerances,
 ) -> Result<Fin, TuckError> {
     if region.kind != RegionKind::Blank {
@@ -310,7 +311,58 @@ pub fn build_fin(
         FinVertex::Strip(i) => strip.cp[i],
         FinVertex::T(j) => t[j],
     };
-    // CP triangulation: non-zero areas, one orientation; then CP-ccw.
+    let triples = cp_triangulation(
+        region,
+        &chain,
+        &s,
+        &cp_of,
+        tol.area_rel * scale * scale * 2.0,
+    )?;
+    let big_t = t_points_3d(strip, region, &chain, &t, &roots, tol)?;
+    let folded_of = |v: FinVertex| match v {
+        FinVertex::Strip(i) => strip.folded[i],
+        FinVertex::T(j) => big_t[j],
+    };
+    let faces: Vec<FinFace> = triples
+        .iter()
+        .map(|f| FinFace {
+            vertices: *f,
+            cp: f.map(cp_of),
+            folded: f.map(folded_of),
+        })
+        .collect();
+    let seams = seam_tests(strip, region.line, &chain, &faces, outside);
+    let class = classify(&seams);
+    let (tip, tip_consistent) =
+        tip_fold(strip, region.line, &chain, &faces, &seams, class, outside);
+    Ok(Fin {
+        region: region.id(),
+        line: region.line,
+        chain,
+        s,
+        roots,
+        t,
+        big_t,
+        faces,
+        seams,
+        class,
+        tip,
+        tip_consistent,
+    })
+}
+
+/// The zig-zag triangulation in the crease pattern, counter-clockwise: every face of non-zero
+/// area (more than `min_area`, twice the area) and all of one orientation, or the t-points are
+/// misplaced.
+fn cp_triangulation(
+    region: &Region,
+    chain: &[usize],
+    s: &[f64],
+    cp_of: &impl Fn(FinVertex) -> DVec2,
+    min_area: f64,
+) -> Result<Vec<[FinVertex; 3]>, TuckError> {
+    let m = region.q.len();
+    let b = region.b.expect("blank regions are closed");
     let mut triples = zigzag(m, |k| FinVertex::Strip(chain[k]));
     let areas: Vec<f64> = triples
         .iter()
@@ -319,7 +371,6 @@ pub fn build_fin(
             cross2(b - a, c - a)
         })
         .collect();
-    let min_area = tol.area_rel * scale * scale * 2.0;
     if let Some(k) = areas.iter().position(|a| a.abs() <= min_area) {
         return Err(invalid(
             region,
@@ -343,7 +394,23 @@ pub fn build_fin(
             f.swap(1, 2);
         }
     }
-    // 3D: sequential trilateration.
+    Ok(triples)
+}
+
+/// The 3D t-points `T_j` by sequential trilateration (S8): `T_j` keeps its distances in the
+/// crease pattern to `T_{j-1}` (`P_a` for the first) and to the chain vertices of its faces;
+/// `roots[j]` picks the root on the `+n` side of the symmetry plane (`+1`) or the other.
+fn t_points_3d(
+    strip: &Strip,
+    region: &Region,
+    chain: &[usize],
+    t: &[DVec2],
+    roots: &[i8],
+    tol: &Tolerances,
+) -> Result<Vec<DVec3>, TuckError> {
+    let m = region.q.len();
+    let scale = strip.scale();
+    let pa = strip.cp[region.a];
     let n_line = strip.frame().n(region.line);
     let merge = tol.merge_rel * scale;
     let x3 = |i: usize| strip.folded[i];
@@ -400,191 +467,141 @@ pub fn build_fin(
         };
         big_t.push(root);
     }
-    let folded_of = |v: FinVertex| match v {
-        FinVertex::Strip(i) => strip.folded[i],
-        FinVertex::T(j) => big_t[j],
-    };
-    let faces: Vec<FinFace> = triples
-        .iter()
-        .map(|f| FinFace {
-            vertices: *f,
-            cp: f.map(cp_of),
-            folded: f.map(folded_of),
-        })
-        .collect();
-    let seams = seam_tests(strip, region.line, &chain, &faces, sigma_out);
-    let class = classify(&seams);
-    let (tip, tip_consistent) =
-        tip_fold(strip, region.line, &chain, &faces, &seams, class, sigma_out);
-    Ok(Fin {
-        region: region.id(),
-        line: region.line,
-        chain,
-        s,
-        roots,
-        t,
-        big_t,
-        faces,
-        seams,
-        class,
-        tip,
-        tip_consistent,
-    })
+    Ok(big_t)
 }
 
 fn round3(x: f64) -> f64 {
     (x * 1e3).round() / 1e3
 }
 
-/// The fin face on seam `j` (chain edge `c_j c_{j+1}`) and its apex: `F_1` (apex `t_1`) for
-/// `j = 0`, `G_j` (apex `t_j`) after.
-fn seam_face<'a>(faces: &'a [FinFace], chain: &[usize], j: usize) -> (&'a FinFace, DVec3) {
-    let (u, w) = (FinVertex::Strip(chain[j]), FinVertex::Strip(chain[j + 1]));
-    let face = faces
-        .iter()
-        .find(|f| f.vertices.contains(&u) && f.vertices.contains(&w))
-        .expect("every seam has a fin face");
-    let apex = (0..3)
-        .find(|&k| face.vertices[k] != u && face.vertices[k] != w)
-        .unwrap();
-    (face, face.folded[apex])
-}
-
-/// The surface triangle on H's side of chain edge `(c_j, c_{j+1})`: `T_{max(c_{j+1}, 2)}`, and
-/// the vertex of it that is not on the edge.
-fn seam_surface(strip: &Strip, from: usize, to: usize) -> (usize, DVec3) {
-    let i = to.max(2);
-    let opp = [i - 2, i - 1, i]
-        .into_iter()
-        .find(|&v| v != from && v != to)
-        .unwrap();
-    (i, strip.folded[opp])
-}
-
-fn unit_normal(t: &[DVec3; 3]) -> DVec3 {
-    (t[1] - t[0]).cross(t[2] - t[0]).normalize()
-}
-
-/// Angle of `v` about the edge, from `s` towards `e x s`, in `[0, 2 pi)`.
-fn beta(e: DVec3, s: DVec3, v: DVec3) -> f64 {
-    let a = e.cross(s).dot(v).atan2(s.dot(v));
-    if a < 0.0 { a + TAU } else { a }
-}
-
-fn seam_tests(
-    strip: &Strip,
-    line: Parity,
-    chain: &[usize],
-    faces: &[FinFace],
-    sigma_out: f64,
-) -> Vec<Seam> {
-    let frame = strip.frame();
-    (0..chain.len() - 1)
-        .map(|j| {
-            let (from, to) = (chain[j], chain[j + 1]);
-            let x0 = strip.folded[from];
-            let e = (strip.folded[to] - x0).normalize();
-            let perp = |v: DVec3| {
-                let w = v - x0;
-                (w - e * w.dot(e)).normalize()
-            };
-            let (tri, opp) = seam_surface(strip, from, to);
-            let s = perp(opp);
-            let s_star = perp(frame.mirror3(line, opp));
-            let (_, apex) = seam_face(faces, chain, j);
-            let f = perp(apex);
-            let b_star = beta(e, s, s_star);
-            // The outside wedge is the one next to S on the side its outward normal faces:
-            // (0, beta(s*)) if sigma_out * normal(S) points towards +(e x s), else
-            // (beta(s*), 2 pi). (Testing which wedge the normal *ray* falls in is wrong when S
-            // and S* meet at less than 90 deg on that side: the ray then passes S*.)
-            let out_dir = unit_normal(&strip.triangle3(tri)) * sigma_out;
-            let outside_low = e.cross(s).dot(out_dir) > 0.0;
-            let bf = beta(e, s, f);
-            const ON: f64 = 1e-9;
-            let side = if bf < ON || TAU - bf < ON || (bf - b_star).abs() < ON {
-                SeamSide::On
-            } else if (bf < b_star) == outside_low {
-                SeamSide::Outside
-            } else {
-                SeamSide::Inside
-            };
-            Seam { from, to, side }
-        })
-        .collect()
-}
-
-fn classify(seams: &[Seam]) -> FinClass {
-    let outside = seams.iter().any(|s| s.side == SeamSide::Outside);
-    let inside = seams.iter().any(|s| s.side == SeamSide::Inside);
-    match (outside, inside) {
-        (false, false) => FinClass::OnSurface,
-        (true, false) => FinClass::Flap,
-        (false, true) => FinClass::Tuck,
-        (true, true) => FinClass::Mixed,
-    }
-}
-
-/// The stacking rule of S10 at every seam whose wedge test is not `on`; the first one decides.
-fn tip_fold(
-    strip: &Strip,
-    line: Parity,
-    chain: &[usize],
-    faces: &[FinFace],
-    seams: &[Seam],
-    class: FinClass,
-    sigma_out: f64,
-) -> (Tip, bool) {
-    let frame = strip.frame();
-    let mut tips = Vec::new();
-    for (j, seam) in seams.iter().enumerate() {
-        if seam.side == SeamSide::On {
-            continue;
-        }
-        let x0 = strip.folded[seam.from];
-        let e = (strip.folded[seam.to] - x0).normalize();
-        let perp = |v: DVec3| {
-            let w = v - x0;
-            (w - e * w.dot(e)).normalize()
-        };
-        let (face, apex) = seam_face(faces, chain, j);
-        let (_, opp) = seam_surface(strip, seam.from, seam.to);
-        let w = perp(apex);
-        let s0 = perp(opp);
-        let s1 = perp(frame.mirror3(line, opp));
-        let ew = e.cross(w);
-        let b = |v: DVec3| {
-            let a = ew.dot(v).atan2(w.dot(v));
-            if a < 0.0 { a + TAU } else { a }
-        };
-        let tau = if b(s1) < b(s0) { ew } else { -ew };
-        tips.push(if unit_normal(&face.folded).dot(tau) > 0.0 {
-            Tip::Valley
-        } else {
-            Tip::Mountain
-        });
-    }
-    match tips.first() {
-        Some(&first) => (first, tips.iter().all(|&t| t == first)),
-        None => {
-            // On the surface: the tip of a flap (M when the front is the outside).
-            debug_assert_eq!(class, FinClass::OnSurface);
-            (
-                if sigma_out > 0.0 {
-                    Tip::Mountain
-                } else {
-                    Tip::Valley
-                },
-                true,
-            )
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::geometry::Frame;
+
+    /// The strip, its region `id`, the outside sign and the tolerances of a sample.
+    fn sample_region(file: &str, id: &str) -> (Strip, Region, Side, Tolerances) {
+        let path = format!("{}/samples/{file}", env!("CARGO_MANIFEST_DIR"));
+        let design = crate::design::load(std::path::Path::new(&path)).unwrap();
+        let model = crate::build(&design, &crate::ModelOptions::default()).unwrap();
+        let region = model.regions.iter().find(|r| r.id() == id).unwrap().clone();
+        (model.strip, region, model.outside, model.tol)
+    }
+
+    #[test]
+    fn the_zigzag_has_two_m_faces_fanning_between_the_chain_and_the_t_points() {
+        let c = FinVertex::Strip;
+        let t = FinVertex::T;
+        assert_eq!(zigzag(1, c), vec![[c(0), c(1), t(0)], [t(0), c(1), c(2)]]);
+        let faces = zigzag(3, c);
+        assert_eq!(faces.len(), 6);
+        assert_eq!(faces[3], [t(1), c(2), c(3)]);
+        assert_eq!(faces[4], [t(1), c(3), t(2)]);
+        assert_eq!(faces[5], [t(2), c(3), c(4)]);
+    }
+
+    /// The stool's fin, as its design gives it (s = 0.3, 0.7): the t-points lie on p2p8 at
+    /// those fractions, every face keeps its crease-pattern edge lengths in 3D (the fin is
+    /// paper), and it is a consistent flap or tuck.
+    #[test]
+    fn fin_faces_are_isometric_and_the_t_points_where_s_puts_them() {
+        let (strip, region, sigma, tol) = sample_region("stool.toml", "R:2-8");
+        let fin = build_fin(
+            &strip,
+            &region,
+            &Placement::S(vec![0.3, 0.7]),
+            &[1, 1],
+            sigma,
+            &tol,
+        )
+        .unwrap();
+        let (pa, pb) = (strip.cp[2], strip.cp[8]);
+        for (t, s) in fin.t.iter().zip([0.3, 0.7]) {
+            assert!((*t - (pa + (pb - pa) * s)).length() < 1e-12, "{t}");
+        }
+        assert_eq!(fin.faces.len(), 2 * region.q.len());
+        for f in &fin.faces {
+            for (a, b) in [(0, 1), (1, 2), (2, 0)] {
+                let flat = (f.cp[a] - f.cp[b]).length();
+                let folded = (f.folded[a] - f.folded[b]).length();
+                assert!(
+                    (flat - folded).abs() < 1e-9 * strip.scale(),
+                    "{flat} {folded}"
+                );
+            }
+            let [a, b, c] = f.cp;
+            assert!(
+                cross2(b - a, c - a) > 0.0,
+                "faces are counter-clockwise in the CP"
+            );
+        }
+        assert!(
+            matches!(fin.class, FinClass::Flap | FinClass::Tuck),
+            "{:?}",
+            fin.class
+        );
+        assert!(fin.tip_consistent);
+    }
+
+    /// The two roots of a t-point are mirror images in the plane through its three centres:
+    /// both keep the distances, and they differ.
+    #[test]
+    fn the_other_root_keeps_the_distances_and_moves_the_point() {
+        let (strip, region, sigma, tol) = sample_region("stool.toml", "R:2-8");
+        let place = Placement::S(vec![0.3, 0.7]);
+        let plus = build_fin(&strip, &region, &place, &[1, 1], sigma, &tol).unwrap();
+        let minus = build_fin(&strip, &region, &place, &[-1, 1], sigma, &tol).unwrap();
+        let first = |f: &Fin| f.big_t[0];
+        assert!((first(&plus) - first(&minus)).length() > 1.0);
+        for fin in [&plus, &minus] {
+            let d = (fin.big_t[0] - strip.folded[2]).length();
+            assert!((d - (fin.t[0] - strip.cp[2]).length()).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn the_default_t_points_divide_the_segment_evenly() {
+        let (strip, region, _, _) = sample_region("stool.toml", "R:2-8");
+        let m = region.q.len();
+        let s = t_parameters(&strip, &region, &Placement::S(Vec::new())).unwrap();
+        let even: Vec<f64> = (1..=m).map(|j| j as f64 / (m + 1) as f64).collect();
+        assert_eq!(s, even);
+    }
+
+    /// Each misuse is refused with its reason: roots of the wrong count or value, s of the
+    /// wrong count, out of order or outside [0, 1], t-points at an end (a face of no area).
+    #[test]
+    fn bad_roots_and_t_points_are_refused_with_the_reason() {
+        let (strip, region, sigma, tol) = sample_region("stool.toml", "R:2-8");
+        let fin = |s: Vec<f64>, roots: &[i8]| match build_fin(
+            &strip,
+            &region,
+            &Placement::S(s),
+            roots,
+            sigma,
+            &tol,
+        ) {
+            Err(TuckError::InvalidTuck { reason, .. }) => reason,
+            other => panic!("{other:?}"),
+        };
+        assert!(fin(vec![0.3, 0.7], &[1]).contains("need m = 2 values"));
+        assert!(fin(vec![0.3, 0.7], &[1, 2]).contains("need m = 2 values"));
+        assert!(fin(vec![0.3], &[1, 1]).contains("s has 1 values"));
+        assert!(fin(vec![0.7, 0.3], &[1, 1]).contains("non-decreasing"));
+        assert!(fin(vec![0.3, 1.2], &[1, 1]).contains("non-decreasing values in [0, 1]"));
+        assert!(fin(vec![0.0, 0.7], &[1, 1]).contains("zero area"));
+    }
+
+    #[test]
+    fn only_closed_blank_regions_get_fins() {
+        let (strip, mut region, sigma, tol) = sample_region("stool.toml", "R:2-8");
+        region.kind = RegionKind::Overlap;
+        let e = build_fin(&strip, &region, &Placement::S(Vec::new()), &[], sigma, &tol);
+        assert!(
+            matches!(e, Err(TuckError::NotAClosedBlankPolygon { .. })),
+            "{e:?}"
+        );
+    }
 
     #[test]
     fn extend_outside_the_segment_is_invalid() {
@@ -619,7 +636,7 @@ mod tests {
             &region,
             &Placement::Extend,
             &[],
-            1.0,
+            Side::Front,
             &Tolerances::default(),
         )
         .unwrap_err();

@@ -3,9 +3,11 @@
 //! t-points and roots.
 
 pub mod choice;
+mod classify;
 pub mod contact;
 pub mod error;
 pub mod fin;
+mod origin;
 pub mod penetration;
 pub mod search;
 pub mod trilateration;
@@ -14,5 +16,6 @@ pub use choice::{Alternative, TuckedFin};
 pub use contact::Contact;
 pub use error::TuckError;
 pub use fin::{Fin, FinClass, FinFace, FinVertex, Placement, Seam, SeamSide, Tip, build_fin};
-pub use penetration::{Hit, Piece, SurfaceSet, fin_hits, penetration_free};
-pub use search::{PreferClass, SearchEntry, SearchResult, search};
+pub use origin::FaceOrigin;
+pub use penetration::{Hit, SurfaceSet, fin_hits, penetration_free};
+pub use search::{Prefer, SearchEntry, SearchResult, search};

@@ -2,6 +2,7 @@
 
 use super::contact::{Contact, triangle_contact};
 use super::fin::{Fin, FinClass};
+use super::origin::FaceOrigin;
 use crate::geometry::Strip;
 use crate::geometry::frame::{ccw_triangle, rotate_z};
 use crate::spatial::BoxIndex;
@@ -31,37 +32,13 @@ impl Boxed {
     }
 }
 
-/// What a triangle of the test set is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
-pub enum Piece {
-    /// Surface triangle `T_triangle` of copy `(copy, mirrored)`.
-    Surface {
-        /// `i` of `T_i`.
-        triangle: usize,
-        /// Rotation index.
-        copy: usize,
-        /// Mirrored half.
-        mirrored: bool,
-    },
-    /// Face `face` of fin `fin` (one layer), rotation `copy`.
-    Fin {
-        /// Index of the fin.
-        fin: usize,
-        /// Face index within the fin's half.
-        face: usize,
-        /// Rotation index.
-        copy: usize,
-    },
-}
-
 /// One contact found.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Hit {
     /// The probe (a wedge-0 face).
-    pub probe: Piece,
+    pub probe: FaceOrigin,
     /// The other triangle.
-    pub other: Piece,
+    pub other: FaceOrigin,
     /// `cross` (penetration) or `coplanar` (contact).
     pub contact: Contact,
 }
@@ -69,7 +46,7 @@ pub struct Hit {
 /// The surface triangles (all 2N copies), prepared once for many fin tests.
 #[derive(Debug, Clone)]
 pub struct SurfaceSet {
-    items: Vec<(Piece, Boxed)>,
+    items: Vec<(FaceOrigin, Boxed)>,
     index: BoxIndex<[f64; 3]>,
     tol: f64,
 }
@@ -88,7 +65,7 @@ impl SurfaceSet {
                 for i in 2..=strip.last() {
                     let tri = ccw_triangle(i).map(|j| frame.copy3(copy, mirrored, strip.folded[j]));
                     items.push((
-                        Piece::Surface {
+                        FaceOrigin::Surface {
                             triangle: i,
                             copy,
                             mirrored,
@@ -107,7 +84,7 @@ impl SurfaceSet {
     }
 
     /// The surface triangles whose boxes come within the tolerance of `b`, in order.
-    fn near(&self, b: &Boxed) -> impl Iterator<Item = &(Piece, Boxed)> {
+    fn near(&self, b: &Boxed) -> impl Iterator<Item = &(FaceOrigin, Boxed)> {
         let (lo, hi) = corners(b, self.tol);
         self.index
             .meeting(lo, hi)
@@ -134,21 +111,11 @@ impl SurfaceSet {
     }
 }
 
-impl Piece {
-    /// Whether it belongs to wedge 0 (rotation `k = 0`), the probes of S11.
-    fn in_wedge0(&self) -> bool {
-        matches!(
-            self,
-            Piece::Surface { copy: 0, .. } | Piece::Fin { copy: 0, .. }
-        )
-    }
-}
-
 /// The contacts of one probe with `others`, in their order.
 fn contacts<'a>(
-    probe: Piece,
+    probe: FaceOrigin,
     pb: &Boxed,
-    others: impl Iterator<Item = &'a (Piece, Boxed)>,
+    others: impl Iterator<Item = &'a (FaceOrigin, Boxed)>,
     tol: f64,
     hits: &mut Vec<Hit>,
 ) {
@@ -170,7 +137,7 @@ fn contacts<'a>(
 /// Every contact of a wedge-0 triangle of `items` with the surface and with the rest of
 /// `items`, each unordered pair once (S11 counts pairs): two wedge-0 triangles are tested only
 /// as (earlier, later).
-fn pair_hits(items: &[(Piece, Boxed)], surface: &SurfaceSet) -> Vec<Hit> {
+fn pair_hits(items: &[(FaceOrigin, Boxed)], surface: &SurfaceSet) -> Vec<Hit> {
     let mut hits = Vec::new();
     for (i, (probe, pb)) in items.iter().enumerate() {
         if !probe.in_wedge0() {
@@ -193,7 +160,7 @@ fn pair_hits(items: &[(Piece, Boxed)], surface: &SurfaceSet) -> Vec<Hit> {
 }
 
 /// The N rotated copies of one layer of a fin.
-fn fin_pieces(strip: &Strip, index: usize, fin: &Fin) -> Vec<(Piece, Boxed)> {
+fn fin_pieces(strip: &Strip, index: usize, fin: &Fin) -> Vec<(FaceOrigin, Boxed)> {
     let frame = strip.frame();
     let mut out = Vec::new();
     for copy in 0..frame.order() {
@@ -201,10 +168,12 @@ fn fin_pieces(strip: &Strip, index: usize, fin: &Fin) -> Vec<(Piece, Boxed)> {
         for (face, f) in fin.faces.iter().enumerate() {
             let tri = f.folded.map(|x| rotate_z(x, angle));
             out.push((
-                Piece::Fin {
+                // One layer: the mirrored half has the same 3D points.
+                FaceOrigin::Fin {
                     fin: index,
                     face,
                     copy,
+                    mirrored: false,
                 },
                 Boxed::new(tri),
             ));
@@ -216,7 +185,7 @@ fn fin_pieces(strip: &Strip, index: usize, fin: &Fin) -> Vec<(Piece, Boxed)> {
 /// Every contact of a wedge-0 fin face with the surface or with any fin face (S11), each
 /// unordered pair once.
 pub fn fin_hits(strip: &Strip, surface: &SurfaceSet, fins: &[&Fin]) -> Vec<Hit> {
-    let pieces: Vec<(Piece, Boxed)> = fins
+    let pieces: Vec<(FaceOrigin, Boxed)> = fins
         .iter()
         .enumerate()
         .flat_map(|(k, f)| fin_pieces(strip, k, f))

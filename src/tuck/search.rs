@@ -3,14 +3,17 @@
 
 use super::fin::{Fin, FinClass, Placement, build_fin};
 use super::penetration::{SurfaceSet, fin_hits, penetration_free};
+use crate::geometry::orientation::Side;
 use crate::geometry::{Region, Strip};
 use crate::tolerance::Tolerances;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::cmp::Ordering;
 
-/// Which class the search ranks first.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum PreferClass {
+/// Which fin class an automatic search ranks first (geometry S12; `prefer` in a `[[tuck]]`
+/// table).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Prefer {
     /// Tucks inside first.
     Tuck,
     /// Flaps outside first.
@@ -95,7 +98,7 @@ pub fn root_combos(m: usize) -> Vec<Vec<i8>> {
 /// The S12 ranking: among `ok` entries, the preferred class first (a `mixed` fin never
 /// counts as `ok`, and ranks last anyway), then the smallest `sum |s_j - j/(m+1)|`, then roots
 /// with more `+1` first (lexicographic on `-roots`), then `s`.
-pub fn best_entry(entries: &[SearchEntry], m: usize, prefer: Option<PreferClass>) -> Option<usize> {
+pub fn best_entry(entries: &[SearchEntry], m: usize, prefer: Option<Prefer>) -> Option<usize> {
     let centre = |s: &[f64]| {
         s.iter()
             .enumerate()
@@ -104,8 +107,9 @@ pub fn best_entry(entries: &[SearchEntry], m: usize, prefer: Option<PreferClass>
     };
     let class_rank = |c: Option<FinClass>| match (prefer, c) {
         (_, Some(FinClass::Mixed)) => 2,
-        (Some(PreferClass::Tuck), Some(FinClass::Tuck))
-        | (Some(PreferClass::Flap), Some(FinClass::Flap)) => 0,
+        (Some(Prefer::Tuck), Some(FinClass::Tuck)) | (Some(Prefer::Flap), Some(FinClass::Flap)) => {
+            0
+        }
         (Some(_), _) => 1,
         (None, _) => 0,
     };
@@ -135,8 +139,8 @@ pub fn search(
     region: &Region,
     extend: bool,
     surface: &SurfaceSet,
-    sigma_out: f64,
-    prefer: Option<PreferClass>,
+    outside: Side,
+    prefer: Option<Prefer>,
     tol: &Tolerances,
 ) -> SearchResult {
     let m = region.q.len();
@@ -153,7 +157,7 @@ pub fn search(
                 Placement::S(s) => s.clone(),
                 Placement::Extend => vec![],
             };
-            match build_fin(strip, region, placement, &roots, sigma_out, tol) {
+            match build_fin(strip, region, placement, &roots, outside, tol) {
                 Ok(fin) => {
                     let hits = fin_hits(strip, surface, &[&fin]);
                     let crossings = hits
@@ -226,9 +230,9 @@ mod tests {
             entry(&[0.45], &[1], "penetrates", FinClass::Mixed),
         ];
         assert_eq!(best_entry(&entries, 1, None), Some(2));
-        assert_eq!(best_entry(&entries, 1, Some(PreferClass::Flap)), Some(2));
+        assert_eq!(best_entry(&entries, 1, Some(Prefer::Flap)), Some(2));
         assert_eq!(
-            best_entry(&entries, 1, Some(PreferClass::Tuck)),
+            best_entry(&entries, 1, Some(Prefer::Tuck)),
             Some(3),
             "prefer puts the class first"
         );
@@ -272,7 +276,7 @@ mod tests {
 
     #[test]
     fn a_crossing_of_two_wedge0_fin_faces_is_one_hit() {
-        use crate::geometry::{Edit, EditMode, ForwardSpec, apply_edit, find_regions, forward};
+        use crate::geometry::{ForwardSpec, find_regions};
         use crate::tuck::contact::{Contact, triangle_contact};
         let tol = Tolerances::default();
         let spec = ForwardSpec {
@@ -284,22 +288,14 @@ mod tests {
             branch: vec![],
             free_angles: Default::default(),
         };
-        let mut strip = forward(&spec, &tol).unwrap();
-        for (vertex, du, dv) in [(6, -6.0, 4.0), (8, 3.0, 0.0)] {
-            let edit = Edit {
-                vertex,
-                du,
-                dv,
-                mode: EditMode::Propagate,
-            };
-            strip = apply_edit(&strip, &edit, &tol).unwrap().0;
-        }
+        let strip =
+            crate::test_support::edited_strip(&spec, &[(6, -6.0, 4.0), (8, 3.0, 0.0)], &tol);
         let regions = find_regions(&strip, &tol);
         assert_eq!(regions.len(), 1);
         assert_eq!(regions[0].id(), "R:4-10");
-        let sigma_out = crate::geometry::orientation::outside_sign(&strip);
+        let outside = crate::geometry::orientation::outside(&strip);
         let surface = SurfaceSet::new(&strip, &tol);
-        let result = search(&strip, &regions[0], false, &surface, sigma_out, None, &tol);
+        let result = search(&strip, &regions[0], false, &surface, outside, None, &tol);
         let (s, roots) = (vec![0.3, 0.5], vec![1, -1]);
         let entry = result
             .entries
@@ -308,15 +304,7 @@ mod tests {
             .unwrap();
         // The count by brute force: every unordered pair of triangles with a wedge-0 fin face in
         // it, tested once.
-        let fin = build_fin(
-            &strip,
-            &regions[0],
-            &Placement::S(s),
-            &roots,
-            sigma_out,
-            &tol,
-        )
-        .unwrap();
+        let fin = build_fin(&strip, &regions[0], &Placement::S(s), &roots, outside, &tol).unwrap();
         let tris = all_triangles(&strip, &fin);
         let tri_tol = tol.tri_rel * strip.scale();
         let (mut pairs, mut fin_fin) = (0, 0);

@@ -10,7 +10,8 @@
 //! the same job gives the same bytes.
 
 use super::{WriteError, check_finite};
-use crate::job::{Job, Role};
+use crate::crease::CreaseKind;
+use crate::job::{Job, Role, Segment};
 use chrono::TimeZone;
 use dxf::entities::{Entity, EntityType, Line, LwPolyline, Text};
 use dxf::enums::{AcadVersion, Units};
@@ -154,29 +155,19 @@ pub fn write_cutting(job: &Job) -> Result<Vec<u8>, WriteError> {
     with_table_handles(save(&d, &job.stem())?, &job.stem())
 }
 
-/// One segment of the interchange flavour.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CpLine {
-    /// Start, mm.
-    pub a: DVec2,
-    /// End, mm.
-    pub b: DVec2,
-    /// `M`, `V`, `B` (boundary, cut) or `F` (auxiliary).
-    pub assignment: char,
-}
-
-/// The interchange flavour of the whole crease pattern (R12, LINE only).
+/// The interchange flavour of the whole crease pattern (R12, LINE only): mountains, valleys,
+/// the outline (`CutLine`) and the almost flat creases (`AuxLine`) on layers of their own.
 ///
 /// The dxf crate keeps every entity of a drawing in memory (about 2 kB each: some 200 MB for
 /// the 100 000 lines of a large pattern), so the lines go through it in batches: the header
 /// and tables come from a drawing without entities, each batch of lines from a drawing of its
 /// own, and the entity handles are renumbered in one sequence (with `$HANDSEED` after the
 /// last), which gives the bytes one drawing of all the lines would give.
-pub fn write_interchange(lines: &[CpLine], name: &str) -> Result<Vec<u8>, WriteError> {
+pub fn write_interchange(lines: &[Segment], name: &str) -> Result<Vec<u8>, WriteError> {
     if lines.iter().any(|l| !(l.a.is_finite() && l.b.is_finite())) {
         return Err(WriteError::NotFinite { job: name.into() });
     }
-    let drawing = |batch: &[CpLine]| interchange_drawing(batch, name);
+    let drawing = |batch: &[Segment]| interchange_drawing(batch, name);
     let broken = |what: &str| WriteError::Dxf {
         job: name.into(),
         message: format!("unexpected DXF layout from the dxf crate: {what}"),
@@ -231,7 +222,7 @@ pub fn write_interchange(lines: &[CpLine], name: &str) -> Result<Vec<u8>, WriteE
 }
 
 /// One drawing of interchange lines, as text (all of them: the reference for the batches).
-fn interchange_drawing(batch: &[CpLine], name: &str) -> Result<String, WriteError> {
+fn interchange_drawing(batch: &[Segment], name: &str) -> Result<String, WriteError> {
     let mut d = Drawing::new();
     fixed_header(&mut d, AcadVersion::R12);
     for (layer, aci) in [
@@ -243,11 +234,11 @@ fn interchange_drawing(batch: &[CpLine], name: &str) -> Result<String, WriteErro
         add_layer(&mut d, layer, aci, true);
     }
     for l in batch {
-        let (layer, aci) = match l.assignment {
-            'M' => ("MountainLine", 1),
-            'V' => ("ValleyLine", 5),
-            'B' => ("CutLine", 3),
-            _ => ("AuxLine", 4),
+        let (layer, aci) = match l.kind {
+            CreaseKind::Mountain => ("MountainLine", 1),
+            CreaseKind::Valley => ("ValleyLine", 5),
+            CreaseKind::Boundary => ("CutLine", 3),
+            CreaseKind::Flat | CreaseKind::BlankEdge => ("AuxLine", 4),
         };
         let line = Line {
             p1: Point::new(l.a.x, l.a.y, 0.0),
@@ -290,16 +281,22 @@ mod tests {
     use super::*;
 
     /// Batches give the bytes of one drawing of all the lines (several batches, a short last
-    /// one, every assignment, non-round coordinates).
+    /// one, every kind, non-round coordinates).
     #[test]
     fn batched_interchange_equals_one_drawing() {
-        let lines: Vec<CpLine> = (0..2 * INTERCHANGE_BATCH + 17)
+        let lines: Vec<Segment> = (0..2 * INTERCHANGE_BATCH + 17)
             .map(|k| {
                 let t = k as f64 * 0.7310585786;
-                CpLine {
+                Segment {
                     a: DVec2::new(t.cos() * 100.0, t.sin() * 37.25),
                     b: DVec2::new(t * 0.001, -t),
-                    assignment: ['M', 'V', 'B', 'F'][k % 4],
+                    kind: [
+                        CreaseKind::Mountain,
+                        CreaseKind::Valley,
+                        CreaseKind::Boundary,
+                        CreaseKind::Flat,
+                    ][k % 4],
+                    fold: 0.0,
                 }
             })
             .collect();

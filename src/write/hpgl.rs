@@ -125,8 +125,8 @@ pub fn write(job: &Job, device: &Device) -> Result<String, WriteError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::job::{FlipAxis, Path, Role, Step, Tool};
-    use crate::stage::split::layer;
+    use crate::job::{Path, Role, Tool};
+    use crate::test_support::{TestJob, tool};
 
     fn unit_device() -> Device {
         // One plotter unit per mm, so every number below can be checked by hand.
@@ -154,31 +154,18 @@ mod tests {
     }
 
     fn job(passes: u32) -> Job {
-        let mut l = layer(
-            Role::Mountain,
-            Tool {
-                pen: 2,
-                force: 150.0,
-                force_unit: "g".into(),
-                speed_mm_s: 100.0,
-                passes,
-            },
-        );
-        l.paths.push(Path::open(vec![
+        let path = Path::open(vec![
             DVec2::new(10.0, 20.0),
             DVec2::new(30.0, 20.0),
             DVec2::new(30.0, 50.0),
-        ]));
-        Job {
-            name: "t".into(),
-            sheet_mm: DVec2::new(100.0, 100.0),
-            step: Step::Front,
-            flip_axis: FlipAxis::Vertical,
-            tile: None,
-            thickness_mm: 0.5,
-            caption: None,
-            layers: vec![l],
-        }
+        ]);
+        let tool = Tool {
+            passes,
+            ..tool(2, 150.0)
+        };
+        TestJob::new("t", DVec2::new(100.0, 100.0))
+            .layer(Role::Mountain, tool, vec![path])
+            .build()
     }
 
     /// (device change, passes, expected output): a table in the style of vpype's HPGL tests.

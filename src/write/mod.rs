@@ -55,36 +55,16 @@ pub fn check_finite(job: &crate::job::Job) -> Result<(), WriteError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::job::{FlipAxis, Job, Path, Role, Step, Tool};
-    use crate::stage::split::layer;
+    use crate::crease::CreaseKind;
+    use crate::job::{Job, Path, Role, Segment};
+    use crate::test_support::{TestJob, tool};
     use glam::DVec2;
 
     fn job_with(p: DVec2) -> Job {
-        let mut l = layer(
-            Role::Mountain,
-            Tool {
-                pen: 1,
-                force: 100.0,
-                force_unit: "g".into(),
-                speed_mm_s: 100.0,
-                passes: 1,
-            },
-        );
-        l.paths.push(Path::open(vec![
-            DVec2::new(10.0, 10.0),
-            p,
-            DVec2::new(30.0, 40.0),
-        ]));
-        Job {
-            name: "nan".into(),
-            sheet_mm: DVec2::new(100.0, 100.0),
-            step: Step::Front,
-            flip_axis: FlipAxis::Vertical,
-            tile: None,
-            thickness_mm: 0.5,
-            caption: None,
-            layers: vec![l],
-        }
+        let path = Path::open(vec![DVec2::new(10.0, 10.0), p, DVec2::new(30.0, 40.0)]);
+        TestJob::new("nan", DVec2::new(100.0, 100.0))
+            .layer(Role::Mountain, tool(1, 100.0), vec![path])
+            .build()
     }
 
     /// Every job writer refuses a non-finite coordinate (and accepts the same job when finite,
@@ -98,11 +78,12 @@ mod tests {
             assert!(not_finite(dxf::write_cutting(&j).unwrap_err()));
             assert!(not_finite(hpgl::write(&j, &device).unwrap_err()));
             assert!(not_finite(pdf::write(&[&j], "t").unwrap_err()));
-            assert!(not_finite(svg::strokes(&j).unwrap_err()));
-            let lines = [dxf::CpLine {
+            assert!(not_finite(svg::cutter(&j).unwrap_err()));
+            let lines = [Segment {
                 a: DVec2::new(bad, 0.0),
                 b: DVec2::ZERO,
-                assignment: 'M',
+                kind: CreaseKind::Mountain,
+                fold: 0.0,
             }];
             assert!(not_finite(dxf::write_interchange(&lines, "t").unwrap_err()));
         }
@@ -110,6 +91,6 @@ mod tests {
         assert!(dxf::write_cutting(&j).is_ok());
         assert!(hpgl::write(&j, &device).is_ok());
         assert!(pdf::write(&[&j], "t").is_ok());
-        assert!(svg::strokes(&j).is_ok());
+        assert!(svg::cutter(&j).is_ok());
     }
 }

@@ -6,7 +6,7 @@
 //! set here and the ID is replaced by a hash of the content, so the bytes are deterministic.
 
 use super::{WriteError, check_finite};
-use crate::job::{Job, Role};
+use crate::job::{Job, Layer, Role};
 use glam::DVec2;
 use printpdf::{
     BuiltinFont, Color, Layer as PdfLayer, LayerInternalId, Line, LineDashPattern, LinePoint, Mm,
@@ -28,16 +28,16 @@ fn dash_of(role: Role, dash: Option<[f64; 2]>) -> LineDashPattern {
 }
 
 /// Baseline of a page's caption above the bottom edge, mm.
-const CAPTION_Y_MM: f64 = 2.0;
+pub(crate) const CAPTION_Y_MM: f64 = 2.0;
 /// The caption's largest cap height (7 pt), mm.
 const CAPTION_MM: f64 = 7.0 * 25.4 / 72.0;
 /// Helvetica's mean advance, in cap heights (a little wide, so the estimate errs long).
-const CAPTION_ADVANCE: f64 = 0.56;
+pub(crate) const CAPTION_ADVANCE: f64 = 0.56;
 
 /// Where the caption goes in the bottom band: the widest stretch of it that no drawn layer
 /// (pin holes, check marks, the orientation glyph) reaches, with the font shrunk to fit it.
 /// Returns (x of the start, font size), mm.
-fn caption_place(job: &Job, caption: &str) -> (f64, f64) {
+pub(crate) fn caption_place(job: &Job, caption: &str) -> (f64, f64) {
     let band = CAPTION_Y_MM + CAPTION_MM + 1.0;
     let mut taken: Vec<(f64, f64)> = job
         .layers
@@ -93,6 +93,19 @@ pub fn printable(text: &str) -> std::borrow::Cow<'_, str> {
         .into()
 }
 
+/// The PDF layer name and the stroke colour (RGB 0-255) of a role.
+fn pdf_layer(role: Role) -> (&'static str, [u8; 3]) {
+    match role {
+        Role::Mountain => ("MountainLine", [255, 0, 0]),
+        Role::Valley => ("ValleyLine", [0, 0, 255]),
+        Role::Flat => ("FlatLine", [0, 160, 0]),
+        Role::Pins | Role::Registration => ("Registration", [255, 0, 255]),
+        Role::Orientation => ("Orientation", [255, 0, 255]),
+        Role::Cut => ("CutLine", [0, 0, 0]),
+        Role::Reference => ("Reference", [128, 128, 128]),
+    }
+}
+
 /// Write jobs as a PDF, one page per job.
 pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
     let mut doc = PdfDocument::new(title);
@@ -102,123 +115,16 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
         let mut ops = Vec::new();
         for (k, layer) in job.layers.iter().enumerate() {
             let id = LayerInternalId(format!("L{page_index}x{k}"));
+            let name = layer.label.unwrap_or(pdf_layer(layer.role).0);
             doc.resources.layers.map.insert(
                 id.clone(),
-                PdfLayer::new(&format!("{} {}", job.stem(), layer.name)),
+                PdfLayer::new(&format!("{} {}", job.stem(), name)),
             );
             ops.push(Op::BeginLayer { layer_id: id });
-            let [r, g, b] = layer.rgb;
-            let col = Color::Rgb(Rgb {
-                r: r as f32 / 255.0,
-                g: g as f32 / 255.0,
-                b: b as f32 / 255.0,
-                icc_profile: None,
-            });
-            ops.push(Op::SetOutlineColor { col: col.clone() });
-            ops.push(Op::SetOutlineThickness {
-                pt: Pt(if layer.role == Role::Cut { 0.6 } else { 0.4 }),
-            });
-            ops.push(Op::SetLineDashPattern {
-                dash: dash_of(layer.role, layer.dash_mm),
-            });
-            if let Some([fr, fg, fb]) = layer.fill_rgb {
-                let fill = Color::Rgb(Rgb {
-                    r: fr as f32 / 255.0,
-                    g: fg as f32 / 255.0,
-                    b: fb as f32 / 255.0,
-                    icc_profile: None,
-                });
-                ops.push(Op::SetFillColor { col: fill });
-            }
-            for path in &layer.paths {
-                let points: Vec<LinePoint> = path
-                    .points
-                    .iter()
-                    .map(|p| LinePoint {
-                        p: Point {
-                            x: pt(p.x),
-                            y: pt(p.y),
-                        },
-                        bezier: false,
-                    })
-                    .collect();
-                if layer.fill_rgb.is_some() && path.closed {
-                    ops.push(Op::DrawPolygon {
-                        polygon: Polygon {
-                            rings: vec![PolygonRing { points }],
-                            mode: PaintMode::FillStroke,
-                            winding_order: WindingOrder::NonZero,
-                        },
-                    });
-                } else {
-                    ops.push(Op::DrawLine {
-                        line: Line {
-                            points,
-                            is_closed: path.closed,
-                        },
-                    });
-                }
-            }
-            for label in &layer.labels {
-                ops.push(Op::StartTextSection);
-                ops.push(Op::SetFillColor { col: col.clone() });
-                ops.push(Op::SetFont {
-                    font: PdfFontHandle::Builtin(BuiltinFont::Helvetica),
-                    size: pt(label.height * 1.4),
-                });
-                ops.push(Op::SetTextCursor {
-                    pos: Point {
-                        x: pt(label.at.x),
-                        y: pt(label.at.y),
-                    },
-                });
-                ops.push(Op::ShowText {
-                    items: vec![TextItem::Text(printable(&label.text).into_owned())],
-                });
-                ops.push(Op::EndTextSection);
-            }
+            layer_ops(layer, &mut ops);
             ops.push(Op::EndLayer);
         }
-        // A caption in the corner: what the page is and how to print it.
-        let caption = job.caption.clone().unwrap_or_else(|| {
-            format!(
-                "{} - {} side{} - 1:1, print at 100 % / actual size - sheet {} x {} mm",
-                job.name,
-                job.step.as_str(),
-                job.tile
-                    .map(|t| format!(", tile {}", t.name()))
-                    .unwrap_or_default(),
-                job.sheet_mm.x,
-                job.sheet_mm.y
-            )
-        });
-        let caption = printable(&caption).into_owned();
-        if !caption.is_empty() {
-            ops.push(Op::StartTextSection);
-            ops.push(Op::SetFillColor {
-                col: Color::Rgb(Rgb {
-                    r: 0.0,
-                    g: 0.0,
-                    b: 0.0,
-                    icc_profile: None,
-                }),
-            });
-            let (x, size_mm) = caption_place(job, &caption);
-            ops.push(Op::SetFont {
-                font: PdfFontHandle::Builtin(BuiltinFont::Helvetica),
-                size: pt(size_mm),
-            });
-            ops.push(Op::SetTextCursor {
-                pos: Point {
-                    x: pt(x),
-                    y: pt(CAPTION_Y_MM),
-                },
-            });
-            ops.push(Op::ShowText {
-                items: vec![TextItem::Text(caption)],
-            });
-            ops.push(Op::EndTextSection);
-        }
+        caption_ops(job, &mut ops);
         pages.push(PdfPage::new(
             Mm(job.sheet_mm.x as f32),
             Mm(job.sheet_mm.y as f32),
@@ -226,10 +132,172 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
         ));
     }
     doc.with_pages(pages);
+    Ok(save(&doc))
+}
+
+/// What a layer draws: its paths (filled where it has a fill colour) and its labels, in its
+/// role's colour, thickness and dash.
+fn layer_ops(layer: &Layer, ops: &mut Vec<Op>) {
+    let col = colour(pdf_layer(layer.role).1);
+    ops.push(Op::SetOutlineColor { col: col.clone() });
+    ops.push(Op::SetOutlineThickness {
+        pt: Pt(if layer.role == Role::Cut { 0.6 } else { 0.4 }),
+    });
+    ops.push(Op::SetLineDashPattern {
+        dash: dash_of(layer.role, layer.dash_mm),
+    });
+    if let Some(fill) = layer.fill_rgb {
+        ops.push(Op::SetFillColor { col: colour(fill) });
+    }
+    for path in &layer.paths {
+        let points = line_points(path);
+        if layer.fill_rgb.is_some() && path.closed {
+            ops.push(Op::DrawPolygon {
+                polygon: Polygon {
+                    rings: vec![PolygonRing { points }],
+                    mode: PaintMode::FillStroke,
+                    winding_order: WindingOrder::NonZero,
+                },
+            });
+        } else {
+            ops.push(Op::DrawLine {
+                line: Line {
+                    points,
+                    is_closed: path.closed,
+                },
+            });
+        }
+    }
+    for shape in &layer.shapes {
+        shape_ops(shape, ops);
+    }
+    for label in &layer.labels {
+        ops.push(Op::StartTextSection);
+        ops.push(Op::SetFillColor { col: col.clone() });
+        ops.push(Op::SetFont {
+            font: PdfFontHandle::Builtin(BuiltinFont::Helvetica),
+            size: pt(label.height * 1.4),
+        });
+        ops.push(Op::SetTextCursor {
+            pos: Point {
+                x: pt(label.at.x),
+                y: pt(label.at.y),
+            },
+        });
+        ops.push(Op::ShowText {
+            items: vec![TextItem::Text(printable(&label.text).into_owned())],
+        });
+        ops.push(Op::EndTextSection);
+    }
+}
+
+/// A page's caption as printed: the job's own, or what the page is and how to print it.
+pub(crate) fn caption_text(job: &Job) -> String {
+    let caption = job.caption.clone().unwrap_or_else(|| {
+        format!(
+            "{} - {} side{} - 1:1, print at 100 % / actual size - sheet {} x {} mm",
+            job.name,
+            job.step.as_str(),
+            job.tile
+                .map(|t| format!(", tile {}", t.name()))
+                .unwrap_or_default(),
+            job.sheet_mm.x,
+            job.sheet_mm.y
+        )
+    });
+    printable(&caption).into_owned()
+}
+
+/// A colour (RGB 0-255) as the PDF takes it.
+fn colour([r, g, b]: [u8; 3]) -> Color {
+    Color::Rgb(Rgb {
+        r: r as f32 / 255.0,
+        g: g as f32 / 255.0,
+        b: b as f32 / 255.0,
+        icc_profile: None,
+    })
+}
+
+/// A path's points in PDF points.
+fn line_points(path: &crate::job::Path) -> Vec<LinePoint> {
+    path.points
+        .iter()
+        .map(|p| LinePoint {
+            p: Point {
+                x: pt(p.x),
+                y: pt(p.y),
+            },
+            bezier: false,
+        })
+        .collect()
+}
+
+/// A picture's polygon or line with its own colours (solid lines).
+fn shape_ops(shape: &crate::job::Shape, ops: &mut Vec<Op>) {
+    let points = line_points(&shape.path);
+    ops.push(Op::SetLineDashPattern {
+        dash: LineDashPattern::solid(),
+    });
+    if let Some((rgb, width)) = shape.stroke {
+        ops.push(Op::SetOutlineColor { col: colour(rgb) });
+        ops.push(Op::SetOutlineThickness { pt: pt(width) });
+    }
+    match (shape.fill, shape.path.closed) {
+        (Some(rgb), true) => {
+            ops.push(Op::SetFillColor { col: colour(rgb) });
+            ops.push(Op::DrawPolygon {
+                polygon: Polygon {
+                    rings: vec![PolygonRing { points }],
+                    mode: if shape.stroke.is_some() {
+                        PaintMode::FillStroke
+                    } else {
+                        PaintMode::Fill
+                    },
+                    winding_order: WindingOrder::NonZero,
+                },
+            });
+        }
+        _ => ops.push(Op::DrawLine {
+            line: Line {
+                points,
+                is_closed: shape.path.closed,
+            },
+        }),
+    }
+}
+
+/// A caption in the corner: what the page is and how to print it.
+fn caption_ops(job: &Job, ops: &mut Vec<Op>) {
+    let caption = caption_text(job);
+    if !caption.is_empty() {
+        ops.push(Op::StartTextSection);
+        ops.push(Op::SetFillColor {
+            col: colour([0, 0, 0]),
+        });
+        let (x, size_mm) = caption_place(job, &caption);
+        ops.push(Op::SetFont {
+            font: PdfFontHandle::Builtin(BuiltinFont::Helvetica),
+            size: pt(size_mm),
+        });
+        ops.push(Op::SetTextCursor {
+            pos: Point {
+                x: pt(x),
+                y: pt(CAPTION_Y_MM),
+            },
+        });
+        ops.push(Op::ShowText {
+            items: vec![TextItem::Text(caption)],
+        });
+        ops.push(Op::EndTextSection);
+    }
+}
+
+/// The document's bytes, deterministic. printpdf's own save compresses every stream at zlib
+/// level 9 (lopdf's `compress`), the slowest part of writing a big job; level 6 gives files
+/// within a few per cent of the size in a fraction of the time. So: printpdf builds the lopdf
+/// document, we compress and save.
+fn save(doc: &PdfDocument) -> Vec<u8> {
     let mut warnings = Vec::new();
-    // printpdf's own save compresses every stream at zlib level 9 (lopdf's `compress`), the
-    // slowest part of writing a big job; level 6 gives files within a few per cent of the size
-    // in a fraction of the time. So: printpdf builds the lopdf document, we compress and save.
     let mut lo = doc.to_lopdf_document(
         &PdfSaveOptions {
             optimize: false,
@@ -247,7 +315,7 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
     let mut bytes = Vec::new();
     lo.save_to(&mut bytes)
         .expect("writing a PDF to memory does not fail");
-    Ok(deterministic_id(bytes))
+    deterministic_id(bytes)
 }
 
 /// Zlib level of the content streams.
@@ -317,7 +385,8 @@ fn fnv(data: &[u8]) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::job::{FlipAxis, Label, Step, Tool};
+    use crate::job::{Label, Layer, Tool};
+    use crate::test_support::TestJob;
 
     #[test]
     fn text_the_font_lacks_is_written_as_code_points() {
@@ -328,22 +397,16 @@ mod tests {
             printable("テスト Hocker"),
             "<U+30C6><U+30B9><U+30C8> Hocker"
         );
-        let mut notes = crate::stage::split::layer(Role::Reference, Tool::none());
+        let mut notes = Layer::new(Role::Reference, Tool::none());
         notes.labels.push(Label {
             at: DVec2::new(10.0, 10.0),
             height: 3.0,
             text: "Ωmega stool".into(),
         });
-        let job = Job {
-            name: "テスト".into(),
-            sheet_mm: DVec2::new(210.0, 297.0),
-            step: Step::Front,
-            flip_axis: FlipAxis::Vertical,
-            tile: None,
-            thickness_mm: 0.0,
-            caption: None,
-            layers: vec![notes],
-        };
+        let job = TestJob::new("テスト", DVec2::new(210.0, 297.0))
+            .thickness(0.0)
+            .with(notes)
+            .build();
         let bytes = write(&[&job], "テスト").unwrap();
         let doc = lopdf::Document::load_mem(&bytes).unwrap();
         let text = doc.extract_text(&[1]).unwrap();

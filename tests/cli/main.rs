@@ -1,6 +1,7 @@
 //! Integration tests: the `tuckplot` binary on every sample and on bad inputs.
 
 mod names;
+mod studio;
 mod util;
 
 use serde_json::Value;
@@ -1053,8 +1054,61 @@ fn every_tucked_sample_plots_with_a_manifest() {
                 .clone()
         };
         let front = entry(format!("{sample}-front.hpgl"));
-        assert!(front["scored_mm"].as_f64().unwrap() > 0.0);
-        assert!(front["estimated_s"].as_f64().unwrap() > 0.0);
+        // Every HPGL job's figures are its file's: one pen-down run a stroke, the drawn and the
+        // pen-up lengths (to the plotter's 0.025 mm steps), the drawn length with the device's
+        // 1 mm overcut on every closed cut (the cut tool, pen 2, cuts only closed paths: the
+        // outline and the pin holes).
+        for side in ["front", "back", "cut"] {
+            let name = format!("{sample}-{side}.hpgl");
+            let e = entry(name.clone());
+            let text = std::fs::read_to_string(out.join(&name)).unwrap();
+            let (down, up, runs) = hpgl_lengths(&text);
+            let closed_cuts = hpgl_tool_runs(&text)
+                .iter()
+                .filter(|(t, _)| *t == 2)
+                .count();
+            let drawn = ["scored_mm", "cut_mm", "marked_mm"]
+                .iter()
+                .map(|k| e[*k].as_f64().unwrap())
+                .sum::<f64>()
+                + closed_cuts as f64;
+            assert_eq!(runs as u64, e["strokes"].as_u64().unwrap(), "{name}");
+            let steps = 0.04 * text.matches(',').count() as f64 / 2.0;
+            assert!(
+                (down - drawn).abs() < steps,
+                "{name}: {down} mm drawn in the file, {drawn} by the manifest"
+            );
+            // A closed cut ends 1 mm past its start: its next leg is at most 1 mm longer or
+            // shorter.
+            let travel = e["travel_mm"].as_f64().unwrap();
+            assert!(
+                (up - travel).abs() < steps + closed_cuts as f64,
+                "{name}: {up} mm pen-up in the file, {travel} by the manifest"
+            );
+        }
+        // The cut job cuts the paper outline, every pass (no tabs in the samples' profile):
+        // its length from the crease pattern's boundary edges.
+        let design = path(&format!("samples/{sample}.toml"));
+        let report: Value =
+            serde_json::from_str(inspect(&design, &["--json", "--segments"]).ok()).unwrap();
+        let outline: f64 = report["segments"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|s| s[4] == "boundary")
+            .map(|s| {
+                (s[2].as_f64().unwrap() - s[0].as_f64().unwrap())
+                    .hypot(s[3].as_f64().unwrap() - s[1].as_f64().unwrap())
+            })
+            .sum();
+        let cut_passes = 2.0;
+        let cut_mm = entry(format!("{sample}-cut.hpgl"))["cut_mm"]
+            .as_f64()
+            .unwrap();
+        assert!(
+            (cut_mm - cut_passes * outline).abs() < 0.01 * outline,
+            "{sample}: the cut job cuts {cut_mm} mm of a {outline} mm outline"
+        );
         // The scores and the cut are apart: the front cuts only its four pin holes.
         let pins = 4.0 * std::f64::consts::TAU * 1.5 * (std::f64::consts::PI / 24.0).sin()
             / (std::f64::consts::PI / 24.0);
@@ -1070,6 +1124,35 @@ fn every_tucked_sample_plots_with_a_manifest() {
         let lifts = front["tool_lifts"].as_f64().unwrap();
         assert!(front["estimated_s"].as_f64().unwrap() > 0.15 * lifts);
     }
+}
+
+/// Pen-down and pen-up lengths (mm, at 40 units a mm) of an HPGL file and its pen-down runs.
+fn hpgl_lengths(text: &str) -> (f64, f64, usize) {
+    let runs = hpgl_runs(text);
+    let mm = |a: (i64, i64), b: (i64, i64)| ((b.0 - a.0) as f64).hypot((b.1 - a.1) as f64) / 40.0;
+    let down = runs
+        .iter()
+        .flat_map(|r| r.windows(2).map(|w| mm(w[0], w[1])))
+        .sum();
+    // Pen up: from the origin to each run's start, from each run's end to the next, and to
+    // the last PU position (the park).
+    let mut up = 0.0;
+    let mut at = (0, 0);
+    for r in &runs {
+        up += mm(at, r[0]);
+        at = *r.last().unwrap();
+    }
+    let park = text
+        .rsplit(';')
+        .filter_map(|c| c.trim().strip_prefix("PU"))
+        .find(|c| c.contains(','))
+        .map(|c| {
+            let v: Vec<i64> = c.split(',').map(|x| x.parse().unwrap()).collect();
+            (v[0], v[1])
+        })
+        .unwrap_or((0, 0));
+    up += mm(at, park);
+    (down, up, runs.len())
 }
 
 /// Pen-down runs of an HPGL file (plotter units), each as its points.
@@ -2507,7 +2590,8 @@ fn a_guide_over_its_page_budget_is_refused_before_any_page_is_drawn() {
     let dir = temp_dir("guide-budget");
     let design = dir.join("big.toml");
     // 2 872 mm across: on A4 (178 x 265 mm a page past the 12 mm overlap) 17 x 11 pages a
-    // side: 17 x 11 x 2 + 3 = 377 with the cover, the map (its own page) and the overview.
+    // side: 17 x 11 x 2 + 4 = 378 with the cover, the map (its own page), the fold steps (one
+    // page: no fins) and the overview.
     std::fs::write(&design, dome_scaled(8.0)).unwrap();
     let out = dir.join("g.pdf");
     let args = [
@@ -2520,7 +2604,7 @@ fn a_guide_over_its_page_budget_is_refused_before_any_page_is_drawn() {
     assert!(
         err.contains("big.toml")
             && err.contains("too_many_pages")
-            && err.contains("377 pages")
+            && err.contains("378 pages")
             && err.contains("limit of 200")
             && err.contains("--paper"),
         "{err}"

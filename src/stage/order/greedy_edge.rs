@@ -7,7 +7,8 @@
 //! O(n k log(n k)). On crease patterns it beats nearest neighbour because it never strands a
 //! stroke behind the pen: the short links are decided first, wherever they are.
 
-use super::{Ends, Grid, NearestEnds};
+use super::nearest::{Grid, NearestEnds};
+use super::stroke::{Ends, OrientedStroke};
 use glam::DVec2;
 
 const FREE: u32 = u32::MAX;
@@ -52,7 +53,7 @@ impl Fragments {
 
 /// The greedy-edge order and orientation of the strokes, starting from `start`; `near` gives
 /// the candidate links of the first round.
-pub(super) fn order(ends: &[Ends], near: &NearestEnds, start: DVec2) -> Vec<(usize, bool)> {
+pub(super) fn order(ends: &[Ends], near: &NearestEnds, start: DVec2) -> Vec<OrientedStroke> {
     let n = ends.len();
     let k = near.k;
     // End ids: 2s = start of stroke s, 2s + 1 = its end.
@@ -99,7 +100,7 @@ pub(super) fn order(ends: &[Ends], near: &NearestEnds, start: DVec2) -> Vec<(usi
         }
         // Shortest first, ties by the ends. The squared lengths are finite and at least +0,
         // so their bits sort as the numbers do: one u128 key per pair gives the order of
-        // comparing the fields (ordering 1 082 400 strokes: 3.76 s against 4.17 s).
+        // comparing the fields, faster than comparing them (`docs/ordering.md`).
         pairs.sort_unstable_by_key(|&(d, p, q)| {
             (u128::from(d.to_bits()) << 64) | (u128::from(p) << 32) | u128::from(q)
         });
@@ -144,8 +145,7 @@ pub(super) fn order(ends: &[Ends], near: &NearestEnds, start: DVec2) -> Vec<(usi
         let (mut e, _) = best.expect("a fragment is left");
         done[root[(e / 2) as usize] as usize] = true;
         loop {
-            let s = (e / 2) as usize;
-            order.push((s, e % 2 == 1));
+            order.push(OrientedStroke::entered_at(e as usize));
             let exit = e ^ 1;
             at = points[exit as usize];
             match link[exit as usize] {
@@ -180,7 +180,11 @@ mod tests {
             [0.0, 0.0, 10.0, 0.0],
         ]);
         let o = order(&e, &NearestEnds::new(&e, 4), DVec2::new(-5.0, 0.0));
-        assert_eq!(o, vec![(2, false), (1, true), (0, false)]);
+        let (first, second) = (
+            OrientedStroke::forward(2),
+            OrientedStroke::forward(1).turned(),
+        );
+        assert_eq!(o, vec![first, second, OrientedStroke::forward(0)]);
     }
 
     #[test]
@@ -195,11 +199,11 @@ mod tests {
             [100.0, 100.0, 101.0, 100.0],
         ]);
         let o = order(&e, &NearestEnds::new(&e, 4), DVec2::ZERO);
-        let mut seen: Vec<usize> = o.iter().map(|s| s.0).collect();
+        let mut seen: Vec<usize> = o.iter().map(|s| s.stroke).collect();
         seen.sort_unstable();
         assert_eq!(seen, vec![0, 1, 2, 3, 4]);
         // The far stroke comes last; the square is one run of three short links.
-        assert_eq!(o[4].0, 4);
+        assert_eq!(o[4].stroke, 4);
         let seq = super::super::oriented(&o, &e);
         let links: Vec<f64> = seq.windows(2).map(|w| w[0].b.distance(w[1].a)).collect();
         assert!(

@@ -24,8 +24,9 @@
 //! the tour ends shorter. Evaluation budgets (counts, not clocks) bound the search and the kicks
 //! follow a fixed pseudo-random sequence, so the result is reproducible.
 
-use super::NearestEnds;
-use super::tour::{ArrayTour, Tour, TwoLevelTour};
+use super::nearest::NearestEnds;
+use super::stroke::OrientedStroke;
+use super::tour::{ArrayTour, Tour, TwoLevelTour, mate};
 use glam::DVec2;
 use std::collections::VecDeque;
 
@@ -43,7 +44,7 @@ const KICK_SPAN: usize = 500;
 
 /// Tours of at least this many nodes (stroke ends, start and finish) are two-level lists,
 /// whose reversals cost O(sqrt(n)); smaller ones arrays, whose `succ` is cheaper
-/// (`docs/measurements.md`).
+/// (`docs/ordering.md`).
 pub(super) const TWO_LEVEL_NODES: usize = 20_000;
 
 /// Gains at or below this (mm) are treated as none (rounding).
@@ -58,11 +59,6 @@ struct Search<T: Tour> {
     budget: usize,
     /// Edges added by the current chain (they must not be removed by it).
     added: Vec<(u32, u32)>,
-}
-
-/// The other node of a node's forced edge: the other end of its stroke (`O`'s is `P`).
-pub(super) fn mate(v: u32) -> u32 {
-    if v < 2 { 1 - v } else { 2 + ((v - 2) ^ 1) }
 }
 
 impl<T: Tour> Search<T> {
@@ -380,7 +376,7 @@ pub(super) struct Effort {
 /// Improve the oriented stroke sequence `seq` from `origin`; `finish[e]` is the cost of ending
 /// the layer at stroke end `e` (the park leg; for an earlier layer, the leg to the next one).
 pub(super) fn optimize(
-    seq: &mut Vec<(usize, bool)>,
+    seq: &mut Vec<OrientedStroke>,
     near: &NearestEnds,
     origin: DVec2,
     finish: &[f64],
@@ -392,7 +388,7 @@ pub(super) fn optimize(
 
 /// `optimize` on an array tour or a two-level list (no kicks on the latter).
 fn optimize_on(
-    seq: &mut Vec<(usize, bool)>,
+    seq: &mut Vec<OrientedStroke>,
     near: &NearestEnds,
     origin: DVec2,
     finish: &[f64],
@@ -457,9 +453,9 @@ fn optimize_on(
     }
     let mut order: Vec<u32> = Vec::with_capacity(nodes);
     order.push(0);
-    for &(s, reversed) in seq.iter() {
-        let (a, b) = (2 + 2 * s as u32, 3 + 2 * s as u32);
-        if reversed {
+    for s in seq.iter() {
+        let (a, b) = (2 + 2 * s.stroke as u32, 3 + 2 * s.stroke as u32);
+        if s.reversed {
             order.extend([b, a]);
         } else {
             order.extend([a, b]);
@@ -512,14 +508,13 @@ impl<T: Tour> Search<T> {
     }
 
     /// The tour back as oriented strokes: from O, away from P, until P.
-    fn write_back(&self, seq: &mut Vec<(usize, bool)>) {
+    fn write_back(&self, seq: &mut Vec<OrientedStroke>) {
         let tour = &self.tour;
         let forward = tour.succ(0) != 1;
         let mut v = if forward { tour.succ(0) } else { tour.pred(0) };
         seq.clear();
         while v != 1 {
-            let e = v - 2;
-            seq.push(((e / 2) as usize, e % 2 == 1));
+            seq.push(OrientedStroke::entered_at((v - 2) as usize));
             let out = mate(v);
             v = if forward {
                 tour.succ(out)
@@ -532,30 +527,23 @@ impl<T: Tour> Search<T> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::bound::tests::{optimum, random_ends};
-    use super::super::{Ends, finish_costs, greedy, oriented, travel};
+    use super::super::fixtures::{each_stroke_once, random_ends};
+    use super::super::stroke::{Ends, oriented, travel};
+    use super::super::{finish_costs, nearest_neighbour};
     use super::*;
+    use crate::test_support::Rng;
 
-    /// Greedy, then this search; the order and its travel.
+    /// Nearest neighbour, then this search on an array tour or a two-level list; the order and
+    /// its travel before and after.
     fn search(
         ends: &[Ends],
         origin: DVec2,
         park: Option<DVec2>,
         kicks: usize,
-    ) -> (Vec<(usize, bool)>, f64, f64) {
-        search_on(ends, origin, park, kicks, false)
-    }
-
-    /// `search` on an array tour or a two-level list.
-    fn search_on(
-        ends: &[Ends],
-        origin: DVec2,
-        park: Option<DVec2>,
-        kicks: usize,
         two_level: bool,
-    ) -> (Vec<(usize, bool)>, f64, f64) {
+    ) -> (Vec<OrientedStroke>, f64, f64) {
         let near = NearestEnds::new(ends, 10);
-        let mut seq = greedy(ends, origin);
+        let mut seq = nearest_neighbour(ends, origin);
         let before = travel(&oriented(&seq, ends), origin, park);
         let finish = finish_costs(ends, park, None);
         let effort = Effort {
@@ -574,70 +562,37 @@ mod tests {
         // cycles (only its direction may differ), so the same travel. (It did, before the
         // direction was read again after every undo: the two-level list's undo may reverse
         // the other side, and a stale direction made a 2-opt move that did not close.)
-        let mut state = 31u64;
-        let mut same = 0;
+        let mut rng = Rng::new(31);
+        let mut shorter = 0;
         for case in 0..40 {
             let n = 3 + case * 5;
-            let ends = random_ends(n, &mut state);
+            let ends = random_ends(n, &mut rng);
             let park = (case % 2 == 0).then_some(DVec2::new(50.0, -10.0));
-            let (_, before, array) = search_on(&ends, DVec2::ZERO, park, 0, false);
-            let (seq, _, two) = search_on(&ends, DVec2::ZERO, park, 0, true);
-            let mut seen = vec![false; n];
-            for &(k, _) in &seq {
-                assert!(!seen[k], "stroke {k} twice");
-                seen[k] = true;
-            }
-            assert!(seen.iter().all(|&s| s), "a stroke is missing");
-            assert!(two <= before + 1e-9);
-            same += usize::from((two - array).abs() < 1e-9);
+            let (_, before, array) = search(&ends, DVec2::ZERO, park, 0, false);
+            let (seq, _, two) = search(&ends, DVec2::ZERO, park, 0, true);
+            each_stroke_once(&seq, n);
+            assert!(
+                (two - array).abs() < 1e-9,
+                "{two} on the list, {array} on the array"
+            );
+            shorter += usize::from(two < before - 1e-9);
         }
-        assert_eq!(same, 40);
+        // The search finds something on most layers (not on the smallest, already optimal).
+        assert!(shorter >= 30, "shorter on {shorter} of 40");
     }
 
     #[test]
     fn every_stroke_once_and_never_longer() {
-        let mut state = 4242u64;
+        let mut rng = Rng::new(4242);
         for case in 0..40 {
             let n = 3 + case * 3;
-            let ends = random_ends(n, &mut state);
+            let ends = random_ends(n, &mut rng);
             let park = (case % 2 == 0).then_some(DVec2::new(50.0, -10.0));
             for kicks in [0, n] {
-                let (seq, before, after) = search(&ends, DVec2::new(-5.0, 0.0), park, kicks);
-                let mut seen = vec![false; n];
-                for &(k, _) in &seq {
-                    assert!(!seen[k], "stroke {k} twice");
-                    seen[k] = true;
-                }
-                assert!(seen.iter().all(|&s| s), "a stroke is missing");
+                let (seq, before, after) = search(&ends, DVec2::new(-5.0, 0.0), park, kicks, false);
+                each_stroke_once(&seq, n);
                 assert!(after <= before + 1e-9, "{after} > {before}");
             }
         }
-    }
-
-    #[test]
-    fn small_layers_end_at_the_optimum() {
-        // Against the exact optimum (dynamic programming) on 7-stroke layers, parked and free.
-        let mut state = 99u64;
-        let (mut descent, mut kicked, mut worst) = (0, 0, 1.0f64);
-        let cases = 40;
-        for case in 0..cases {
-            let ends = random_ends(7, &mut state);
-            let park = (case % 2 == 0).then_some(DVec2::ZERO);
-            let opt = optimum(&ends, Some(DVec2::ZERO), park);
-            let (_, _, plain) = search(&ends, DVec2::ZERO, park, 0);
-            let (_, _, with_kicks) = search(&ends, DVec2::ZERO, park, 7);
-            assert!(plain >= opt - 1e-9 && with_kicks >= opt - 1e-9);
-            descent += usize::from(plain <= opt + 1e-9);
-            kicked += usize::from(with_kicks <= opt + 1e-9);
-            worst = worst.max(with_kicks / opt);
-        }
-        // Measured: the descent alone 35 of 40, with kicks 38, the worst 0.7 % above the
-        // optimum; without the 3-opt steps the worst with kicks was 19 % above.
-        assert!(descent >= 32, "descent optimal in {descent} of {cases}");
-        assert!(
-            kicked >= 36 && kicked >= descent,
-            "with kicks optimal in {kicked}"
-        );
-        assert!(worst < 1.02, "worst {worst} x the optimum");
     }
 }

@@ -13,7 +13,7 @@
 //!
 //! On long tours the array's reversals made any-length moves too dear, so they were cut off;
 //! the two-level list allows any length at little cost and gives shorter travel
-//! (`docs/measurements.md`).
+//! (`docs/ordering.md`).
 //!
 //! Invariants of `TwoLevelTour` (checked by `check` in the tests):
 //! * every segment holds at least one node; `first` and `last` are its ends in its own
@@ -23,6 +23,12 @@
 //! * a segment's tour order is its internal order, or the reverse when `reversed`;
 //! * `rank` numbers the segment cycle `0..S` from one segment on, so the pair `(rank of the
 //!   segment, seq in tour order)` orders the nodes along the tour from that segment's head.
+
+/// The other node of a node's forced edge: the other end of its stroke (`O`'s is `P`); nodes
+/// 0 and 1 are the pen's start and finish, node `2 + e` is stroke end `e`.
+pub(super) fn mate(v: u32) -> u32 {
+    if v < 2 { 1 - v } else { 2 + ((v - 2) ^ 1) }
+}
 
 /// A cycle of nodes `0..len` as the Lin-Kernighan search uses it.
 pub(super) trait Tour {
@@ -583,6 +589,7 @@ impl Tour for TwoLevelTour {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_support::Rng;
 
     /// The cycle's edges as sorted pairs.
     fn edges(t: &dyn Tour) -> Vec<(u32, u32)> {
@@ -596,21 +603,14 @@ mod tests {
         e
     }
 
-    fn random(state: &mut u64, below: usize) -> usize {
-        *state ^= *state << 13;
-        *state ^= *state >> 7;
-        *state ^= *state << 17;
-        (*state % below as u64) as usize
-    }
-
     #[test]
     fn two_level_reversals_match_the_array() {
-        let mut state = 0x5eed_u64;
+        let mut rng = Rng::new(0x5eed);
         for n in [8usize, 9, 17, 64, 301, 1000] {
             let start: Vec<u32> = {
                 let mut o: Vec<u32> = (0..n as u32).collect();
                 for i in (1..n).rev() {
-                    o.swap(i, random(&mut state, i + 1));
+                    o.swap(i, rng.below(i + 1));
                 }
                 o
             };
@@ -618,16 +618,16 @@ mod tests {
             let mut two = TwoLevelTour::new(&start);
             two.check();
             for step in 0..3000 {
-                let a = random(&mut state, n) as u32;
+                let a = rng.below(n) as u32;
                 // Short paths (inside a segment) as often as long ones.
                 let b = if step % 2 == 0 {
                     let mut b = a;
-                    for _ in 0..random(&mut state, 6) {
+                    for _ in 0..rng.below(6) {
                         b = two.succ(b);
                     }
                     b
                 } else {
-                    random(&mut state, n) as u32
+                    rng.below(n) as u32
                 };
                 array_reverse_same_path(&mut array, &two, a, b);
                 two.reverse(a, b);
@@ -635,9 +635,9 @@ mod tests {
                 assert_eq!(edges(&array), edges(&two), "n {n}, step {step}");
                 // between() agrees with walking the two-level tour itself.
                 let (x, y, z) = (
-                    random(&mut state, n) as u32,
-                    random(&mut state, n) as u32,
-                    random(&mut state, n) as u32,
+                    rng.below(n) as u32,
+                    rng.below(n) as u32,
+                    rng.below(n) as u32,
                 );
                 let mut on_path = false;
                 let mut v = x;
@@ -665,14 +665,14 @@ mod tests {
     #[test]
     fn two_opt_moves_agree_on_both() {
         // The Lin-Kernighan search's primitive: the same move gives the same cycle.
-        let mut state = 77u64;
+        let mut rng = Rng::new(77);
         let n = 500;
         let start: Vec<u32> = (0..n as u32).collect();
         let mut array = ArrayTour::new(start.clone());
         let mut two = TwoLevelTour::new(&start);
         for _ in 0..5000 {
-            let t1 = random(&mut state, n) as u32;
-            let t3 = random(&mut state, n) as u32;
+            let t1 = rng.below(n) as u32;
+            let t3 = rng.below(n) as u32;
             let (t2, t4) = (array.succ(t1), array.succ(t3));
             if t3 == t1 || t3 == t2 || t4 == t1 {
                 continue;

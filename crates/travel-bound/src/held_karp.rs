@@ -38,13 +38,13 @@
 //! steps 1 235; the order: 1 271). On gen-16x60: Held-Karp 2 700, the matching 2 737, both
 //! 2 763 (2 744 without the steps; the order 2 883).
 
-use super::moat::MoatDual;
-use super::{Ends, NearestEnds, greedy, oriented, travel};
+use crate::moat::MoatDual;
 use glam::DVec2;
 use std::collections::HashSet;
+use tuckplot::stage::order::{Ends, NearestEnds, nearest_neighbour, oriented, travel};
 
 /// Strokes up to which every subgradient step evaluates the complete graph.
-pub(super) const EXACT_STROKES: usize = 1_500;
+pub const EXACT_STROKES: usize = 1_500;
 
 /// Subgradient steps of the sparse search at most.
 const SPARSE_ITERATIONS: usize = 5_000;
@@ -438,7 +438,7 @@ fn sparse(nodes: &Nodes, pi: &[f64], edges: &[(u32, u32, f64)], order: &mut Vec<
 /// The Held-Karp bound of the pen-up travel of any order of strokes with these ends that starts
 /// at `start` and finishes at `finish` (`None`: free, the leg costs nothing). `iterations` caps
 /// the subgradient steps.
-pub(super) fn held_karp(
+pub fn held_karp(
     ends: &[Ends],
     start: Option<DVec2>,
     finish: Option<DVec2>,
@@ -456,7 +456,7 @@ pub(super) fn held_karp(
 /// all odd (an exact matching's blossoms) the exact search moves their values too
 /// (`OddSets`). Often above both the Held-Karp and the moat bound (the stool's score layer:
 /// 1 209 mm against 837 and 1 099 with grown moats).
-pub(super) fn held_karp_moats(
+pub fn held_karp_moats(
     ends: &[Ends],
     start: Option<DVec2>,
     finish: Option<DVec2>,
@@ -536,7 +536,11 @@ fn held_karp_with(
     // An upper bound for the step size: the nearest-neighbour order (from the first stroke's
     // start for a free start, which costs at least as much as the free start's best).
     let from = start.unwrap_or(ends[0].a);
-    let upper = travel(&oriented(&greedy(ends, from), ends), from, finish);
+    let upper = travel(
+        &oriented(&nearest_neighbour(ends, from), ends),
+        from,
+        finish,
+    );
     let mut edges = if use_exact {
         Vec::new()
     } else {
@@ -643,66 +647,9 @@ fn held_karp_with(
 }
 
 #[cfg(test)]
-pub(super) mod tests {
+mod tests {
     use super::*;
-
-    /// The optimal travel by dynamic programming over subsets of strokes (small n only).
-    pub(in crate::stage::order) fn optimum(
-        ends: &[Ends],
-        start: Option<DVec2>,
-        finish: Option<DVec2>,
-    ) -> f64 {
-        let n = ends.len();
-        let exit = |s: usize, r: usize| if r == 0 { ends[s].b } else { ends[s].a };
-        let entry = |s: usize, r: usize| if r == 0 { ends[s].a } else { ends[s].b };
-        let full = 1usize << n;
-        let mut best = vec![f64::INFINITY; full * n * 2];
-        let at = |set: usize, s: usize, r: usize| (set * n + s) * 2 + r;
-        for s in 0..n {
-            for r in 0..2 {
-                best[at(1 << s, s, r)] = start.map_or(0.0, |o| o.distance(entry(s, r)));
-            }
-        }
-        for set in 1..full {
-            for s in 0..n {
-                for r in 0..2 {
-                    let here = best[at(set, s, r)];
-                    if !here.is_finite() {
-                        continue;
-                    }
-                    for t in (0..n).filter(|t| set & (1 << t) == 0) {
-                        for q in 0..2 {
-                            let v = here + exit(s, r).distance(entry(t, q));
-                            let slot = &mut best[at(set | (1 << t), t, q)];
-                            *slot = slot.min(v);
-                        }
-                    }
-                }
-            }
-        }
-        (0..2 * n)
-            .map(|i| {
-                let (s, r) = (i / 2, i % 2);
-                best[at(full - 1, s, r)] + finish.map_or(0.0, |p| exit(s, r).distance(p))
-            })
-            .fold(f64::INFINITY, f64::min)
-    }
-
-    /// `n` strokes with pseudo-random ends in a 100 mm square.
-    pub(in crate::stage::order) fn random_ends(n: usize, state: &mut u64) -> Vec<Ends> {
-        let mut rnd = || {
-            *state ^= *state << 13;
-            *state ^= *state >> 7;
-            *state ^= *state << 17;
-            (*state % 10_000) as f64 / 100.0
-        };
-        (0..n)
-            .map(|_| Ends {
-                a: DVec2::new(rnd(), rnd()),
-                b: DVec2::new(rnd(), rnd()),
-            })
-            .collect()
-    }
+    use crate::fixtures::{an_order, optimum, random_ends};
 
     #[test]
     fn never_above_the_optimum_and_close_to_it() {
@@ -777,17 +724,7 @@ pub(super) mod tests {
         let (o, p) = (Some(DVec2::ZERO), Some(DVec2::new(100.0, 0.0)));
         let exact = held_karp_with(&ends, o, p, 300, usize::MAX, None);
         let sparse = held_karp_with(&ends, o, p, 300, 0, None);
-        let mut seq = greedy(&ends, DVec2::ZERO);
-        let near = NearestEnds::new(&ends, 10);
-        super::super::improve(
-            &mut seq,
-            &ends,
-            &near,
-            DVec2::ZERO,
-            p,
-            &super::super::OrderOptions::default(),
-        );
-        let ours = travel(&oriented(&seq, &ends), DVec2::ZERO, p);
+        let ours = an_order(&ends, Some(DVec2::ZERO), p);
         assert!(exact <= ours && sparse <= ours, "{exact} {sparse} {ours}");
         assert!(sparse > 0.97 * exact, "sparse {sparse} exact {exact}");
     }

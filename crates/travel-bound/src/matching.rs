@@ -28,7 +28,7 @@ const TIGHT: f64 = 1e-9;
 const NONE: u32 = u32::MAX;
 
 /// A minimum-cost perfect matching and its optimal dual.
-pub(super) struct Matching {
+pub struct Matching {
     /// The vertex matched to each vertex.
     pub mate: Vec<u32>,
     /// Sum of the matched edges' costs.
@@ -84,7 +84,7 @@ struct Solver<'a> {
 
 /// The minimum-cost perfect matching of the graph on vertices `0..n` with these edges
 /// `(u, v, cost)`, and its dual; `None` if the graph has no perfect matching.
-pub(super) fn min_cost_perfect(n: usize, edges: &[(u32, u32, f64)]) -> Option<Matching> {
+pub fn min_cost_perfect(n: usize, edges: &[(u32, u32, f64)]) -> Option<Matching> {
     if n % 2 == 1 {
         return None;
     }

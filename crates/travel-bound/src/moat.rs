@@ -26,7 +26,7 @@
 //! around both (the component that first held both, and the ones after it). For a free end at
 //! an unknown point `x`, the moats around `x` may no longer be odd: dropping them leaves
 //! `sum y - d_x`, and the bound takes the worst `x` (for two free ends, the two worst: moats
-//! around both are dropped twice, which only lowers the value). `bound::held_karp_moats` uses
+//! around both are dropped twice, which only lowers the value). `held_karp::held_karp_moats` uses
 //! the moats as Lagrange multipliers instead, where nothing needs dropping.
 //!
 //! `MoatDual::exact` gives the optimal dual instead (the blossom algorithm of `matching.rs`):
@@ -40,11 +40,11 @@
 //! `PRICING_ROUNDS` times. If pairs are still over after that, all moats are scaled down by the
 //! worst ratio, which keeps the value a valid bound whatever the candidate graph was.
 
-use super::matching::{Matching, min_cost_perfect};
-use super::{Ends, Grid};
+use crate::matching::{Matching, min_cost_perfect};
 use glam::DVec2;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
+use tuckplot::stage::order::{Ends, Grid};
 
 /// Candidate pairs per point to begin with: its nearest other points.
 const NEIGHBOURS: usize = 8;
@@ -62,7 +62,7 @@ const EXACT_NEIGHBOURS: usize = 10;
 const NONE: u32 = u32::MAX;
 
 /// Grown (and checked) moats of one layer, for the bound and for the reduced leg costs.
-pub(super) struct MoatDual {
+pub struct MoatDual {
     moats: Moats,
     /// Every moat is scaled by this (1 unless the check left pairs over their length).
     scale: f64,
@@ -78,7 +78,7 @@ pub(super) struct MoatDual {
 
 /// A dual's sets as a forest for the Lagrangian bound: nodes `0..points` are the points, the
 /// later ones sets of them.
-pub(super) struct Forest {
+pub struct Forest {
     pub points: usize,
     /// The enclosing set of each node (`u32::MAX` at the top).
     pub parent: Vec<u32>,
@@ -89,7 +89,7 @@ pub(super) struct Forest {
 impl MoatDual {
     /// The moats of a layer's strokes (at least one) with a fixed or free (`None`) start and
     /// finish, as in `held_karp`.
-    pub(super) fn grow(ends: &[Ends], start: Option<DVec2>, finish: Option<DVec2>) -> MoatDual {
+    pub fn grow(ends: &[Ends], start: Option<DVec2>, finish: Option<DVec2>) -> MoatDual {
         assert!(!ends.is_empty(), "moats need a stroke");
         let mut points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
         let n = points.len() as u32;
@@ -145,11 +145,7 @@ impl MoatDual {
     /// `PRICING_ROUNDS` times); any pair still over lowers one of its ends' potentials by the
     /// excess, which keeps the dual feasible (lowering a potential only unloads pairs). `None`
     /// when the candidates admit no perfect matching (then `grow` is the bound's dual).
-    pub(super) fn exact(
-        ends: &[Ends],
-        start: Option<DVec2>,
-        finish: Option<DVec2>,
-    ) -> Option<MoatDual> {
+    pub fn exact(ends: &[Ends], start: Option<DVec2>, finish: Option<DVec2>) -> Option<MoatDual> {
         assert!(!ends.is_empty(), "a matching needs a stroke");
         let points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
         let n = points.len() as u32;
@@ -205,22 +201,22 @@ impl MoatDual {
     }
 
     /// The bound: the moats, less those around the worst points for the free ends.
-    pub(super) fn value(&self) -> f64 {
+    pub fn value(&self) -> f64 {
         self.scale * self.moats.value(self.free)
     }
 
     /// Every moat (none dropped for free ends).
-    pub(super) fn total(&self) -> f64 {
+    pub fn total(&self) -> f64 {
         self.scale * self.moats.total
     }
 
     /// The moats around point `v`.
-    pub(super) fn around(&self, v: u32) -> f64 {
+    pub fn around(&self, v: u32) -> f64 {
         self.scale * self.moats.around(v)
     }
 
     /// The sets and their (scaled) values, as a forest.
-    pub(super) fn forest(&self) -> Forest {
+    pub fn forest(&self) -> Forest {
         let m = &self.moats;
         let own = (0..m.parent.len())
             .map(|x| {
@@ -242,7 +238,7 @@ impl MoatDual {
 
     /// The moats separating points `u` and `v` (at most their distance; below 0 where an
     /// exact dual's potentials are).
-    pub(super) fn load(&self, u: u32, v: u32) -> f64 {
+    pub fn load(&self, u: u32, v: u32) -> f64 {
         self.scale * self.moats.load(u, v)
     }
 }
@@ -701,9 +697,10 @@ fn grow(points: &[DVec2], graph: &Candidates) -> Moats {
 
 #[cfg(test)]
 mod tests {
-    use super::super::bound::tests::{optimum, random_ends};
-    use super::super::bound::{held_karp, held_karp_moats};
     use super::*;
+    use crate::fixtures::{an_order, optimum, random_ends};
+    use crate::held_karp::{held_karp, held_karp_moats};
+    use tuckplot::stage::order::{OrientedStroke, oriented, travel};
 
     /// Brute force: every pair loaded beyond its length (same slack as the check).
     fn over_by_brute_force(points: &[DVec2], moats: &Moats, mates: &[u32]) -> Vec<(u32, u32)> {
@@ -957,10 +954,11 @@ mod tests {
     /// column, back to the origin.
     fn an_order_of_the_clusters(ends: &[Ends]) -> f64 {
         let o = DVec2::ZERO;
-        let mut seq: Vec<(usize, bool)> = (0..6).map(|k| (1 + 2 * k, false)).collect();
-        seq.push((0, false));
-        seq.extend((0..6).map(|k| (2 + 2 * k, false)));
-        super::super::travel(&super::super::oriented(&seq, ends), o, Some(o))
+        let mut seq: Vec<OrientedStroke> =
+            (0..6).map(|k| OrientedStroke::forward(1 + 2 * k)).collect();
+        seq.push(OrientedStroke::forward(0));
+        seq.extend((0..6).map(|k| OrientedStroke::forward(2 + 2 * k)));
+        travel(&oriented(&seq, ends), o, Some(o))
     }
 
     #[test]
@@ -982,8 +980,13 @@ mod tests {
         // An order: to the outer end nearest the origin (stroke 125, 22.4 mm), in along it, out
         // along the next, across to the next outer end (0.63 mm), in, ...; back from the last
         // outer end, next to the first.
-        let seq: Vec<(usize, bool)> = (0..200).map(|i| ((125 + i) % 200, i % 2 == 0)).collect();
-        let order = super::super::travel(&super::super::oriented(&seq, &ends), DVec2::ZERO, o);
+        let seq: Vec<OrientedStroke> = (0..200)
+            .map(|i| OrientedStroke {
+                stroke: (125 + i) % 200,
+                reversed: i % 2 == 0,
+            })
+            .collect();
+        let order = travel(&oriented(&seq, &ends), DVec2::ZERO, o);
         let hops = 99.0 * 40.0 * (std::f64::consts::PI / 200.0).sin();
         // The moats pair the outer ends and count both legs to the nearest outer end (the
         // start and the finish are no pair). Measured: 107.05 mm, the order 107.07.
@@ -1018,22 +1021,6 @@ mod tests {
         }
         let o = Some(DVec2::new(-50.0, -50.0));
         (ends, o, o)
-    }
-
-    /// The travel of the ordering stage's search from nearest neighbour.
-    fn an_order(ends: &[Ends], o: Option<DVec2>, p: Option<DVec2>) -> f64 {
-        let from = o.unwrap_or(ends[0].a);
-        let mut seq = super::super::greedy(ends, from);
-        let near = super::super::NearestEnds::new(ends, 10);
-        super::super::improve(
-            &mut seq,
-            ends,
-            &near,
-            from,
-            p,
-            &super::super::OrderOptions::default(),
-        );
-        super::super::travel(&super::super::oriented(&seq, ends), from, p)
     }
 
     #[test]

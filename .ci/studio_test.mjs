@@ -1,0 +1,153 @@
+// The studio in a real browser (Debian's chromium, driven by playwright-core): open the dome
+// (the quad sample's shape before its edit), drag P_4 towards the axis in the 3D view as the
+// seed's Fig. 3 does, see the crease pattern change and a blank region open, add a tuck, toggle
+// a root, run the search, save; then the saved file's `inspect --json` must be what the page
+// showed, and `plot` must accept it. Screenshots of both views go to SHOTS (argument 2).
+//
+//   node .ci/studio_test.mjs TUCKPLOT_BINARY SHOTS_DIR
+import { chromium } from 'playwright-core';
+import { spawn, execFileSync } from 'node:child_process';
+import { mkdtempSync, copyFileSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import assert from 'node:assert/strict';
+
+const [bin, shots] = process.argv.slice(2);
+const dir = mkdtempSync(join(tmpdir(), 'studio-'));
+const design = join(dir, 'quad.toml');
+copyFileSync('samples/dome.toml', design);
+mkdirSync(shots, { recursive: true });
+
+const server = spawn(bin, ['studio', design, '--no-open'], { cwd: dir, stdio: ['ignore', 'pipe', 'inherit'] });
+const url = await new Promise((resolve, reject) => {
+  server.stdout.on('data', (d) => {
+    const m = String(d).match(/http:\/\/127\.0\.0\.1:\d+\/[0-9a-f]+\//);
+    if (m) resolve(m[0]);
+  });
+  server.on('exit', (code) => reject(new Error(`studio exited ${code}`)));
+});
+const step = (what) => console.log(`studio: ${what}`);
+
+const browser = await chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+});
+try {
+  const page = await browser.newPage({ viewport: { width: 1500, height: 900 } });
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(url);
+  await page.waitForFunction(() => window.studio?.view && window.studioApi?.view3d());
+  const before = await page.evaluate(() => ({
+    blank: window.studio.view.report.regions.filter((r) => r.kind === 'blank').length,
+    lines: document.querySelectorAll('#cp line.crease').length,
+    cp: JSON.stringify(window.studio.view.cp),
+  }));
+  assert.equal(before.blank, 0, 'the dome starts without a blank space');
+  step(`loaded: ${before.lines} creases in the CP view, no blank region`);
+
+  // Drag P4 6 mm towards the z axis in its plane (u = -6), in 20 small moves.
+  const { from, to } = await page.evaluate(() => {
+    const v = window.studioApi.view3d();
+    const h = window.studio.view.handles.find((x) => x.vertex === 4);
+    const target = h.at.map((c, i) => c - 6 * h.h[i]);
+    return { from: v.handleScreen(4), to: v.screenOf(target) };
+  });
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  for (let k = 1; k <= 20; k++) {
+    await page.mouse.move(from.x + ((to.x - from.x) * k) / 20, from.y + ((to.y - from.y) * k) / 20);
+  }
+  await page.mouse.up();
+  await page.waitForFunction(() => !window.studio.inflight && !window.studio.pending);
+  const dragged = await page.evaluate(() => ({
+    edit: window.studio.doc.edit,
+    blank: window.studio.view.report.regions.filter((r) => r.kind === 'blank').map((r) => r.id),
+    shaded: document.querySelectorAll('#cp polygon.region.blank').length,
+    cp: JSON.stringify(window.studio.view.cp),
+  }));
+  assert.equal(dragged.edit.length, 1);
+  assert.equal(dragged.edit[0].vertex, 4);
+  assert.ok(Math.abs(dragged.edit[0].du_mm + 6) < 0.5, `du ${dragged.edit[0].du_mm}`);
+  assert.ok(Math.abs(dragged.edit[0].dv_mm) < 0.5, `dv ${dragged.edit[0].dv_mm}`);
+  assert.notEqual(dragged.cp, before.cp, 'the crease pattern changed');
+  assert.equal(dragged.blank.length, 1, 'a blank region opened');
+  assert.ok(dragged.shaded >= 8, `the blank region and its copies are shaded (${dragged.shaded})`);
+  const region = dragged.blank[0];
+  const times = await page.evaluate(() => window.studio.renderMs.slice().sort((a, b) => a - b));
+  step(`drawing a view (CP and 3D): median ${times[times.length >> 1].toFixed(1)} ms over ${times.length} views`);
+  step(`dragged P4 by du = ${dragged.edit[0].du_mm} mm: blank region ${region} opened`);
+
+  // Add a tuck, toggle its first root, run the search.
+  const tuck = page.locator(`.tuck[data-region="${region}"]`);
+  await tuck.getByText('add tuck').click();
+  await page.waitForFunction((r) => window.studio.doc.tuck?.some((t) => t.region === r) && !window.studio.inflight, region);
+  const roots0 = await page.evaluate(() => window.studio.doc.tuck[0].roots);
+  await tuck.locator('button.root').first().click();
+  await page.waitForFunction(() => !window.studio.inflight && !window.studio.pending);
+  const roots1 = await page.evaluate(() => window.studio.doc.tuck[0].roots);
+  assert.equal(roots1[0], -roots0[0], 'the root toggled');
+  step(`tuck added on ${region}, root 1 toggled to ${roots1[0]}`);
+  // Undo takes the toggle back, redo puts it again.
+  const roots = () => page.evaluate(() => window.studio.doc.tuck[0].roots[0]);
+  await page.click('#undo');
+  await page.waitForFunction(() => !window.studio.inflight && !window.studio.pending);
+  assert.equal(await roots(), roots0[0], 'undo');
+  await page.click('#redo');
+  await page.waitForFunction(() => !window.studio.inflight && !window.studio.pending);
+  assert.equal(await roots(), roots1[0], 'redo');
+  step('undo and redo of the toggle');
+  await tuck.locator('button.search').click();
+  await page.waitForSelector('#search-table:not([hidden])');
+  await page.waitForFunction(() => !window.studio.inflight && !window.studio.pending);
+  const searched = await page.evaluate(() => ({
+    table: document.getElementById('search-table').textContent,
+    tuck: window.studio.doc.tuck[0],
+    site: window.studio.view.tucks[0],
+    ok: window.studio.view.report.penetration_free && window.studio.view.report.cp_valid,
+  }));
+  assert.ok(searched.table.includes(`search of region ${region}`), searched.table);
+  assert.ok(searched.site.class && !searched.site.penetrates, JSON.stringify(searched.site));
+  assert.ok(searched.ok, 'the searched fin leaves a valid, penetration-free design');
+  step(`search applied: s = ${searched.tuck.s}, roots = ${searched.tuck.roots}, ${searched.site.class}`);
+
+  await page.locator('#view3d-box').screenshot({ path: join(shots, 'studio-3d.png') });
+  await page.locator('#cp-box').screenshot({ path: join(shots, 'studio-cp.png') });
+  await page.screenshot({ path: join(shots, 'studio.png') });
+
+  // Save, then the command line on the saved file.
+  await page.click('#save');
+  await page.waitForFunction(() => !document.getElementById('status').textContent.includes('unsaved'));
+  const shown = await page.evaluate(() => window.studio.view.report);
+  const report = JSON.parse(execFileSync(bin, ['inspect', '--json', design], { encoding: 'utf8' }));
+  assert.deepEqual(report, shown, 'inspect --json of the saved file is what the page showed');
+  const text = readFileSync(design, 'utf8');
+  assert.ok(text.includes('[[edit]]') && text.includes('[[tuck]]'), text);
+  execFileSync(bin, ['plot', design, '--out', join(dir, 'out')], { stdio: 'ignore' });
+  step('saved; inspect --json equals the page; plot accepts the file');
+
+  // Plot from the page: the manifest's run order and the files, each one a link that serves it.
+  await page.click('#plot');
+  await page.waitForFunction(() => window.studio.lastRun, null, { timeout: 60000 });
+  const run = await page.evaluate(async () => {
+    const links = [...document.querySelectorAll('#result a')].map((a) => a.getAttribute('href'));
+    const first = await fetch(links.find((l) => l.endsWith('.hpgl')));
+    return { ok: window.studio.lastRun.ok, steps: document.querySelectorAll('#result li').length, links, status: first.status, body: (await first.text()).slice(0, 3) };
+  });
+  assert.ok(run.ok, 'the plot ran');
+  assert.equal(run.steps, 3, 'front, back and cut');
+  assert.ok(run.links.length >= 13, run.links.join(' '));
+  assert.equal(run.status, 200);
+  assert.equal(run.body, 'IN;');
+  step(`plotted from the page: ${run.links.length} files, each served`);
+
+  // The file edited elsewhere: the page loads it.
+  writeFileSync(design, text.replace('phi_deg = 125.0', 'phi_deg = 124.0'));
+  await page.waitForFunction(() => window.studio.doc.shape.phi_deg === 124, null, { timeout: 10000 });
+  step('the file changed on disk: the page reloaded it');
+  assert.deepEqual(errors, [], 'no script errors');
+} finally {
+  await browser.close();
+  server.kill();
+}
+console.log('studio: 1 passed, 0 failed');

@@ -1,0 +1,685 @@
+//! The printable fold guide (one PDF): a cover page (three views of the folded shape, legend,
+//! material and sheet, page map, "print at 100 %", a 100 mm scale bar and a test square, folding
+//! notes), the crease pattern at 1:1 tiled over the paper (front, then the back mirrored about
+//! the flip axis), and a reduced overview marked "NOT TO SCALE".
+//!
+//! Pages are plain [`Job`]s (paper-sized sheets with layers), written by the PDF writer.
+
+mod cover;
+mod fins;
+mod sequence;
+mod views;
+
+use cover::map_on_cover;
+use views::overview;
+
+use crate::crease::{CreaseKind, CreasePattern};
+use crate::job::{FlipAxis, Job, Label, Layer, Path, Role, Side, Step, Tool};
+use crate::stage;
+use glam::DVec2;
+
+/// What the guide needs to know besides the crease pattern.
+#[derive(Debug, Clone)]
+pub struct GuideInfo {
+    /// Design name.
+    pub name: String,
+    /// Paper size, mm.
+    pub paper_mm: DVec2,
+    /// Material profile name and thickness.
+    pub material: String,
+    /// Stock sheet for the cutter, mm.
+    pub sheet_mm: DVec2,
+    /// Flip axis for the back.
+    pub flip_axis: FlipAxis,
+    /// "flap" / "tuck" / ... per fin, with its region.
+    pub fins: Vec<(String, String)>,
+    /// Which side is the outside.
+    pub outside: String,
+}
+
+/// A4 portrait, mm: the guide's default paper.
+pub const A4_MM: (f64, f64) = (210.0, 297.0);
+
+impl GuideInfo {
+    /// What the guide of a built model says besides its crease pattern.
+    pub fn of(
+        name: &str,
+        model: &crate::model::Model,
+        paper_mm: (f64, f64),
+        material: &str,
+        sheet_mm: (f64, f64),
+        flip_axis: FlipAxis,
+    ) -> GuideInfo {
+        GuideInfo {
+            name: name.to_string(),
+            paper_mm: DVec2::new(paper_mm.0, paper_mm.1),
+            material: material.to_string(),
+            sheet_mm: DVec2::new(sheet_mm.0, sheet_mm.1),
+            flip_axis,
+            fins: model
+                .fins
+                .iter()
+                .map(|f| (f.fin.region.clone(), f.fin.class.as_str().to_string()))
+                .collect(),
+            outside: model.outside.as_str().to_string(),
+        }
+    }
+}
+
+/// The most pages one guide may have: a budget checked before any page is drawn (a pattern of
+/// a few metres on A4 would otherwise ask for thousands).
+pub const MAX_PAGES: usize = 200;
+
+/// Why a guide cannot be made.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GuideError {
+    /// More pages than [`MAX_PAGES`].
+    #[error(
+        "too_many_pages: the crease pattern ({w:.0} x {h:.0} mm) needs {pages} pages of {pw} x {ph} mm, over the limit of {limit}; use a larger --paper (a3, or WxH in mm)"
+    )]
+    TooManyPages {
+        /// Pages it would need.
+        pages: usize,
+        /// [`MAX_PAGES`].
+        limit: usize,
+        /// Pattern size, mm.
+        w: f64,
+        /// Pattern size, mm.
+        h: f64,
+        /// Paper, mm.
+        pw: f64,
+        /// Paper, mm.
+        ph: f64,
+    },
+    /// More creases than a plot may take.
+    #[error(
+        "too_many_segments: the crease pattern has {strokes} segments, over the limit of {limit}; a pattern that dense cannot be folded by hand (fewer rings or a lower order N)"
+    )]
+    TooManyStrokes {
+        /// Creases of the pattern.
+        strokes: usize,
+        /// The plot's limit.
+        limit: usize,
+    },
+}
+
+/// Margin of guide pages, mm.
+pub const PAGE_MARGIN_MM: f64 = 10.0;
+/// Overlap band between tiled pages, mm.
+pub const PAGE_OVERLAP_MM: f64 = 12.0;
+
+fn role_of(kind: CreaseKind) -> Role {
+    match kind {
+        CreaseKind::Mountain => Role::Mountain,
+        CreaseKind::Valley => Role::Valley,
+        CreaseKind::Flat => Role::Flat,
+        CreaseKind::Boundary | CreaseKind::BlankEdge => Role::Cut,
+    }
+}
+
+fn kind_layers() -> Vec<Layer> {
+    let mut v: Vec<Layer> = [Role::Flat, Role::Valley, Role::Mountain, Role::Cut]
+        .into_iter()
+        .map(|r| Layer::new(r, Tool::none()))
+        .collect();
+    v[0].dash_mm = Some([2.0, 1.5]);
+    v
+}
+
+/// An empty reference layer (not for the cutter) of a page, labelled `label`.
+fn reference(label: &'static str) -> Layer {
+    Layer {
+        label: Some(label),
+        ..Layer::new(Role::Reference, Tool::none())
+    }
+}
+
+fn text(at: DVec2, height: f64, s: impl Into<String>) -> Label {
+    Label {
+        at,
+        height,
+        text: s.into(),
+    }
+}
+
+/// A text at the page's left margin, `y` mm up.
+fn margin_text(y: f64, height: f64, s: impl Into<String>) -> Label {
+    text(DVec2::new(PAGE_MARGIN_MM, y), height, s)
+}
+
+/// The guide's pages of a side take the step of that side's job.
+fn step_of(side: Side) -> Step {
+    match side {
+        Side::Front => Step::Front,
+        Side::Back => Step::Back,
+    }
+}
+
+fn page(info: &GuideInfo, side: Side, layers: Vec<Layer>) -> Job {
+    Job {
+        name: info.name.clone(),
+        sheet_mm: info.paper_mm,
+        step: step_of(side),
+        flip_axis: info.flip_axis,
+        tile: None,
+        thickness_mm: 0.0,
+        caption: None,
+        layers,
+    }
+}
+
+/// The crease pattern as a CP-frame job with one layer per kind and the fins marked; their
+/// labels only at 1:1 (`labelled`), where they cannot crowd each other.
+fn cp_job(pattern: &CreasePattern, info: &GuideInfo, mirror_x: Option<f64>, labelled: bool) -> Job {
+    let mut layers = kind_layers();
+    for c in &pattern.creases {
+        let (mut a, mut b) = (pattern.cp[c.v[0]], pattern.cp[c.v[1]]);
+        if let Some(cx) = mirror_x {
+            a.x = 2.0 * cx - a.x;
+            b.x = 2.0 * cx - b.x;
+        }
+        let role = role_of(c.kind);
+        layers
+            .iter_mut()
+            .find(|l| l.role == role)
+            .unwrap()
+            .paths
+            .push(Path::open(vec![a, b]));
+    }
+    let mut fin_layers = fins::fin_layers(pattern, &info.fins, mirror_x);
+    if !labelled {
+        fin_layers.iter_mut().for_each(|l| l.labels.clear());
+    }
+    layers.extend(fin_layers);
+    page(
+        info,
+        if mirror_x.is_some() {
+            Side::Back
+        } else {
+            Side::Front
+        },
+        layers,
+    )
+}
+
+/// The pages that join a tiled page on each side, as the pages are printed (a back page's tiles
+/// are of the mirrored pattern, so they lay out the same way).
+fn neighbours(t: crate::job::TileId, (cols, rows): (usize, usize)) -> String {
+    let name = |row: usize, col: usize| crate::job::TileId { row, col }.name();
+    let (left, right) = (
+        t.col.checked_sub(1),
+        (t.col + 1 < cols).then_some(t.col + 1),
+    );
+    let mut parts = Vec::new();
+    if let Some(c) = left {
+        parts.push(format!("left: {}", name(t.row, c)));
+    }
+    if let Some(c) = right {
+        parts.push(format!("right: {}", name(t.row, c)));
+    }
+    if t.row + 1 < rows {
+        parts.push(format!("above: {}", name(t.row + 1, t.col)));
+    }
+    if let Some(r) = t.row.checked_sub(1) {
+        parts.push(format!("below: {}", name(r, t.col)));
+    }
+    if parts.is_empty() {
+        "the whole pattern is on this page".into()
+    } else {
+        format!("joins {}", parts.join(", "))
+    }
+}
+
+/// How many pages the guide has (counted without drawing them): the cover, the map's page if
+/// the map does not fit the cover, the tiles of both sides, the overview.
+pub fn page_count(pattern: &CreasePattern, info: &GuideInfo) -> usize {
+    let (lo, hi) = pattern.bbox_cp();
+    let usable = info.paper_mm - DVec2::splat(2.0 * PAGE_MARGIN_MM);
+    let (cols, rows, _) = stage::tile::grid(lo, hi, usable, PAGE_OVERLAP_MM);
+    let sequence = sequence::step_count(info.fins.len()).div_ceil(sequence::STEPS_PER_PAGE);
+    cols.saturating_mul(rows)
+        .saturating_mul(2)
+        .saturating_add(2 + sequence + usize::from(!map_on_cover(info, (cols, rows))))
+}
+
+/// The pages of the guide: the cover (and the page map on a page of its own when it does not
+/// fit the cover), the front's tiles, the back's, the overview.
+pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Result<Vec<Job>, GuideError> {
+    let paper = info.paper_mm;
+    let (lo, hi) = pattern.bbox_cp();
+    let cx = (lo.x + hi.x) / 2.0;
+    let usable = paper - DVec2::splat(2.0 * PAGE_MARGIN_MM);
+    let (cols, rows, _) = stage::tile::grid(lo, hi, usable, PAGE_OVERLAP_MM);
+    if pattern.creases.len() > crate::plot::MAX_SEGMENTS {
+        return Err(GuideError::TooManyStrokes {
+            strokes: pattern.creases.len(),
+            limit: crate::plot::MAX_SEGMENTS,
+        });
+    }
+    let count = page_count(pattern, info);
+    if count > MAX_PAGES {
+        return Err(GuideError::TooManyPages {
+            pages: count,
+            limit: MAX_PAGES,
+            w: hi.x - lo.x,
+            h: hi.y - lo.y,
+            pw: paper.x,
+            ph: paper.y,
+        });
+    }
+    let mut out = cover::cover(pattern, info, (cols, rows));
+    out.extend(sequence::pages(pattern, info));
+    for (side, mirror) in [(Side::Front, None), (Side::Back, Some(cx))] {
+        let cp = cp_job(pattern, info, mirror, true);
+        let (blo, bhi) = match mirror {
+            None => (lo, hi),
+            Some(cx) => (
+                DVec2::new(2.0 * cx - hi.x, lo.y),
+                DVec2::new(2.0 * cx - lo.x, hi.y),
+            ),
+        };
+        for mut tile in stage::tile(&cp, blo, bhi, PAGE_MARGIN_MM, PAGE_OVERLAP_MM) {
+            tile.step = step_of(side);
+            let t = tile.tile.unwrap();
+            let mut notes = reference("PageNotes");
+            let what = match side {
+                Side::Front => "FRONT (crease pattern as drawn)",
+                Side::Back => "BACK - mirrored about the flip axis: lay it on the reverse",
+            };
+            notes.labels.push(margin_text(
+                paper.y - 6.5,
+                3.5,
+                format!(
+                    "{} - page {} of {} x {} - {what}",
+                    info.name,
+                    t.name(),
+                    rows,
+                    cols
+                ),
+            ));
+            notes
+                .labels
+                .push(margin_text(paper.y - 9.8, 2.5, neighbours(t, (cols, rows))));
+            // One footer: the PDF writer's caption, placed clear of what is drawn.
+            tile.caption = Some(format!(
+                "{} - page {} ({}) - 1:1, print at 100 % / actual size; glue the overlap bands, matching the ticks",
+                info.name,
+                t.name(),
+                side.as_str()
+            ));
+            // The orientation glyph next to the pattern's lower-left corner; on the back it is
+            // at the mirrored corner and reads right only when the sheet was turned correctly.
+            if t.row == 0
+                && ((side == Side::Front && t.col == 0)
+                    || (side == Side::Back && t.col + 1 == cols))
+            {
+                let at = DVec2::new(
+                    if side == Side::Front {
+                        PAGE_MARGIN_MM + 4.0
+                    } else {
+                        paper.x - PAGE_MARGIN_MM - 10.0
+                    },
+                    PAGE_MARGIN_MM + 4.0,
+                );
+                notes.paths.push(Path::open(vec![
+                    at,
+                    at + DVec2::Y * 8.0,
+                    at + DVec2::new(5.0, 8.0),
+                ]));
+                notes.paths.push(Path::open(vec![
+                    at + DVec2::Y * 4.0,
+                    at + DVec2::new(3.5, 4.0),
+                ]));
+            }
+            tile.layers.push(notes);
+            out.push(tile);
+        }
+    }
+    out.push(overview(pattern, info));
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{ModelOptions, build};
+
+    fn stool() -> CreasePattern {
+        let design = crate::design::load(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/samples/stool.toml"
+        )))
+        .unwrap();
+        build(&design, &ModelOptions::default()).unwrap().pattern
+    }
+
+    fn info() -> GuideInfo {
+        GuideInfo {
+            name: "stool".into(),
+            paper_mm: DVec2::new(210.0, 297.0),
+            material: "polypropylene-0.75mm".into(),
+            sheet_mm: DVec2::splat(500.0),
+            flip_axis: FlipAxis::Vertical,
+            fins: vec![("R:2-8".into(), "tuck".into())],
+            outside: "front".into(),
+        }
+    }
+
+    #[test]
+    fn every_crease_appears_whole_on_the_pages_it_crosses() {
+        let pattern = stool();
+        let info = info();
+        let pages = pages(&pattern, &info).unwrap();
+        let (lo, hi) = pattern.bbox_cp();
+        let usable = info.paper_mm - DVec2::splat(2.0 * PAGE_MARGIN_MM);
+        let (cols, rows, step) = stage::tile::grid(lo, hi, usable, PAGE_OVERLAP_MM);
+        assert!(cols * rows > 1, "the stool does not fit one A4 page");
+        // Front tile pages back in the CP frame: page (r, c) shows [t_lo, t_lo + usable].
+        let front: Vec<&Job> = pages
+            .iter()
+            .filter(|p| p.tile.is_some() && p.side() == Side::Front)
+            .collect();
+        assert_eq!(front.len(), cols * rows);
+        let mut covered = 0.0;
+        let mut total = 0.0;
+        for c in &pattern.creases {
+            let (a, b) = (pattern.cp[c.v[0]], pattern.cp[c.v[1]]);
+            total += (b - a).length();
+            // Its length on each page, summed over the pages, is at least the whole (overlaps repeat).
+            let mut on_pages = 0.0;
+            for page in &front {
+                let t = page.tile.unwrap();
+                let t_lo = lo + DVec2::new(t.col as f64 * step.x, t.row as f64 * step.y);
+                let back = DVec2::splat(PAGE_MARGIN_MM) - t_lo;
+                let role = role_of(c.kind);
+                let shown: f64 = page
+                    .layers
+                    .iter()
+                    .filter(|l| l.role == role && l.label != Some("PageNotes"))
+                    .flat_map(|l| l.paths.iter())
+                    .filter(|p| {
+                        // Pieces of this crease: both ends on the segment a-b.
+                        p.points.iter().all(|q| {
+                            let q = *q - back;
+                            let d = b - a;
+                            let t = ((q - a).dot(d) / d.length_squared()).clamp(0.0, 1.0);
+                            (a + d * t - q).length() < 1e-6
+                        })
+                    })
+                    .map(|p| p.length())
+                    .sum();
+                on_pages += shown;
+            }
+            assert!(
+                on_pages >= (b - a).length() - 1e-6,
+                "crease {a}-{b}: {on_pages} of {} shown",
+                (b - a).length()
+            );
+            covered += on_pages;
+        }
+        assert!(covered > total, "the overlap bands repeat content");
+    }
+
+    #[test]
+    fn the_cover_has_a_100_mm_bar_and_the_overview_says_not_to_scale() {
+        let pages = pages(&stool(), &info()).unwrap();
+        let cover = &pages[0];
+        let bar = cover
+            .layers
+            .iter()
+            .find(|l| l.label == Some("ScaleBar"))
+            .unwrap();
+        assert!((bar.paths[0].length() - 100.0).abs() < 1e-12);
+        let last = pages.last().unwrap();
+        assert!(last.caption.as_deref().unwrap().contains("NOT TO SCALE"));
+        let back = pages.iter().filter(|p| p.side() == Side::Back).count();
+        let front = pages
+            .iter()
+            .filter(|p| p.side() == Side::Front && p.tile.is_some())
+            .count();
+        assert_eq!(back, front, "the back is tiled like the front");
+    }
+
+    /// Every point of a layer's paths, and every label's anchor.
+    fn points(l: &Layer) -> Vec<DVec2> {
+        l.paths
+            .iter()
+            .flat_map(|p| p.points.iter().copied())
+            .chain(l.labels.iter().map(|t| t.at))
+            .collect()
+    }
+
+    #[test]
+    fn the_page_map_stays_clear_of_the_notes_or_gets_its_own_page() {
+        let pattern = stool();
+        let info = info();
+        // A small grid: on the cover, between the scale bar and the lowest line of the notes.
+        let small = cover::cover(&pattern, &info, (3, 2));
+        assert_eq!(small.len(), 1);
+        let notes = small[0]
+            .layers
+            .iter()
+            .find(|l| l.label == Some("Cover"))
+            .unwrap();
+        let lowest_note = notes
+            .labels
+            .iter()
+            .map(|t| t.at.y)
+            .fold(f64::INFINITY, f64::min);
+        let map = small[0]
+            .layers
+            .iter()
+            .find(|l| l.label == Some("PageMap"))
+            .unwrap();
+        let top = points(map)
+            .iter()
+            .map(|p| p.y)
+            .fold(f64::NEG_INFINITY, f64::max);
+        // Labels are anchored at their baseline: the "page map" title rises 3 mm above it.
+        assert!(
+            top + 3.0 < lowest_note,
+            "map top {top} vs notes {lowest_note}"
+        );
+        let bar = small[0]
+            .layers
+            .iter()
+            .find(|l| l.label == Some("ScaleBar"))
+            .unwrap();
+        let bar_top = points(bar)
+            .iter()
+            .map(|p| p.y)
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!(
+            points(map).iter().all(|p| p.y > bar_top),
+            "map over the scale bar"
+        );
+        // A big grid: a page of its own, every cell on the page, labels up to the last tile.
+        for grid in [(12, 9), (24, 6), (3, 30)] {
+            let big = cover::cover(&pattern, &info, grid);
+            assert_eq!(big.len(), 2, "{grid:?}");
+            assert!(big[0].layers.iter().all(|l| l.label != Some("PageMap")));
+            let map = big[1]
+                .layers
+                .iter()
+                .find(|l| l.label == Some("PageMap"))
+                .unwrap();
+            let paper = info.paper_mm;
+            for p in points(map) {
+                assert!(
+                    p.cmpge(DVec2::splat(PAGE_MARGIN_MM - 1e-9)).all()
+                        && p.cmple(paper - PAGE_MARGIN_MM + 1e-9).all(),
+                    "{grid:?}: {p} off the page"
+                );
+            }
+            let last = crate::job::TileId {
+                row: grid.1 - 1,
+                col: grid.0 - 1,
+            };
+            assert!(map.labels.iter().any(|t| t.text == last.name()), "{grid:?}");
+            assert_eq!(map.paths.len(), grid.0 * grid.1);
+        }
+    }
+
+    #[test]
+    fn the_page_count_checked_is_the_page_count_made() {
+        let pattern = stool();
+        let mut info = info();
+        // The stool on A4: 3 x 2 pages a side, the map on the cover, 7 steps on 2 pages.
+        assert_eq!(pages(&pattern, &info).unwrap().len(), 16);
+        assert_eq!(page_count(&pattern, &info), 16);
+        // On 100 x 140 mm: 7 x 5 a side, and the map on a page of its own.
+        info.paper_mm = DVec2::new(100.0, 140.0);
+        assert_eq!(pages(&pattern, &info).unwrap().len(), 75);
+        assert_eq!(page_count(&pattern, &info), 75);
+    }
+
+    /// A sample's name, its fins (region, class) and its guide's pages.
+    type SampleGuide = (String, Vec<(String, String)>, Vec<Job>);
+
+    /// The guides of the samples that plot.
+    fn sample_guides() -> Vec<SampleGuide> {
+        [
+            "stool",
+            "hexagon-tuck",
+            "on-surface",
+            "flap-quad",
+            "search-rescue",
+            "dome",
+        ]
+        .iter()
+        .map(|name| {
+            let file = format!("{}/samples/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+            let design = crate::design::load(std::path::Path::new(&file)).unwrap();
+            let model = build(&design, &ModelOptions::default()).unwrap();
+            let info = GuideInfo::of(
+                name,
+                &model,
+                A4_MM,
+                "polypropylene-0.75mm",
+                (500.0, 500.0),
+                FlipAxis::Vertical,
+            );
+            let fins = info.fins.clone();
+            (
+                name.to_string(),
+                fins,
+                pages(&model.pattern, &info).unwrap(),
+            )
+        })
+        .collect()
+    }
+
+    /// Every fin is labelled, with what to do with it, on a crease-pattern page of each side,
+    /// and has its step in the fold sequence.
+    #[test]
+    fn every_fin_is_labelled_on_the_pattern_pages_of_both_sides() {
+        for (name, fins, pages) in sample_guides() {
+            for (region, class) in &fins {
+                let want = format!("{region} {}", fins::what_to_do(class));
+                for step in [Step::Front, Step::Back] {
+                    let found = pages
+                        .iter()
+                        .filter(|p| p.tile.is_some() && p.step == step)
+                        .any(|p| {
+                            p.layers
+                                .iter()
+                                .flat_map(|l| &l.labels)
+                                .any(|l| l.text == want)
+                        });
+                    assert!(found, "{name}: no {step:?} page says {want:?}");
+                }
+                // And the fold sequence has a step for it.
+                let step = format!("Fold the fin of {region}: {}", fins::what_to_do(class));
+                let in_sequence = pages.iter().flat_map(|p| &p.layers).flat_map(|l| &l.labels);
+                assert!(
+                    in_sequence.filter(|l| l.text.contains(&step)).count() == 1,
+                    "{name}: no step {step:?}"
+                );
+            }
+        }
+    }
+
+    /// No two texts of a page overlap, the caption the PDF writer adds included (its boxes
+    /// estimated as the writer sizes its fonts, erring wide).
+    #[test]
+    fn no_two_texts_of_a_page_overlap() {
+        use crate::write::pdf::{CAPTION_ADVANCE, CAPTION_Y_MM, caption_place, caption_text};
+        for (name, _, pages) in sample_guides() {
+            for (k, page) in pages.iter().enumerate() {
+                let mut boxes: Vec<(DVec2, DVec2, String)> = page
+                    .layers
+                    .iter()
+                    .flat_map(|l| &l.labels)
+                    .map(|l| {
+                        let width = l.text.chars().count() as f64 * 0.56 * 1.4 * l.height;
+                        (l.at, l.at + DVec2::new(width, l.height), l.text.clone())
+                    })
+                    .collect();
+                let caption = caption_text(page);
+                let (x, size) = caption_place(page, &caption);
+                let width = caption.chars().count() as f64 * CAPTION_ADVANCE * size;
+                let lo = DVec2::new(x, CAPTION_Y_MM);
+                boxes.push((lo, lo + DVec2::new(width, 0.72 * size), caption));
+                for (i, a) in boxes.iter().enumerate() {
+                    for b in &boxes[i + 1..] {
+                        let apart =
+                            a.1.x <= b.0.x || b.1.x <= a.0.x || a.1.y <= b.0.y || b.1.y <= a.0.y;
+                        assert!(apart, "{name} page {}: {:?} overlaps {:?}", k + 1, a.2, b.2);
+                    }
+                }
+            }
+        }
+    }
+
+    /// On every cover, the blocks of different layers (a layer's drawing, and each of its
+    /// texts: the views and their frames, the legend, the notes, the page map, the scale bar and
+    /// the test square) are apart, but for a view and its labels inside its own frame.
+    #[test]
+    fn the_blocks_of_a_cover_do_not_overlap() {
+        type Block<'a> = (DVec2, DVec2, usize, Option<&'a str>);
+        for (name, _, pages) in sample_guides() {
+            let cover = &pages[0];
+            let mut blocks: Vec<Block> = Vec::new();
+            for (k, l) in cover.layers.iter().enumerate() {
+                let points: Vec<DVec2> = l
+                    .paths
+                    .iter()
+                    .chain(l.shapes.iter().map(|s| &s.path))
+                    .flat_map(|p| p.points.iter().copied())
+                    .collect();
+                if let (Some(lo), Some(hi)) = (
+                    points.iter().copied().reduce(DVec2::min),
+                    points.iter().copied().reduce(DVec2::max),
+                ) {
+                    blocks.push((lo, hi, k, l.label));
+                }
+                for t in &l.labels {
+                    let w = t.text.chars().count() as f64 * 0.56 * 1.4 * t.height;
+                    blocks.push((t.at, t.at + DVec2::new(w, t.height), k, l.label));
+                }
+            }
+            let within = |p: &Block, q: &Block| {
+                p.3 == Some("View")
+                    && q.3 == Some("Frame")
+                    && p.0.cmpge(q.0).all()
+                    && p.1.cmple(q.1).all()
+            };
+            for (i, a) in blocks.iter().enumerate() {
+                for b in blocks[i + 1..].iter().filter(|b| b.2 != a.2) {
+                    let apart =
+                        a.1.x <= b.0.x || b.1.x <= a.0.x || a.1.y <= b.0.y || b.1.y <= a.0.y;
+                    assert!(
+                        apart || within(a, b) || within(b, a),
+                        "{name}: the cover's {:?} ({}, {}) overlaps {:?} ({}, {})",
+                        a.3,
+                        a.0,
+                        a.1,
+                        b.3,
+                        b.0,
+                        b.1
+                    );
+                }
+            }
+        }
+    }
+}

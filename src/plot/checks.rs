@@ -1,0 +1,152 @@
+//! What must hold before a plot is planned: a model that can be fabricated, forces the device
+//! can send, and the budgets that bound the work before it starts.
+
+use super::{PlotError, PlotOptions};
+use crate::crease::CreaseKind;
+use crate::job::Segment;
+use crate::model::Model;
+
+/// Check a model can be fabricated.
+pub fn check_plottable(model: &Model) -> Result<(), PlotError> {
+    if !model.cp_valid() {
+        return Err(PlotError::InvalidPattern);
+    }
+    let tucked: Vec<&str> = model.fins.iter().map(|f| f.fin.region.as_str()).collect();
+    if let Some(r) = model.regions.iter().find(|r| {
+        r.kind == crate::geometry::RegionKind::Blank && !tucked.contains(&r.id().as_str())
+    }) {
+        return Err(PlotError::Untucked(r.id()));
+    }
+    if !model.penetration_free() {
+        let mut why: Vec<String> = model
+            .fins
+            .iter()
+            .filter(|f| f.fin.class == crate::tuck::FinClass::Mixed || !f.fin.tip_consistent)
+            .map(|f| {
+                format!(
+                    "the fin of region {} is mixed (its layers cross)",
+                    f.fin.region
+                )
+            })
+            .collect();
+        let crossings = model
+            .fin_hits
+            .iter()
+            .filter(|h| h.contact == crate::tuck::Contact::Cross)
+            .count();
+        if crossings > 0 {
+            let plural = if crossings == 1 { "" } else { "s" };
+            why.push(format!(
+                "fin faces cross the surface or another fin ({crossings} crossing{plural})"
+            ));
+        }
+        return Err(PlotError::Penetrates(why.join("; ")));
+    }
+    Ok(())
+}
+
+/// Check every operation's force against the device's force levels: a force the device cannot
+/// send is an error, or with `clamp_forces` a warning (returned) and the nearest level is sent.
+pub fn check_forces(options: &PlotOptions) -> Result<Vec<String>, PlotError> {
+    let device = &options.device;
+    if !device.force_command {
+        return Ok(Vec::new());
+    }
+    // A device that takes grams: `FS` is a whole number of grams, at least 1.
+    let per_level = device.grams_per_force_level.unwrap_or(1.0);
+    let max = match device.grams_per_force_level {
+        Some(_) => device.max_force_level.unwrap_or(31),
+        None => u32::MAX,
+    };
+    let m = &options.material;
+    let mut warnings = Vec::new();
+    for (operation, op) in [
+        ("mountain", &m.mountain),
+        ("valley", &m.valley),
+        ("flat", &m.flat),
+        ("cut", &m.cut),
+    ] {
+        let level = (op.force_g / per_level).round();
+        let (what, limit, sent) = if level > max as f64 {
+            (
+                "above",
+                format!(
+                    "{max} levels x {per_level} g = {} g",
+                    max as f64 * per_level
+                ),
+                max,
+            )
+        } else if level < 1.0 {
+            let least = match device.grams_per_force_level {
+                Some(g) => format!("level 1 = {g} g"),
+                None => "1 g".to_string(),
+            };
+            ("below", least, 1)
+        } else {
+            continue;
+        };
+        let error = PlotError::ForceOutOfRange {
+            profile: m.name.clone(),
+            operation,
+            force_g: op.force_g,
+            what,
+            device: device.name.clone(),
+            limit,
+        };
+        if !options.clamp_forces {
+            return Err(error);
+        }
+        warnings.push(format!(
+            "the {operation} force of {} g is {what} the range of {}: sending FS{sent} ({} g)",
+            op.force_g,
+            device.name,
+            sent as f64 * per_level
+        ));
+    }
+    Ok(warnings)
+}
+
+/// The most sheets (tiles) one plot may use: a budget checked before tiling, since a margin
+/// that leaves a few millimetres of a sheet would otherwise ask for thousands of jobs.
+pub const MAX_SHEETS: usize = 100;
+
+/// The most crease segments a plot or guide starts from: a first, cheap budget (it bounds the
+/// tiling and the guide's pages' content).
+pub const MAX_SEGMENTS: usize = 20_000;
+
+/// The most strokes one plot may order (after tiling, before ordering): ordering is the
+/// expensive stage, and the strokes of many sheets (seam cuts, marks) count as much as the
+/// creases (README, "Hardening").
+pub const MAX_STROKES: usize = 20_000;
+
+/// Refuse, before any planning, a pattern over the segment budget. The commands call it; the
+/// benchmarks plan bigger patterns on purpose.
+pub fn check_size(segs: &[Segment]) -> Result<(), PlotError> {
+    if segs.len() > MAX_SEGMENTS {
+        return Err(PlotError::TooManySegments {
+            segments: segs.len(),
+            limit: MAX_SEGMENTS,
+        });
+    }
+    Ok(())
+}
+
+/// Refuse a pattern with a line shorter than `step_mm`, the resolution of what it is written
+/// for (`of`: a device, the guide's print, an export's number format): a collapsed design
+/// whose points would land on one or two positions.
+pub fn check_resolution(segs: &[Segment], step_mm: f64, of: &str) -> Result<(), PlotError> {
+    let length = |s: &Segment| (s.b - s.a).length();
+    let shortest = segs
+        .iter()
+        .filter(|s| s.kind != CreaseKind::BlankEdge)
+        .min_by(|p, q| length(p).total_cmp(&length(q)));
+    match shortest {
+        Some(s) if length(s) < step_mm || length(s).is_nan() => Err(PlotError::Collapsed {
+            length_mm: length(s),
+            at: s.a.to_array(),
+            step_mm,
+            of: of.to_string(),
+        }),
+        _ => Ok(()),
+    }
+}

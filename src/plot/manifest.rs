@@ -1,0 +1,142 @@
+//! The manifest of a plot (`manifest.json`): the files, their figures and the run order.
+
+use super::{Format, OutputFile, Plan, PlotOptions};
+use crate::job::FlipAxis;
+use crate::stage::JobSummary;
+use serde::Serialize;
+
+/// A manifest line.
+#[derive(Debug, Clone, Serialize)]
+pub struct ManifestEntry {
+    /// File name.
+    pub file: String,
+    /// Format.
+    pub format: Format,
+    /// `front`, `back`, or `crease_pattern` for the interchange DXF.
+    pub side: String,
+    /// Tile name, if tiled.
+    pub tile: Option<String>,
+    /// Size in bytes.
+    pub bytes: usize,
+    /// For a device without a force command: the force to set on its panel before this file.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dial_force_g: Option<f64>,
+    /// HPGL: the force each device layer sends, in run order.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub forces: Vec<LayerForce>,
+    /// Figures of the job (absent for the interchange DXF).
+    #[serde(flatten)]
+    pub summary: Option<JobSummary>,
+}
+
+/// The force a device layer sends.
+#[derive(Debug, Clone, Serialize)]
+pub struct LayerForce {
+    /// The layer's role.
+    pub layer: crate::job::Role,
+    /// The profile's force, g.
+    pub force_g: f64,
+    /// What the file sends (`FS26`), or `panel` where the device takes no force command.
+    pub sent: String,
+}
+
+/// The manifest of a plot.
+#[derive(Debug, Clone, Serialize)]
+pub struct Manifest {
+    /// Design name.
+    pub name: String,
+    /// Material profile.
+    pub profile: String,
+    /// Device profile.
+    pub device: String,
+    /// Sheet, mm.
+    pub sheet_mm: [f64; 2],
+    /// Flip axis.
+    pub flip_axis: FlipAxis,
+    /// Tiles (columns, rows).
+    pub tiles: [usize; 2],
+    /// The jobs in the order a person runs them, with what to do before each.
+    pub run_order: Vec<RunStep>,
+    /// Every file.
+    pub files: Vec<ManifestEntry>,
+}
+
+/// One job of the run order.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunStep {
+    /// The job's file stem (`name-front`, `name-back-A1`, ...).
+    pub job: String,
+    /// `front`, `back` or `cut`.
+    pub step: crate::job::Step,
+    /// What the person at the cutter does.
+    pub what: String,
+}
+
+/// The run order of a plan's jobs (front, back, cut of each sheet in turn).
+pub fn run_order(plan: &Plan) -> Vec<RunStep> {
+    plan.jobs
+        .iter()
+        .map(|job| {
+            let axis = match job.flip_axis {
+                FlipAxis::Vertical => "its vertical centre line",
+                FlipAxis::Horizontal => "its horizontal centre line",
+            };
+            let what = match job.step {
+                crate::job::Step::Front => {
+                    "load the sheet face up: pin holes, then the front's scores".to_string()
+                }
+                crate::job::Step::Back => format!(
+                    "turn the sheet over {axis} and put the pin holes back on the pins: check marks first (they must fall on the holes), then the back's scores"
+                ),
+                crate::job::Step::Cut => {
+                    "leave the sheet as it lies (face down): cut the part free".to_string()
+                }
+            };
+            RunStep {
+                job: job.stem(),
+                step: job.step,
+                what,
+            }
+        })
+        .collect()
+}
+
+impl Manifest {
+    /// The manifest of rendered files.
+    pub fn new(name: &str, options: &PlotOptions, plan: &Plan, files: &[OutputFile]) -> Manifest {
+        Manifest {
+            name: name.to_string(),
+            profile: options.material.name.clone(),
+            device: options.device.name.clone(),
+            sheet_mm: options.sheet_mm.to_array(),
+            flip_axis: options.flip_axis,
+            tiles: [plan.grid.0, plan.grid.1],
+            run_order: run_order(plan),
+            files: files.iter().map(|f| f.entry.clone()).collect(),
+        }
+    }
+
+    /// The job files an earlier manifest (its JSON text) lists: the outputs a new plot into the
+    /// same folder removes when it does not make them again. Only plain names with the
+    /// extensions a plot writes are taken, so a manifest someone else put there cannot name a
+    /// file that is not an output.
+    pub fn listed_files(json: &str) -> Vec<String> {
+        let Ok(value) = serde_json::from_str::<serde_json::Value>(json) else {
+            return Vec::new();
+        };
+        let Some(files) = value.get("files").and_then(|f| f.as_array()) else {
+            return Vec::new();
+        };
+        files
+            .iter()
+            .filter_map(|f| f.get("file")?.as_str())
+            .filter(|n| crate::name::check(n).is_ok())
+            .filter(|n| {
+                [".dxf", ".hpgl", ".pdf", ".svg"]
+                    .iter()
+                    .any(|e| n.ends_with(e))
+            })
+            .map(str::to_string)
+            .collect()
+    }
+}

@@ -1,0 +1,231 @@
+//! The studio's requests: the design as the file holds it, a rebuild of the page's document,
+//! the search of a region, saving, and the commands of the buttons. Every design goes through
+//! the command line's own parser and build, so the page sees the same errors.
+
+use super::doc::{DesignDoc, updated_text};
+use super::server::{Action, Outcome, Runner};
+use super::view::{Problem, build_view};
+use crate::interchange::ExportFormat;
+use serde::Deserialize;
+use serde_json::{Value, json};
+use std::path::PathBuf;
+use std::time::UNIX_EPOCH;
+
+/// An answer: status, content type and body.
+pub struct Reply {
+    pub status: u16,
+    pub content_type: &'static str,
+    pub body: Vec<u8>,
+}
+
+impl Reply {
+    pub fn json(status: u16, value: &Value) -> Reply {
+        Reply {
+            status,
+            content_type: "application/json",
+            body: serde_json::to_vec(value).expect("JSON of plain data"),
+        }
+    }
+
+    /// A refusal with its reason, as JSON.
+    pub fn refused(status: u16, why: &str) -> Reply {
+        Reply::json(status, &json!({ "error": why }))
+    }
+
+    fn problem(p: &Problem) -> Reply {
+        Reply::json(422, &json!({ "problem": p }))
+    }
+}
+
+/// What the server remembers between requests.
+pub struct State {
+    design: PathBuf,
+    /// The last command a button ran, whose files may be fetched.
+    last_run: Option<Outcome>,
+}
+
+impl State {
+    pub fn new(design: PathBuf) -> State {
+        State {
+            design,
+            last_run: None,
+        }
+    }
+
+    fn text(&self) -> Result<String, Reply> {
+        crate::input::read_capped(&self.design, crate::input::MAX_DESIGN_BYTES).map_err(|e| {
+            Reply::refused(500, &format!("cannot read {}: {e}", self.design.display()))
+        })
+    }
+
+    /// When the file last changed (ns since the epoch; 0 if unknown).
+    fn mtime(&self) -> u128 {
+        std::fs::metadata(&self.design)
+            .and_then(|m| m.modified())
+            .ok()
+            .and_then(|t| t.duration_since(UNIX_EPOCH).ok())
+            .map_or(0, |d| d.as_nanos())
+    }
+}
+
+/// The design file: its text, its document for the page (when it has the file's form) and the
+/// view or the problem.
+pub fn design(state: &State) -> Reply {
+    let text = match state.text() {
+        Ok(t) => t,
+        Err(r) => return r,
+    };
+    let mut out = json!({
+        "file": state.design.display().to_string(),
+        "mtime": state.mtime().to_string(),
+        "text": text,
+        "doc": DesignDoc::of_text(&text),
+    });
+    match build_view(&state.design, &text) {
+        Ok((_, _, view)) => out["view"] = json!(view),
+        Err(p) => out["problem"] = json!(p),
+    }
+    Reply::json(200, &out)
+}
+
+/// When the file last changed, for the page to reload a file edited elsewhere.
+pub fn changed(state: &State) -> Reply {
+    Reply::json(200, &json!({ "mtime": state.mtime().to_string() }))
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BuildRequest {
+    doc: DesignDoc,
+}
+
+fn parse<'a, T: Deserialize<'a>>(body: &'a [u8]) -> Result<T, Reply> {
+    serde_json::from_slice(body).map_err(|e| Reply::refused(400, &format!("bad request: {e}")))
+}
+
+/// The view of the page's document (422 with the command line's error if it is not valid).
+pub fn build(state: &State, body: &[u8]) -> Reply {
+    let request: BuildRequest = match parse(body) {
+        Ok(r) => r,
+        Err(r) => return r,
+    };
+    match build_view(&state.design, &request.doc.to_toml()) {
+        Ok((_, _, view)) => Reply::json(200, &json!({ "view": view })),
+        Err(p) => Reply::problem(&p),
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SearchRequest {
+    doc: DesignDoc,
+    region: String,
+    #[serde(default)]
+    prefer: Option<crate::tuck::Prefer>,
+    #[serde(default)]
+    extend: bool,
+}
+
+/// The search of a region (as `inspect --search`): every entry and the chosen one.
+pub fn search(state: &State, body: &[u8]) -> Reply {
+    let request: SearchRequest = match parse(body) {
+        Ok(r) => r,
+        Err(r) => return r,
+    };
+    let (_, model, _) = match build_view(&state.design, &request.doc.to_toml()) {
+        Ok(built) => built,
+        Err(p) => return Reply::problem(&p),
+    };
+    match crate::model::search_region(&model, &request.region, request.extend, request.prefer) {
+        Ok(result) => Reply::json(
+            200,
+            &json!({ "table": crate::report::search_table(&result), "result": result }),
+        ),
+        Err(e) => Reply::problem(&Problem {
+            kind: e.kind().to_string(),
+            message: format!("--search {}: {e}", request.region),
+            field: String::new(),
+        }),
+    }
+}
+
+/// Save the document into the design file: the user's text with only what changed rewritten,
+/// written whole or not at all. A document the design parser refuses is not saved.
+pub fn save(state: &State, body: &[u8]) -> Reply {
+    let request: BuildRequest = match parse(body) {
+        Ok(r) => r,
+        Err(r) => return r,
+    };
+    let original = match state.text() {
+        Ok(t) => t,
+        Err(r) => return r,
+    };
+    let text = updated_text(&original, &request.doc);
+    if let Err(e) = crate::design::parse(&state.design, &text) {
+        return Reply::problem(&Problem::of_design(&e));
+    }
+    if let Err(e) = crate::output::write_atomic(&state.design, text.as_bytes()) {
+        return Reply::refused(500, &format!("cannot save: {e}"));
+    }
+    Reply::json(
+        200,
+        &json!({ "mtime": state.mtime().to_string(), "text": text }),
+    )
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RunRequest {
+    action: String,
+    #[serde(default)]
+    format: Option<String>,
+}
+
+/// Run a button's command on the saved design; its manifest, when it wrote one.
+pub fn run(state: &mut State, body: &[u8], runner: &Runner) -> Reply {
+    let request: RunRequest = match parse(body) {
+        Ok(r) => r,
+        Err(r) => return r,
+    };
+    let action = match (request.action.as_str(), request.format.as_deref()) {
+        ("plot", _) => Action::Plot,
+        ("guide", _) => Action::Guide,
+        ("export", Some(f)) => match ExportFormat::of(f) {
+            Some(f) => Action::Export(f),
+            None => return Reply::refused(400, &format!("no export format {f:?}")),
+        },
+        _ => return Reply::refused(400, "action is plot, guide or export (with a format)"),
+    };
+    let outcome = runner(&state.design, action);
+    let manifest = std::fs::read_to_string(outcome.folder.join("manifest.json"))
+        .ok()
+        .filter(|_| outcome.files.iter().any(|f| f == "manifest.json"))
+        .and_then(|t| serde_json::from_str::<Value>(&t).ok());
+    let reply = json!({
+        "ok": outcome.ok,
+        "message": outcome.message,
+        "folder": outcome.folder.display().to_string(),
+        "files": outcome.files,
+        "manifest": manifest,
+    });
+    state.last_run = Some(outcome);
+    Reply::json(200, &reply)
+}
+
+/// A file the last command wrote (only those, by plain name).
+pub fn output_file(state: &State, name: &str) -> Reply {
+    let Some(run) = &state.last_run else {
+        return Reply::refused(404, "no command has run");
+    };
+    if crate::name::check(name).is_err() || !run.files.iter().any(|f| f == name) {
+        return Reply::refused(404, "not a file of the last command");
+    }
+    match std::fs::read(run.folder.join(name)) {
+        Ok(bytes) => Reply {
+            status: 200,
+            content_type: super::assets::content_type(name),
+            body: bytes,
+        },
+        Err(e) => Reply::refused(404, &format!("{name}: {e}")),
+    }
+}

@@ -1,0 +1,289 @@
+//! What the studio page draws, built from a design and its model by the library itself (the
+//! page computes no geometry): the report `inspect --json` prints, the folded mesh and the crease
+//! pattern with every copy, the handles of the editable vertices with their planes, the
+//! blank regions with their tucks, and the sheet.
+
+use crate::crease::CreaseKind;
+use crate::design::{Design, DesignError};
+use crate::geometry::{Parity, RegionKind};
+use crate::model::Model;
+use crate::report::Report;
+use crate::tuck::{FaceOrigin, FinClass};
+use serde::Serialize;
+use std::path::Path;
+
+/// The page's picture of a design.
+#[derive(Debug, Clone, Serialize)]
+pub struct View {
+    /// As `inspect --json` prints it.
+    pub report: Report,
+    /// Crease-pattern coordinates of every mesh vertex, mm.
+    pub cp: Vec<[f64; 2]>,
+    /// Folded coordinates of every mesh vertex, mm.
+    pub folded: Vec<[f64; 3]>,
+    /// Faces: three vertices and what the face is (`surface`, or the fin's class).
+    pub faces: Vec<Face>,
+    /// Creases: two vertices and the kind (`M`, `V`, `F`, `boundary`, `blank_edge`).
+    pub creases: Vec<(usize, usize, &'static str)>,
+    /// The editable vertices `P_2..P_n` of wedge 0 and the planes they move in.
+    pub handles: Vec<Handle>,
+    /// Blank spaces and overlaps, every copy of each.
+    pub regions: Vec<RegionView>,
+    /// The closed blank regions, where a fin can go.
+    pub tucks: Vec<TuckSite>,
+    /// The stock sheet and whether the pattern fits it.
+    pub sheet: SheetView,
+}
+
+/// A face of the folded form.
+#[derive(Debug, Clone, Serialize)]
+pub struct Face {
+    pub v: [usize; 3],
+    /// `surface`, or the class of its fin (`flap`, `tuck`, `on_surface`, `mixed`).
+    pub class: &'static str,
+}
+
+/// A vertex the user may drag: `P_vertex` moves in the plane through the z axis and its ray,
+/// `du` along `h` (radial) and `dv` along z.
+#[derive(Debug, Clone, Serialize)]
+pub struct Handle {
+    pub vertex: usize,
+    pub at: [f64; 3],
+    pub h: [f64; 3],
+    /// The plane's normal.
+    pub n: [f64; 3],
+}
+
+/// A region and its copies (the symmetric polygon of wedge 0 rotated N times), CP mm.
+#[derive(Debug, Clone, Serialize)]
+pub struct RegionView {
+    pub id: String,
+    pub kind: RegionKind,
+    pub copies: Vec<Vec<[f64; 2]>>,
+}
+
+/// A closed blank region: the segment `p_a p_b` on its symmetry line where the t-points go.
+#[derive(Debug, Clone, Serialize)]
+pub struct TuckSite {
+    pub region: String,
+    /// Off-line chain vertices: the number of t-points.
+    pub m: usize,
+    pub a: [f64; 2],
+    pub b: [f64; 2],
+    /// The `[[tuck]]` table of the design that names it (index), if one does.
+    pub spec: Option<usize>,
+    /// The fin built there, if any: class and whether it penetrates.
+    pub class: Option<FinClass>,
+    pub penetrates: bool,
+    /// Its t-points (CP) and parameters.
+    pub t: Vec<[f64; 2]>,
+    pub s: Vec<f64>,
+    pub roots: Vec<i8>,
+}
+
+/// The sheet the design is plotted on.
+#[derive(Debug, Clone, Serialize)]
+pub struct SheetView {
+    pub w: f64,
+    pub h: f64,
+    pub margin: f64,
+    /// Whether the pattern fits inside the margins; else the tile grid.
+    pub fits: bool,
+    pub tiles: [usize; 2],
+}
+
+/// A design the page cannot show: the command line's error kind and message.
+#[derive(Debug, Clone, Serialize)]
+pub struct Problem {
+    pub kind: String,
+    pub message: String,
+    /// The design field it is about, when one is named.
+    pub field: String,
+}
+
+impl Problem {
+    pub(super) fn of_design(e: &DesignError) -> Problem {
+        Problem {
+            kind: e.kind.to_string(),
+            message: e.to_string(),
+            field: e.field.clone(),
+        }
+    }
+}
+
+/// Validate and build design text (as the command line does) and the view of it.
+pub fn build_view(file: &Path, text: &str) -> Result<(Design, Model, View), Problem> {
+    let design = crate::design::parse(file, text).map_err(|e| Problem::of_design(&e))?;
+    let model = crate::build(&design, &crate::ModelOptions::default()).map_err(|e| Problem {
+        kind: e.source.kind().to_string(),
+        message: e.to_string(),
+        field: e.place.clone(),
+    })?;
+    let view = view(&design, &model);
+    Ok((design, model, view))
+}
+
+/// The view of a built design.
+pub fn view(design: &Design, model: &Model) -> View {
+    let p = &model.pattern;
+    let frame = model.strip.frame();
+    let class_of = |f: &FaceOrigin| match f {
+        FaceOrigin::Surface { .. } => "surface",
+        FaceOrigin::Fin { fin, .. } => model.fins[*fin].fin.class.as_str(),
+    };
+    let handles = (2..=model.strip.last())
+        .map(|i| Handle {
+            vertex: i,
+            at: model.strip.folded[i].to_array(),
+            h: frame.h(Parity::of(i)).to_array(),
+            n: frame.n(Parity::of(i)).to_array(),
+        })
+        .collect();
+    let regions = model
+        .regions
+        .iter()
+        .map(|r| RegionView {
+            id: r.id(),
+            kind: r.kind,
+            copies: (0..frame.order())
+                .map(|k| {
+                    r.polygon
+                        .iter()
+                        .map(|&q| frame.copy2(k, false, q).to_array())
+                        .collect()
+                })
+                .collect(),
+        })
+        .collect();
+    View {
+        report: Report::new(design, model),
+        cp: p.cp.iter().map(|v| v.to_array()).collect(),
+        folded: p.folded.iter().map(|v| v.to_array()).collect(),
+        faces: p
+            .faces
+            .iter()
+            .map(|f| Face {
+                v: f.v,
+                class: class_of(&f.origin),
+            })
+            .collect(),
+        creases: p
+            .creases
+            .iter()
+            .map(|c| (c.v[0], c.v[1], kind_name(c.kind)))
+            .collect(),
+        handles,
+        regions,
+        tucks: tuck_sites(design, model),
+        sheet: sheet(design, model),
+    }
+}
+
+fn kind_name(kind: CreaseKind) -> &'static str {
+    kind.as_str()
+}
+
+/// Every closed blank region and what the design does there.
+fn tuck_sites(design: &Design, model: &Model) -> Vec<TuckSite> {
+    let crossing = |fin: usize| {
+        model.fin_hits.iter().any(|h| {
+            h.contact == crate::tuck::Contact::Cross
+                && [h.probe, h.other]
+                    .iter()
+                    .any(|o| matches!(o, FaceOrigin::Fin { fin: f, .. } if *f == fin))
+        })
+    };
+    model
+        .regions
+        .iter()
+        .filter(|r| r.kind == RegionKind::Blank)
+        .map(|r| {
+            let id = r.id();
+            let spec = design.tucks.iter().position(|t| t.region == id);
+            let fin = model.fins.iter().position(|f| f.fin.region == id);
+            let built = fin.map(|k| &model.fins[k].fin);
+            TuckSite {
+                m: r.q.len(),
+                a: model.strip.cp[r.a].to_array(),
+                b: model.strip.cp[r.b.expect("blank regions are closed")].to_array(),
+                spec,
+                class: built.map(|f| f.class),
+                penetrates: fin
+                    .is_some_and(|k| crossing(k) || model.fins[k].fin.class == FinClass::Mixed),
+                t: built.map_or(Vec::new(), |f| f.t.iter().map(|t| t.to_array()).collect()),
+                s: built.map_or(Vec::new(), |f| f.s.clone()),
+                roots: built.map_or(Vec::new(), |f| f.roots.clone()),
+                region: id,
+            }
+        })
+        .collect()
+}
+
+/// The design's sheet (or the default), and the tiles the pattern needs on it.
+fn sheet(design: &Design, model: &Model) -> SheetView {
+    let (w, h) = design.sheet_mm().unwrap_or(crate::plot::DEFAULT_SHEET_MM);
+    let margin = crate::plot::DEFAULT_MARGIN_MM;
+    let usable = glam::DVec2::new(w, h) - glam::DVec2::splat(2.0 * margin);
+    // A sheet too small for a tile and its overlap has no grid (plot refuses it).
+    let grid = (usable.min_element() > crate::plot::OVERLAP_MM).then(|| {
+        crate::plot::tile_grid(
+            model.pattern.bbox_cp(),
+            glam::DVec2::new(w, h),
+            margin,
+            crate::plot::OVERLAP_MM,
+        )
+    });
+    let (fits, tiles) = match grid {
+        Some(None) => (true, [1, 1]),
+        Some(Some((c, r))) => (false, [c, r]),
+        None => (false, [0, 0]),
+    };
+    SheetView {
+        w,
+        h,
+        margin,
+        fits,
+        tiles,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_view_of_the_stool_is_its_report_and_its_mesh() {
+        let file = Path::new("samples/stool.toml");
+        let text = include_str!("../../samples/stool.toml");
+        let (design, model, view) = build_view(file, text).unwrap();
+        assert_eq!(view.faces.len(), model.pattern.faces.len());
+        assert_eq!(view.creases.len(), model.pattern.creases.len());
+        assert_eq!(view.handles.len(), model.strip.last() - 1);
+        assert_eq!(view.tucks.len(), 1);
+        let site = &view.tucks[0];
+        assert_eq!((site.region.as_str(), site.spec), ("R:2-8", Some(0)));
+        assert_eq!(site.s, vec![0.3, 0.7]);
+        assert!(!site.penetrates);
+        let fins = view.faces.iter().filter(|f| f.class != "surface").count();
+        assert_eq!(fins, 2 * 2 * site.m * design.shape.order);
+        assert!(view.sheet.fits && view.sheet.tiles == [1, 1]);
+        let json = serde_json::to_value(&view.report).unwrap();
+        assert_eq!(
+            json,
+            serde_json::to_value(Report::new(&design, &model)).unwrap()
+        );
+    }
+
+    #[test]
+    fn a_bad_design_gives_the_command_line_error() {
+        let text = "format = 1\n[shape]\norder = 2\nphi_deg = 90.0\nradii_mm = [10.0, 20.0]\n";
+        let e = build_view(Path::new("bad.toml"), text).unwrap_err();
+        assert_eq!(e.kind, "invalid_input");
+        assert_eq!(e.field, "shape.order");
+        assert!(
+            e.message.contains("order N = 2 must be between 3 and 360"),
+            "{}",
+            e.message
+        );
+    }
+}

@@ -1,0 +1,456 @@
+// The studio page: holds the design document, sends it to the server on every change (the
+// server validates, rebuilds and answers with what to draw), keeps undo and redo, saves, and
+// runs the commands of the buttons. Nothing here computes geometry.
+
+import { CpView } from './cp.js';
+
+const $ = (id) => document.getElementById(id);
+const clone = (x) => structuredClone(x);
+
+const state = {
+  doc: null,        // the design document being edited
+  view: null,       // the last view the server drew
+  problem: null,    // why the current document is not valid, if it is not
+  saved: null,      // the document as last saved or loaded
+  mtime: null,      // the file's modification time as we last saw it
+  undo: [], redo: [],
+  inflight: false, pending: false,
+  drag: null,       // { vertex, base } while a handle is dragged
+  builds: 0,        // views received (for tests)
+  renderMs: [],     // how long each view took to draw, ms (the benchmark figure)
+};
+window.studio = state;
+
+async function api(path, body) {
+  const r = await fetch(path, body === undefined ? {} : {
+    method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body),
+  });
+  const json = await r.json();
+  return { status: r.status, json };
+}
+
+let view3d = null;
+const cp = new CpView($('cp'), onTPoint);
+
+async function start3d() {
+  const status = (await api('status.json')).json;
+  if (status.three_unavailable) {
+    $('view3d').innerHTML = `<p class="unavailable">The 3D view is not in this build: ${status.three_unavailable}</p>`;
+    return;
+  }
+  const { View3D } = await import('./view3d.js');
+  view3d = new View3D($('view3d'), onDrag);
+  if (state.view) view3d.show(state.view);
+}
+
+async function load() {
+  const { json } = await api('api/design');
+  $('file').textContent = json.file;
+  state.mtime = json.mtime;
+  if (!json.doc) {
+    state.problem = json.problem ?? { kind: 'invalid_field', message: 'this file is not a design file the studio can edit' };
+    render();
+    return;
+  }
+  state.doc = json.doc;
+  state.saved = clone(json.doc);
+  state.view = json.view ?? null;
+  state.problem = json.problem ?? null;
+  state.builds += 1;
+  render();
+}
+
+// A new document: remembered for undo (unless it continues a drag), then rebuilt.
+function change(doc, record = true) {
+  if (record) {
+    state.undo.push(clone(state.doc));
+    state.redo = [];
+  }
+  state.doc = doc;
+  rebuild();
+  renderPanel();
+}
+
+// One rebuild in flight at a time; the latest document goes next.
+async function rebuild() {
+  if (state.inflight) { state.pending = true; return; }
+  state.inflight = true;
+  const doc = clone(state.doc);
+  const { status, json } = await api('api/build', { doc });
+  state.inflight = false;
+  if (status === 200) {
+    state.view = json.view;
+    state.problem = null;
+  } else {
+    state.problem = json.problem ?? { kind: 'error', message: json.error };
+  }
+  state.builds += 1;
+  render();
+  if (state.pending) { state.pending = false; rebuild(); }
+}
+
+function render() {
+  const s = $('status');
+  const dirty = state.doc && JSON.stringify(state.doc) !== JSON.stringify(state.saved);
+  if (state.problem) {
+    s.textContent = `invalid: ${state.problem.kind}`;
+    s.className = 'status bad';
+    $('message').textContent = state.problem.message;
+    $('message').className = 'bad';
+  } else if (state.view) {
+    const r = state.view.report;
+    const ok = r.cp_valid && r.penetration_free;
+    s.textContent = `${ok ? 'valid' : 'INVALID'}${dirty ? ' (unsaved)' : ''}`;
+    s.className = `status ${ok ? 'ok' : 'bad'}`;
+    $('message').textContent = ok ? '' : explain(r);
+    $('message').className = ok ? '' : 'bad';
+  }
+  if (state.view) {
+    const t0 = performance.now();
+    cp.show(state.view);
+    if (view3d) view3d.show(state.view);
+    state.renderMs.push(performance.now() - t0);
+  }
+  $('undo').disabled = !state.undo.length;
+  $('redo').disabled = !state.redo.length;
+  renderPanel();
+}
+
+function explain(r) {
+  const open = r.regions.filter((g) => g.kind === 'blank').map((g) => g.id);
+  const bad = r.regions.filter((g) => g.kind === 'overlap' || g.kind === 'crossing').map((g) => g.id);
+  const parts = [];
+  if (bad.length) parts.push(`crease lines intersect at ${bad.join(', ')}`);
+  const untucked = open.filter((id) => !r.fins.some((f) => f.region === id));
+  if (untucked.length) parts.push(`blank space ${untucked.join(', ')} is not tucked`);
+  if (!r.penetration_free) parts.push('a fin penetrates');
+  return parts.join('; ');
+}
+
+// ---- the panel: shape, edits, tucks ---------------------------------------------------
+
+function numberInput(value, onValue, attrs = {}) {
+  const i = document.createElement('input');
+  i.type = 'number';
+  i.value = value;
+  Object.assign(i, attrs);
+  i.addEventListener('change', () => {
+    const v = Number(i.value);
+    if (i.value.trim() === '' || !Number.isFinite(v)) { i.classList.add('field-error'); return; }
+    i.classList.remove('field-error');
+    onValue(v);
+  });
+  return i;
+}
+
+function labelled(text, input) {
+  const l = document.createElement('label');
+  l.append(text, input);
+  return l;
+}
+
+function button(text, onClick, title = '') {
+  const b = document.createElement('button');
+  b.textContent = text;
+  b.title = title;
+  b.addEventListener('click', onClick);
+  return b;
+}
+
+function withDoc(edit) {
+  const doc = clone(state.doc);
+  edit(doc);
+  change(doc);
+}
+
+function renderPanel() {
+  if (!state.doc) return;
+  const d = state.doc, sh = d.shape;
+  const shape = $('shape');
+  shape.replaceChildren(
+    labelled('order N', numberInput(sh.order, (v) => withDoc((x) => { x.shape.order = v; }), { step: 1, min: 3, id: 'order' })),
+    labelled('phi (deg)', numberInput(sh.phi_deg, (v) => withDoc((x) => { x.shape.phi_deg = v; }), { step: 0.5, id: 'phi' })),
+  );
+  sh.radii_mm.forEach((r, k) => {
+    const row = document.createElement('div');
+    row.className = 'row';
+    row.append(`rho_${k + 1}`, numberInput(r, (v) => withDoc((x) => { x.shape.radii_mm[k] = v; }), { step: 0.5 }),
+      button('-', () => withDoc((x) => { x.shape.radii_mm.splice(k, 1); if (x.shape.branch) x.shape.branch.splice(Math.max(0, k - 1), 1); }), 'remove this ring'));
+    if (sh.branch && k >= 1) {
+      const b = document.createElement('select');
+      b.innerHTML = '<option value="1">+1</option><option value="-1">-1</option>';
+      b.value = String(sh.branch[k - 1]);
+      b.title = `branch of step ${k + 1}`;
+      b.addEventListener('change', () => withDoc((x) => { x.shape.branch[k - 1] = Number(b.value); }));
+      row.append(b);
+    }
+    shape.append(row);
+  });
+  shape.append(button('add ring', () => withDoc((x) => {
+    const r = x.shape.radii_mm;
+    r.push(r[r.length - 1] + (r.length > 1 ? r[r.length - 1] - r[r.length - 2] : 10));
+    if (x.shape.branch) x.shape.branch.push(1);
+  }), 'a ring of radius one step past the last'));
+  const branches = document.createElement('input');
+  branches.type = 'checkbox';
+  branches.checked = !!sh.branch;
+  branches.addEventListener('change', () => withDoc((x) => {
+    if (branches.checked) x.shape.branch = x.shape.radii_mm.slice(1).map(() => 1); else delete x.shape.branch;
+  }));
+  const flat = document.createElement('input');
+  flat.type = 'checkbox';
+  flat.checked = !!sh.flat_centre;
+  flat.addEventListener('change', () => withDoc((x) => { if (flat.checked) x.shape.flat_centre = true; else delete x.shape.flat_centre; }));
+  const outside = document.createElement('select');
+  outside.innerHTML = '<option>auto</option><option>front</option><option>back</option>';
+  outside.value = sh.outside ?? 'auto';
+  outside.addEventListener('change', () => withDoc((x) => { if (outside.value === 'auto') delete x.shape.outside; else x.shape.outside = outside.value; }));
+  shape.append(labelled('choose branches', branches), labelled('flat centre', flat), labelled('outside', outside));
+  const free = document.createElement('div');
+  for (const [k, a] of Object.entries(sh.free_angles_deg ?? {})) {
+    const row = document.createElement('div');
+    row.className = 'row';
+    row.append(`free angle at step ${k}`, numberInput(a, (v) => withDoc((x) => { x.shape.free_angles_deg[k] = v; })),
+      button('-', () => withDoc((x) => { delete x.shape.free_angles_deg[k]; if (!Object.keys(x.shape.free_angles_deg).length) delete x.shape.free_angles_deg; })));
+    free.append(row);
+  }
+  const step = numberInput('', () => {}, { step: 1, min: 2, placeholder: 'step', title: 'the step vertex i of a degenerate step' });
+  const angle = numberInput('', () => {}, { step: 1, placeholder: 'deg', title: 'the free angle, degrees' });
+  const addFree = document.createElement('div');
+  addFree.className = 'row';
+  addFree.append('free angle', step, angle, button('add', () => {
+    if (step.value === '' || angle.value === '') return;
+    withDoc((x) => { x.shape.free_angles_deg = { ...(x.shape.free_angles_deg ?? {}), [String(Number(step.value))]: Number(angle.value) }; });
+  }, 'an angle for a degenerate step (geometry S3)'));
+  shape.append(free, addFree);
+  renderEdits();
+  renderTucks();
+}
+
+function renderEdits() {
+  const box = $('edits');
+  box.replaceChildren();
+  (state.doc.edit ?? []).forEach((e, k) => {
+    const row = document.createElement('div');
+    row.className = 'row edit';
+    const mode = document.createElement('select');
+    mode.innerHTML = '<option>propagate</option><option>freeze</option>';
+    mode.value = e.mode ?? 'propagate';
+    mode.addEventListener('change', () => withDoc((x) => { x.edit[k].mode = mode.value; }));
+    row.append(`P${e.vertex}`,
+      numberInput(e.du_mm ?? 0, (v) => withDoc((x) => { x.edit[k].du_mm = v; }), { step: 0.1, title: 'du (mm, radial)' }),
+      numberInput(e.dv_mm ?? 0, (v) => withDoc((x) => { x.edit[k].dv_mm = v; }), { step: 0.1, title: 'dv (mm, along z)' }),
+      mode, button('x', () => withDoc((x) => { x.edit.splice(k, 1); }), 'remove this edit'));
+    box.append(row);
+  });
+  if (!(state.doc.edit ?? []).length) box.textContent = 'none: drag a handle in the 3D view';
+}
+
+function renderTucks() {
+  const box = $('tucks');
+  box.replaceChildren();
+  const sites = state.view?.tucks ?? [];
+  if (!sites.length) box.textContent = 'no closed blank region';
+  for (const site of sites) {
+    const div = document.createElement('div');
+    div.className = 'tuck';
+    div.dataset.region = site.region;
+    const k = (state.doc.tuck ?? []).findIndex((t) => t.region === site.region);
+    const spec = k >= 0 ? state.doc.tuck[k] : null;
+    const head = document.createElement('div');
+    head.append(`${site.region} (m = ${site.m}) `);
+    if (site.class) {
+      const c = document.createElement('span');
+      c.className = site.penetrates ? 'penetrates' : 'class';
+      c.textContent = site.penetrates ? `${site.class}, PENETRATES` : site.class;
+      head.append(c);
+    }
+    div.append(head);
+    if (!spec) {
+      div.append(button('add tuck', () => withDoc((x) => {
+        x.tuck = x.tuck ?? [];
+        x.tuck.push({ region: site.region, s: Array.from({ length: site.m }, (_, j) => +((j + 1) / (site.m + 1)).toFixed(4)), roots: Array(site.m).fill(1) });
+      }), 'fold this blank space into a fin'));
+    } else {
+      const s = spec.s ?? site.s;
+      const roots = spec.roots ?? site.roots;
+      s.forEach((v, j) => {
+        const row = document.createElement('div');
+        row.className = 'row';
+        const root = button(`root ${roots[j] > 0 ? '+1' : '-1'}`, () => withDoc((x) => {
+          const t = x.tuck[k];
+          t.roots = (t.roots ?? roots).slice();
+          t.roots[j] = -t.roots[j];
+        }), 'the other trilateration root for this t-point');
+        root.className = 'root';
+        row.append(`t${j + 1}: s`, numberInput(v, (nv) => withDoc((x) => { x.tuck[k].s = (x.tuck[k].s ?? s).slice(); x.tuck[k].s[j] = nv; }), { step: 0.01, min: 0, max: 1 }), root);
+        div.append(row);
+      });
+      const prefer = document.createElement('select');
+      prefer.innerHTML = '<option value="">prefer: any</option><option value="tuck">prefer tuck</option><option value="flap">prefer flap</option>';
+      prefer.value = spec.prefer ?? '';
+      prefer.addEventListener('change', () => withDoc((x) => { if (prefer.value) x.tuck[k].prefer = prefer.value; else delete x.tuck[k].prefer; }));
+      const search = button('search', () => runSearch(site.region, prefer.value || null, k), 'try the t-point and root grid (inspect --search) and apply the best');
+      search.className = 'search';
+      div.append(prefer, search, button('remove', () => withDoc((x) => { x.tuck.splice(k, 1); })));
+    }
+    box.append(div);
+  }
+}
+
+// ---- drags -----------------------------------------------------------------------------
+
+// A handle drag edits one [[edit]] table: the last one when it moves the same vertex in the
+// same mode, else a new one; the document before the drag is one undo step.
+function onDrag(vertex, du, dv, done) {
+  if (!state.doc) return;
+  const mode = $('mode').value;
+  if (!state.drag) {
+    const base = clone(state.doc);
+    const edits = base.edit ?? [];
+    const last = edits[edits.length - 1];
+    const reuse = last && last.vertex === vertex && (last.mode ?? 'propagate') === mode && !last.to;
+    state.drag = { vertex, base, reuse, du0: reuse ? last.du_mm ?? 0 : 0, dv0: reuse ? last.dv_mm ?? 0 : 0 };
+    state.undo.push(clone(state.doc));
+    state.redo = [];
+  }
+  if (done) { state.drag = null; render(); return; }
+  const d = state.drag;
+  const doc = clone(d.base);
+  doc.edit = doc.edit ?? [];
+  const e = { vertex, du_mm: round(d.du0 + du), dv_mm: round(d.dv0 + dv) };
+  if (mode !== 'propagate') e.mode = mode;
+  if (d.reuse) doc.edit[doc.edit.length - 1] = e; else doc.edit.push(e);
+  change(doc, false);
+}
+
+function onTPoint(region, j, s, done) {
+  if (done) { state.tdrag = null; return; }
+  if (!state.tdrag) { state.undo.push(clone(state.doc)); state.redo = []; state.tdrag = true; }
+  const doc = clone(state.doc);
+  const t = doc.tuck.find((x) => x.region === region);
+  t.s = t.s.slice();
+  t.s[j] = round(s, 4);
+  // Keep the t-points in order along the segment.
+  for (let i = 1; i < t.s.length; i++) if (t.s[i] <= t.s[i - 1]) t.s[i] = round(t.s[i - 1] + 0.01, 4);
+  change(doc, false);
+}
+
+const round = (x, digits = 3) => Number(x.toFixed(digits));
+
+// ---- search, save, commands ------------------------------------------------------------
+
+async function runSearch(region, prefer, k) {
+  const { status, json } = await api('api/search', { doc: state.doc, region, prefer });
+  const pre = $('search-table');
+  pre.hidden = false;
+  if (status !== 200) { pre.textContent = json.problem?.message ?? json.error; return; }
+  pre.textContent = json.table;
+  const best = json.result.best;
+  if (best === null || best === undefined) return;
+  const entry = json.result.entries[best];
+  withDoc((x) => {
+    const t = x.tuck[k];
+    t.s = entry.s.length ? entry.s : t.s;
+    t.roots = entry.roots;
+    delete t.search;
+  });
+}
+
+async function save() {
+  const { status, json } = await api('api/save', { doc: state.doc });
+  if (status !== 200) {
+    $('message').textContent = `not saved: ${json.problem?.message ?? json.error}`;
+    $('message').className = 'bad';
+    return false;
+  }
+  state.saved = clone(state.doc);
+  state.mtime = json.mtime;
+  render();
+  return true;
+}
+
+async function runCommand(action, format) {
+  if (JSON.stringify(state.doc) !== JSON.stringify(state.saved) && !(await save())) return;
+  $('result').textContent = `running ${action}...`;
+  const { json } = await api('api/run', { action, format });
+  const box = $('result');
+  box.replaceChildren();
+  const head = document.createElement('div');
+  head.className = json.ok ? '' : 'bad';
+  head.textContent = `${action}: ${json.ok ? `wrote ${json.files.length} files into ${json.folder}` : json.message}`;
+  box.append(head);
+  const m = json.manifest;
+  if (m) {
+    const steps = document.createElement('ol');
+    for (const r of m.run_order) {
+      const li = document.createElement('li');
+      li.textContent = `${r.job}: ${r.instruction ?? r.step}`;
+      steps.append(li);
+    }
+    box.append(steps);
+  }
+  const table = document.createElement('table');
+  table.className = 'manifest';
+  table.innerHTML = '<tr><th>file</th><th>strokes</th><th>travel mm</th><th>time s</th></tr>';
+  for (const name of json.files) {
+    const e = m?.files.find((f) => f.file === name) ?? {};
+    const tr = document.createElement('tr');
+    const a = document.createElement('a');
+    a.href = `out/${encodeURIComponent(name)}`;
+    a.target = '_blank';
+    a.textContent = name;
+    const td = document.createElement('td');
+    td.append(a);
+    tr.append(td);
+    for (const k of ['strokes', 'travel_mm', 'estimated_s']) {
+      const c = document.createElement('td');
+      c.textContent = e[k] ?? '';
+      tr.append(c);
+    }
+    table.append(tr);
+  }
+  box.append(table);
+  state.lastRun = json;
+}
+
+function undo() {
+  if (!state.undo.length) return;
+  state.redo.push(clone(state.doc));
+  state.doc = state.undo.pop();
+  rebuild();
+}
+
+function redo() {
+  if (!state.redo.length) return;
+  state.undo.push(clone(state.doc));
+  state.doc = state.redo.pop();
+  rebuild();
+}
+
+// A file changed on disk by someone else: load it (the page's document stays one undo away).
+async function watch() {
+  const { json } = await api('api/changed');
+  if (state.mtime && json.mtime !== state.mtime && !state.inflight) {
+    if (state.doc) { state.undo.push(clone(state.doc)); state.redo = []; }
+    await load();
+    $('message').textContent = 'the file changed on disk: reloaded (Undo brings your version back)';
+  }
+}
+
+$('undo').addEventListener('click', undo);
+$('redo').addEventListener('click', redo);
+$('save').addEventListener('click', save);
+$('plot').addEventListener('click', () => runCommand('plot'));
+$('guide').addEventListener('click', () => runCommand('guide'));
+$('export').addEventListener('click', () => runCommand('export', $('export-format').value));
+document.addEventListener('keydown', (e) => {
+  if (!(e.ctrlKey || e.metaKey) || e.target.tagName === 'INPUT') return;
+  if (e.key === 'z' && !e.shiftKey) { e.preventDefault(); undo(); }
+  if ((e.key === 'z' && e.shiftKey) || e.key === 'y') { e.preventDefault(); redo(); }
+  if (e.key === 's') { e.preventDefault(); save(); }
+});
+setInterval(watch, 1500);
+
+state.ready = load().then(start3d);
+window.studioApi = { save, runCommand, runSearch, undo, redo, view3d: () => view3d };

@@ -1,0 +1,135 @@
+// The crease pattern as SVG: the sheet and its margins, regions (blank spaces shaded and
+// named, overlaps and crossings red), creases by kind, the vertices p_i coloured by their angle
+// sums (the value on hover), and a handle on every t-point that drags along its segment.
+
+const NS = 'http://www.w3.org/2000/svg';
+const CREASE = { M: '#d62728', V: '#1f5fd6', F: '#2ca02c', boundary: '#111', blank_edge: '#ff7f0e' };
+const FIN = { flap: '#f4a261', tuck: '#2a9d8f', on_surface: '#e9c46a', mixed: '#e63946' };
+const REGION = {
+  blank: ['#fff3b0', '#b8860b'], open_blank: ['#e8e8e8', '#888'],
+  overlap: ['#ff000055', '#c00'], crossing: ['#ff000055', '#c00'],
+};
+
+function el(name, attrs, parent) {
+  const e = document.createElementNS(NS, name);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (parent) parent.appendChild(e);
+  return e;
+}
+
+// A vertex by its angle sum, as the library classifies it: 360 deg (developable), less (a gap:
+// a blank space opens) or more (excess: faces overlap).
+const SUM_COLOUR = { developable: '#2ca02c', gap: '#1f77b4', excess: '#d62728', boundary: '#777' };
+
+export class CpView {
+  // `onTPoint(region, j, s, done)`: the j-th t-point of a region dragged to parameter s.
+  constructor(box, onTPoint) {
+    this.box = box;
+    this.onTPoint = onTPoint;
+    this.svg = el('svg', { xmlns: NS }, box);
+    this.drag = null;
+    this.svg.addEventListener('pointermove', (e) => this.move(e));
+    this.svg.addEventListener('pointerup', () => this.up());
+  }
+
+  show(view) {
+    const svg = this.svg;
+    svg.replaceChildren();
+    const [w, h] = view.report.size_cp_mm;
+    const [lo] = view.report.bbox_cp_mm;
+    const sheet = view.sheet;
+    // The pattern centred on the sheet, as a plot places it (when it fits).
+    const cx = lo[0] + w / 2, cy = lo[1] + h / 2;
+    const sw = Math.max(sheet.w, w), sh = Math.max(sheet.h, h);
+    const pad = 0.04 * Math.max(sw, sh);
+    svg.setAttribute('viewBox', `${cx - sw / 2 - pad} ${-(cy + sh / 2) - pad} ${sw + 2 * pad} ${sh + 2 * pad}`);
+    this.scale = Math.max(sw, sh) / 600;
+    const g = el('g', { transform: 'scale(1,-1)' }, svg);
+    this.g = g;
+    const stroke = (k) => `${k * this.scale}`;
+    el('rect', { x: cx - sheet.w / 2, y: cy - sheet.h / 2, width: sheet.w, height: sheet.h,
+      fill: '#fbfaf7', stroke: '#999', 'stroke-width': stroke(1) }, g);
+    el('rect', { x: cx - sheet.w / 2 + sheet.margin, y: cy - sheet.h / 2 + sheet.margin,
+      width: sheet.w - 2 * sheet.margin, height: sheet.h - 2 * sheet.margin, fill: 'none',
+      stroke: '#bbb', 'stroke-dasharray': `${4 * this.scale} ${3 * this.scale}`, 'stroke-width': stroke(0.8) }, g);
+    const tucked = Object.fromEntries(view.tucks.filter((t) => t.class).map((t) => [t.region, t]));
+    for (const r of view.regions) {
+      let [fill, line] = REGION[r.kind] ?? ['#eee', '#999'];
+      // A tucked blank space takes its fin's colour (red if the fin penetrates).
+      const fin = tucked[r.id];
+      if (fin) fill = fin.penetrates ? '#ff000055' : `${FIN[fin.class] ?? '#cccccc'}66`;
+      for (const poly of r.copies) {
+        const p = el('polygon', { points: poly.map((q) => q.join(',')).join(' '), fill,
+          stroke: line, 'stroke-width': stroke(0.6), class: `region ${r.kind}` }, g);
+        el('title', {}, p).textContent = `${r.id}: ${r.kind.replace('_', ' ')}${fin ? `, tucked as a ${fin.class}` : ''}`;
+      }
+    }
+    for (const [a, b, kind] of view.creases) {
+      const [p, q] = [view.cp[a], view.cp[b]];
+      el('line', { x1: p[0], y1: p[1], x2: q[0], y2: q[1], stroke: CREASE[kind] ?? '#777',
+        'stroke-width': stroke(kind === 'boundary' ? 1.2 : 0.9), class: `crease ${kind}` }, g);
+    }
+    for (const r of view.regions) {
+      const c = centroid(r.copies[0]);
+      this.text(c, r.id, r.kind === 'blank' ? '#8a6d00' : '#900');
+    }
+    for (const v of view.report.vertices) {
+      const k = v.class;
+      const dot = el('circle', { cx: v.p[0], cy: v.p[1], r: 3.2 * this.scale,
+        fill: SUM_COLOUR[k], stroke: '#fff', 'stroke-width': stroke(0.8), class: `vertex ${k}`,
+        'data-vertex': v.index }, g);
+      const sum = v.angle_sum_deg === null ? 'on the boundary' : `angle sum ${v.angle_sum_deg.toFixed(6)} deg`;
+      el('title', {}, dot).textContent = `p${v.index}: ${sum} (${v.class})`;
+    }
+    for (const t of view.tucks) {
+      el('line', { x1: t.a[0], y1: t.a[1], x2: t.b[0], y2: t.b[1], stroke: '#6a0dad',
+        'stroke-width': stroke(0.8), 'stroke-dasharray': `${2 * this.scale} ${2 * this.scale}` }, g);
+      t.t.forEach((p, j) => {
+        const dot = el('circle', { cx: p[0], cy: p[1], r: 4.5 * this.scale, fill: '#6a0dad',
+          class: 'tpoint', 'data-region': t.region, 'data-j': j, style: 'cursor: grab' }, g);
+        el('title', {}, dot).textContent = `${t.region} t${j + 1}: s = ${t.s[j].toFixed(3)}`;
+        dot.addEventListener('pointerdown', (e) => {
+          this.drag = { site: t, j };
+          this.svg.setPointerCapture(e.pointerId);
+        });
+      });
+    }
+    const fit = sheet.fits ? 'fits one sheet' : `${sheet.tiles[0]} x ${sheet.tiles[1]} tiles`;
+    this.label(`sheet ${sheet.w} x ${sheet.h} mm, margin ${sheet.margin} mm: ${fit}`,
+      cx - sheet.w / 2, cy + sheet.h / 2 + pad * 0.3);
+  }
+
+  text(at, s, colour) {
+    const t = el('text', { x: at[0], y: -at[1], 'font-size': 11 * this.scale, fill: colour,
+      'text-anchor': 'middle', transform: 'scale(1,-1)' }, this.g);
+    t.textContent = s;
+  }
+
+  label(s, x, y) {
+    const t = el('text', { x, y: -y, 'font-size': 12 * this.scale, fill: '#555', transform: 'scale(1,-1)' }, this.g);
+    t.textContent = s;
+  }
+
+  move(e) {
+    if (!this.drag) return;
+    const pt = this.svg.createSVGPoint();
+    pt.x = e.clientX; pt.y = e.clientY;
+    const p = pt.matrixTransform(this.g.getScreenCTM().inverse());
+    const { a, b } = this.drag.site;
+    const d = [b[0] - a[0], b[1] - a[1]];
+    const s = ((p.x - a[0]) * d[0] + (p.y - a[1]) * d[1]) / (d[0] * d[0] + d[1] * d[1]);
+    this.onTPoint(this.drag.site.region, this.drag.j, Math.min(0.98, Math.max(0.02, s)), false);
+  }
+
+  up() {
+    if (!this.drag) return;
+    const { site, j } = this.drag;
+    this.drag = null;
+    this.onTPoint(site.region, j, null, true);
+  }
+}
+
+function centroid(poly) {
+  const n = poly.length || 1;
+  return [poly.reduce((a, p) => a + p[0], 0) / n, poly.reduce((a, p) => a + p[1], 0) / n];
+}
