@@ -3,7 +3,7 @@
 //! on the pattern what the cover's steps name.
 
 use super::text;
-use crate::crease::{CreasePattern, FaceOrigin};
+use crate::crease::{Crease, CreaseKind, CreasePattern, FaceOrigin};
 use crate::job::{Label, Layer, Path, Role, Tool};
 use glam::DVec2;
 use std::collections::{BTreeMap, BTreeSet};
@@ -16,6 +16,9 @@ const LABEL_MM: f64 = 3.0;
 
 /// Radius of a t-point's ring, mm.
 const RING_MM: f64 = 1.2;
+
+/// A tip crease is marked by a rail this far to each side of it, mm.
+pub(super) const TIP_RAIL_MM: f64 = 0.9;
 
 /// What a person does with a fin of this class.
 pub(super) fn what_to_do(class: &str) -> &'static str {
@@ -46,6 +49,23 @@ pub(super) fn fin_layers(
         label: Some("FinLabels"),
         ..Layer::new(Role::Reference, Tool::none())
     };
+    let mut tips = Layer {
+        label: Some("FinTips"),
+        ..Layer::new(Role::Reference, Tool::none())
+    };
+    // The tip creases of every copy of every fin: M or V by the stacking rule.
+    let mut tip_kind: BTreeMap<usize, CreaseKind> = BTreeMap::new();
+    for c in &pattern.creases {
+        let Some(fin) = tip_of(pattern, c) else {
+            continue;
+        };
+        tip_kind.insert(fin, c.kind);
+        let (a, b) = (place(pattern.cp[c.v[0]]), place(pattern.cp[c.v[1]]));
+        let side = (b - a).perp().normalize_or_zero() * TIP_RAIL_MM;
+        for s in [side, -side] {
+            tips.paths.push(Path::open(vec![a + s, b + s]));
+        }
+    }
     // The faces of every copy of every fin, and the vertices only fins have: the t-points.
     let mut copies: BTreeMap<(usize, usize), Vec<usize>> = BTreeMap::new();
     let mut on_surface = BTreeSet::new();
@@ -86,11 +106,58 @@ pub(super) fn fin_layers(
             .map(place)
             .collect();
         let centre = points.iter().copied().sum::<DVec2>() / points.len() as f64;
-        marks
-            .labels
-            .push(centred(centre, format!("{region} {}", what_to_do(class))));
+        let label = centred(centre, fin_label(region, class, tip_kind.get(fin).copied()));
+        // Where copies crowd (near the centre) a label that would cover one already placed is
+        // left out: the copies further out carry it.
+        if !marks.labels.iter().any(|l| crowds(l, &label)) {
+            marks.labels.push(label);
+        }
     }
-    vec![hatch, marks]
+    vec![hatch, tips, marks]
+}
+
+/// The fin whose tip crease `c` is: the crease between the two mirrored halves of one copy.
+pub(super) fn tip_of(pattern: &CreasePattern, c: &Crease) -> Option<usize> {
+    match c.faces.map(|f| pattern.faces[f].origin) {
+        [
+            FaceOrigin::Fin {
+                fin,
+                copy,
+                mirrored,
+                ..
+            },
+            FaceOrigin::Fin {
+                fin: fin_b,
+                copy: copy_b,
+                mirrored: mirrored_b,
+                ..
+            },
+        ] if fin == fin_b && copy == copy_b && mirrored != mirrored_b => Some(fin),
+        _ => None,
+    }
+}
+
+/// A fin's label on the pattern: its region, what to do with it, and its tip crease's kind
+/// (the rails beside it mark which crease that is).
+pub(super) fn fin_label(region: &str, class: &str, tip: Option<CreaseKind>) -> String {
+    let what = what_to_do(class);
+    match tip {
+        Some(CreaseKind::Mountain) => format!("{region} {what}, tip M"),
+        Some(CreaseKind::Valley) => format!("{region} {what}, tip V"),
+        _ => format!("{region} {what}"),
+    }
+}
+
+/// Whether two labels' boxes meet (widths estimated wide, as the PDF writer's Helvetica runs
+/// at most about 0.56 of the font size per character, and the font is 1.4 times the height).
+fn crowds(a: &Label, b: &Label) -> bool {
+    let hi = |l: &Label| {
+        l.at + DVec2::new(
+            l.text.chars().count() as f64 * 0.56 * 1.4 * l.height,
+            l.height,
+        )
+    };
+    a.at.x < hi(b).x && b.at.x < hi(a).x && a.at.y < hi(b).y && b.at.y < hi(a).y
 }
 
 /// A label centred on `at` (its width estimated as the PDF writer's captions are).

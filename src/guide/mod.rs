@@ -313,13 +313,15 @@ pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Result<Vec<Job>, Guid
                 && ((side == Side::Front && t.col == 0)
                     || (side == Side::Back && t.col + 1 == cols))
             {
+                // In the corner, inside the tile's alignment ticks (they run along the
+                // overlap band's edge, PAGE_OVERLAP_MM in).
                 let at = DVec2::new(
                     if side == Side::Front {
-                        PAGE_MARGIN_MM + 4.0
+                        PAGE_MARGIN_MM + 3.0
                     } else {
-                        paper.x - PAGE_MARGIN_MM - 10.0
+                        paper.x - PAGE_MARGIN_MM - 8.0
                     },
-                    PAGE_MARGIN_MM + 4.0,
+                    PAGE_MARGIN_MM + 2.0,
                 );
                 notes.paths.push(Path::open(vec![
                     at,
@@ -536,37 +538,42 @@ mod tests {
     /// A sample's name, its fins (region, class) and its guide's pages.
     type SampleGuide = (String, Vec<(String, String)>, Vec<Job>);
 
+    /// The samples that plot.
+    const PLOTTING_SAMPLES: [&str; 6] = [
+        "stool",
+        "hexagon-tuck",
+        "on-surface",
+        "flap-quad",
+        "search-rescue",
+        "dome",
+    ];
+
+    /// A sample's crease pattern and its guide's inputs on A4.
+    fn sample(name: &str) -> (CreasePattern, GuideInfo) {
+        let file = format!("{}/samples/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+        let design = crate::design::load(std::path::Path::new(&file)).unwrap();
+        let model = build(&design, &ModelOptions::default()).unwrap();
+        let info = GuideInfo::of(
+            name,
+            &model,
+            A4_MM,
+            "polypropylene-0.75mm",
+            (500.0, 500.0),
+            FlipAxis::Vertical,
+        );
+        (model.pattern, info)
+    }
+
     /// The guides of the samples that plot.
     fn sample_guides() -> Vec<SampleGuide> {
-        [
-            "stool",
-            "hexagon-tuck",
-            "on-surface",
-            "flap-quad",
-            "search-rescue",
-            "dome",
-        ]
-        .iter()
-        .map(|name| {
-            let file = format!("{}/samples/{name}.toml", env!("CARGO_MANIFEST_DIR"));
-            let design = crate::design::load(std::path::Path::new(&file)).unwrap();
-            let model = build(&design, &ModelOptions::default()).unwrap();
-            let info = GuideInfo::of(
-                name,
-                &model,
-                A4_MM,
-                "polypropylene-0.75mm",
-                (500.0, 500.0),
-                FlipAxis::Vertical,
-            );
-            let fins = info.fins.clone();
-            (
-                name.to_string(),
-                fins,
-                pages(&model.pattern, &info).unwrap(),
-            )
-        })
-        .collect()
+        PLOTTING_SAMPLES
+            .iter()
+            .map(|name| {
+                let (pattern, info) = sample(name);
+                let fins = info.fins.clone();
+                (name.to_string(), fins, pages(&pattern, &info).unwrap())
+            })
+            .collect()
     }
 
     /// Every fin is labelled, with what to do with it, on a crease-pattern page of each side,
@@ -575,7 +582,7 @@ mod tests {
     fn every_fin_is_labelled_on_the_pattern_pages_of_both_sides() {
         for (name, fins, pages) in sample_guides() {
             for (region, class) in &fins {
-                let want = format!("{region} {}", fins::what_to_do(class));
+                let want = format!("{region} {}, tip ", fins::what_to_do(class));
                 for step in [Step::Front, Step::Back] {
                     let found = pages
                         .iter()
@@ -584,7 +591,7 @@ mod tests {
                             p.layers
                                 .iter()
                                 .flat_map(|l| &l.labels)
-                                .any(|l| l.text == want)
+                                .any(|l| l.text.starts_with(&want))
                         });
                     assert!(found, "{name}: no {step:?} page says {want:?}");
                 }
@@ -681,5 +688,187 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Every copy of every fin's tip crease (between its mirrored halves) has a rail each side
+    /// of it on the pattern of both sides, and the fin's labels name the tip's kind.
+    #[test]
+    fn every_tip_crease_is_railed_and_its_kind_named() {
+        let mut tips = 0;
+        for name in PLOTTING_SAMPLES {
+            let (pattern, info) = sample(name);
+            let cx = (pattern.bbox_cp().0.x + pattern.bbox_cp().1.x) / 2.0;
+            for mirror in [None, Some(cx)] {
+                let job = cp_job(&pattern, &info, mirror, true);
+                let layer = |label| job.layers.iter().find(|l| l.label == Some(label)).unwrap();
+                let (rails, marks) = (layer("FinTips"), layer("FinLabels"));
+                let place = |p: DVec2| mirror.map_or(p, |cx| DVec2::new(2.0 * cx - p.x, p.y));
+                for c in &pattern.creases {
+                    let Some(fin) = fins::tip_of(&pattern, c) else {
+                        continue;
+                    };
+                    tips += 1;
+                    let (a, b) = (place(pattern.cp[c.v[0]]), place(pattern.cp[c.v[1]]));
+                    let normal = (b - a).perp().normalize();
+                    let beside = |off: f64| {
+                        rails.paths.iter().any(|r| {
+                            let [p, q] = [r.points[0], r.points[1]];
+                            p.distance(a + normal * off) < 1e-9
+                                && q.distance(b + normal * off) < 1e-9
+                        })
+                    };
+                    assert!(
+                        beside(fins::TIP_RAIL_MM) && beside(-fins::TIP_RAIL_MM),
+                        "{name}: tip crease {:?} not railed",
+                        c.v
+                    );
+                    let (region, class) = &info.fins[fin];
+                    let kind = match c.kind {
+                        CreaseKind::Mountain => "M",
+                        CreaseKind::Valley => "V",
+                        other => panic!("{name}: a tip crease is {other:?}"),
+                    };
+                    let label = format!("{region} {}, tip {kind}", fins::what_to_do(class));
+                    assert!(
+                        marks.labels.iter().any(|l| l.text == label),
+                        "{name}: no label {label:?}"
+                    );
+                }
+            }
+        }
+        assert!(tips > 0, "the samples have fins");
+    }
+
+    /// The bounding box of some points, if there are any.
+    fn bounds(points: impl Iterator<Item = DVec2>) -> Option<(DVec2, DVec2)> {
+        points.fold(None, |b, p| match b {
+            None => Some((p, p)),
+            Some((lo, hi)) => Some((lo.min(p), hi.max(p))),
+        })
+    }
+
+    /// Whether the segment `a..b` meets the box `lo..hi` (clipped against its slabs).
+    fn meets(a: DVec2, b: DVec2, lo: DVec2, hi: DVec2) -> bool {
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        for (p, d, l, h) in [(a.x, b.x - a.x, lo.x, hi.x), (a.y, b.y - a.y, lo.y, hi.y)] {
+            if d.abs() < 1e-12 {
+                if p < l || p > h {
+                    return false;
+                }
+            } else {
+                let (u, v) = ((l - p) / d, (h - p) / d);
+                t0 = t0.max(u.min(v));
+                t1 = t1.min(u.max(v));
+            }
+        }
+        t0 <= t1
+    }
+
+    /// On every page but the cover (its own test): the drawings (the pattern; each step of the
+    /// sequence) keep clear of each other and of every text not their own (the page notes, the
+    /// caption), a step's line of text included; and no crease runs through the orientation
+    /// glyph. Boxes as in the text test.
+    #[test]
+    fn no_drawing_overlaps_a_text_or_another_drawing() {
+        use crate::write::pdf::{CAPTION_ADVANCE, CAPTION_Y_MM, caption_place, caption_text};
+        type Box2 = (DVec2, DVec2);
+        let apart = |a: &Box2, b: &Box2| {
+            a.1.x <= b.0.x || b.1.x <= a.0.x || a.1.y <= b.0.y || b.1.y <= a.0.y
+        };
+        let text_box = |l: &Label| {
+            let width = l.text.chars().count() as f64 * 0.56 * 1.4 * l.height;
+            (l.at, l.at + DVec2::new(width, l.height))
+        };
+        let mut checked = 0;
+        for (name, _, pages) in sample_guides() {
+            for (k, page) in pages.iter().enumerate().skip(1) {
+                let notes = |l: &&Layer| {
+                    matches!(
+                        l.label,
+                        Some("PageNotes" | "Overview" | "Sequence" | "PageMap" | "PageMapTitle")
+                    )
+                };
+                let mut texts: Vec<(Box2, String)> = page
+                    .layers
+                    .iter()
+                    .filter(notes)
+                    .flat_map(|l| &l.labels)
+                    .map(|l| (text_box(l), l.text.clone()))
+                    .collect();
+                let caption = caption_text(page);
+                let (x, size) = caption_place(page, &caption);
+                let lo = DVec2::new(x, CAPTION_Y_MM);
+                let width = caption.chars().count() as f64 * CAPTION_ADVANCE * size;
+                texts.push(((lo, lo + DVec2::new(width, 0.72 * size)), caption));
+                // The drawings: each step of a sequence page, else the whole pattern.
+                let drawn: Vec<&Layer> = page.layers.iter().filter(|l| !notes(l)).collect();
+                let groups: Vec<Vec<&Layer>> = if drawn.iter().all(|l| l.label == Some("Step")) {
+                    drawn.iter().map(|l| vec![*l]).collect()
+                } else {
+                    vec![drawn]
+                };
+                let mut boxes: Vec<Box2> = Vec::new();
+                for group in &groups {
+                    let points = group
+                        .iter()
+                        .flat_map(|l| l.paths.iter().chain(l.shapes.iter().map(|s| &s.path)))
+                        .flat_map(|p| p.points.iter().copied());
+                    let Some(b) = bounds(points) else {
+                        continue;
+                    };
+                    for (t, s) in &texts {
+                        assert!(apart(&b, t), "{name} page {}: a drawing under {s:?}", k + 1);
+                    }
+                    // A step's own line of text is below its picture, not on it.
+                    if groups.len() > 1 {
+                        for l in group.iter().flat_map(|l| &l.labels) {
+                            assert!(
+                                apart(&b, &text_box(l)),
+                                "{name} page {}: {:?}",
+                                k + 1,
+                                l.text
+                            );
+                        }
+                    }
+                    for other in &boxes {
+                        assert!(apart(&b, other), "{name} page {}: two steps overlap", k + 1);
+                    }
+                    boxes.push(b);
+                }
+                // The orientation glyph: no crease of the pattern runs through it.
+                for glyph in page.layers.iter().filter(|l| l.label == Some("PageNotes")) {
+                    let points = glyph.paths.iter().flat_map(|p| p.points.iter().copied());
+                    let Some((lo, hi)) = bounds(points) else {
+                        continue;
+                    };
+                    for l in page.layers.iter().filter(|l| !notes(l)) {
+                        for p in &l.paths {
+                            for w in p.points.windows(2) {
+                                assert!(
+                                    !meets(w[0], w[1], lo, hi),
+                                    "{name} page {}: a line of {:?} runs through the glyph",
+                                    k + 1,
+                                    l.label.map_or(format!("{:?}", l.role), String::from)
+                                );
+                            }
+                        }
+                    }
+                    checked += 1;
+                }
+            }
+        }
+        assert!(
+            checked >= 12,
+            "every sample's two glyphs checked ({checked})"
+        );
+    }
+
+    #[test]
+    fn a_segment_meets_a_box_when_it_crosses_or_touches_it() {
+        let (lo, hi) = (DVec2::ZERO, DVec2::splat(1.0));
+        assert!(meets(DVec2::new(-1.0, 0.5), DVec2::new(2.0, 0.5), lo, hi));
+        assert!(meets(DVec2::splat(0.5), DVec2::splat(0.6), lo, hi));
+        assert!(!meets(DVec2::new(-1.0, 1.5), DVec2::new(2.0, 1.5), lo, hi));
+        assert!(!meets(DVec2::new(1.5, -1.0), DVec2::new(3.0, 0.4), lo, hi));
     }
 }

@@ -234,8 +234,10 @@ pub(super) fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Job> {
                 "such a state need not be exactly foldable (a step says where faces come apart).",
             ));
         }
-        let mut views = reference("Steps");
+        let mut layers = vec![notes];
         for (k, step) in chunk.iter().enumerate() {
+            // A layer per step: its picture, its highlighted creases, its line of text.
+            let mut views = reference("Step");
             let number = p * STEPS_PER_PAGE + k + 1;
             let lo = DVec2::new(
                 PAGE_MARGIN_MM + (k % 2) as f64 * (cell.x + 6.0),
@@ -275,8 +277,9 @@ pub(super) fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Job> {
             views
                 .labels
                 .push(text(lo + DVec2::new(0.0, 2.0), 2.2, line));
+            layers.push(views);
         }
-        let mut job = page(info, Side::Front, vec![notes, views]);
+        let mut job = page(info, Side::Front, layers);
         job.caption = Some(format!(
             "{} fold sequence - page {} - not to scale",
             info.name,
