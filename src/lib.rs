@@ -44,6 +44,7 @@
 
 pub mod crease;
 pub mod design;
+pub mod fit;
 pub mod geometry;
 pub mod guide;
 pub mod input;

@@ -16,6 +16,7 @@ fn main() -> ExitCode {
         Command::Testcut(args) => cli::testcut::run(args),
         Command::Inspect(args) => cli::inspect::run(args),
         Command::Studio(args) => cli::studio::run(args),
+        Command::Fit(args) => cli::fit::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

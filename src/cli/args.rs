@@ -34,6 +34,9 @@ pub enum Command {
     /// Edit a design in the browser: drag vertices in 3D, see the crease pattern and tucks at
     /// once, save, plot (a local web page on 127.0.0.1 only).
     Studio(StudioArgs),
+    /// Find a design of a family that folds to a target size from a sheet, tucks working: the
+    /// best candidates as a table and the best as a commented design file.
+    Fit(FitArgs),
 }
 
 #[derive(Subcommand)]
@@ -159,6 +162,39 @@ pub struct StudioArgs {
     /// Print the address but do not open a browser.
     #[arg(long)]
     pub no_open: bool,
+}
+
+/// The arguments of `tuckplot fit`.
+#[derive(clap::Args)]
+pub struct FitArgs {
+    /// The shape family.
+    #[arg(long, value_enum)]
+    pub family: tuckplot::fit::Family,
+    /// Order of symmetry N.
+    #[arg(long)]
+    pub order: usize,
+    /// Stock sheet: WxH in mm, in inches (12x12in) or a4, a3, a2.
+    #[arg(long, default_value = "500x500")]
+    pub sheet: String,
+    /// Folded size WIDTHxHEIGHT in mm: the footprint's width (its larger extent) and the height.
+    #[arg(long)]
+    pub size: String,
+    /// Kept clear on every side of the sheet, mm (as `plot` keeps it).
+    #[arg(long, default_value_t = tuckplot::plot::DEFAULT_MARGIN_MM)]
+    pub margin_mm: f64,
+    /// Which class every fin must be: tucked inside, a flap outside, or any that does not pass
+    /// through the surface.
+    #[arg(long, value_enum, default_value = "inside")]
+    pub tucks: tuckplot::fit::TuckWish,
+    /// The design file written (default out/<name>/<name>.toml).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Candidates shown.
+    #[arg(long, default_value_t = 5)]
+    pub top: usize,
+    /// Seed of the search's sampled start (the same seed gives the same result).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
 }
 
 /// The arguments of `tuckplot profiles`.

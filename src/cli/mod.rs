@@ -5,6 +5,7 @@
 pub mod args;
 pub mod common;
 pub mod export;
+pub mod fit;
 pub mod guide;
 pub mod inspect;
 pub mod plot;

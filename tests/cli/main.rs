@@ -1,5 +1,6 @@
 //! Integration tests: the `tuckplot` binary on every sample and on bad inputs.
 
+mod fit;
 mod names;
 mod studio;
 mod util;

@@ -1,0 +1,110 @@
+//! `tuckplot fit`: search a family for a design that folds to a target size from a sheet;
+//! print the best candidates and write the best as a design file.
+
+use super::args::FitArgs;
+use super::common::*;
+use std::path::PathBuf;
+use tuckplot::fit::{FitRequest, fit};
+
+/// Run `tuckplot fit`.
+pub fn run(args: FitArgs) -> anyhow::Result<()> {
+    let size = parse_size(&args.size)?;
+    let request = FitRequest {
+        family: args.family,
+        order: args.order,
+        sheet: parse_sheet(&args.sheet)?,
+        size,
+        margin_mm: args.margin_mm,
+        tucks: args.tucks,
+        top: args.top,
+        seed: args.seed,
+    };
+    let result = fit(&request).map_err(user)?;
+    write_stdout(&table(&request, &result))?;
+    let name = tuckplot::fit::name(&request);
+    let path = args.out.unwrap_or_else(|| {
+        PathBuf::from("out")
+            .join(&name)
+            .join(format!("{name}.toml"))
+    });
+    write_single(&path, result.candidates[0].design.as_bytes())
+}
+
+/// `WIDTHxHEIGHT` in mm.
+fn parse_size(s: &str) -> anyhow::Result<(f64, f64)> {
+    let bad = || user(format!("--size {s}: expected WIDTHxHEIGHT in mm (220x150)"));
+    let body = s.trim().to_ascii_lowercase();
+    let body = body.strip_suffix("mm").unwrap_or(&body);
+    let (w, h) = body.split_once('x').ok_or_else(bad)?;
+    let w: f64 = w.trim().parse().map_err(|_| bad())?;
+    let h: f64 = h.trim().parse().map_err(|_| bad())?;
+    if !(w > 0.0 && h > 0.0 && w.is_finite() && h.is_finite()) {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+/// The candidates, best first: folded size and its error, the crease pattern and the part of
+/// the sheet it uses, the fins, the robustness margins.
+fn table(request: &FitRequest, result: &tuckplot::fit::FitResult) -> String {
+    let mut out = format!(
+        "fit {} of order {} to {} x {} x {} mm on {} x {} mm (margin {} mm): {} candidates evaluated\n",
+        request.family.name(),
+        request.order,
+        request.size.0,
+        request.size.0,
+        request.size.1,
+        request.sheet.0,
+        request.sheet.1,
+        request.margin_mm,
+        result.evaluated
+    );
+    out.push_str(&format!(
+        "{:>2}  {:>23}  {:>6}  {:>15}  {:>5}  {:<16}  {:>8}  {:>9}  {}\n",
+        "#",
+        "folded x y z (mm)",
+        "error",
+        "pattern (mm)",
+        "sheet",
+        "fins",
+        "fin deg",
+        "clear mm",
+        "parameters"
+    ));
+    for (k, c) in result.candidates.iter().enumerate() {
+        let m = &c.measure;
+        let fins = if m.fins.is_empty() {
+            "none".to_string()
+        } else {
+            m.fins
+                .iter()
+                .map(|(r, class)| format!("{r} {}", class.as_str()))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let opt = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.1}"));
+        let params: Vec<String> = request
+            .family
+            .parameters()
+            .iter()
+            .zip(&c.values)
+            .map(|(p, v)| format!("{}={v:.3}", p.name))
+            .collect();
+        out.push_str(&format!(
+            "{:>2}  {:>7.1} {:>7.1} {:>7.1}  {:>5.1}%  {:>7.1} {:>7.1}  {:>4.0}%  {:<16}  {:>8}  {:>9}  {}\n",
+            k + 1,
+            m.folded.x,
+            m.folded.y,
+            m.folded.z,
+            c.size_error * 100.0,
+            m.sheet.x,
+            m.sheet.y,
+            c.sheet_use(request) * 100.0,
+            fins,
+            opt(m.min_fin_angle_deg),
+            opt(m.clearance_mm),
+            params.join(" ")
+        ));
+    }
+    out
+}

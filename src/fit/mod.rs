@@ -1,0 +1,594 @@
+//! `fit`: from a target size and a sheet to a design that plots. A family (a few parameters
+//! over a template, [`family`]) is searched ([`search`]) for members that fold to the target's
+//! proportion, tuck every blank region penetration-free with the class asked for, and fit the
+//! sheet less its margins at the target's size ([`measure`]). Every candidate is a design text
+//! built by the same model as every other command, so the file written is the one scored.
+
+pub mod family;
+pub mod measure;
+pub mod search;
+
+pub use family::Family;
+pub use measure::{Measure, TuckWish};
+
+use crate::design;
+use crate::model::{ModelOptions, build};
+use crate::parallel::parallel_map;
+use search::{Budget, Scored};
+use std::fmt::Write;
+use std::path::Path;
+
+/// A fitted design folds within this relative error of the target in every dimension.
+pub const SIZE_TOLERANCE: f64 = 0.05;
+/// Orders accepted (a work bound: each evaluation builds a mesh of about 4 N n faces).
+pub const MAX_ORDER: usize = 48;
+/// Fin faces thinner than this (degrees) and t-points nearer the surface than
+/// [`CLEARANCE_FRACTION`] of the width count as fragile: ranked behind sturdier candidates.
+pub const STURDY_FIN_DEG: f64 = 10.0;
+pub const CLEARANCE_FRACTION: f64 = 0.02;
+/// How much fragility weighs against the size error (at most this much is added).
+const FRAGILITY_WEIGHT: f64 = 0.05;
+/// Size errors below this count as none in the search, so that among members this close to
+/// the target the sturdiest wins.
+const SIZE_SLACK: f64 = SIZE_TOLERANCE / 2.0;
+/// Among members equally sturdy and within the slack, the one nearer the target ranks first.
+const NEARER_WEIGHT: f64 = 1e-3;
+/// Candidates are distinct when some parameter differs by this part of its range.
+const DISTINCT: f64 = 0.05;
+
+/// The search's work: samples, refined starts, step and evaluations per start.
+const BUDGET: Budget = Budget {
+    samples: 320,
+    refined: 8,
+    min_step: 1.0 / 512.0,
+    evaluations: 300,
+};
+
+/// What the user asks for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FitRequest {
+    pub family: Family,
+    pub order: usize,
+    /// Stock sheet (w, h), mm.
+    pub sheet: (f64, f64),
+    /// Folded width (the footprint's larger extent) and height, mm.
+    pub size: (f64, f64),
+    /// Kept clear on every side of the sheet, mm.
+    pub margin_mm: f64,
+    pub tucks: TuckWish,
+    /// Candidates reported.
+    pub top: usize,
+    pub seed: u64,
+}
+
+/// A request that cannot be met or makes no sense.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum FitError {
+    #[error("invalid_input: {0}")]
+    InvalidInput(String),
+    /// The family reaches no member within the tolerance: `constraint` says what stops it,
+    /// `closest` what came nearest.
+    #[error("unreachable: {constraint}; {closest}")]
+    Unreachable { constraint: String, closest: String },
+}
+
+/// One fitted design.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Candidate {
+    /// The family's parameter values.
+    pub values: Vec<f64>,
+    /// Every length of the template times this.
+    pub scale: f64,
+    /// Measured on the written design.
+    pub measure: Measure,
+    /// The largest relative error of width and height against the target.
+    pub size_error: f64,
+    /// The design file, commented.
+    pub design: String,
+}
+
+impl Candidate {
+    /// The part of the sheet (less margins) the crease pattern covers.
+    pub fn sheet_use(&self, request: &FitRequest) -> f64 {
+        let usable = (request.sheet.0 - 2.0 * request.margin_mm)
+            * (request.sheet.1 - 2.0 * request.margin_mm);
+        self.measure.sheet.x * self.measure.sheet.y / usable
+    }
+}
+
+/// The outcome of a fit: the best candidates, best first, and the work done.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FitResult {
+    pub candidates: Vec<Candidate>,
+    pub evaluated: usize,
+}
+
+/// The scale and the size error of a member measured at scale 1, on the request's sheet:
+/// the scale that balances the width and height errors, capped where the crease pattern
+/// fills the sheet less its margins. Also whether the cap bound.
+fn sizing(m: &Measure, request: &FitRequest) -> (f64, f64, bool) {
+    let (w, h) = request.size;
+    let (rw, rh) = (m.footprint() / w, m.folded.z / h);
+    let balanced = 2.0 / (rw + rh);
+    let usable = |side: f64, cp: f64| (side - 2.0 * request.margin_mm) / cp;
+    // A part per million inside, so that the lengths rounded in the file stay inside too.
+    let cap =
+        usable(request.sheet.0, m.sheet.x).min(usable(request.sheet.1, m.sheet.y)) * (1.0 - 1e-6);
+    let scale = balanced.min(cap);
+    let error = (scale * rw - 1.0).abs().max((scale * rh - 1.0).abs());
+    (scale, error, cap < balanced)
+}
+
+/// 0 for a sturdy member, up to 1 for thin fin faces and t-points touching the surface.
+fn fragility(m: &Measure, scale: f64, request: &FitRequest) -> f64 {
+    let thin = m
+        .min_fin_angle_deg
+        .map_or(0.0, |a| (1.0 - a / STURDY_FIN_DEG).max(0.0));
+    let near = m.clearance_mm.map_or(0.0, |c| {
+        (1.0 - c * scale / (CLEARANCE_FRACTION * request.size.0)).max(0.0)
+    });
+    (thin + near) / 2.0
+}
+
+/// The family's parameter values at a point of the unit cube.
+fn values_at(family: Family, x: &[f64]) -> Vec<f64> {
+    family
+        .parameters()
+        .iter()
+        .zip(x)
+        .map(|(p, t)| p.lo + t * (p.hi - p.lo))
+        .collect()
+}
+
+/// A fin's choice as found: its region, `s` and `roots`.
+type Choice = (String, Vec<f64>, Vec<i8>);
+
+/// The `[[tuck]]` tables: searched (during the search), or the choice found, written out.
+enum Tucks<'a> {
+    Searched(TuckWish),
+    Chosen(&'a [Choice]),
+}
+
+fn design_text(request: &FitRequest, values: &[f64], scale: f64, tucks: Tucks) -> String {
+    let mut t = format!("format = 1\nname = \"{}\"\n\n", name(request));
+    t.push_str(&request.family.shape_text(request.order, values, scale));
+    match tucks {
+        Tucks::Searched(wish) => {
+            for region in request.family.regions() {
+                let _ = write!(t, "\n[[tuck]]\nregion = \"{region}\"\nsearch = true\n");
+                if let Some(prefer) = wish.prefer() {
+                    let _ = writeln!(t, "prefer = \"{prefer}\"");
+                }
+            }
+        }
+        Tucks::Chosen(fins) => {
+            for (region, s, roots) in fins {
+                let s: Vec<String> = s
+                    .iter()
+                    .map(|x| format!("{:?}", (x * 1e9).round() / 1e9))
+                    .collect();
+                let roots: Vec<String> = roots.iter().map(|r| r.to_string()).collect();
+                let _ = write!(
+                    t,
+                    "\n[[tuck]]\nregion = \"{region}\"\ns = [{}]\nroots = [{}]\n",
+                    s.join(", "),
+                    roots.join(", ")
+                );
+            }
+        }
+    }
+    let _ = write!(
+        t,
+        "\n[fabrication]\nsheet_mm = [{:?}, {:?}]\n",
+        request.sheet.0, request.sheet.1
+    );
+    t
+}
+
+/// The design's name: family, order and target.
+pub fn name(request: &FitRequest) -> String {
+    format!(
+        "{}-{}-{}x{}",
+        request.family.name(),
+        request.order,
+        request.size.0,
+        request.size.1
+    )
+}
+
+/// Build a design text; `None` if the model refuses it.
+fn built(text: &str) -> Option<crate::Model> {
+    let design = design::parse(Path::new("fit.toml"), text).ok()?;
+    build(&design, &ModelOptions::default()).ok()
+}
+
+/// A member at scale 1 with its tucks searched: its measure and its fins' choices.
+fn member(request: &FitRequest, values: &[f64]) -> Option<(Measure, Vec<Choice>)> {
+    let model = built(&design_text(
+        request,
+        values,
+        1.0,
+        Tucks::Searched(request.tucks),
+    ))?;
+    let measure = Measure::of(&model, request.family.regions(), request.tucks);
+    let choices = model
+        .fins
+        .iter()
+        .map(|f| (f.fin.region.clone(), f.fin.s.clone(), f.fin.roots.clone()))
+        .collect();
+    Some((measure, choices))
+}
+
+/// The search's objective: the size error beyond the slack plus a little for fragility;
+/// infinite for a member that fails.
+fn objective(request: &FitRequest, x: &[f64]) -> f64 {
+    match member(request, &values_at(request.family, x)) {
+        Some((m, _)) if m.failure.is_none() => {
+            let (scale, error, _) = sizing(&m, request);
+            (error - SIZE_SLACK).max(0.0)
+                + FRAGILITY_WEIGHT * fragility(&m, scale, request)
+                + NEARER_WEIGHT * error
+        }
+        _ => f64::INFINITY,
+    }
+}
+
+fn check(request: &FitRequest) -> Result<(), FitError> {
+    let bad = |s: String| Err(FitError::InvalidInput(s));
+    let (sw, sh) = request.sheet;
+    let (w, h) = request.size;
+    if !(3..=MAX_ORDER).contains(&request.order) {
+        return bad(format!(
+            "--order {} must be between 3 and {MAX_ORDER}",
+            request.order
+        ));
+    }
+    if !(w > 0.0 && h > 0.0 && w.is_finite() && h.is_finite()) {
+        return bad(format!("--size {w}x{h}: width and height must be positive"));
+    }
+    if !(request.margin_mm >= 0.0 && request.margin_mm.is_finite()) {
+        return bad(format!(
+            "--margin-mm {} must be 0 or more",
+            request.margin_mm
+        ));
+    }
+    if !(sw > 2.0 * request.margin_mm && sh > 2.0 * request.margin_mm)
+        || sw > design::MAX_SHEET_MM
+        || sh > design::MAX_SHEET_MM
+    {
+        return bad(format!(
+            "--sheet {sw}x{sh}: each side must exceed twice the margin ({} mm) and be at most {} mm",
+            request.margin_mm,
+            design::MAX_SHEET_MM
+        ));
+    }
+    if request.top == 0 {
+        return bad("--top must be at least 1".into());
+    }
+    Ok(())
+}
+
+/// Fit the family to the request: the best `top` distinct candidates that meet the target, or
+/// why none does.
+pub fn fit(request: &FitRequest) -> Result<FitResult, FitError> {
+    check(request)?;
+    let dim = request.family.parameters().len();
+    let evaluate = |xs: Vec<Vec<f64>>| parallel_map(xs, |x| objective(request, &x));
+    let all: Vec<Scored> = search::search(dim, request.seed, BUDGET, &evaluate);
+    let evaluated = all.len();
+    let mut candidates: Vec<Candidate> = Vec::new();
+    let mut closest: Option<(Candidate, bool)> = None;
+    // Sorted by the objective, which is about the size error: past the first few that miss,
+    // the rest miss too.
+    let mut examined = 0;
+    for s in all.iter().filter(|s| s.value.is_finite()) {
+        if candidates.len() >= request.top || examined >= 4 * request.top + 8 {
+            break;
+        }
+        let values = values_at(request.family, &s.x);
+        // Distinct candidates: parameters apart by more than the search's resolution.
+        let same = |c: &Candidate| {
+            c.values
+                .iter()
+                .zip(&values)
+                .zip(request.family.parameters())
+                .all(|((a, b), p)| (a - b).abs() < (p.hi - p.lo) * DISTINCT)
+        };
+        if candidates.iter().any(same) {
+            continue;
+        }
+        examined += 1;
+        let Some((candidate, capped)) = finished(request, &values) else {
+            continue;
+        };
+        if candidate.size_error <= SIZE_TOLERANCE {
+            candidates.push(candidate);
+        } else if closest.is_none() {
+            closest = Some((candidate, capped));
+        }
+    }
+    if candidates.is_empty() {
+        return Err(unreachable(request, closest, &all));
+    }
+    Ok(FitResult {
+        candidates,
+        evaluated,
+    })
+}
+
+/// A member written at its scale with its tucks as found, rebuilt and measured; and whether
+/// the sheet capped its scale.
+fn finished(request: &FitRequest, values: &[f64]) -> Option<(Candidate, bool)> {
+    let (m, choices) = member(request, values)?;
+    let (scale, _, capped) = sizing(&m, request);
+    let body = design_text(request, values, scale, Tucks::Chosen(&choices));
+    let model = built(&body)?;
+    let measure = Measure::of(&model, request.family.regions(), request.tucks);
+    if measure.failure.is_some() {
+        return None;
+    }
+    let (w, h) = request.size;
+    let size_error = (measure.footprint() / w - 1.0)
+        .abs()
+        .max((measure.folded.z / h - 1.0).abs());
+    let design = format!("{}{body}", header(request, values, &measure, size_error));
+    Some((
+        Candidate {
+            values: values.to_vec(),
+            scale,
+            measure,
+            size_error,
+            design,
+        },
+        capped,
+    ))
+}
+
+fn header(request: &FitRequest, values: &[f64], m: &Measure, error: f64) -> String {
+    let (w, h) = request.size;
+    let mut t = format!(
+        "# {}: a {} of order {} fitted by `tuckplot fit` to {w} x {w} x {h} mm on a {} x {} mm sheet\n\
+         # (margin {} mm, tucks {}, seed {}).\n#\n",
+        name(request),
+        request.family.name(),
+        request.order,
+        request.sheet.0,
+        request.sheet.1,
+        request.margin_mm,
+        request.tucks.name(),
+        request.seed
+    );
+    let _ = writeln!(
+        t,
+        "# Measured: folded {:.1} x {:.1} x {:.1} mm (within {:.1} % of the target); crease pattern {:.1} x {:.1} mm.",
+        m.folded.x,
+        m.folded.y,
+        m.folded.z,
+        error * 100.0,
+        m.sheet.x,
+        m.sheet.y
+    );
+    if !m.fins.is_empty() {
+        let fins: Vec<String> = m
+            .fins
+            .iter()
+            .map(|(r, c)| format!("{r} {}", c.as_str()))
+            .collect();
+        let _ = writeln!(
+            t,
+            "# Fins: {}, penetration-free; thinnest fin face {:.1} deg; t-points {:.1} mm from the surface.",
+            fins.join(", "),
+            m.min_fin_angle_deg.unwrap_or(0.0),
+            m.clearance_mm.unwrap_or(0.0)
+        );
+    }
+    let _ = writeln!(t, "#\n# Family parameters:");
+    for (p, v) in request.family.parameters().iter().zip(values) {
+        let _ = writeln!(t, "#   {} = {v:.4}: {}", p.name, p.doc);
+    }
+    let _ = writeln!(
+        t,
+        "#\n#   tuckplot inspect {0}.toml; tuckplot plot {0}.toml; tuckplot guide {0}.toml",
+        name(request)
+    );
+    t
+}
+
+/// Why nothing met the target, with the closest member found.
+fn unreachable(
+    request: &FitRequest,
+    closest: Option<(Candidate, bool)>,
+    all: &[Scored],
+) -> FitError {
+    let (w, h) = request.size;
+    match closest {
+        Some((c, capped)) => {
+            let m = &c.measure;
+            let constraint = if capped {
+                format!(
+                    "the sheet: a {} folding to {w} x {h} mm needs a crease pattern larger than {} x {} mm less {} mm margins",
+                    request.family.name(),
+                    request.sheet.0,
+                    request.sheet.1,
+                    request.margin_mm
+                )
+            } else {
+                format!(
+                    "the proportion: no member of the {} family of order {} folds to height / width = {:.2} within {:.0} %",
+                    request.family.name(),
+                    request.order,
+                    h / w,
+                    SIZE_TOLERANCE * 100.0
+                )
+            };
+            FitError::Unreachable {
+                constraint,
+                closest: format!(
+                    "the closest found folds to {:.1} x {:.1} x {:.1} mm on a {:.1} x {:.1} mm crease pattern ({:.1} % off)",
+                    m.folded.x,
+                    m.folded.y,
+                    m.folded.z,
+                    m.sheet.x,
+                    m.sheet.y,
+                    c.size_error * 100.0
+                ),
+            }
+        }
+        None => FitError::Unreachable {
+            constraint: format!(
+                "the tucks: none of the {} members tried builds with every blank region tucked ({}) without penetration",
+                all.len(),
+                request.tucks.name()
+            ),
+            closest: "so there is no closest size to show".into(),
+        },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn request(family: Family, order: usize, sheet: f64, size: (f64, f64)) -> FitRequest {
+        FitRequest {
+            family,
+            order,
+            sheet: (sheet, sheet),
+            size,
+            margin_mm: crate::plot::DEFAULT_MARGIN_MM,
+            tucks: TuckWish::Inside,
+            top: 3,
+            seed: 1,
+        }
+    }
+
+    /// The best candidate folds to within the tolerance of the target (the footprint's width,
+    /// and both horizontal extents where N is a multiple of 4), its crease pattern fits the
+    /// sheet less its margins, its fins are as asked, and its file builds to what was measured.
+    fn assert_fits(r: &FitRequest) -> Candidate {
+        let result = fit(r).unwrap_or_else(|e| panic!("{}: {e}", name(r)));
+        let best = result.candidates[0].clone();
+        let m = &best.measure;
+        let (w, h) = r.size;
+        let off = |a: f64, b: f64| (a / b - 1.0).abs();
+        assert!(
+            off(m.footprint(), w) <= SIZE_TOLERANCE,
+            "{}: {}",
+            name(r),
+            m.folded
+        );
+        assert!(
+            off(m.folded.z, h) <= SIZE_TOLERANCE,
+            "{}: {}",
+            name(r),
+            m.folded
+        );
+        if r.order.is_multiple_of(4) {
+            assert!(
+                off(m.folded.x.min(m.folded.y), w) <= SIZE_TOLERANCE,
+                "{}",
+                m.folded
+            );
+        }
+        let usable = |s: f64| s - 2.0 * r.margin_mm;
+        assert!(m.sheet.x <= usable(r.sheet.0) + 1e-9 && m.sheet.y <= usable(r.sheet.1) + 1e-9);
+        assert_eq!(m.failure, None);
+        assert_eq!(m.fins.len(), r.family.regions().len());
+        assert!(m.fins.iter().all(|(_, c)| r.tucks.accepts(*c)));
+        // The file is the design measured: parsed and built again, the same measure.
+        let design = design::parse(Path::new("fitted.toml"), &best.design).unwrap();
+        let model = build(&design, &ModelOptions::default()).unwrap();
+        assert!(model.penetration_free() && model.cp_valid());
+        assert_eq!(&Measure::of(&model, r.family.regions(), r.tucks), m);
+        assert_eq!(design.sheet_mm(), Some(r.sheet));
+        // Best first, distinct, all within the tolerance.
+        assert!(
+            result
+                .candidates
+                .iter()
+                .all(|c| c.size_error <= SIZE_TOLERANCE)
+        );
+        best
+    }
+
+    #[test]
+    fn the_paper_stool_from_a_500_mm_sheet() {
+        let r = request(Family::Stool, 8, 500.0, (220.0, 150.0));
+        let best = assert_fits(&r);
+        assert!(
+            best.measure
+                .fins
+                .iter()
+                .all(|(_, c)| *c == crate::tuck::FinClass::Tuck)
+        );
+        // The same request, the same bytes.
+        assert_eq!(fit(&r).unwrap().candidates[0].design, best.design);
+    }
+
+    #[test]
+    fn stools_of_order_6_10_and_12() {
+        for order in [6, 10, 12] {
+            assert_fits(&request(Family::Stool, order, 500.0, (220.0, 150.0)));
+        }
+    }
+
+    #[test]
+    fn stools_from_300_and_700_mm_sheets() {
+        assert_fits(&request(Family::Stool, 8, 300.0, (132.0, 90.0)));
+        assert_fits(&request(Family::Stool, 8, 700.0, (308.0, 210.0)));
+    }
+
+    #[test]
+    fn a_dome_and_a_bowl() {
+        assert_fits(&request(Family::Dome, 8, 500.0, (250.0, 120.0)));
+        assert_fits(&request(Family::Bowl, 8, 500.0, (220.0, 110.0)));
+    }
+
+    #[test]
+    fn unreachable_targets_name_the_sheet_the_proportion_or_the_tucks() {
+        let r = request(Family::Stool, 8, 200.0, (220.0, 400.0));
+        match fit(&r) {
+            Err(FitError::Unreachable {
+                constraint,
+                closest,
+            }) => {
+                assert!(constraint.starts_with("the sheet"), "{constraint}");
+                assert!(closest.contains(" x "), "{closest}");
+            }
+            other => panic!("{other:?}"),
+        }
+        // A dome three times as tall as wide: the proportion, with the closest size.
+        let r = request(Family::Dome, 8, 500.0, (100.0, 300.0));
+        match fit(&r) {
+            Err(FitError::Unreachable {
+                constraint,
+                closest,
+            }) => {
+                assert!(constraint.starts_with("the proportion"), "{constraint}");
+                assert!(
+                    closest.starts_with("the closest found folds to"),
+                    "{closest}"
+                );
+            }
+            other => panic!("{other:?}"),
+        }
+        // The stool's fin as a flap outside: no member tucks so.
+        let mut r = request(Family::Stool, 8, 500.0, (220.0, 150.0));
+        r.tucks = TuckWish::Outside;
+        match fit(&r) {
+            Err(FitError::Unreachable { constraint, .. }) => {
+                assert!(constraint.starts_with("the tucks"), "{constraint}");
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn a_request_out_of_range_is_invalid_input() {
+        let mut r = request(Family::Dome, 2, 500.0, (220.0, 150.0));
+        assert!(matches!(fit(&r), Err(FitError::InvalidInput(_))));
+        r.order = 8;
+        r.margin_mm = 300.0;
+        assert!(matches!(fit(&r), Err(FitError::InvalidInput(_))));
+    }
+}
