@@ -133,21 +133,9 @@ pub fn apply_fin_folds(pattern: &mut CreasePattern, fins: &[&Fin], outside: Side
             continue;
         }
         let (a, b) = (faces[c.faces[0]], faces[c.faces[1]]);
+        let tip = FaceOrigin::tip_between(a.origin, b.origin);
         let fold = match (a.origin, b.origin) {
-            (
-                FaceOrigin::Fin {
-                    fin: fa,
-                    copy: ka,
-                    mirrored: ma,
-                    ..
-                },
-                FaceOrigin::Fin {
-                    fin: fb,
-                    copy: kb,
-                    mirrored: mb,
-                    ..
-                },
-            ) if fa == fb && ka == kb && ma != mb => Some(fins[fa].tip.fold()),
+            _ if tip.is_some() => tip.map(|fin| fins[fin].tip.fold()),
             (FaceOrigin::Surface { .. }, FaceOrigin::Fin { fin, .. }) => {
                 on_seam_fold(folded, &a, &b, c.v, fins[fin], outside)
             }

@@ -116,25 +116,10 @@ pub(super) fn fin_layers(
     vec![hatch, tips, marks]
 }
 
-/// The fin whose tip crease `c` is: the crease between the two mirrored halves of one copy.
+/// The fin whose tip crease `c` is (the crease between the two mirrored halves of a copy).
 pub(super) fn tip_of(pattern: &CreasePattern, c: &Crease) -> Option<usize> {
-    match c.faces.map(|f| pattern.faces[f].origin) {
-        [
-            FaceOrigin::Fin {
-                fin,
-                copy,
-                mirrored,
-                ..
-            },
-            FaceOrigin::Fin {
-                fin: fin_b,
-                copy: copy_b,
-                mirrored: mirrored_b,
-                ..
-            },
-        ] if fin == fin_b && copy == copy_b && mirrored != mirrored_b => Some(fin),
-        _ => None,
-    }
+    let [a, b] = c.faces.map(|f| pattern.faces[f].origin);
+    FaceOrigin::tip_between(a, b)
 }
 
 /// A fin's label on the pattern: its region, what to do with it, and its tip crease's kind

@@ -39,4 +39,26 @@ impl FaceOrigin {
             FaceOrigin::Surface { copy: 0, .. } | FaceOrigin::Fin { copy: 0, .. }
         )
     }
+
+    /// The fin whose tip crease lies between faces of these origins: the two mirrored halves
+    /// of one copy of one fin meet only there, on the symmetry line.
+    pub fn tip_between(a: FaceOrigin, b: FaceOrigin) -> Option<usize> {
+        match (a, b) {
+            (
+                FaceOrigin::Fin {
+                    fin,
+                    copy,
+                    mirrored,
+                    ..
+                },
+                FaceOrigin::Fin {
+                    fin: fin_b,
+                    copy: copy_b,
+                    mirrored: mirrored_b,
+                    ..
+                },
+            ) if fin == fin_b && copy == copy_b && mirrored != mirrored_b => Some(fin),
+            _ => None,
+        }
+    }
 }
