@@ -386,11 +386,7 @@ fn header(request: &FitRequest, values: &[f64], m: &Measure, error: f64) -> Stri
     for (p, v) in request.family.parameters().iter().zip(values) {
         let _ = writeln!(t, "#   {} = {v:.4}: {}", p.name, p.doc);
     }
-    let _ = writeln!(
-        t,
-        "#\n#   tuckplot inspect {0}.toml; tuckplot plot {0}.toml; tuckplot guide {0}.toml",
-        name(request)
-    );
+    t.push_str("#\n# Next: tuckplot inspect, plot, guide or studio on this file.\n");
     t
 }
 
