@@ -20,6 +20,10 @@ use std::path::Path;
 
 /// A fitted design folds within this relative error of the target in every dimension.
 pub const SIZE_TOLERANCE: f64 = 0.05;
+/// Smallest folded width or height accepted, mm.
+pub const MIN_SIZE_MM: f64 = 1.0;
+/// Most candidates reported (each is written and built again).
+pub const MAX_TOP: usize = 50;
 /// Orders accepted (a work bound: each evaluation builds a mesh of about 4 N n faces).
 pub const MAX_ORDER: usize = 48;
 /// Fin faces thinner than this (degrees) and t-points nearer the surface than
@@ -243,8 +247,14 @@ fn check(request: &FitRequest) -> Result<(), FitError> {
             request.order
         ));
     }
-    if !(w > 0.0 && h > 0.0 && w.is_finite() && h.is_finite()) {
-        return bad(format!("--size {w}x{h}: width and height must be positive"));
+    // A folded size is below the sheet's, and at least a millimetre: the file's lengths are
+    // written to 1e-6 mm.
+    let sizes = MIN_SIZE_MM..=design::MAX_SHEET_MM;
+    if !(sizes.contains(&w) && sizes.contains(&h)) {
+        return bad(format!(
+            "--size {w}x{h}: width and height must be between {MIN_SIZE_MM} and {} mm",
+            design::MAX_SHEET_MM
+        ));
     }
     if !(request.margin_mm >= 0.0 && request.margin_mm.is_finite()) {
         return bad(format!(
@@ -262,8 +272,11 @@ fn check(request: &FitRequest) -> Result<(), FitError> {
             design::MAX_SHEET_MM
         ));
     }
-    if request.top == 0 {
-        return bad("--top must be at least 1".into());
+    if !(1..=MAX_TOP).contains(&request.top) {
+        return bad(format!(
+            "--top {} must be between 1 and {MAX_TOP}",
+            request.top
+        ));
     }
     Ok(())
 }
@@ -585,6 +598,18 @@ mod tests {
         assert!(matches!(fit(&r), Err(FitError::InvalidInput(_))));
         r.order = 8;
         r.margin_mm = 300.0;
+        assert!(matches!(fit(&r), Err(FitError::InvalidInput(_))));
+        r.margin_mm = 12.0;
+        // Sizes whose lengths the file could not hold, and an unbounded count of candidates.
+        for size in [(1e300, 150.0), (220.0, 1e-9), (f64::NAN, 150.0)] {
+            r.size = size;
+            assert!(
+                matches!(fit(&r), Err(FitError::InvalidInput(_))),
+                "{size:?}"
+            );
+        }
+        r.size = (220.0, 150.0);
+        r.top = 1_000_000;
         assert!(matches!(fit(&r), Err(FitError::InvalidInput(_))));
     }
 }
