@@ -45,6 +45,22 @@ impl TuckWish {
     }
 }
 
+/// Why a member does not do what was asked: its shape (it does not build, or its crease
+/// pattern or surface is invalid) or its tucks (a fin of the wrong class, a penetration).
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Failure {
+    Shape(String),
+    Tucks(String),
+}
+
+impl std::fmt::Display for Failure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Failure::Shape(why) | Failure::Tucks(why) => f.write_str(why),
+        }
+    }
+}
+
 /// The measures of one design.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Measure {
@@ -52,9 +68,8 @@ pub struct Measure {
     pub folded: DVec3,
     /// The crease pattern's bounding box (w, h), mm.
     pub sheet: DVec2,
-    /// Why the design does not do what was asked (crease pattern invalid, a region left
-    /// untucked, a fin of the wrong class, a penetration), or `None`.
-    pub failure: Option<String>,
+    /// Why the design does not do what was asked, or `None`.
+    pub failure: Option<Failure>,
     /// The fins' (region, class) in order.
     pub fins: Vec<(String, FinClass)>,
     /// The smallest angle of any fin face in the CP, degrees (`None` without fins).
@@ -102,12 +117,13 @@ fn failure(
     regions: &[&str],
     wish: TuckWish,
     fins: &[(String, FinClass)],
-) -> Option<String> {
+) -> Option<Failure> {
+    let shape = |s: String| Some(Failure::Shape(s));
     if !model.cp_valid() {
-        return Some("the crease pattern is invalid (an overlap or a crossing)".into());
+        return shape("the crease pattern is invalid (an overlap or a crossing)".into());
     }
     if !model.surface_ok() {
-        return Some("the surface passes through itself".into());
+        return shape("the surface passes through itself".into());
     }
     if let Some(r) = model
         .regions
@@ -115,20 +131,22 @@ fn failure(
         .map(|r| r.id())
         .find(|id| !fins.iter().any(|(f, _)| f == id))
     {
-        return Some(format!("region {r} is not tucked"));
+        return shape(format!("region {r} opens and is not tucked"));
     }
     if let Some(r) = regions.iter().find(|r| !fins.iter().any(|(f, _)| f == *r)) {
-        return Some(format!("region {r} does not open"));
+        return shape(format!("region {r} does not open"));
     }
     if let Some((r, class)) = fins.iter().find(|(_, c)| !wish.accepts(*c)) {
-        return Some(format!(
+        return Some(Failure::Tucks(format!(
             "the fin of {r} is {} (asked: {})",
             class.as_str(),
             wish.name()
-        ));
+        )));
     }
     if !model.penetration_free() {
-        return Some("a fin passes through the surface or another fin".into());
+        return Some(Failure::Tucks(
+            "a fin passes through the surface or another fin".into(),
+        ));
     }
     None
 }
@@ -227,8 +245,10 @@ mod tests {
         // Asked for flaps, the same stool fails on its class.
         let m = Measure::of(&model, &["R:2-8"], TuckWish::Outside);
         assert_eq!(
-            m.failure.as_deref(),
-            Some("the fin of R:2-8 is tuck (asked: outside)")
+            m.failure,
+            Some(Failure::Tucks(
+                "the fin of R:2-8 is tuck (asked: outside)".into()
+            ))
         );
     }
 }

@@ -9,7 +9,7 @@ pub mod measure;
 pub mod search;
 
 pub use family::Family;
-pub use measure::{Measure, TuckWish};
+pub use measure::{Failure, Measure, TuckWish};
 
 use crate::design;
 use crate::model::{ModelOptions, build};
@@ -200,14 +200,26 @@ pub fn name(request: &FitRequest) -> String {
     )
 }
 
-/// Build a design text; `None` if the model refuses it.
-fn built(text: &str) -> Option<crate::Model> {
-    let design = design::parse(Path::new("fit.toml"), text).ok()?;
-    build(&design, &ModelOptions::default()).ok()
+/// Build a design text, or why the model refuses it: a `[[tuck]]` refused for its fin (no
+/// trilateration, ...) is the tucks' failure; a region that is not a closed blank space, and
+/// anything before the tucks, the shape's.
+fn built(text: &str) -> Result<crate::Model, Failure> {
+    let design =
+        design::parse(Path::new("fit.toml"), text).map_err(|e| Failure::Shape(e.to_string()))?;
+    build(&design, &ModelOptions::default()).map_err(|e| {
+        let kind = e.source.kind();
+        let why = format!("{kind} ({})", e.place);
+        let no_region = matches!(kind, "not_a_closed_blank_polygon" | "invalid_tuck");
+        if e.place.starts_with("tuck") && !no_region {
+            Failure::Tucks(why)
+        } else {
+            Failure::Shape(why)
+        }
+    })
 }
 
 /// A member at scale 1 with its tucks searched: its measure and its fins' choices.
-fn member(request: &FitRequest, values: &[f64]) -> Option<(Measure, Vec<Choice>)> {
+fn member(request: &FitRequest, values: &[f64]) -> Result<(Measure, Vec<Choice>), Failure> {
     let model = built(&design_text(
         request,
         values,
@@ -220,14 +232,22 @@ fn member(request: &FitRequest, values: &[f64]) -> Option<(Measure, Vec<Choice>)
         .iter()
         .map(|f| (f.fin.region.clone(), f.fin.s.clone(), f.fin.roots.clone()))
         .collect();
-    Some((measure, choices))
+    Ok((measure, choices))
+}
+
+/// Why the member at `x` fails, if it does.
+fn rejection(request: &FitRequest, x: &[f64]) -> Option<Failure> {
+    match member(request, &values_at(request.family, x)) {
+        Ok((m, _)) => m.failure,
+        Err(f) => Some(f),
+    }
 }
 
 /// The search's objective: the size error beyond the slack plus a little for fragility;
 /// infinite for a member that fails.
 fn objective(request: &FitRequest, x: &[f64]) -> f64 {
     match member(request, &values_at(request.family, x)) {
-        Some((m, _)) if m.failure.is_none() => {
+        Ok((m, _)) if m.failure.is_none() => {
             let (scale, error, _) = sizing(&m, request);
             (error - SIZE_SLACK).max(0.0)
                 + FRAGILITY_WEIGHT * fragility(&m, scale, request)
@@ -332,10 +352,10 @@ pub fn fit(request: &FitRequest) -> Result<FitResult, FitError> {
 /// A member written at its scale with its tucks as found, rebuilt and measured; and whether
 /// the sheet capped its scale.
 fn finished(request: &FitRequest, values: &[f64]) -> Option<(Candidate, bool)> {
-    let (m, choices) = member(request, values)?;
+    let (m, choices) = member(request, values).ok()?;
     let (scale, _, capped) = sizing(&m, request);
     let body = design_text(request, values, scale, Tucks::Chosen(&choices));
-    let model = built(&body)?;
+    let model = built(&body).ok()?;
     let measure = Measure::of(&model, request.family.regions(), request.tucks);
     if measure.failure.is_some() {
         return None;
@@ -443,14 +463,53 @@ fn unreachable(
                 ),
             }
         }
-        None => FitError::Unreachable {
-            constraint: format!(
-                "the tucks: none of the {} members tried builds with every blank region tucked ({}) without penetration",
-                all.len(),
-                request.tucks.name()
-            ),
-            closest: "so there is no closest size to show".into(),
-        },
+        None => no_member(request, all),
+    }
+}
+
+/// Members sampled to say why none works.
+const WHY_SAMPLES: usize = 64;
+
+/// Why no member works: the tucks where some sampled member builds a valid shape (then the
+/// commonest tuck failure), else the shape (its commonest failure).
+fn no_member(request: &FitRequest, all: &[Scored]) -> FitError {
+    let reasons: Vec<Failure> = all
+        .iter()
+        .take(WHY_SAMPLES)
+        .filter_map(|s| rejection(request, &s.x))
+        .collect();
+    let tucks = reasons.iter().any(|r| matches!(r, Failure::Tucks(_)));
+    let mut counts: std::collections::BTreeMap<&Failure, usize> = Default::default();
+    for r in reasons
+        .iter()
+        .filter(|r| matches!(r, Failure::Tucks(_)) == tucks)
+    {
+        *counts.entry(r).or_default() += 1;
+    }
+    let (why, count) = counts
+        .iter()
+        .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
+        .map_or(("none".to_string(), 0), |(r, n)| (r.to_string(), *n));
+    let what = if tucks {
+        format!(
+            "the tucks: no member of the {} family of order {} tucks every blank region ({}) without penetration",
+            request.family.name(),
+            request.order,
+            request.tucks.name()
+        )
+    } else {
+        format!(
+            "the shape: no member of the {} family of order {} builds a valid shape",
+            request.family.name(),
+            request.order
+        )
+    };
+    FitError::Unreachable {
+        constraint: format!(
+            "{what} (the commonest reason: {why}, {count} of {} members sampled)",
+            reasons.len()
+        ),
+        closest: "so there is no closest size to show".into(),
     }
 }
 
@@ -587,6 +646,14 @@ mod tests {
         match fit(&r) {
             Err(FitError::Unreachable { constraint, .. }) => {
                 assert!(constraint.starts_with("the tucks"), "{constraint}");
+                assert!(constraint.contains("the fin of R:2-8 is tuck (asked: outside)"));
+            }
+            other => panic!("{other:?}"),
+        }
+        // A stool of order 4: its edits find no solution, before any tuck.
+        match fit(&request(Family::Stool, 4, 500.0, (220.0, 150.0))) {
+            Err(FitError::Unreachable { constraint, .. }) => {
+                assert!(constraint.starts_with("the shape"), "{constraint}");
             }
             other => panic!("{other:?}"),
         }
