@@ -18,7 +18,7 @@ use search::{Budget, Scored};
 use std::fmt::Write;
 use std::path::Path;
 
-/// A fitted design folds within this relative error of the target in every dimension.
+/// A fitted design folds within this relative error of the target's width and height.
 pub const SIZE_TOLERANCE: f64 = 0.05;
 /// Smallest folded width or height accepted, mm.
 pub const MIN_SIZE_MM: f64 = 1.0;
@@ -26,9 +26,9 @@ pub const MIN_SIZE_MM: f64 = 1.0;
 pub const MAX_TOP: usize = 50;
 /// Orders accepted (a work bound: each evaluation builds a mesh of about 4 N n faces).
 pub const MAX_ORDER: usize = 48;
-/// Fin faces thinner than this (degrees) and t-points nearer the surface than
-/// [`CLEARANCE_FRACTION`] of the width count as fragile: ranked behind sturdier candidates.
+/// Fin faces thinner than this (degrees) count as fragile: ranked behind sturdier candidates.
 pub const STURDY_FIN_DEG: f64 = 10.0;
+/// So do t-points nearer the surface than this part of the target width.
 pub const CLEARANCE_FRACTION: f64 = 0.02;
 /// How much fragility weighs against the size error (at most this much is added).
 const FRAGILITY_WEIGHT: f64 = 0.05;
