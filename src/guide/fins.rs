@@ -2,7 +2,7 @@
 //! copy of a fin labelled with its region and what to do with it, so the person folding finds
 //! on the pattern what the cover's steps name.
 
-use super::text;
+use super::{text, text_box};
 use crate::crease::{Crease, CreaseKind, CreasePattern, FaceOrigin};
 use crate::job::{Label, Layer, Path, Role, Tool};
 use glam::DVec2;
@@ -133,16 +133,10 @@ pub(super) fn fin_label(region: &str, class: &str, tip: Option<CreaseKind>) -> S
     }
 }
 
-/// Whether two labels' boxes meet (widths estimated wide, as the PDF writer's Helvetica runs
-/// at most about 0.56 of the font size per character, and the font is 1.4 times the height).
+/// Whether two labels' boxes meet.
 fn crowds(a: &Label, b: &Label) -> bool {
-    let hi = |l: &Label| {
-        l.at + DVec2::new(
-            l.text.chars().count() as f64 * 0.56 * 1.4 * l.height,
-            l.height,
-        )
-    };
-    a.at.x < hi(b).x && b.at.x < hi(a).x && a.at.y < hi(b).y && b.at.y < hi(a).y
+    let ((alo, ahi), (blo, bhi)) = (text_box(a), text_box(b));
+    alo.x < bhi.x && blo.x < ahi.x && alo.y < bhi.y && blo.y < ahi.y
 }
 
 /// A label centred on `at` (its width estimated as the PDF writer's captions are).

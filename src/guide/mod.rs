@@ -142,6 +142,13 @@ fn text(at: DVec2, height: f64, s: impl Into<String>) -> Label {
     }
 }
 
+/// The box a label covers, estimated wide: the PDF writer's Helvetica runs at most about 0.56
+/// of the font size per character, and the font is 1.4 times the label's height.
+pub(crate) fn text_box(l: &Label) -> (DVec2, DVec2) {
+    let width = l.text.chars().count() as f64 * 0.56 * 1.4 * l.height;
+    (l.at, l.at + DVec2::new(width, l.height))
+}
+
 /// A text at the page's left margin, `y` mm up.
 fn margin_text(y: f64, height: f64, s: impl Into<String>) -> Label {
     text(DVec2::new(PAGE_MARGIN_MM, y), height, s)

@@ -276,8 +276,8 @@ fn no_two_texts_of_a_page_overlap() {
                 .iter()
                 .flat_map(|l| &l.labels)
                 .map(|l| {
-                    let width = l.text.chars().count() as f64 * 0.56 * 1.4 * l.height;
-                    (l.at, l.at + DVec2::new(width, l.height), l.text.clone())
+                    let (lo, hi) = text_box(l);
+                    (lo, hi, l.text.clone())
                 })
                 .collect();
             let caption = caption_text(page);
@@ -319,8 +319,8 @@ fn the_blocks_of_a_cover_do_not_overlap() {
                 blocks.push((lo, hi, k, l.label));
             }
             for t in &l.labels {
-                let w = t.text.chars().count() as f64 * 0.56 * 1.4 * t.height;
-                blocks.push((t.at, t.at + DVec2::new(w, t.height), k, l.label));
+                let (lo, hi) = text_box(t);
+                blocks.push((lo, hi, k, l.label));
             }
         }
         let within = |p: &Block, q: &Block| {
@@ -430,10 +430,6 @@ fn no_drawing_overlaps_a_text_or_another_drawing() {
     type Box2 = (DVec2, DVec2);
     let apart =
         |a: &Box2, b: &Box2| a.1.x <= b.0.x || b.1.x <= a.0.x || a.1.y <= b.0.y || b.1.y <= a.0.y;
-    let text_box = |l: &Label| {
-        let width = l.text.chars().count() as f64 * 0.56 * 1.4 * l.height;
-        (l.at, l.at + DVec2::new(width, l.height))
-    };
     let mut checked = 0;
     for (name, _, pages) in sample_guides() {
         for (k, page) in pages.iter().enumerate().skip(1) {
