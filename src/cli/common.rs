@@ -21,6 +21,24 @@ pub fn user<E: std::fmt::Display>(e: E) -> anyhow::Error {
     UserError(e.to_string()).into()
 }
 
+/// `WxH` in mm (`220x150`, `220x150mm`) or in inches (`12x12in`), as millimetres rounded to
+/// the micrometre (12 in is 304.8 mm, not 304.79999999999995); `None` if it is not that form.
+pub fn parse_pair_mm(s: &str) -> Option<(f64, f64)> {
+    let lower = s.trim().to_ascii_lowercase();
+    let (body, unit) = match lower.strip_suffix("in") {
+        Some(b) => (b, 25.4),
+        None => (lower.strip_suffix("mm").unwrap_or(&lower), 1.0),
+    };
+    let (w, h) = body.split_once('x')?;
+    let mm = |x: &str| {
+        x.trim()
+            .parse::<f64>()
+            .ok()
+            .map(|x| (x * unit * 1e3).round() / 1e3)
+    };
+    Some((mm(w)?, mm(h)?))
+}
+
 /// A `--sheet` value: `WxH` in mm (`500x500`, `500x500mm`), in inches (`12x12in`, the hobby
 /// cutters' mats), or an ISO paper name (`a4`, `a3`, `a2`, portrait).
 pub fn parse_sheet(s: &str) -> anyhow::Result<(f64, f64)> {
@@ -34,21 +52,7 @@ pub fn parse_sheet(s: &str) -> anyhow::Result<(f64, f64)> {
         "a4" => (210.0, 297.0),
         "a3" => (297.0, 420.0),
         "a2" => (420.0, 594.0),
-        _ => {
-            let (body, unit) = if let Some(b) = lower.strip_suffix("in") {
-                (b, 25.4)
-            } else {
-                (lower.strip_suffix("mm").unwrap_or(&lower), 1.0)
-            };
-            let (w, h) = body.split_once('x').ok_or_else(bad)?;
-            let (w, h): (f64, f64) = (
-                w.trim().parse().map_err(|_| bad())?,
-                h.trim().parse().map_err(|_| bad())?,
-            );
-            // To the micrometre: 12 in is 304.8 mm, not 304.79999999999995.
-            let mm = |x: f64| (x * unit * 1e3).round() / 1e3;
-            (mm(w), mm(h))
-        }
+        _ => parse_pair_mm(&lower).ok_or_else(bad)?,
     };
     if !(w > 0.0 && h > 0.0 && w <= 10_000.0 && h <= 10_000.0) {
         return Err(bad());

@@ -30,18 +30,14 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
     write_single(&path, result.candidates[0].design.as_bytes())
 }
 
-/// `WIDTHxHEIGHT` in mm.
+/// `WIDTHxHEIGHT` in mm (or inches, `8.5x6in`).
 fn parse_size(s: &str) -> anyhow::Result<(f64, f64)> {
-    let bad = || user(format!("--size {s}: expected WIDTHxHEIGHT in mm (220x150)"));
-    let body = s.trim().to_ascii_lowercase();
-    let body = body.strip_suffix("mm").unwrap_or(&body);
-    let (w, h) = body.split_once('x').ok_or_else(bad)?;
-    let w: f64 = w.trim().parse().map_err(|_| bad())?;
-    let h: f64 = h.trim().parse().map_err(|_| bad())?;
-    if !(w > 0.0 && h > 0.0 && w.is_finite() && h.is_finite()) {
-        return Err(bad());
+    match parse_pair_mm(s) {
+        Some((w, h)) if w > 0.0 && h > 0.0 && w.is_finite() && h.is_finite() => Ok((w, h)),
+        _ => Err(user(format!(
+            "--size {s}: expected WIDTHxHEIGHT in mm (220x150) or inches (8.5x6in)"
+        ))),
     }
-    Ok((w, h))
 }
 
 /// The candidates, best first: folded size and its error, the crease pattern and the part of
@@ -107,4 +103,19 @@ fn table(request: &FitRequest, result: &tuckplot::fit::FitResult) -> String {
         ));
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse_size;
+
+    #[test]
+    fn a_size_is_mm_or_inches_and_positive() {
+        assert_eq!(parse_size("220x150").unwrap(), (220.0, 150.0));
+        assert_eq!(parse_size(" 220 x 150mm ").unwrap(), (220.0, 150.0));
+        assert_eq!(parse_size("8.5x6in").unwrap(), (215.9, 152.4));
+        for bad in ["220", "0x150", "-1x2", "axb", "infx1", "1x2x3"] {
+            assert!(parse_size(bad).is_err(), "{bad}");
+        }
+    }
 }
