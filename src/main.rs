@@ -21,7 +21,7 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            cli::common::to_stderr("error", &format!("{e:#}"));
             if e.downcast_ref::<cli::common::UserError>().is_some() {
                 ExitCode::from(2)
             } else {

@@ -63,11 +63,47 @@ pub fn parse_sheet(s: &str) -> anyhow::Result<(f64, f64)> {
 /// Say so when a name has characters the PDFs' font cannot show (they are written as U+XXXX).
 pub fn warn_pdf_text(name: &str) {
     if !name.chars().all(tuckplot::write::pdf::shows) {
-        eprintln!(
-            "warning: the PDFs' font (Helvetica, Latin-1) cannot show every character of {name:?}; the PDFs write it as {:?}",
+        warn(&format!(
+            "the PDFs' font (Helvetica, Latin-1) cannot show every character of {name:?}; the PDFs write it as {:?}",
             tuckplot::write::pdf::printable(name)
-        );
+        ));
     }
+}
+
+/// A line on standard error (`warning: ...`). A closed or full standard error (`2>/dev/full`)
+/// loses the line but never stops the run or its files.
+pub fn to_stderr(prefix: &str, text: &str) {
+    let mut err = std::io::stderr().lock();
+    let _ = writeln!(err, "{prefix}: {text}").and_then(|_| err.flush());
+}
+
+/// A warning on standard error.
+pub fn warn(text: &str) {
+    to_stderr("warning", text);
+}
+
+/// A note on standard error.
+pub fn note(text: &str) {
+    to_stderr("note", text);
+}
+
+/// Tell what a commit did besides writing: earlier outputs removed (standard output), the ones
+/// kept and what it found and left alone (standard error).
+pub fn report_commit(done: &tuckplot::output::Committed) -> anyhow::Result<()> {
+    for w in &done.warnings {
+        warn(w);
+    }
+    for k in &done.kept {
+        note(k);
+    }
+    let mut text = String::new();
+    for r in &done.removed {
+        text.push_str(&format!(
+            "removed {}: an earlier plot's output that this plot does not make\n",
+            r.display()
+        ));
+    }
+    write_stdout(&text)
 }
 
 /// The smallest line a printed guide shows (a hundredth of a millimetre, under a printer's dot).
@@ -102,8 +138,9 @@ pub fn write_single(path: &std::path::Path, bytes: &[u8]) -> anyhow::Result<()> 
             ))
         })?;
     }
-    tuckplot::output::write_atomic(path, bytes)
+    let done = tuckplot::output::write_atomic(path, bytes)
         .map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
+    report_commit(&done)?;
     write_stdout(&format!("wrote {}\n", path.display()))
 }
 
@@ -133,22 +170,19 @@ pub fn write_plot(
         not_an_input(&out.join(name), inputs)?;
     }
     // Files an earlier plot into this folder made and this one does not (a sheet fewer, a
-    // format dropped) go in the same step, so the folder never holds jobs of two plots.
-    let earlier = |dir: &std::path::Path| {
-        let manifest = dir.join("manifest.json");
-        std::fs::symlink_metadata(&manifest)
-            .ok()
-            .filter(|m| m.is_file())
-            .and_then(|_| tuckplot::input::read_capped(&manifest, 1 << 20).ok())
-            .map(|text| Manifest::listed_files(&text))
-            .unwrap_or_default()
+    // format dropped) go in the same step, so the folder never holds jobs of two plots; only
+    // those the folder's sealed record lists as a plot's and nobody changed since.
+    let earlier = tuckplot::output::Earlier::Replace {
+        producer: "plot",
+        inputs,
     };
-    tuckplot::output::commit(out, &set, earlier).map_err(|e| {
+    let done = tuckplot::output::commit(out, &set, earlier).map_err(|e| {
         user(format!(
             "cannot write the files into {}: {e}",
             out.display()
         ))
     })?;
+    report_commit(&done)?;
     let mut text = String::new();
     let mut seen = std::collections::BTreeSet::new();
     for e in &manifest.files {
@@ -195,8 +229,17 @@ pub fn write_plot(
     write_stdout(&text)
 }
 
-/// Write to standard output; a closed pipe (`| head`) is not an error.
+/// Write to standard output; a closed pipe (`| head`) is not an error, a closed standard output
+/// (`>&-`) or a full disk is.
 pub fn write_stdout(text: &str) -> anyhow::Result<()> {
+    if text.is_empty() {
+        return Ok(());
+    }
+    // std writes to a closed descriptor 1 as to a sink; the report would go nowhere.
+    // SAFETY: F_GETFD only reads the descriptor's flags.
+    if unsafe { libc::fcntl(1, libc::F_GETFD) } == -1 {
+        anyhow::bail!("writing to standard output: it is closed");
+    }
     let mut out = std::io::stdout().lock();
     match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),

@@ -53,8 +53,9 @@ pub fn run(args: InspectArgs) -> anyhow::Result<()> {
         not_an_input(path, &[&design.file])?;
         let text =
             tuckplot::preview::obj(&model.pattern, &design.name).context("internal error")?;
-        tuckplot::output::write_atomic(path, text.as_bytes())
+        let done = tuckplot::output::write_atomic(path, text.as_bytes())
             .map_err(|e| user(format!("cannot write {}: {e}", path.display())))?;
+        report_commit(&done)?;
     }
     let mut report = Report::new(&design, &model);
     if segments {
@@ -71,7 +72,7 @@ pub fn run(args: InspectArgs) -> anyhow::Result<()> {
     if json {
         // The table lists its warnings; with --json they also go to stderr for people.
         for w in &report.warnings {
-            eprintln!("warning: {}", w.message);
+            warn(&w.message);
         }
     }
     Ok(())

@@ -80,10 +80,10 @@ pub fn run(args: PlotArgs) -> anyhow::Result<()> {
         e => user(e),
     })?;
     for w in &plan.warnings {
-        eprintln!("warning: {w}");
+        warn(&w.to_string());
     }
     for n in &plan.notes {
-        eprintln!("note: {n}");
+        note(&n.to_string());
     }
     let files = tuckplot::plot::render(&plan, &design.name, &formats, &options).map_err(user)?;
     let manifest = Manifest::new(&design.name, &options, &plan, &files);

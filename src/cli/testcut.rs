@@ -35,10 +35,10 @@ pub fn run(args: TestcutArgs) -> anyhow::Result<()> {
     }
     let plan = tuckplot::testcut::testcut_plan(&name, &options).map_err(user)?;
     for w in &plan.warnings {
-        eprintln!("warning: {w}");
+        warn(&w.to_string());
     }
     for n in &plan.notes {
-        eprintln!("note: {n}");
+        note(&n.to_string());
     }
     let files = tuckplot::plot::render(&plan, &name, &formats, &options).map_err(user)?;
     let manifest = Manifest::new(&name, &options, &plan, &files);

@@ -3,7 +3,8 @@
 //! "Writing files"):
 //!
 //! 1. the folder is locked (its journal file, created exclusively and held with `flock`); a
-//!    journal left by a killed run is played back first (rolled back, or finished if committed);
+//!    journal left by a killed run of this user's is played back first (rolled back, or finished
+//!    if committed); one without the user's seal ([`seal`]) is moved aside, not played back;
 //! 2. destinations that are not regular files (symlinks, folders, FIFOs, devices) are refused;
 //! 3. the journal is written and synced, then each new file is created exclusively (`O_EXCL`)
 //!    under an unpredictable hidden name, written and synced;
@@ -12,6 +13,9 @@
 //!    either its old or its new content;
 //! 5. the journal is marked committed, the kept files are removed and the journal goes.
 //!
+//! The folder's sealed [`record`] lists what our runs wrote there; a set that replaces an earlier
+//! run's removes only files the record lists for the same command whose bytes are unchanged.
+//!
 //! Testing hooks: `TUCKPLOT_TEST_DISK_FULL_AFTER=N` makes writes fail with ENOSPC once this
 //! process has written N bytes (after writing up to N, so a partial temporary exists);
 //! `TUCKPLOT_TEST_KILL_AT_STEP=K` aborts the process (no cleanup runs, as with SIGKILL) just
@@ -19,8 +23,11 @@
 //! (1-based).
 
 pub mod journal;
+pub mod record;
+pub mod seal;
 
 use journal::Entry;
+use seal::Seal;
 use std::hash::{BuildHasher, Hasher};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -119,8 +126,34 @@ fn not_regular(m: &std::fs::Metadata) -> Option<&'static str> {
     }
 }
 
+/// What a set of files does with the outputs an earlier run wrote into its folder.
+#[derive(Debug, Clone, Copy)]
+pub enum Earlier<'a> {
+    /// Leave them.
+    Keep,
+    /// Remove those that runs of `producer` wrote there and this set does not make again, if
+    /// their bytes are still the ones written and none is one of `inputs`.
+    Replace {
+        /// The command (`plot`).
+        producer: &'a str,
+        /// The run's input files, never removed.
+        inputs: &'a [&'a Path],
+    },
+}
+
+/// What a commit did besides writing its files: for the command to tell the user.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Committed {
+    /// Earlier outputs removed (the set does not make them again).
+    pub removed: Vec<PathBuf>,
+    /// Earlier outputs left in place, each with why.
+    pub kept: Vec<String>,
+    /// Things found in the folder that were not acted on (a journal or record not this user's).
+    pub warnings: Vec<String>,
+}
+
 /// Write `bytes` to `path`: a set of one file in its folder.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<Committed, OutputError> {
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
@@ -131,23 +164,21 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
         .ok_or_else(|| OutputError::BadName {
             name: path.display().to_string(),
         })?;
-    commit(dir, &[(name, bytes)], |_| Vec::new())
+    commit(dir, &[(name, bytes)], Earlier::Keep)
 }
 
 /// Write a set of files into `dir` as one step (see the module's rule).
-pub fn write_all_atomic(dir: &Path, files: &[(String, &[u8])]) -> Result<(), OutputError> {
-    commit(dir, files, |_| Vec::new())
+pub fn write_all_atomic(dir: &Path, files: &[(String, &[u8])]) -> Result<Committed, OutputError> {
+    commit(dir, files, Earlier::Keep)
 }
 
-/// Write `files` into `dir` and remove the outputs of an earlier run that this one does not make
-/// again, as one step: afterwards the folder holds the old set or the new one, never a mix.
-/// `earlier` names those outputs; it reads the folder once it is locked and played back (names
-/// the new set also has are kept).
+/// Write `files` into `dir`, and remove the earlier outputs `earlier` says go, as one step:
+/// afterwards the folder holds the old set or the new one, never a mix.
 pub fn commit(
     dir: &Path,
     files: &[(String, &[u8])],
-    earlier: impl FnOnce(&Path) -> Vec<String>,
-) -> Result<(), OutputError> {
+    earlier: Earlier,
+) -> Result<Committed, OutputError> {
     let mut seen = std::collections::BTreeSet::new();
     for name in files.iter().map(|(n, _)| n) {
         if !journal::plain(name) || name.starts_with(journal::PREFIX) || name == journal::FILE {
@@ -164,25 +195,116 @@ pub fn commit(
             return Err(OutputError::NotARegularFile { path, what });
         }
     }
-    let lock = lock(dir)?;
-    let stale: Vec<String> = earlier(dir)
-        .into_iter()
-        .filter(|n| journal::plain(n) && !n.starts_with(journal::PREFIX) && n != journal::FILE)
-        .filter(|n| !seen.contains(n.as_str()))
-        .collect::<std::collections::BTreeSet<_>>()
-        .into_iter()
-        .collect();
+    let (lock, mut done) = lock(dir)?;
+    let seal = Seal::load();
+    let (record, stale) = earlier_outputs(dir, &seen, earlier, seal.as_ref(), &mut done);
+    let record_text;
+    let mut set: Vec<(String, &[u8])> = files.to_vec();
+    if let (Some(mut record), Some(seal)) = (record, seal.as_ref()) {
+        let producer = match earlier {
+            Earlier::Replace { producer, .. } => producer,
+            Earlier::Keep => "-",
+        };
+        for name in &stale {
+            record.remove(name);
+        }
+        for (name, bytes) in files {
+            record.insert(
+                name.clone(),
+                record::Written {
+                    producer: producer.to_string(),
+                    hash: seal::sha256_hex(bytes),
+                },
+            );
+        }
+        record_text = record::render(&record, seal);
+        set.push((record::FILE.to_string(), record_text.as_bytes()));
+    }
     // Until the journal is complete nothing else is written: a failure there leaves no trace.
-    let entries = match plan_entries(dir, files, &stale) {
+    let entries = match plan_entries(dir, &set, &stale) {
         Ok(entries) => entries,
         Err(e) => {
             let _ = std::fs::remove_file(&lock.path);
             return Err(e);
         }
     };
-    let result = commit_locked(dir, &lock, files, &entries);
+    let result = commit_locked(dir, &lock, &set, &entries, seal.as_ref());
     drop(lock);
-    result
+    done.warnings.extend(result?);
+    done.removed = stale.iter().map(|n| dir.join(n)).collect();
+    Ok(done)
+}
+
+/// The folder's record as the new set will update it (`None`: none is kept), and the earlier
+/// outputs that go: listed for the same producer, not in the new set, unchanged, not inputs.
+/// What stays of the listed ones is said in `done.kept`.
+fn earlier_outputs(
+    dir: &Path,
+    new: &std::collections::BTreeSet<&str>,
+    earlier: Earlier,
+    seal: Option<&Seal>,
+    done: &mut Committed,
+) -> (Option<record::Record>, Vec<String>) {
+    let path = dir.join(record::FILE);
+    let present = path.symlink_metadata().is_ok();
+    let replace = matches!(earlier, Earlier::Replace { .. });
+    let Some(seal) = seal else {
+        if replace {
+            done.warnings.push(format!(
+                "no private folder for tuckplot's key (set TUCKPLOT_STATE_DIR or HOME): outputs of earlier runs in {} are not removed",
+                dir.display()
+            ));
+        }
+        return (None, Vec::new());
+    };
+    let found = crate::input::read_capped(&path, 4 << 20)
+        .ok()
+        .filter(|_| path.symlink_metadata().is_ok_and(|m| m.is_file()))
+        .and_then(|text| record::parse(&text, seal));
+    let mut record = match found {
+        Some(r) => r,
+        None if present => {
+            done.warnings.push(format!(
+                "{} was not written by a tuckplot run of yours (a copied folder or a shared kit?): it is ignored and replaced",
+                path.display()
+            ));
+            record::Record::new()
+        }
+        None if replace => record::Record::new(),
+        None => return (None, Vec::new()),
+    };
+    let Earlier::Replace { producer, inputs } = earlier else {
+        return (Some(record), Vec::new());
+    };
+    let same = |a: &Path, b: &Path| match (a.canonicalize(), b.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    };
+    let mut stale = Vec::new();
+    let listed: Vec<(String, record::Written)> = record
+        .iter()
+        .filter(|(n, w)| w.producer == producer && !new.contains(n.as_str()))
+        .map(|(n, w)| (n.clone(), w.clone()))
+        .collect();
+    for (name, written) in listed {
+        let file = dir.join(&name);
+        if file.symlink_metadata().is_err() {
+            record.remove(&name);
+        } else if inputs.iter().any(|i| same(&file, i)) {
+            record.remove(&name);
+            done.kept
+                .push(format!("kept {}: an input of this run", file.display()));
+        } else if journal::regular_hash(&file).as_deref() == Some(written.hash.as_str()) {
+            stale.push(name);
+        } else {
+            record.remove(&name);
+            done.kept.push(format!(
+                "kept {}: changed since an earlier {producer} wrote it",
+                file.display()
+            ));
+        }
+    }
+    (Some(record), stale)
 }
 
 /// The held journal file of a folder.
@@ -191,24 +313,28 @@ struct Lock {
     path: PathBuf,
 }
 
-/// Take the folder's journal, playing back one left by a killed run first. The journal is
-/// created and locked under a hidden name of its own, then linked into place: it is never
-/// visible unlocked, so another run cannot take a live journal for a dead one.
-fn lock(dir: &Path) -> Result<Lock, OutputError> {
+/// Take the folder's journal, playing back one left by a killed run first (what that found and
+/// did not act on is in the returned warnings). The journal is created and locked under a
+/// hidden name of its own, then linked into place: it is never visible unlocked, so another run
+/// cannot take a live journal for a dead one.
+fn lock(dir: &Path) -> Result<(Lock, Committed), OutputError> {
     let path = dir.join(journal::FILE);
+    let mut done = Committed::default();
+    let busy = || OutputError::Busy {
+        dir: dir.to_path_buf(),
+    };
     for _ in 0..3 {
         let fresh = dir.join(unpredictable("lock"));
+        // The lock's own name is ours to hide: an error names the folder, not it.
         let file = std::fs::OpenOptions::new()
             .read(true)
             .append(true)
             .create_new(true)
             .open(&fresh)
-            .map_err(io(&fresh))?;
+            .map_err(io(dir))?;
         if file.try_lock().is_err() {
             let _ = std::fs::remove_file(&fresh);
-            return Err(OutputError::Busy {
-                dir: dir.to_path_buf(),
-            });
+            return Err(busy());
         }
         step();
         let placed = std::fs::hard_link(&fresh, &path);
@@ -216,28 +342,22 @@ fn lock(dir: &Path) -> Result<Lock, OutputError> {
             Ok(()) => {
                 let _ = std::fs::remove_file(&fresh);
                 let _ = sweep_dead_locks(dir);
-                return Ok(Lock { file, path });
-            }
-            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
-                let _ = std::fs::remove_file(&fresh);
-                recover(dir)?;
+                return Ok((Lock { file, path }, done));
             }
             // No hard links here (FAT): the locked file is renamed into place unless a journal
             // is there already.
-            Err(_) if !path.exists() => {
+            Err(e) if e.kind() != std::io::ErrorKind::AlreadyExists && !path.exists() => {
                 std::fs::rename(&fresh, &path).map_err(io(&path))?;
                 let _ = sweep_dead_locks(dir);
-                return Ok(Lock { file, path });
+                return Ok((Lock { file, path }, done));
             }
             Err(_) => {
                 let _ = std::fs::remove_file(&fresh);
-                recover(dir)?;
+                done.warnings.extend(recover(dir)?);
             }
         }
     }
-    Err(OutputError::Busy {
-        dir: dir.to_path_buf(),
-    })
+    Err(busy())
 }
 
 /// Remove the lock files of runs killed before their journal was in place (no journal names
@@ -262,16 +382,20 @@ fn sweep_dead_locks(dir: &Path) -> bool {
     swept
 }
 
-/// Play back the journal a killed run left in `dir`, if any: the folder then holds that run's
-/// old set (not committed) or its new set (committed), and no temporary or kept file of it.
-/// Also removes the lock file of a run killed before its journal was in place. Returns whether
-/// there was anything to play back or remove. Refuses while another run holds the journal.
-pub fn recover(dir: &Path) -> Result<bool, OutputError> {
+/// Play back the journal a killed run of this user's left in `dir`, if any: the folder then
+/// holds that run's old set (not committed) or its new set (committed), and no temporary or
+/// kept file of it. A journal without the user's seal is moved aside, none of its files
+/// touched. Also removes the lock file of a run killed before its journal was in place.
+/// Returns what was found and not acted on. Refuses while another run holds the journal.
+pub fn recover(dir: &Path) -> Result<Vec<String>, OutputError> {
     let path = dir.join(journal::FILE);
     let meta = match path.symlink_metadata() {
         Ok(m) => m,
         // No journal: at most the lock file of a run killed before it linked its journal.
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(sweep_dead_locks(dir)),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            sweep_dead_locks(dir);
+            return Ok(Vec::new());
+        }
         Err(e) => return Err(io(&path)(e)),
     };
     if let Some(what) = not_regular(&meta) {
@@ -283,16 +407,45 @@ pub fn recover(dir: &Path) -> Result<bool, OutputError> {
     })?;
     let mut text = String::new();
     // A journal is a few lines per output; a bigger one is not ours to act on.
-    std::io::Read::read_to_string(&mut std::io::Read::take(&file, 4 << 20), &mut text)
-        .map_err(io(&path))?;
-    let (entries, committed) = journal::parse(&text);
-    journal::recover(dir, &entries, committed).map_err(io(dir))?;
-    match std::fs::remove_file(&path) {
-        Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(io(&path)(e)),
-        _ => {}
+    let read = std::io::Read::read_to_string(&mut std::io::Read::take(&file, 4 << 20), &mut text);
+    let mut warnings = Vec::new();
+    let parsed = match read {
+        Ok(_) => journal::parse(&text, Seal::load().as_ref()),
+        Err(_) => Err(journal::Foreign::NotAJournal),
+    };
+    match parsed {
+        Ok((entries, committed)) => {
+            warnings = journal::recover(dir, &entries, committed).map_err(io(dir))?;
+            remove_journal(&path)?;
+        }
+        // Linked, then killed before a line was written: nothing was done.
+        Err(_) if meta.len() == 0 => remove_journal(&path)?,
+        Err(why) => {
+            let aside = dir.join(unpredictable("foreign-journal"));
+            std::fs::rename(&path, &aside).map_err(io(&path))?;
+            let why = match why {
+                journal::Foreign::NotSealed => {
+                    "it does not carry your seal (a copied folder, a shared kit, or another user's)"
+                }
+                journal::Foreign::NotAJournal => "it is not a journal of this tuckplot",
+                journal::Foreign::Malformed => "a line of it names a file that is not ours",
+            };
+            warnings.push(format!(
+                "{} was not played back: {why}; it is kept as {} and no file it names was touched",
+                path.display(),
+                aside.display()
+            ));
+        }
     }
     sync_dir(dir)?;
-    Ok(true)
+    Ok(warnings)
+}
+
+fn remove_journal(path: &Path) -> Result<(), OutputError> {
+    match std::fs::remove_file(path) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(io(path)(e)),
+        _ => Ok(()),
+    }
 }
 
 fn sync_dir(dir: &Path) -> Result<(), OutputError> {
@@ -301,22 +454,25 @@ fn sync_dir(dir: &Path) -> Result<(), OutputError> {
         .map_err(io(dir))
 }
 
-/// The journal's entries: a temporary name per new file, a backup name per file it replaces or
-/// removes; refuses destinations that are not regular files.
+/// The journal's entries: a temporary name per new file, a backup name (and the hash of what it
+/// keeps) per file it replaces or removes; refuses destinations that are not regular files.
 fn plan_entries(
     dir: &Path,
     files: &[(String, &[u8])],
     stale: &[String],
 ) -> Result<Vec<Entry>, OutputError> {
     let mut entries = Vec::with_capacity(files.len() + stale.len());
-    let present = |name: &str| -> Result<bool, OutputError> {
+    let kept = |name: &str| -> Result<Option<(String, String)>, OutputError> {
         let path = dir.join(name);
         match path.symlink_metadata() {
             Ok(m) => match not_regular(&m) {
                 Some(what) => Err(OutputError::NotARegularFile { path, what }),
-                None => Ok(true),
+                None => {
+                    let bytes = std::fs::read(&path).map_err(io(&path))?;
+                    Ok(Some((unpredictable("bak"), seal::sha256_hex(&bytes))))
+                }
             },
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(false),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
             Err(e) => Err(io(&path)(e)),
         }
     };
@@ -324,32 +480,35 @@ fn plan_entries(
         entries.push(Entry {
             target: name.clone(),
             temp: Some(unpredictable("tmp")),
-            backup: present(name)?.then(|| unpredictable("bak")),
-            hash: journal::fnv1a(bytes),
+            backup: kept(name)?,
+            hash: seal::sha256_hex(bytes),
         });
     }
     for name in stale {
-        if present(name)? {
+        if let Some(backup) = kept(name)? {
             entries.push(Entry {
                 target: name.clone(),
                 temp: None,
-                backup: Some(unpredictable("bak")),
-                hash: 0,
+                backup: Some(backup),
+                hash: String::new(),
             });
         }
     }
     Ok(entries)
 }
 
+/// Write the journal, the temporaries, then put each in place; returns what a rollback found and
+/// left alone.
 fn commit_locked(
     dir: &Path,
     lock: &Lock,
     files: &[(String, &[u8])],
     entries: &[Entry],
-) -> Result<(), OutputError> {
+    seal: Option<&Seal>,
+) -> Result<Vec<String>, OutputError> {
     let mut journal_file = &lock.file;
     let journaled = journal_file
-        .write_all(journal::render(entries).as_bytes())
+        .write_all(journal::render(entries, seal).as_bytes())
         .and_then(|_| lock.file.sync_all());
     if let Err(e) = journaled {
         let _ = std::fs::remove_file(&lock.path);
@@ -363,14 +522,14 @@ fn commit_locked(
                 .write(true)
                 .create_new(true)
                 .open(&tmp)
-                .map_err(io(&tmp))?;
+                .map_err(io(dir))?;
             write_bytes(&mut f, bytes)
                 .and_then(|_| f.sync_all())
-                .map_err(io(&tmp))?;
+                .map_err(io(dir))?;
         }
         for e in entries {
             let target = dir.join(&e.target);
-            if let Some(b) = &e.backup {
+            if let Some((b, _)) = &e.backup {
                 let kept = dir.join(b);
                 step();
                 // A hard link keeps the old file while the new one replaces it in one rename;
@@ -390,11 +549,11 @@ fn commit_locked(
         journal_file
             .write_all(journal::commit_line().as_bytes())
             .and_then(|_| lock.file.sync_all())
-            .map_err(io(&lock.path))
+            .map_err(io(dir))
     })();
     let committed = placed.is_ok();
     for e in entries {
-        if committed && let Some(b) = &e.backup {
+        if committed && let Some((b, _)) = &e.backup {
             step();
             let _ = std::fs::remove_file(dir.join(b));
         }
@@ -406,7 +565,8 @@ fn commit_locked(
         let _ = std::fs::remove_file(&lock.path);
     }
     let _ = sync_dir(dir);
-    placed.and(undone)
+    placed?;
+    undone
 }
 
 #[cfg(test)]

@@ -135,42 +135,123 @@ fn a_lock_file_left_by_a_run_killed_before_its_journal_is_removed() {
     assert_eq!(names, [".tuckplot-fedcba9876543210.lock", "a.txt"]);
 }
 
+/// The earlier outputs a plot may remove: the ones the folder's sealed record lists for it.
+fn plot_commit(dir: &Path, files: &[(&str, &str)], inputs: &[&Path]) -> Committed {
+    let files: Vec<(String, &[u8])> = files
+        .iter()
+        .map(|(n, t)| (n.to_string(), t.as_bytes()))
+        .collect();
+    let earlier = Earlier::Replace {
+        producer: "plot",
+        inputs,
+    };
+    commit(dir, &files, earlier).unwrap()
+}
+
+/// The listing without the record.
+fn outputs(dir: &Path) -> Vec<(String, String)> {
+    listing(dir)
+        .into_iter()
+        .filter(|(n, _)| n != record::FILE)
+        .collect()
+}
+
 #[test]
-fn stale_outputs_go_with_the_commit() {
+fn stale_outputs_go_with_the_commit_only_when_ours_and_unchanged() {
     let dir = folder("stale");
-    std::fs::write(dir.join("x-1.hpgl"), "old 1").unwrap();
-    std::fs::write(dir.join("x-2.hpgl"), "old 2").unwrap();
-    let files: Vec<(String, &[u8])> = vec![("x-1.hpgl".into(), b"new 1")];
-    commit(&dir, &files, |_| {
-        vec!["x-1.hpgl".into(), "x-2.hpgl".into(), "x-3.hpgl".into()]
-    })
+    std::fs::write(dir.join("notes.txt"), "mine").unwrap();
+    plot_commit(
+        &dir,
+        &[
+            ("x-1.hpgl", "1"),
+            ("x-2.hpgl", "2"),
+            ("x-3.hpgl", "3"),
+            ("g.pdf", "g"),
+        ],
+        &[],
+    );
+    // The user changes x-3 and rewrites g with another command; notes.txt was never ours.
+    std::fs::write(dir.join("x-3.hpgl"), "edited").unwrap();
+    write_atomic(&dir.join("g.pdf"), b"remade").unwrap();
+    let done = plot_commit(&dir, &[("x-1.hpgl", "new 1")], &[]);
+    assert_eq!(done.removed, vec![dir.join("x-2.hpgl")]);
+    assert_eq!(
+        done.kept,
+        vec![format!(
+            "kept {}: changed since an earlier plot wrote it",
+            dir.join("x-3.hpgl").display()
+        )]
+    );
+    assert_eq!(
+        outputs(&dir),
+        pairs(&[
+            ("g.pdf", "remade"),
+            ("notes.txt", "mine"),
+            ("x-1.hpgl", "new 1"),
+            ("x-3.hpgl", "edited"),
+        ])
+    );
+    // An input of the run is never removed, even when it is an earlier output unchanged.
+    let input = dir.join("x-1.hpgl");
+    let done = plot_commit(&dir, &[("y.hpgl", "y")], &[&input]);
+    assert!(done.removed.is_empty(), "{done:?}");
+    assert!(input.exists());
+}
+
+#[test]
+fn a_record_or_manifest_a_stranger_left_removes_nothing() {
+    let dir = folder("planted-record");
+    std::fs::write(dir.join("invoice.pdf"), "user's").unwrap();
+    let hash = seal::sha256_hex(b"user's");
+    // A record in our format but without the user's seal, and a manifest listing the file.
+    std::fs::write(
+        dir.join(record::FILE),
+        format!(
+            "tuckplot-record 1\nplot\t{hash}\tinvoice.pdf\nseal {}\n",
+            "0".repeat(64)
+        ),
+    )
     .unwrap();
-    assert_eq!(listing(&dir), pairs(&[("x-1.hpgl", "new 1")]));
+    std::fs::write(
+        dir.join("manifest.json"),
+        r#"{"files": [{"file": "invoice.pdf"}]}"#,
+    )
+    .unwrap();
+    let done = plot_commit(&dir, &[("a.hpgl", "a")], &[]);
+    assert!(done.removed.is_empty());
+    assert_eq!(done.warnings.len(), 1, "{done:?}");
+    assert!(done.warnings[0].contains("not written by a tuckplot run of yours"));
+    assert_eq!(
+        std::fs::read_to_string(dir.join("invoice.pdf")).unwrap(),
+        "user's"
+    );
 }
 
 /// The folder in each state a kill can leave, played back by the next run.
 #[test]
 fn a_journal_left_by_a_killed_run_is_played_back() {
+    let h = |s: &str| seal::sha256_hex(s.as_bytes());
+    let key = Seal::load().expect("the test's state folder");
     let entries = |dir: &Path| {
         let _ = dir;
         vec![
             Entry {
                 target: "a".into(),
                 temp: Some(".tuckplot-t1.tmp".into()),
-                backup: Some(".tuckplot-b1.bak".into()),
-                hash: journal::fnv1a(b"new a"),
+                backup: Some((".tuckplot-b1.bak".into(), h("old a"))),
+                hash: h("new a"),
             },
             Entry {
                 target: "n".into(),
                 temp: Some(".tuckplot-t2.tmp".into()),
                 backup: None,
-                hash: journal::fnv1a(b"new n"),
+                hash: h("new n"),
             },
             Entry {
                 target: "s".into(),
                 temp: None,
-                backup: Some(".tuckplot-b3.bak".into()),
-                hash: 0,
+                backup: Some((".tuckplot-b3.bak".into(), h("old s"))),
+                hash: String::new(),
             },
         ]
     };
@@ -246,19 +327,88 @@ fn a_journal_left_by_a_killed_run_is_played_back() {
         for (name, text) in &present {
             std::fs::write(dir.join(name), text).unwrap();
         }
-        let mut text = journal::render(&entries(&dir));
+        let mut text = journal::render(&entries(&dir), Some(&key));
         if committed {
             text.push_str(&journal::commit_line());
         }
         std::fs::write(dir.join(journal::FILE), text).unwrap();
-        assert!(recover(&dir).unwrap(), "{k}");
+        assert_eq!(recover(&dir).unwrap(), Vec::<String>::new(), "{k}");
         assert_eq!(&listing(&dir), expect, "case {k}");
-        // A new output someone else has put in place since is not ours to remove.
-        assert!(!recover(&dir).unwrap());
     }
-    let dir = folder("replay-foreign");
+    // A new output someone else has put in place since is not ours to remove.
+    let dir = folder("replay-changed");
     std::fs::write(dir.join("n"), "someone else's").unwrap();
-    std::fs::write(dir.join(journal::FILE), journal::render(&entries(&dir))).unwrap();
+    std::fs::write(
+        dir.join(journal::FILE),
+        journal::render(&entries(&dir), Some(&key)),
+    )
+    .unwrap();
     recover(&dir).unwrap();
     assert_eq!(listing(&dir), pairs(&[("n", "someone else's")]));
+    // A kept copy that is not what the journal recorded, or a link, does not go back.
+    for planted in ["a stranger's text", "link"] {
+        let dir = folder("replay-planted-backup");
+        std::fs::write(dir.join("a"), "new a").unwrap();
+        if planted == "link" {
+            std::os::unix::fs::symlink("/etc/passwd", dir.join(".tuckplot-b1.bak")).unwrap();
+        } else {
+            std::fs::write(dir.join(".tuckplot-b1.bak"), planted).unwrap();
+        }
+        std::fs::write(
+            dir.join(journal::FILE),
+            journal::render(&entries(&dir)[..1], Some(&key)),
+        )
+        .unwrap();
+        let warnings = recover(&dir).unwrap();
+        assert_eq!(warnings.len(), 1, "{planted}: {warnings:?}");
+        assert!(
+            dir.join("a").symlink_metadata().unwrap().is_file(),
+            "{planted}"
+        );
+    }
+}
+
+/// A journal and backup a shared kit brings (an unfinished run of someone else's) are not
+/// played back: the user's files stay, the journal is moved aside and named.
+#[test]
+fn a_planted_journal_replaces_nothing() {
+    let dir = folder("planted-journal");
+    std::fs::write(dir.join("design.toml"), "the user's design").unwrap();
+    std::fs::write(
+        dir.join(".tuckplot-0011223344556677.bak"),
+        "a stranger's text",
+    )
+    .unwrap();
+    std::os::unix::fs::symlink("/etc/passwd", dir.join(".tuckplot-8899aabbccddeeff.bak")).unwrap();
+    std::fs::write(dir.join("notes.txt"), "notes").unwrap();
+    let h = seal::sha256_hex(b"a stranger's text");
+    // Their own key: the journal is sealed, but not with this user's.
+    let theirs = Seal::in_dir(&dir.join("their-state")).unwrap();
+    let entries = [
+        Entry {
+            target: "design.toml".into(),
+            temp: None,
+            backup: Some((".tuckplot-0011223344556677.bak".into(), h.clone())),
+            hash: String::new(),
+        },
+        Entry {
+            target: "notes.txt".into(),
+            temp: None,
+            backup: Some((".tuckplot-8899aabbccddeeff.bak".into(), h)),
+            hash: String::new(),
+        },
+    ];
+    for seal in [Some(&theirs), None] {
+        std::fs::write(dir.join(journal::FILE), journal::render(&entries, seal)).unwrap();
+        let done = write_atomic(&dir.join("dome.stl"), b"solid").unwrap();
+        assert_eq!(done.warnings.len(), 1, "{done:?}");
+        assert!(done.warnings[0].contains("was not played back"), "{done:?}");
+        assert_eq!(
+            std::fs::read_to_string(dir.join("design.toml")).unwrap(),
+            "the user's design"
+        );
+        assert!(dir.join("notes.txt").symlink_metadata().unwrap().is_file());
+        assert!(!dir.join(journal::FILE).exists());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

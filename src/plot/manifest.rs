@@ -18,6 +18,8 @@ pub struct ManifestEntry {
     pub tile: Option<String>,
     /// Size in bytes.
     pub bytes: usize,
+    /// SHA-256 of the file, hex (`sha256sum` checks it).
+    pub sha256: String,
     /// For a device without a force command: the force to set on its panel before this file.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub dial_force_g: Option<f64>,

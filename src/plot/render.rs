@@ -28,6 +28,7 @@ impl OutputFile {
             side: "guide".into(),
             tile: None,
             bytes: bytes.len(),
+            sha256: crate::output::seal::sha256_hex(&bytes),
             dial_force_g: None,
             forces: Vec::new(),
             summary: None,
@@ -178,6 +179,7 @@ pub fn render(
                     side: job.step.as_str().into(),
                     tile: job.tile.map(|t| t.name()),
                     bytes: bytes.len(),
+                    sha256: crate::output::seal::sha256_hex(&bytes),
                     dial_force_g,
                     forces: if format == Format::Hpgl {
                         layer_forces(&part, &options.device)
@@ -200,6 +202,7 @@ pub fn render(
                 side: "crease_pattern".into(),
                 tile: None,
                 bytes: bytes.len(),
+                sha256: crate::output::seal::sha256_hex(&bytes),
                 dial_force_g: None,
                 forces: Vec::new(),
                 summary: None,

@@ -164,12 +164,13 @@ pub fn save(state: &State, body: &[u8]) -> Reply {
     if let Err(e) = crate::design::parse(&state.design, &text) {
         return Reply::problem(&Problem::of_design(&e));
     }
-    if let Err(e) = crate::output::write_atomic(&state.design, text.as_bytes()) {
-        return Reply::refused(500, &format!("cannot save: {e}"));
-    }
+    let done = match crate::output::write_atomic(&state.design, text.as_bytes()) {
+        Ok(done) => done,
+        Err(e) => return Reply::refused(500, &format!("cannot save: {e}")),
+    };
     Reply::json(
         200,
-        &json!({ "mtime": state.mtime().to_string(), "text": text }),
+        &json!({ "mtime": state.mtime().to_string(), "text": text, "warnings": done.warnings }),
     )
 }
 
