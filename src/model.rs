@@ -343,7 +343,7 @@ pub fn search_region(
     let region = tuck::choice::blank_region(&model.regions, region_id)?;
     let surface = SurfaceSet::new(&model.strip, &model.tol);
     let outside = model.outside;
-    Ok(tuck::search(
+    tuck::search(
         &model.strip,
         region,
         extend,
@@ -351,5 +351,5 @@ pub fn search_region(
         outside,
         prefer,
         &model.tol,
-    ))
+    )
 }

@@ -4,6 +4,10 @@
 
 /// Longest name, in characters.
 pub const MAX_CHARS: usize = 100;
+/// Longest name in bytes as the file system counts them (UTF-8): a file name may have 255, and
+/// the longest suffix an output adds to the name (`-crease-pattern.dxf`, a tile's
+/// `-back-AB12-3.hpgl`) stays under 55.
+pub const MAX_BYTES: usize = 200;
 
 /// Why a name cannot be part of a path.
 pub fn check(name: &str) -> Result<(), &'static str> {
@@ -12,6 +16,11 @@ pub fn check(name: &str) -> Result<(), &'static str> {
     }
     if name.chars().count() > MAX_CHARS {
         return Err("is longer than 100 characters");
+    }
+    if name.len() > MAX_BYTES {
+        return Err(
+            "is longer than 200 bytes in UTF-8 (file names hold 255, with the outputs' suffixes)",
+        );
     }
     if name
         .chars()
@@ -23,6 +32,17 @@ pub fn check(name: &str) -> Result<(), &'static str> {
         return Err("starts with a dot (`.`, `..` and hidden names are refused)");
     }
     Ok(())
+}
+
+/// `text` as a message shows it: quoted, and cut to its first 60 characters (with its length)
+/// when longer, so a hostile input cannot fill the terminal.
+pub fn shown(text: &str) -> String {
+    const SHOWN: usize = 60;
+    if text.chars().count() <= SHOWN {
+        return format!("{text:?}");
+    }
+    let head: String = text.chars().take(SHOWN).collect();
+    format!("{head:?}... ({} bytes)", text.len())
 }
 
 /// A name made usable from a file stem: control characters and separators become `_`, leading
@@ -38,12 +58,15 @@ pub fn from_stem(stem: &str) -> String {
             }
         })
         .collect();
-    let cleaned: String = cleaned
+    let mut cleaned: String = cleaned
         .trim()
         .trim_start_matches('.')
         .chars()
         .take(MAX_CHARS)
         .collect();
+    while cleaned.len() > MAX_BYTES {
+        cleaned.pop();
+    }
     if cleaned.trim().is_empty() {
         "design".into()
     } else {
@@ -67,7 +90,15 @@ mod tests {
         assert_eq!(from_stem("..."), "design");
         assert_eq!(from_stem("a\nv 1 2 3"), "a_v 1 2 3");
         assert_eq!(from_stem(".stool"), "stool");
-        for stem in ["..", "x/..", "\u{7}", &"z".repeat(300)] {
+        assert!(check(&"ü".repeat(100)).is_ok(), "200 bytes");
+        assert!(check(&"テ".repeat(67)).is_err(), "201 bytes");
+        assert!(check(&"テ".repeat(100)).is_err(), "300 bytes");
+        assert_eq!(from_stem(&"テ".repeat(100)).len(), 198);
+        assert_eq!(
+            shown(&"x".repeat(2 << 20)).len(),
+            62 + " (2097152 bytes)".len() + 3
+        );
+        for stem in ["..", "x/..", "\u{7}", &"z".repeat(300), &"テ".repeat(100)] {
             assert!(check(&from_stem(stem)).is_ok(), "{stem:?}");
         }
     }

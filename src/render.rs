@@ -85,7 +85,11 @@ pub struct Picture {
     pub hi: DVec2,
 }
 
-/// The shaded picture of a crease pattern's folded form; `fin_class` names each fin's class.
+/// Pictures of more faces than this draw no crease lines on them.
+pub const DENSE_FACES: usize = 4000;
+
+/// The shaded picture of a crease pattern's folded form; `fin_class` names each fin's class
+/// (with the creases drawn on the faces, up to [`DENSE_FACES`] faces).
 pub fn picture(pattern: &CreasePattern, fin_class: &[&str], view: View) -> Picture {
     let kinds: HashMap<(usize, usize), CreaseKind> = pattern
         .creases
@@ -102,6 +106,7 @@ pub fn picture(pattern: &CreasePattern, fin_class: &[&str], view: View) -> Pictu
     // Far first; ties by face, so the picture is reproducible.
     order.sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.cmp(&y.1)));
     let order = refined(pattern, view, order.into_iter().map(|(_, f)| f).collect());
+    let dense_faces = DENSE_FACES;
     let mut shapes = Vec::with_capacity(4 * order.len());
     for f in order {
         let face = &pattern.faces[f];
@@ -120,7 +125,9 @@ pub fn picture(pattern: &CreasePattern, fin_class: &[&str], view: View) -> Pictu
             // A hairline of the face's own colour closes the seams between faces.
             stroke: Some((fill, 0.05)),
         });
-        for k in 0..3 {
+        // A picture of thousands of faces shows the shape; lines on faces under a millimetre
+        // would blacken it (and quadruple what it draws).
+        for k in (0..3).filter(|_| dense_faces >= pattern.faces.len()) {
             let (u, v) = (face.v[k], face.v[(k + 1) % 3]);
             let Some(&kind) = kinds.get(&(u.min(v), u.max(v))) else {
                 continue;
@@ -143,6 +150,10 @@ pub fn picture(pattern: &CreasePattern, fin_class: &[&str], view: View) -> Pictu
     Picture { shapes, lo, hi }
 }
 
+/// The most pairs of faces whose screen boxes meet that the drawing order is refined over
+/// (each is tested where the two faces overlap).
+pub const MAX_REFINED_PAIRS: usize = 1_000_000;
+
 /// The centroid order corrected where two faces overlap on the screen: at a point both cover,
 /// the nearer must be drawn after the farther. The constraints are met by a topological sort
 /// that keeps the centroid order where it is free (and breaks a cycle, which overlapping faces
@@ -163,8 +174,22 @@ fn refined(pattern: &CreasePattern, view: View, order: Vec<usize>) -> Vec<usize>
         .collect();
     let mut after: Vec<Vec<usize>> = vec![Vec::new(); n];
     let mut needs = vec![0usize; n];
+    // Pairs whose screen boxes overlap, through an R-tree: all pairs made it quadratic.
+    let index =
+        crate::spatial::BoxIndex::new(boxes.iter().map(|(lo, hi)| (lo.to_array(), hi.to_array())));
+    let mut pairs = 0usize;
     for i in 0..n {
-        for j in i + 1..n {
+        let near = index.meeting(boxes[i].0.to_array(), boxes[i].1.to_array());
+        pairs += near.len();
+        // Faces stacked many deep on the screen: the centroid order stands, not a refinement
+        // whose cost grows with the square of the faces.
+        if pairs > MAX_REFINED_PAIRS {
+            return order;
+        }
+        for j in near {
+            if j <= i {
+                continue;
+            }
             let (a, b) = (boxes[i], boxes[j]);
             if a.1.x <= b.0.x || b.1.x <= a.0.x || a.1.y <= b.0.y || b.1.y <= a.0.y {
                 continue;
@@ -265,6 +290,34 @@ fn depth_at(t: &[DVec2; 3], d: &[f64; 3], q: DVec2) -> f64 {
     d[0] + (d[1] - d[0]) * w1 + (d[2] - d[0]) * w2
 }
 
+/// A pattern too dense to be drawn folded (`export --format svg-3d`).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "too_many_segments: the crease pattern has {creases} segments, over the limit of {limit} a folded picture is drawn for (as for the guide); use --format obj or stl for a viewer"
+)]
+pub struct TooManySegments {
+    /// Creases of the pattern.
+    pub creases: usize,
+    /// [`crate::plot::MAX_SEGMENTS`].
+    pub limit: usize,
+}
+
+/// The folded form shaded and seen obliquely, as an SVG 160 mm wide; refused, before any face
+/// is drawn, past the guide's segment budget.
+pub fn folded_svg(name: &str, model: &crate::Model) -> Result<String, TooManySegments> {
+    let limit = crate::plot::MAX_SEGMENTS;
+    if model.pattern.creases.len() > limit {
+        return Err(TooManySegments {
+            creases: model.pattern.creases.len(),
+            limit,
+        });
+    }
+    let classes: Vec<&str> = model.fins.iter().map(|f| f.fin.class.as_str()).collect();
+    let view = View::oblique(35f64.to_radians(), 30f64.to_radians());
+    let picture = picture(&model.pattern, &classes, view);
+    Ok(svg(&picture, 160.0, &format!("{name}, folded")))
+}
+
 /// The picture as an SVG document `width_mm` wide.
 pub fn svg(picture: &Picture, width_mm: f64, title: &str) -> String {
     let size = (picture.hi - picture.lo).max(DVec2::splat(1e-9));
@@ -310,6 +363,43 @@ pub fn svg(picture: &Picture, width_mm: f64, title: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A dome-like design of `order` wedges and `rings` rings, built.
+    fn rings(order: usize, rings: usize) -> crate::Model {
+        let radii: Vec<String> = (0..rings)
+            .map(|k| {
+                format!(
+                    "{:.1}",
+                    40.0 + 4.0 * k as f64 - if k % 2 == 1 { 1.6 } else { 0.0 }
+                )
+            })
+            .collect();
+        let text = format!(
+            "format = 1\nname = \"r\"\n[shape]\norder = {order}\nphi_deg = 125.0\nradii_mm = [{}]\n",
+            radii.join(", ")
+        );
+        let design = crate::design::parse(std::path::Path::new("r.toml"), &text).unwrap();
+        crate::build(&design, &crate::ModelOptions::default()).unwrap()
+    }
+
+    #[test]
+    fn a_dense_picture_draws_its_faces_without_their_creases_and_svg_3d_has_a_budget() {
+        let view = View::oblique(35f64.to_radians(), 30f64.to_radians());
+        let dense = rings(360, 8);
+        assert!(dense.pattern.faces.len() > DENSE_FACES);
+        assert_eq!(
+            picture(&dense.pattern, &[], view).shapes.len(),
+            dense.pattern.faces.len()
+        );
+        let sparse = rings(8, 8);
+        assert!(picture(&sparse.pattern, &[], view).shapes.len() > 2 * sparse.pattern.faces.len());
+        // Past the guide's segment budget the folded SVG is refused before any face is drawn.
+        let over = rings(360, 20);
+        let e = folded_svg("r", &over).unwrap_err();
+        assert_eq!(e.creases, over.pattern.creases.len());
+        assert!(e.creases > crate::plot::MAX_SEGMENTS);
+        assert!(folded_svg("r", &dense).is_ok());
+    }
 
     fn stool() -> (CreasePattern, Vec<String>) {
         let file = concat!(env!("CARGO_MANIFEST_DIR"), "/samples/stool.toml");

@@ -133,7 +133,7 @@ pub struct GuideArgs {
     /// Paper: a4, letter, a3 or WxH in mm.
     #[arg(long, default_value = "a4")]
     pub paper: String,
-    /// Output file (default out/<name>/<name>-guide.pdf).
+    /// Output file (default out/<name>/<name>-guide.pdf; `-` for standard output).
     #[arg(long)]
     pub out: Option<PathBuf>,
 }
@@ -146,7 +146,7 @@ pub struct ExportArgs {
     /// What to write.
     #[arg(long, value_enum)]
     pub format: ExportFormat,
-    /// Output file (default out/<name>/<name>.<ext>).
+    /// Output file (default out/<name>/<name>.<ext>; `-` for standard output).
     #[arg(long)]
     pub out: Option<PathBuf>,
 }

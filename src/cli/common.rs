@@ -128,8 +128,22 @@ pub fn not_an_input(out: &std::path::Path, inputs: &[&std::path::Path]) -> anyho
     Ok(())
 }
 
-/// Write one output file (creating its folder) through a temporary file, and say so.
+/// Refuse `--out -` where the output is a folder or shares standard output with a report.
+pub fn not_stdout(out: Option<&std::path::Path>, what: &str) -> anyhow::Result<()> {
+    if out.is_some_and(|o| o.as_os_str() == "-") {
+        return Err(user(format!(
+            "--out -: {what} cannot go to standard output; give a path"
+        )));
+    }
+    Ok(())
+}
+
+/// Write one output file (creating its folder) through a temporary file, and say so; `-` writes
+/// it to standard output instead.
 pub fn write_single(path: &std::path::Path, bytes: &[u8]) -> anyhow::Result<()> {
+    if path.as_os_str() == "-" {
+        return write_stdout_bytes(bytes);
+    }
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(|e| {
             user(format!(
@@ -229,19 +243,39 @@ pub fn write_plot(
     write_stdout(&text)
 }
 
+/// Whether standard output was closed when the process started. Rust's runtime opens
+/// `/dev/null` read-write in place of a closed descriptor 1; a shell's `>/dev/null` opens it
+/// write-only, so the access mode tells the two apart.
+fn stdout_was_closed() -> bool {
+    // SAFETY: fstat writes into the zeroed struct we own; fcntl(F_GETFL) only reads flags.
+    let mut st: libc::stat = unsafe { std::mem::zeroed() };
+    if unsafe { libc::fstat(1, &mut st) } != 0 {
+        return true;
+    }
+    let flags = unsafe { libc::fcntl(1, libc::F_GETFL) };
+    let dev_null =
+        (st.st_mode & libc::S_IFMT) == libc::S_IFCHR && st.st_rdev == libc::makedev(1, 3);
+    dev_null && flags != -1 && (flags & libc::O_ACCMODE) == libc::O_RDWR
+}
+
 /// Write to standard output; a closed pipe (`| head`) is not an error, a closed standard output
 /// (`>&-`) or a full disk is.
 pub fn write_stdout(text: &str) -> anyhow::Result<()> {
-    if text.is_empty() {
+    write_stdout_bytes(text.as_bytes())
+}
+
+/// [`write_stdout`] for bytes.
+pub fn write_stdout_bytes(bytes: &[u8]) -> anyhow::Result<()> {
+    if bytes.is_empty() {
         return Ok(());
     }
-    // std writes to a closed descriptor 1 as to a sink; the report would go nowhere.
-    // SAFETY: F_GETFD only reads the descriptor's flags.
-    if unsafe { libc::fcntl(1, libc::F_GETFD) } == -1 {
-        anyhow::bail!("writing to standard output: it is closed");
+    if stdout_was_closed() {
+        anyhow::bail!(
+            "writing to standard output: it was closed (`>&-`), the output would go nowhere"
+        );
     }
     let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+    match out.write_all(bytes).and_then(|_| out.flush()) {
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
         other => other.context("writing to standard output"),
     }

@@ -27,7 +27,8 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
         ExportFormat::Cp => tuckplot::interchange::cp(&sheet),
         ExportFormat::Obj => tuckplot::preview::obj(&model.pattern, &design.name),
         ExportFormat::Stl => tuckplot::interchange::stl(&sheet),
-        ExportFormat::Svg3d => Ok(shaded_svg(&design.name, &model)),
+        ExportFormat::Svg3d => Ok(tuckplot::render::folded_svg(&design.name, &model)
+            .map_err(|e| user(format!("{}: {e}", design.file.display())))?),
     };
     // A non-finite number is a bug upstream, not the user's: exit 1, nothing written.
     let text = text.context("internal error")?;
@@ -39,12 +40,4 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     not_an_input(&path, &[&design.file])?;
     write_single(&path, text.as_bytes())?;
     Ok(())
-}
-
-/// The folded form shaded and seen obliquely, 160 mm wide.
-fn shaded_svg(name: &str, model: &tuckplot::Model) -> String {
-    let classes: Vec<&str> = model.fins.iter().map(|f| f.fin.class.as_str()).collect();
-    let view = tuckplot::render::View::oblique(35f64.to_radians(), 30f64.to_radians());
-    let picture = tuckplot::render::picture(&model.pattern, &classes, view);
-    tuckplot::render::svg(&picture, 160.0, &format!("{name}, folded"))
 }

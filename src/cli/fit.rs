@@ -8,6 +8,10 @@ use tuckplot::fit::{FitRequest, fit};
 
 /// Run `tuckplot fit`.
 pub fn run(args: FitArgs) -> anyhow::Result<()> {
+    not_stdout(
+        args.out.as_deref(),
+        "the fitted design (standard output has the table)",
+    )?;
     let size = parse_size(&args.size)?;
     let request = FitRequest {
         family: args.family,
@@ -19,14 +23,19 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         top: args.top,
         seed: args.seed,
     };
-    let result = fit(&request).map_err(user)?;
-    write_stdout(&table(&request, &result))?;
     let name = tuckplot::fit::name(&request);
     let path = args.out.unwrap_or_else(|| {
         PathBuf::from("out")
             .join(&name)
             .join(format!("{name}.toml"))
     });
+    // A request out of range, or a destination that cannot be written, is refused before the
+    // search, not after it.
+    tuckplot::fit::check(&request).map_err(user)?;
+    tuckplot::output::check_writable(&path)
+        .map_err(|e| user(format!("--out {}: {e}", path.display())))?;
+    let result = fit(&request).map_err(user)?;
+    write_stdout(&table(&request, &result))?;
     write_single(&path, result.candidates[0].design.as_bytes())
 }
 

@@ -16,12 +16,6 @@ pub fn run(args: GuideArgs) -> anyhow::Result<()> {
         other => parse_sheet(other)
             .map_err(|_| user(format!("--paper {paper}: a4, letter, a3 or WxH in mm")))?,
     };
-    if paper.0 < 100.0 || paper.1 < 140.0 {
-        return Err(user(format!(
-            "--paper {} x {} mm: a guide page needs at least 100 x 140 mm",
-            paper.0, paper.1
-        )));
-    }
     let design = tuckplot::design::load(&design).map_err(user)?;
     let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
     // A guide folds what a plot would cut: an invalid, untucked or penetrating design

@@ -23,15 +23,20 @@ pub fn run(args: PlotArgs) -> anyhow::Result<()> {
         clamp_forces,
         tabs,
     } = args;
+    not_stdout(out.as_deref(), "a plot (a folder of files)")?;
     let design = tuckplot::design::load(&design).map_err(user)?;
     let model = tuckplot::build(&design, &ModelOptions::default()).map_err(user)?;
     tuckplot::plot::check_plottable(&model)
         .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
     // The command line's profile is the user's own (relative to where they are); the design's
     // is found beside the design.
-    let profile_name = profile
-        .or_else(|| design.profile())
-        .unwrap_or_else(|| tuckplot::plot::DEFAULT_PROFILE.into());
+    let profile_name = match profile {
+        Some(p) => p,
+        None => design
+            .profile()
+            .map_err(user)?
+            .unwrap_or_else(|| tuckplot::plot::DEFAULT_PROFILE.into()),
+    };
     let device_name = device.unwrap_or_else(|| tuckplot::plot::DEFAULT_DEVICE.into());
     let mut material = tuckplot::profile::material(&profile_name).map_err(user)?;
     if let Some(n) = tabs {

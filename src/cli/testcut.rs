@@ -15,6 +15,7 @@ pub fn run(args: TestcutArgs) -> anyhow::Result<()> {
         out,
         clamp_forces,
     } = args;
+    not_stdout(out.as_deref(), "a testcut (a folder of files)")?;
     let inputs = [PathBuf::from(&profile), PathBuf::from(&device)];
     let material = tuckplot::profile::material(&profile).map_err(user)?;
     let device = tuckplot::profile::device(&device).map_err(user)?;

@@ -124,17 +124,44 @@ pub struct Design {
 }
 
 impl Design {
-    /// The material profile `[fabrication]` names, if any: a built-in name as written, a
-    /// relative file found beside the design (not in the working folder: designs are shared).
-    pub fn profile(&self) -> Option<String> {
-        let name = self.fabrication.as_ref()?.profile.clone()?;
+    /// The material profile `[fabrication]` names, if any: a built-in name as written, or a
+    /// file found beside the design (not in the working folder: designs are shared), reached
+    /// through no symbolic link (a link in a shared kit could point anywhere).
+    pub fn profile(&self) -> Result<Option<String>, DesignError> {
+        let Some(name) = self.fabrication.as_ref().and_then(|f| f.profile.clone()) else {
+            return Ok(None);
+        };
         let is_file = name.ends_with(".toml") || name.contains('/');
-        match self.file.parent() {
-            Some(dir) if is_file && Path::new(&name).is_relative() => {
-                Some(dir.join(&name).to_string_lossy().into_owned())
-            }
-            _ => Some(name),
+        if !is_file {
+            return Ok(Some(name));
         }
+        let mut path = self
+            .file
+            .parent()
+            .filter(|d| !d.as_os_str().is_empty())
+            .unwrap_or(Path::new("."))
+            .to_path_buf();
+        for part in Path::new(&name).components() {
+            path.push(part);
+            if path
+                .symlink_metadata()
+                .is_ok_and(|m| m.file_type().is_symlink())
+            {
+                return Err(DesignError {
+                    file: self.file.clone(),
+                    line: None,
+                    column: None,
+                    field: "fabrication.profile".into(),
+                    kind: "invalid_input",
+                    message: format!(
+                        "profile {}: {} is a symbolic link; a design's profile is read only from a file beside it (give another file with --profile)",
+                        crate::name::shown(&name),
+                        path.display()
+                    ),
+                });
+            }
+        }
+        Ok(Some(path.to_string_lossy().into_owned()))
     }
 
     /// The stock sheet `[fabrication]` names, if any.
@@ -296,7 +323,10 @@ fn name(
                     Some(n.span()),
                     "name",
                     "invalid_input",
-                    format!("name {s:?} {why}: it names the output files"),
+                    format!(
+                        "name {} {why}: it names the output files",
+                        crate::name::shown(&s)
+                    ),
                 ));
             }
             s

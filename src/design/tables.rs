@@ -212,7 +212,18 @@ pub(super) fn fabrication(
                 "profile name is empty",
             ));
         }
-        Some(p) => Some(p.get_ref().trim().to_string()),
+        Some(p) => {
+            let name = p.get_ref().trim();
+            if let Err(why) = profile_reference(name) {
+                return Err(ck.error(
+                    Some(p.span()),
+                    "fabrication.profile",
+                    "invalid_input",
+                    format!("profile {}: {why}", crate::name::shown(name)),
+                ));
+            }
+            Some(name.to_string())
+        }
         None => None,
     };
     let sheet_mm = match &raw.sheet_mm {
@@ -245,4 +256,24 @@ pub(super) fn fabrication(
         }
     };
     Ok(Fabrication { profile, sheet_mm })
+}
+
+/// Whether a design may name `name` as its profile: a built-in's name, or a file beside the
+/// design (a relative path going down only). Designs are shared, so an absolute or `../` path,
+/// which would read any file on the reader's machine, is refused.
+fn profile_reference(name: &str) -> Result<(), &'static str> {
+    let is_file = name.ends_with(".toml") || name.contains(['/', '\\']);
+    if !is_file {
+        return Ok(());
+    }
+    let path = std::path::Path::new(name);
+    let down_only = path
+        .components()
+        .all(|c| matches!(c, std::path::Component::Normal(_)));
+    if name.contains('\\') || name.chars().any(char::is_control) || !down_only {
+        return Err(
+            "a design names a built-in profile or a file beside it (a relative path without `..`, `.` or `\\`); give another file with --profile",
+        );
+    }
+    Ok(())
 }

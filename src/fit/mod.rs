@@ -257,7 +257,8 @@ fn objective(request: &FitRequest, x: &[f64]) -> f64 {
     }
 }
 
-fn check(request: &FitRequest) -> Result<(), FitError> {
+/// Refuse a request whose numbers are out of range, before any search (fit does it too).
+pub fn check(request: &FitRequest) -> Result<(), FitError> {
     let bad = |s: String| Err(FitError::InvalidInput(s));
     let (sw, sh) = request.sheet;
     let (w, h) = request.size;
@@ -276,9 +277,11 @@ fn check(request: &FitRequest) -> Result<(), FitError> {
             design::MAX_SHEET_MM
         ));
     }
-    if !(request.margin_mm >= 0.0 && request.margin_mm.is_finite()) {
+    // The margin plot needs for its marks: a design fitted closer to the edge would not plot.
+    let min_margin = crate::stage::register::min_margin_mm();
+    if !(request.margin_mm >= min_margin && request.margin_mm.is_finite()) {
         return bad(format!(
-            "--margin-mm {} must be 0 or more",
+            "--margin-mm {}: at least {min_margin} mm, as plot keeps (the pin holes, check marks and the orientation glyph live in it)",
             request.margin_mm
         ));
     }

@@ -60,11 +60,16 @@ fn page_map(lo: DVec2, size: DVec2, (cols, rows): (usize, usize)) -> Layer {
             ));
         }
     }
-    map.labels.push(text(
+    // Over the map's left edge, or further left where the map is narrower than its title.
+    let title = text(
         origin + DVec2::new(0.0, rows as f64 * cell + 2.0),
         3.0,
         "page map",
-    ));
+    );
+    let width = super::text_box(&title).1.x - title.at.x;
+    let x = origin.x.min(lo.x + size.x - width);
+    map.labels
+        .push(text(DVec2::new(x, title.at.y), 3.0, "page map"));
     map
 }
 
@@ -74,23 +79,45 @@ fn cover_views_top(paper: DVec2) -> (f64, f64) {
     (w, paper.y - 25.0 - w)
 }
 
-/// The box of the page map on the cover: between the notes (from `notes_top` down, 5 mm a
-/// line) and the scale bar.
-fn cover_map_box(info: &GuideInfo, notes_top: f64) -> (DVec2, DVec2) {
-    let notes_lines = 7 + info.fins.len();
-    let lo = DVec2::new(PAGE_MARGIN_MM, 64.0);
+/// Distance between the lines of the cover's notes, and their text height, mm.
+const NOTE_PITCH_MM: f64 = 5.0;
+const NOTE_HEIGHT_MM: f64 = 3.0;
+/// The scale bar's and test square's block: the notes and the map stay above this, mm.
+const BOTTOM_BLOCK_TOP_MM: f64 = 60.0;
+/// The narrowest page the cover's bottom block takes: the 100 mm bar, a gap, the 40 mm square.
+pub const MIN_COVER_WIDTH_MM: f64 = 2.0 * PAGE_MARGIN_MM + 155.0;
+
+/// The top of the cover's notes (below the views and the legend).
+fn notes_top(paper: DVec2) -> f64 {
+    cover_views_top(paper).1 - 40.0
+}
+
+/// The box of the page map on the cover: between the notes (from `notes_top` down, wrapped
+/// to the page) and the scale bar.
+fn cover_map_box(info: &GuideInfo, grid: (usize, usize)) -> (DVec2, DVec2) {
+    // The longer wording ("on the next page") bounds the lines either way.
+    let lines = notes_lines(info, grid, false).len();
+    let lo = DVec2::new(PAGE_MARGIN_MM, BOTTOM_BLOCK_TOP_MM + 4.0);
     let size = DVec2::new(
         info.paper_mm.x - 2.0 * PAGE_MARGIN_MM,
-        (notes_top - 5.0 * notes_lines as f64 - 4.0) - lo.y,
+        (notes_top(info.paper_mm) - NOTE_PITCH_MM * lines as f64 - 4.0) - lo.y,
     );
     (lo, size)
 }
 
 /// Whether the page map goes on the cover: if its cells can be [`MIN_COVER_CELL_MM`] there.
 pub(super) fn map_on_cover(info: &GuideInfo, (cols, rows): (usize, usize)) -> bool {
-    let (_, top) = cover_views_top(info.paper_mm);
-    let (_, size) = cover_map_box(info, top - 40.0);
+    let (_, size) = cover_map_box(info, (cols, rows));
     size.x / cols as f64 >= MIN_COVER_CELL_MM && (size.y - 5.0) / rows as f64 >= MIN_COVER_CELL_MM
+}
+
+/// The page height the cover needs on this paper's width (its notes above the bottom block),
+/// mm; the guide is refused on a shorter page.
+pub(super) fn needed_height(info: &GuideInfo, grid: (usize, usize)) -> f64 {
+    let lines = notes_lines(info, grid, false).len() as f64;
+    // notes_top(paper) is paper.y less a fixed part for the title, views and legend.
+    let fixed = info.paper_mm.y - notes_top(info.paper_mm);
+    fixed + NOTE_PITCH_MM * (lines - 1.0) + NOTE_HEIGHT_MM + BOTTOM_BLOCK_TOP_MM
 }
 
 /// The cover: three views of the folded shape, the legend, the notes (material, pages, print
@@ -106,9 +133,9 @@ pub(super) fn cover(
     let mut layers = cover_views(pattern, info);
     let y = top - 10.0;
     layers.extend(legend(DVec2::new(PAGE_MARGIN_MM, y)));
-    let (map_lo, map_size) = cover_map_box(info, y - 30.0);
+    let (map_lo, map_size) = cover_map_box(info, (cols, rows));
     let on_cover = map_on_cover(info, (cols, rows));
-    layers.push(cover_notes(info, (cols, rows), on_cover, y - 30.0));
+    layers.push(cover_notes(info, (cols, rows), on_cover));
     if on_cover {
         layers.push(page_map(map_lo, map_size, (cols, rows)));
     }
@@ -144,60 +171,83 @@ fn cover_views(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Layer> {
     layers
 }
 
-/// The cover's title and notes, the notes from `y` down.
-fn cover_notes(info: &GuideInfo, (cols, rows): (usize, usize), on_cover: bool, y: f64) -> Layer {
+/// The cover's title and notes, the notes from [`notes_top`] down.
+fn cover_notes(info: &GuideInfo, grid: (usize, usize), on_cover: bool) -> Layer {
     let paper = info.paper_mm;
     let mut notes = reference("Cover");
-    notes.labels.push(margin_text(
-        paper.y - 17.0,
-        7.0,
-        format!("{} - fold guide", info.name),
-    ));
-    let mut y = y;
-    let mut line = |s: String| {
-        notes.labels.push(margin_text(y, 3.0, s));
-        y -= 5.0;
-    };
-    line(format!(
-        "material: {}; cutter sheet {} x {} mm; outside of the shape: {} side",
-        info.material, info.sheet_mm.x, info.sheet_mm.y, info.outside
-    ));
-    line(format!(
-        "crease pattern pages: {rows} row(s) x {cols} column(s) (map {}), then the back mirrored, then an overview",
-        if on_cover {
-            "below"
-        } else {
-            "on the next page"
-        }
-    ));
-    line(
-        "PRINT AT 100 % / ACTUAL SIZE - check the 100 mm bar and the 40 mm test square below"
-            .into(),
-    );
-    line(String::new());
-    line(
-        "folding: 1. score mountains on the front and valleys on the back (tuckplot plot);".into(),
-    );
-    line(
-        "2. pre-fold every crease, mountains first; 3. collapse the shape from the centre out;"
-            .into(),
-    );
-    if info.fins.is_empty() {
-        line("4. no fins to tuck.".into());
-    } else {
-        line("4. fold the fins last:".into());
-        for (region, class) in &info.fins {
-            let what = match class.as_str() {
-                "tuck" => "tuck inside the shape",
-                "flap" => "flap outside the shape",
-                "on_surface" => "flap lying on the surface",
-                _ => "mixed (passes through the surface!)",
-            };
-            line(format!("   region {region}: {what}"));
-        }
+    // As large as 7 mm, as small as the page's width needs.
+    let title = format!("{} - fold guide", info.name);
+    let usable = paper.x - 2.0 * PAGE_MARGIN_MM;
+    let height = 7f64.min(usable / (0.56 * 1.4 * title.chars().count() as f64));
+    notes
+        .labels
+        .push(margin_text(paper.y - 17.0, height, title));
+    let mut y = notes_top(paper);
+    for line in notes_lines(info, grid, on_cover) {
+        notes.labels.push(margin_text(y, NOTE_HEIGHT_MM, line));
+        y -= NOTE_PITCH_MM;
     }
     notes
 }
+
+/// The notes' lines, each wrapped at the page's width (by the labels' width estimate).
+fn notes_lines(info: &GuideInfo, (cols, rows): (usize, usize), on_cover: bool) -> Vec<String> {
+    let mut lines = vec![
+        format!(
+            "material: {}; cutter sheet {} x {} mm; outside of the shape: {} side",
+            info.material, info.sheet_mm.x, info.sheet_mm.y, info.outside
+        ),
+        format!(
+            "crease pattern pages: {rows} row(s) x {cols} column(s) (map {}), then the back mirrored, then an overview",
+            if on_cover {
+                "below"
+            } else {
+                "on the next page"
+            }
+        ),
+        "PRINT AT 100 % / ACTUAL SIZE - check the 100 mm bar and the 40 mm test square below"
+            .into(),
+        String::new(),
+        "folding: 1. score mountains on the front and valleys on the back (tuckplot plot);".into(),
+        "2. pre-fold every crease, mountains first; 3. collapse the shape from the centre out;"
+            .into(),
+    ];
+    if info.fins.is_empty() {
+        lines.push("4. no fins to tuck.".into());
+    } else {
+        lines.push("4. fold the fins last:".into());
+        // One line per class, so many fins take a few lines.
+        for (class, what) in [
+            ("tuck", "tuck inside the shape"),
+            ("flap", "flap outside the shape"),
+            ("on_surface", "flap lying on the surface"),
+            ("mixed", "mixed (passes through the surface!)"),
+        ] {
+            let regions: Vec<&str> = info
+                .fins
+                .iter()
+                .filter(|(_, c)| c == class || (class == "mixed" && !KNOWN.contains(&c.as_str())))
+                .map(|(r, _)| r.as_str())
+                .collect();
+            if !regions.is_empty() {
+                let noun = if regions.len() == 1 {
+                    "region"
+                } else {
+                    "regions"
+                };
+                lines.push(format!("   {noun} {}: {what}", regions.join(", ")));
+            }
+        }
+    }
+    let width = info.paper_mm.x - 2.0 * PAGE_MARGIN_MM;
+    lines
+        .iter()
+        .flat_map(|l| super::wrap(l, NOTE_HEIGHT_MM, width))
+        .collect()
+}
+
+/// The fin classes the notes name; any other is listed as mixed.
+const KNOWN: [&str; 3] = ["tuck", "flap", "on_surface"];
 
 /// A 100 mm scale bar with 10 mm ticks, and a 40 mm test square.
 fn scale_bar() -> Layer {
@@ -226,7 +276,7 @@ fn scale_bar() -> Layer {
     ]));
     scale
         .labels
-        .push(text(sq + DVec2::new(2.0, 2.0), 3.0, "40 mm test square"));
+        .push(text(sq + DVec2::new(2.0, 2.0), 2.5, "40 mm test square"));
     scale
 }
 

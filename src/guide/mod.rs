@@ -91,6 +91,20 @@ pub enum GuideError {
         /// Paper, mm.
         ph: f64,
     },
+    /// A page too small for the cover (its bar and test square side by side, its notes above).
+    #[error(
+        "paper_too_small: the cover needs a page of at least {need_w:.0} x {need_h:.0} mm (the 100 mm bar and the 40 mm test square side by side, the notes above them); --paper is {pw} x {ph} mm"
+    )]
+    PaperTooSmall {
+        /// Width it needs, mm.
+        need_w: f64,
+        /// Height it needs at that width (or at the paper's, if wider), mm.
+        need_h: f64,
+        /// Paper, mm.
+        pw: f64,
+        /// Paper, mm.
+        ph: f64,
+    },
     /// More creases than a plot may take.
     #[error(
         "too_many_segments: the crease pattern has {strokes} segments, over the limit of {limit}; a pattern that dense cannot be folded by hand (fewer rings or a lower order N)"
@@ -147,6 +161,33 @@ fn text(at: DVec2, height: f64, s: impl Into<String>) -> Label {
 pub(crate) fn text_box(l: &Label) -> (DVec2, DVec2) {
     let width = l.text.chars().count() as f64 * 0.56 * 1.4 * l.height;
     (l.at, l.at + DVec2::new(width, l.height))
+}
+
+/// `text` cut into lines no wider than `width` mm at `height` (by [`text_box`]'s estimate), at
+/// spaces where it can, continued lines indented; an empty text is one empty line.
+pub(crate) fn wrap(text: &str, height: f64, width: f64) -> Vec<String> {
+    let per_char = 0.56 * 1.4 * height;
+    let fits = ((width / per_char).floor() as usize).max(8);
+    let mut lines = Vec::new();
+    let mut rest: Vec<char> = text.chars().collect();
+    let mut indent = "";
+    while indent.len() + rest.len() > fits {
+        let room = fits - indent.len();
+        let cut = rest[..=room]
+            .iter()
+            .rposition(|&c| c == ' ')
+            .filter(|&k| k > room / 3)
+            .unwrap_or(room);
+        let line: String = rest[..cut].iter().collect();
+        lines.push(format!("{indent}{}", line.trim_end()));
+        rest.drain(..cut);
+        while rest.first() == Some(&' ') {
+            rest.remove(0);
+        }
+        indent = "   ";
+    }
+    lines.push(format!("{indent}{}", rest.iter().collect::<String>()));
+    lines
 }
 
 /// A text at the page's left margin, `y` mm up.
@@ -253,6 +294,17 @@ pub fn page_count(pattern: &CreasePattern, info: &GuideInfo) -> usize {
 /// fit the cover), the front's tiles, the back's, the overview.
 pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Result<Vec<Job>, GuideError> {
     let paper = info.paper_mm;
+    let too_small = |need_h: f64| GuideError::PaperTooSmall {
+        need_w: cover::MIN_COVER_WIDTH_MM,
+        need_h: need_h.ceil(),
+        pw: paper.x,
+        ph: paper.y,
+    };
+    if paper.x.is_nan() || paper.x < cover::MIN_COVER_WIDTH_MM {
+        let mut at_width = info.clone();
+        at_width.paper_mm.x = cover::MIN_COVER_WIDTH_MM;
+        return Err(too_small(cover::needed_height(&at_width, (1, 1))));
+    }
     let (lo, hi) = pattern.bbox_cp();
     let cx = (lo.x + hi.x) / 2.0;
     let usable = paper - DVec2::splat(2.0 * PAGE_MARGIN_MM);
@@ -262,6 +314,10 @@ pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Result<Vec<Job>, Guid
             strokes: pattern.creases.len(),
             limit: crate::plot::MAX_SEGMENTS,
         });
+    }
+    let need_h = cover::needed_height(info, (cols, rows));
+    if paper.y < need_h {
+        return Err(too_small(need_h));
     }
     let count = page_count(pattern, info);
     if count > MAX_PAGES {

@@ -214,6 +214,13 @@ pub(super) fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Job> {
         (paper.x - 2.0 * PAGE_MARGIN_MM - 6.0) / 2.0,
         (paper.y - 2.0 * PAGE_MARGIN_MM - 40.0) / 3.0,
     );
+    // Each step's state and picture, made on all cores (the pictures are most of the work).
+    let mut drawn = crate::parallel::parallel_map(all.iter().collect(), |step: &Step| {
+        let (state, gap) = partly_folded(pattern, &step.scale);
+        let picture = crate::render::picture(&state, &classes, view);
+        (state, gap, picture)
+    })
+    .into_iter();
     let mut out = Vec::new();
     for (p, chunk) in all.chunks(STEPS_PER_PAGE).enumerate() {
         let mut notes = reference("Sequence");
@@ -243,8 +250,7 @@ pub(super) fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Job> {
                 PAGE_MARGIN_MM + (k % 2) as f64 * (cell.x + 6.0),
                 PAGE_MARGIN_MM + (2 - k / 2) as f64 * cell.y,
             );
-            let (state, gap) = partly_folded(pattern, &step.scale);
-            let picture = crate::render::picture(&state, &classes, view);
+            let (state, gap, picture) = drawn.next().expect("a picture per step");
             let size = (picture.hi - picture.lo).max(DVec2::splat(1e-9));
             let fit = ((cell.x - 4.0) / size.x).min((cell.y - 14.0) / size.y);
             let mid = (picture.lo + picture.hi) / 2.0;

@@ -187,10 +187,22 @@ fn the_page_count_checked_is_the_page_count_made() {
     // The stool on A4: 3 x 2 pages a side, the map on the cover, 7 steps on 2 pages.
     assert_eq!(pages(&pattern, &info).unwrap().len(), 16);
     assert_eq!(page_count(&pattern, &info), 16);
-    // On 100 x 140 mm: 7 x 5 a side, and the map on a page of its own.
+    // On the smallest paper the stool's cover fits (175 x 237 mm): 4 x 3 a side and the map on
+    // a page of its own (1 + 1 + 2 x 12 + 2 + 1).
+    info.paper_mm = DVec2::new(175.0, 237.0);
+    assert_eq!(pages(&pattern, &info).unwrap().len(), 29);
+    assert_eq!(page_count(&pattern, &info), 29);
+    // A millimetre lower, the cover does not fit: refused, naming the size it needs.
+    info.paper_mm = DVec2::new(175.0, 236.0);
+    assert!(matches!(
+        pages(&pattern, &info),
+        Err(GuideError::PaperTooSmall { need_h, .. }) if need_h == 237.0
+    ));
     info.paper_mm = DVec2::new(100.0, 140.0);
-    assert_eq!(pages(&pattern, &info).unwrap().len(), 75);
-    assert_eq!(page_count(&pattern, &info), 75);
+    assert!(matches!(
+        pages(&pattern, &info),
+        Err(GuideError::PaperTooSmall { need_w, .. }) if need_w == 175.0
+    ));
 }
 
 /// A sample's name, its fins (region, class) and its guide's pages.
@@ -302,7 +314,30 @@ fn no_two_texts_of_a_page_overlap() {
 #[test]
 fn the_blocks_of_a_cover_do_not_overlap() {
     type Block<'a> = (DVec2, DVec2, usize, Option<&'a str>);
-    for (name, _, pages) in sample_guides() {
+    // A4, letter, A3, a metre square, and the smallest each sample's cover fits (the narrowest
+    // paper, the lowest height that is not refused).
+    let mut guides = Vec::new();
+    for name in PLOTTING_SAMPLES {
+        let (pattern, mut info) = sample(name);
+        for paper in [
+            (210.0, 297.0),
+            (215.9, 279.4),
+            (297.0, 420.0),
+            (1000.0, 1000.0),
+        ] {
+            info.paper_mm = DVec2::new(paper.0, paper.1);
+            guides.push((name, info.paper_mm, pages(&pattern, &info).unwrap()));
+        }
+        let smallest = (150..=400)
+            .find_map(|h| {
+                info.paper_mm = DVec2::new(cover::MIN_COVER_WIDTH_MM, h as f64);
+                pages(&pattern, &info).ok().map(|p| (info.paper_mm, p))
+            })
+            .expect("a height the cover fits");
+        assert!(smallest.0.y <= 260.0, "{name}: {}", smallest.0);
+        guides.push((name, smallest.0, smallest.1));
+    }
+    for (name, paper, pages) in &guides {
         let cover = &pages[0];
         let mut blocks: Vec<Block> = Vec::new();
         for (k, l) in cover.layers.iter().enumerate() {
@@ -329,12 +364,22 @@ fn the_blocks_of_a_cover_do_not_overlap() {
                 && p.0.cmpge(q.0).all()
                 && p.1.cmple(q.1).all()
         };
+        for b in &blocks {
+            assert!(
+                b.0.cmpge(DVec2::splat(PAGE_MARGIN_MM - 1e-9)).all()
+                    && b.1.cmple(*paper - PAGE_MARGIN_MM + 1e-9).all(),
+                "{name} on {paper}: the cover's {:?} ({}, {}) leaves the page's margins",
+                b.3,
+                b.0,
+                b.1
+            );
+        }
         for (i, a) in blocks.iter().enumerate() {
             for b in blocks[i + 1..].iter().filter(|b| b.2 != a.2) {
                 let apart = a.1.x <= b.0.x || b.1.x <= a.0.x || a.1.y <= b.0.y || b.1.y <= a.0.y;
                 assert!(
                     apart || within(a, b) || within(b, a),
-                    "{name}: the cover's {:?} ({}, {}) overlaps {:?} ({}, {})",
+                    "{name} on {paper}: the cover's {:?} ({}, {}) overlaps {:?} ({}, {})",
                     a.3,
                     a.0,
                     a.1,

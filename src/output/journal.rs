@@ -93,8 +93,7 @@ pub fn parse(text: &str, seal: Option<&Seal>) -> Result<(Vec<Entry>, bool), Fore
         let ours = |s: &str| s == "-" || (s.starts_with(PREFIX) && plain(s));
         let digest =
             |s: &str| s == "-" || (s.len() == 64 && s.bytes().all(|b| b.is_ascii_hexdigit()));
-        let target_ok =
-            plain(target) && (!target.starts_with(PREFIX) || target == super::record::FILE);
+        let target_ok = plain(target) && !target.starts_with(PREFIX);
         if !(ours(temp) && ours(backup) && digest(backup_hash) && digest(hash) && target_ok)
             || (backup == "-") != (backup_hash == "-")
         {

@@ -13,8 +13,9 @@
 //!    either its old or its new content;
 //! 5. the journal is marked committed, the kept files are removed and the journal goes.
 //!
-//! The folder's sealed [`record`] lists what our runs wrote there; a set that replaces an earlier
-//! run's removes only files the record lists for the same command whose bytes are unchanged.
+//! The folder's [`record`], in the user's state folder, lists what our runs wrote there; a set
+//! that replaces an earlier run's removes only files the record lists for the same command whose
+//! bytes are unchanged.
 //!
 //! Testing hooks: `TUCKPLOT_TEST_DISK_FULL_AFTER=N` makes writes fail with ENOSPC once this
 //! process has written N bytes (after writing up to N, so a partial temporary exists);
@@ -152,6 +153,32 @@ pub struct Committed {
     pub warnings: Vec<String>,
 }
 
+/// Whether `path` can be written before the work that makes its content starts: its folder
+/// exists (or can be made) and takes new files, and nothing but a regular file is there.
+pub fn check_writable(path: &Path) -> Result<(), OutputError> {
+    use std::os::unix::ffi::OsStrExt;
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    std::fs::create_dir_all(dir).map_err(io(dir))?;
+    if let Some(what) = path.symlink_metadata().ok().as_ref().and_then(not_regular) {
+        return Err(OutputError::NotARegularFile {
+            path: path.to_path_buf(),
+            what,
+        });
+    }
+    let c =
+        std::ffi::CString::new(dir.as_os_str().as_bytes()).map_err(|_| OutputError::BadName {
+            name: dir.display().to_string(),
+        })?;
+    // SAFETY: access reads the NUL-terminated path we own.
+    if unsafe { libc::access(c.as_ptr(), libc::W_OK | libc::X_OK) } != 0 {
+        return Err(io(dir)(std::io::Error::last_os_error()));
+    }
+    Ok(())
+}
+
 /// Write `bytes` to `path`: a set of one file in its folder.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<Committed, OutputError> {
     let dir = match path.parent() {
@@ -197,10 +224,23 @@ pub fn commit(
     }
     let (lock, mut done) = lock(dir)?;
     let seal = Seal::load();
-    let (record, stale) = earlier_outputs(dir, &seen, earlier, seal.as_ref(), &mut done);
-    let record_text;
-    let mut set: Vec<(String, &[u8])> = files.to_vec();
-    if let (Some(mut record), Some(seal)) = (record, seal.as_ref()) {
+    let record_path = seal::state_dir().and_then(|state| record::path(&state, dir));
+    let (record, stale) = earlier_outputs(dir, record_path.as_deref(), &seen, earlier, &mut done);
+    // Until the journal is complete nothing else is written: a failure there leaves no trace.
+    let entries = match plan_entries(dir, files, &stale) {
+        Ok(entries) => entries,
+        Err(e) => {
+            let _ = std::fs::remove_file(&lock.path);
+            return Err(e);
+        }
+    };
+    let result = commit_locked(dir, &lock, files, &entries, seal.as_ref());
+    // The record follows the commit, under the same lock. Killed in between, it misses the new
+    // files (they are then never removed) or lists replaced ones with their old hashes (they
+    // are then kept as changed): both err on the side of keeping.
+    if result.is_ok()
+        && let (Some(mut record), Some(path)) = (record, record_path)
+    {
         let producer = match earlier {
             Earlier::Replace { producer, .. } => producer,
             Earlier::Keep => "-",
@@ -217,18 +257,13 @@ pub fn commit(
                 },
             );
         }
-        record_text = record::render(&record, seal);
-        set.push((record::FILE.to_string(), record_text.as_bytes()));
-    }
-    // Until the journal is complete nothing else is written: a failure there leaves no trace.
-    let entries = match plan_entries(dir, &set, &stale) {
-        Ok(entries) => entries,
-        Err(e) => {
-            let _ = std::fs::remove_file(&lock.path);
-            return Err(e);
+        if let Err(e) = record::store(&path, &record) {
+            done.warnings.push(format!(
+                "the record of what was written into {} could not be kept ({e}): a later plot will not remove these files",
+                dir.display()
+            ));
         }
-    };
-    let result = commit_locked(dir, &lock, &set, &entries, seal.as_ref());
+    }
     drop(lock);
     done.warnings.extend(result?);
     done.removed = stale.iter().map(|n| dir.join(n)).collect();
@@ -240,36 +275,24 @@ pub fn commit(
 /// What stays of the listed ones is said in `done.kept`.
 fn earlier_outputs(
     dir: &Path,
+    record_path: Option<&Path>,
     new: &std::collections::BTreeSet<&str>,
     earlier: Earlier,
-    seal: Option<&Seal>,
     done: &mut Committed,
 ) -> (Option<record::Record>, Vec<String>) {
-    let path = dir.join(record::FILE);
-    let present = path.symlink_metadata().is_ok();
     let replace = matches!(earlier, Earlier::Replace { .. });
-    let Some(seal) = seal else {
+    let Some(path) = record_path else {
         if replace {
             done.warnings.push(format!(
-                "no private folder for tuckplot's key (set TUCKPLOT_STATE_DIR or HOME): outputs of earlier runs in {} are not removed",
+                "no private folder for tuckplot's state (set TUCKPLOT_STATE_DIR or HOME): outputs of earlier runs in {} are not removed",
                 dir.display()
             ));
         }
         return (None, Vec::new());
     };
-    let found = crate::input::read_capped(&path, 4 << 20)
-        .ok()
-        .filter(|_| path.symlink_metadata().is_ok_and(|m| m.is_file()))
-        .and_then(|text| record::parse(&text, seal));
-    let mut record = match found {
+    // A folder our runs never wrote into gets a record only when a plot writes there.
+    let mut record = match record::load(path) {
         Some(r) => r,
-        None if present => {
-            done.warnings.push(format!(
-                "{} was not written by a tuckplot run of yours (a copied folder or a shared kit?): it is ignored and replaced",
-                path.display()
-            ));
-            record::Record::new()
-        }
         None if replace => record::Record::new(),
         None => return (None, Vec::new()),
     };

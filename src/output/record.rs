@@ -1,15 +1,13 @@
-//! The record of an output folder (`.tuckplot-record`): every file a run of this user's wrote
-//! there, with the command that wrote it and the SHA-256 of what it wrote, sealed with the
-//! user's key. A later run removes an earlier output only if this record lists it and its bytes
-//! are still the ones written; a record that is not this user's (copied, planted) is ignored.
+//! The record of an output folder: every file a run of this user's wrote there, with the command
+//! that wrote it and the SHA-256 of what it wrote. It is kept in the user's own state folder
+//! (`records/<SHA-256 of the folder's canonical path>`), not in the output folder, so a copied
+//! folder, a shared kit or another user cannot bring or change one. A later run removes an
+//! earlier output only if the record lists it and its bytes are still the ones written.
 
-use super::seal::Seal;
 use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
 
-/// The record's file name in the output folder.
-pub const FILE: &str = ".tuckplot-record";
 const HEADER: &str = "tuckplot-record 1";
-const SEAL: &str = "seal ";
 
 /// What the record says of one file.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -23,27 +21,28 @@ pub struct Written {
 /// The files of a record, by name.
 pub type Record = BTreeMap<String, Written>;
 
-/// The record's text, sealed.
-pub fn render(record: &Record, seal: &Seal) -> String {
+/// Where the record of `dir` is kept under the user's state folder `state`.
+pub fn path(state: &Path, dir: &Path) -> Option<PathBuf> {
+    use std::os::unix::ffi::OsStrExt;
+    let canonical = dir.canonicalize().ok()?;
+    let key = super::seal::sha256_hex(canonical.as_os_str().as_bytes());
+    Some(state.join("records").join(key))
+}
+
+/// The record's text.
+pub fn render(record: &Record) -> String {
     let mut s = format!("{HEADER}\n");
     for (name, w) in record {
         s.push_str(&format!("{}\t{}\t{name}\n", w.producer, w.hash));
     }
-    let tag = seal.tag(s.as_bytes());
-    s.push_str(&format!("{SEAL}{tag}\n"));
     s
 }
 
-/// A record read back, if it carries this user's seal and every line is one we write.
-pub fn parse(text: &str, seal: &Seal) -> Option<Record> {
-    let at = text.rfind(&format!("\n{SEAL}"))? + 1;
-    let (body, tail) = text.split_at(at);
-    let tag = tail.strip_prefix(SEAL)?.strip_suffix('\n')?;
-    if !body.starts_with(&format!("{HEADER}\n")) || !seal.verify(body.as_bytes(), tag) {
-        return None;
-    }
+/// A record read back; `None` if it is not one (a torn or foreign file is no record).
+pub fn parse(text: &str) -> Option<Record> {
+    let body = text.strip_prefix(HEADER)?.strip_prefix('\n')?;
     let mut record = Record::new();
-    for line in body.lines().skip(1) {
+    for line in body.lines() {
         let mut f = line.splitn(3, '\t');
         let (producer, hash, name) = (f.next()?, f.next()?, f.next()?);
         if !super::journal::plain(name) || name.starts_with(super::journal::PREFIX) {
@@ -60,17 +59,49 @@ pub fn parse(text: &str, seal: &Seal) -> Option<Record> {
     Some(record)
 }
 
+/// The record at `path`, if there is a readable one.
+pub fn load(path: &Path) -> Option<Record> {
+    let regular = path.symlink_metadata().ok()?.is_file();
+    let text = crate::input::read_capped(path, 16 << 20).ok()?;
+    regular.then(|| parse(&text)).flatten()
+}
+
+/// Keep `record` at `path`: written aside and renamed into place, so a reader sees the old
+/// record or the new one.
+pub fn store(path: &Path, record: &Record) -> std::io::Result<()> {
+    use std::io::Write;
+    use std::os::unix::fs::{DirBuilderExt, OpenOptionsExt};
+    let dir = path.parent().unwrap_or(Path::new("."));
+    std::fs::DirBuilder::new()
+        .recursive(true)
+        .mode(0o700)
+        .create(dir)?;
+    let fresh = path.with_extension(format!("{}.new", std::process::id()));
+    let _ = std::fs::remove_file(&fresh);
+    let mut f = std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .mode(0o600)
+        .open(&fresh)?;
+    let written = f
+        .write_all(render(record).as_bytes())
+        .and_then(|_| f.sync_all())
+        .and_then(|_| std::fs::rename(&fresh, path));
+    if written.is_err() {
+        let _ = std::fs::remove_file(&fresh);
+    }
+    written
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn a_record_reads_back_under_its_seal_only() {
+    fn a_record_reads_back_and_names_its_folder_by_its_canonical_path() {
         let dir = std::env::temp_dir().join(format!("tuckplot-record-{}", std::process::id()));
-        let (ours, theirs) = (
-            Seal::in_dir(&dir.join("a")).unwrap(),
-            Seal::in_dir(&dir.join("b")).unwrap(),
-        );
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(dir.join("out")).unwrap();
         let mut record = Record::new();
         record.insert(
             "stool-front.hpgl".into(),
@@ -79,12 +110,15 @@ mod tests {
                 hash: "ab".repeat(32),
             },
         );
-        let text = render(&record, &ours);
-        assert_eq!(parse(&text, &ours), Some(record));
-        assert_eq!(parse(&text, &theirs), None);
-        // A stranger's line added to it: the seal no longer holds.
-        let planted = text.replacen("\nseal", "\nplot\tff\tinvoice.pdf\nseal", 1);
-        assert_eq!(parse(&planted, &ours), None);
+        let at = path(&dir.join("state"), &dir.join("out")).unwrap();
+        assert_eq!(
+            path(&dir.join("state"), &dir.join("out/../out")),
+            Some(at.clone())
+        );
+        store(&at, &record).unwrap();
+        assert_eq!(load(&at), Some(record));
+        assert_eq!(parse("tuckplot-record 1\nplot\tff\t../escape\n"), None);
+        assert_eq!(parse("something else"), None);
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

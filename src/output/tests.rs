@@ -148,12 +148,9 @@ fn plot_commit(dir: &Path, files: &[(&str, &str)], inputs: &[&Path]) -> Committe
     commit(dir, &files, earlier).unwrap()
 }
 
-/// The listing without the record.
+/// The listing (the record is not in the folder).
 fn outputs(dir: &Path) -> Vec<(String, String)> {
     listing(dir)
-        .into_iter()
-        .filter(|(n, _)| n != record::FILE)
-        .collect()
 }
 
 #[test]
@@ -199,16 +196,15 @@ fn stale_outputs_go_with_the_commit_only_when_ours_and_unchanged() {
 }
 
 #[test]
-fn a_record_or_manifest_a_stranger_left_removes_nothing() {
-    let dir = folder("planted-record");
+fn a_manifest_a_stranger_left_removes_nothing() {
+    let dir = folder("planted-manifest");
     std::fs::write(dir.join("invoice.pdf"), "user's").unwrap();
-    let hash = seal::sha256_hex(b"user's");
-    // A record in our format but without the user's seal, and a manifest listing the file.
+    // A record-like file and a manifest listing the user's file: neither is the user's record.
     std::fs::write(
-        dir.join(record::FILE),
+        dir.join(".tuckplot-record"),
         format!(
-            "tuckplot-record 1\nplot\t{hash}\tinvoice.pdf\nseal {}\n",
-            "0".repeat(64)
+            "tuckplot-record 1\nplot\t{}\tinvoice.pdf\n",
+            seal::sha256_hex(b"user's")
         ),
     )
     .unwrap();
@@ -218,13 +214,19 @@ fn a_record_or_manifest_a_stranger_left_removes_nothing() {
     )
     .unwrap();
     let done = plot_commit(&dir, &[("a.hpgl", "a")], &[]);
-    assert!(done.removed.is_empty());
-    assert_eq!(done.warnings.len(), 1, "{done:?}");
-    assert!(done.warnings[0].contains("not written by a tuckplot run of yours"));
+    assert!(done.removed.is_empty(), "{done:?}");
     assert_eq!(
         std::fs::read_to_string(dir.join("invoice.pdf")).unwrap(),
         "user's"
     );
+    // A copy of a folder our plot wrote is another folder: its record does not come along.
+    let copy = folder("planted-manifest-copy");
+    for (name, text) in listing(&dir) {
+        std::fs::write(copy.join(name), text).unwrap();
+    }
+    let done = plot_commit(&copy, &[("b.hpgl", "b")], &[]);
+    assert!(done.removed.is_empty(), "{done:?}");
+    assert!(copy.join("a.hpgl").exists());
 }
 
 /// The folder in each state a kill can leave, played back by the next run.

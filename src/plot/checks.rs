@@ -106,6 +106,45 @@ pub fn check_forces(options: &PlotOptions) -> Result<Vec<String>, PlotError> {
     Ok(warnings)
 }
 
+/// The smallest speed a device with a speed command sends, mm/s: `VS` takes whole cm/s.
+pub const VS_STEP_MM_S: f64 = 10.0;
+
+/// Check every operation's speed against what the device sends: below its smallest step (`VS1`,
+/// 10 mm/s) is an error, a speed it rounds is a warning (returned) naming what is sent.
+pub fn check_speeds(options: &PlotOptions) -> Result<Vec<String>, PlotError> {
+    let device = &options.device;
+    if !device.speed_command {
+        return Ok(Vec::new());
+    }
+    let m = &options.material;
+    let mut warnings = Vec::new();
+    for (operation, op) in [
+        ("mountain", &m.mountain),
+        ("valley", &m.valley),
+        ("flat", &m.flat),
+        ("cut", &m.cut),
+    ] {
+        if op.speed_mm_s < VS_STEP_MM_S {
+            return Err(PlotError::SpeedOutOfRange {
+                profile: m.name.clone(),
+                operation,
+                speed_mm_s: op.speed_mm_s,
+                device: device.name.clone(),
+            });
+        }
+        let sent = crate::write::hpgl::vs_cm_s(op.speed_mm_s);
+        if (sent as f64 * VS_STEP_MM_S - op.speed_mm_s).abs() > 1e-9 {
+            warnings.push(format!(
+                "the {operation} speed of {} mm/s is sent as VS{sent} ({} mm/s): {} takes whole cm/s",
+                op.speed_mm_s,
+                sent as f64 * VS_STEP_MM_S,
+                device.name
+            ));
+        }
+    }
+    Ok(warnings)
+}
+
 /// The most sheets (tiles) one plot may use: a budget checked before tiling, since a margin
 /// that leaves a few millimetres of a sheet would otherwise ask for thousands of jobs.
 pub const MAX_SHEETS: usize = 100;

@@ -21,8 +21,8 @@ mod manifest;
 mod render;
 
 pub use checks::{
-    MAX_SEGMENTS, MAX_SHEETS, MAX_STROKES, check_forces, check_plottable, check_resolution,
-    check_size,
+    MAX_SEGMENTS, MAX_SHEETS, MAX_STROKES, VS_STEP_MM_S, check_forces, check_plottable,
+    check_resolution, check_size, check_speeds,
 };
 pub use manifest::{LayerForce, Manifest, ManifestEntry, RunStep, run_order};
 pub use render::{OutputFile, render};
@@ -141,6 +141,20 @@ pub enum PlotError {
         /// The limit, in words.
         limit: String,
     },
+    /// A profile speed below the device's smallest speed step.
+    #[error(
+        "speed_out_of_range: profile {profile}: the {operation} speed of {speed_mm_s} mm/s is below what device {device} can send (VS1 = 10 mm/s; VS takes whole cm/s); change the profile's {operation}.speed_mm_s"
+    )]
+    SpeedOutOfRange {
+        /// The material profile.
+        profile: String,
+        /// `mountain`, `valley`, `flat` or `cut`.
+        operation: &'static str,
+        /// The profile's speed.
+        speed_mm_s: f64,
+        /// The device.
+        device: String,
+    },
     /// More crease segments than one plot may score and cut.
     #[error(
         "too_many_segments: the crease pattern has {segments} segments, over the limit of {limit}; a pattern that dense cannot be folded by hand (fewer rings or a lower order N)"
@@ -225,7 +239,8 @@ pub(crate) fn plan_with(
     options: &PlotOptions,
     adjust: impl FnOnce(&mut [Job; 3]),
 ) -> Result<Plan, PlotError> {
-    let warnings = check_forces(options)?;
+    let mut warnings = check_forces(options)?;
+    warnings.extend(check_speeds(options)?);
     let sheet = options.sheet_mm;
     let m = options.margin_mm;
     if sheet.x <= 2.0 * m + options.overlap_mm || sheet.y <= 2.0 * m + options.overlap_mm {
@@ -239,10 +254,21 @@ pub(crate) fn plan_with(
     let mut three = [front, back, cut];
     adjust(&mut three);
     let (sheets, grid) = lay_out(segs, three, options)?;
+    let mut untabbed = Vec::new();
     let prepared: Vec<Job> = sheets
         .into_iter()
-        .flat_map(|jobs| prepare(jobs, options))
+        .flat_map(|jobs| prepare(jobs, options, &mut untabbed))
         .collect();
+    if !untabbed.is_empty() {
+        let m = &options.material;
+        warnings.push(format!(
+            "{} closed cut(s) (the shortest {:.1} mm) are too short for {} tabs of {} mm and are cut whole: the part comes free on the mat",
+            untabbed.len(),
+            untabbed.iter().copied().fold(f64::INFINITY, f64::min),
+            m.tabs,
+            m.tab_width_mm
+        ));
+    }
     let strokes: usize = prepared
         .iter()
         .flat_map(|j| j.layers.iter().filter(|l| l.cut_by_device))
@@ -346,7 +372,7 @@ fn lay_out(
 /// perforated, then the cut (with its tabs) in the back's frame, since it runs with the sheet
 /// still face down. A tile with nothing of the part on it gets no jobs; one with no cut gets no
 /// cut job.
-fn prepare([f, b, c]: [Job; 3], options: &PlotOptions) -> Vec<Job> {
+fn prepare([f, b, c]: [Job; 3], options: &PlotOptions, untabbed: &mut Vec<f64>) -> Vec<Job> {
     let has_part = |job: &Job| {
         job.layers
             .iter()
@@ -381,6 +407,12 @@ fn prepare([f, b, c]: [Job; 3], options: &PlotOptions) -> Vec<Job> {
         let mut c = stage::mirror(c);
         let (tabs, width) = (options.material.tabs, options.material.tab_width_mm);
         for l in c.layers.iter_mut().filter(|l| l.role == Role::Cut) {
+            untabbed.extend(
+                l.paths
+                    .iter()
+                    .filter(|p| p.closed && tabs > 0 && !stage::outline::takes_tabs(p, tabs, width))
+                    .map(|p| p.length()),
+            );
             l.paths = l
                 .paths
                 .iter()

@@ -10,6 +10,21 @@ use thiserror::Error;
 
 mod place;
 
+/// The slowest speed a profile may ask for, mm/s (a device with a speed command sends at least
+/// 10; see [`crate::plot::check_speeds`]).
+pub const MIN_SPEED_MM_S: f64 = 1.0;
+/// The fastest, mm/s.
+pub const MAX_SPEED_MM_S: f64 = 2000.0;
+
+/// A number as a message shows it: short (`1e308`, not its 309 digits).
+pub fn shown_number(x: f64) -> String {
+    if x != 0.0 && (x.abs() >= 1e6 || x.abs() < 1e-3) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// The built-in material profiles: (name, TOML text).
 pub const MATERIALS: &[(&str, &str)] = &[
     (
@@ -267,6 +282,8 @@ fn bad(source_name: &str, message: String) -> ProfileError {
 struct Source {
     name: String,
     text: String,
+    /// Whether it is one of ours (a file may not take a built-in's name).
+    builtin: bool,
 }
 
 impl Source {
@@ -292,6 +309,7 @@ fn text_of(
         return Ok(Source {
             name: format!("built-in {what} {n}"),
             text: t.to_string(),
+            builtin: true,
         });
     }
     let path = Path::new(name_or_path);
@@ -301,6 +319,7 @@ fn text_of(
         return Ok(Source {
             name: name_or_path.to_string(),
             text,
+            builtin: false,
         });
     }
     Err(ProfileError::Unknown {
@@ -315,23 +334,41 @@ fn text_of(
 }
 
 /// A profile's name names the testcut's files and folder: the path-name rule of [`crate::name`].
+/// A profile file may not take a built-in's name unless it is that built-in's file
+/// (`profiles/*.toml`): the testcut would write into the built-in's folder, and the manifest
+/// would name a profile that is not the one used.
 fn check_name(src: &Source, name: &str) -> Result<(), ProfileError> {
-    crate::name::check(name).map_err(|why| src.bad("name", format!("name {name:?} {why}")))
+    let shown = crate::name::shown(name);
+    crate::name::check(name).map_err(|why| src.bad("name", format!("name {shown} {why}")))?;
+    let taken = MATERIALS
+        .iter()
+        .chain(DEVICES)
+        .any(|(n, text)| *n == name && *text != src.text);
+    if taken && !src.builtin {
+        return Err(src.bad(
+            "name",
+            format!("name {shown} is a built-in profile's; a profile file needs a name of its own"),
+        ));
+    }
+    Ok(())
 }
 
 fn check_operation(src: &Source, label: &str, op: &Operation) -> Result<(), ProfileError> {
     if !(op.force_g.is_finite() && op.force_g > 0.0 && op.force_g <= 10_000.0) {
         return Err(src.bad(
             &format!("{label}.force_g"),
-            format!("{label}.force_g = {} must be in (0, 10000] g", op.force_g),
+            format!(
+                "{label}.force_g = {} must be in (0, 10000] g",
+                shown_number(op.force_g)
+            ),
         ));
     }
-    if !(op.speed_mm_s.is_finite() && op.speed_mm_s > 0.0 && op.speed_mm_s <= 2000.0) {
+    if !(op.speed_mm_s.is_finite() && (MIN_SPEED_MM_S..=MAX_SPEED_MM_S).contains(&op.speed_mm_s)) {
         return Err(src.bad(
             &format!("{label}.speed_mm_s"),
             format!(
-                "{label}.speed_mm_s = {} must be in (0, 2000]",
-                op.speed_mm_s
+                "{label}.speed_mm_s = {} must be in [{MIN_SPEED_MM_S}, {MAX_SPEED_MM_S}] mm/s",
+                shown_number(op.speed_mm_s)
             ),
         ));
     }
@@ -346,7 +383,7 @@ fn check_operation(src: &Source, label: &str, op: &Operation) -> Result<(), Prof
             &format!("{label}.stop_short_mm"),
             format!(
                 "{label}.stop_short_mm = {} must be in [0, 20]",
-                op.stop_short_mm
+                shown_number(op.stop_short_mm)
             ),
         ));
     }
@@ -384,14 +421,18 @@ pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
             "tabs",
             format!(
                 "tabs = {} must be 0..64 and tab_width_mm = {} in [0.1, 5]",
-                m.tabs, m.tab_width_mm
+                m.tabs,
+                shown_number(m.tab_width_mm)
             ),
         ));
     }
     if !(m.thickness_mm.is_finite() && m.thickness_mm > 0.0 && m.thickness_mm <= 10.0) {
         return Err(src.bad(
             "thickness_mm",
-            format!("thickness_mm = {} must be in (0, 10]", m.thickness_mm),
+            format!(
+                "thickness_mm = {} must be in (0, 10]",
+                shown_number(m.thickness_mm)
+            ),
         ));
     }
     if !(m.double_score_above_deg.is_finite() && (0.0..=180.0).contains(&m.double_score_above_deg))
@@ -400,7 +441,7 @@ pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
             "double_score_above_deg",
             format!(
                 "double_score_above_deg = {} must be in [0, 180]",
-                m.double_score_above_deg
+                shown_number(m.double_score_above_deg)
             ),
         ));
     }
@@ -430,7 +471,10 @@ pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
     if !(d.units_per_mm.is_finite() && (1.0..=1000.0).contains(&d.units_per_mm)) {
         return Err(src.bad(
             "units_per_mm",
-            format!("units_per_mm = {} must be in [1, 1000]", d.units_per_mm),
+            format!(
+                "units_per_mm = {} must be in [1, 1000]",
+                shown_number(d.units_per_mm)
+            ),
         ));
     }
     if d.max_force_level == Some(0) {
@@ -468,10 +512,15 @@ pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
             ),
         ));
     }
-    if !(d.travel_speed_mm_s.is_finite() && d.travel_speed_mm_s > 0.0) {
+    if !(d.travel_speed_mm_s.is_finite()
+        && (MIN_SPEED_MM_S..=MAX_SPEED_MM_S).contains(&d.travel_speed_mm_s))
+    {
         return Err(src.bad(
             "travel_speed_mm_s",
-            "travel_speed_mm_s must be positive".into(),
+            format!(
+                "travel_speed_mm_s = {} must be in [{MIN_SPEED_MM_S}, {MAX_SPEED_MM_S}] mm/s",
+                shown_number(d.travel_speed_mm_s)
+            ),
         ));
     }
     for (key, value, max) in [
@@ -481,7 +530,10 @@ pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
         ("lift_s", d.lift_s, 10.0),
     ] {
         if !(value.is_finite() && (0.0..=max).contains(&value)) {
-            return Err(src.bad(key, format!("{key} = {value} must be in [0, {max}]")));
+            return Err(src.bad(
+                key,
+                format!("{key} = {} must be in [0, {max}]", shown_number(value)),
+            ));
         }
     }
     Ok(d)

@@ -67,12 +67,18 @@ pub fn chain(segments: &[(DVec2, DVec2)]) -> Vec<Path> {
     out
 }
 
+/// Whether [`with_tabs`] leaves `count` tabs on `path`: a closed path longer than twice the
+/// tabs' widths (a shorter one, or an open one, is cut whole).
+pub fn takes_tabs(path: &Path, count: usize, width: f64) -> bool {
+    path.closed && count > 0 && path.length() > count as f64 * width * 2.0
+}
+
 /// A closed path cut as `count` open runs with gaps of `width` mm left standing (micro-tabs),
 /// centred at `(k + 1/2) / count` of its length from the start, so none is at the start;
 /// `count = 0` keeps it whole. An open path is kept as it is.
 pub fn with_tabs(path: &Path, count: usize, width: f64) -> Vec<Path> {
     let total = path.length();
-    if !path.closed || count == 0 || total <= count as f64 * width * 2.0 {
+    if !takes_tabs(path, count, width) {
         return vec![path.clone()];
     }
     let pts = path.drawn_points();

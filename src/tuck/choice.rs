@@ -123,7 +123,7 @@ pub fn choose(
             outside,
             prefer,
             tol,
-        );
+        )?;
         let Some(best) = result.best else {
             return Err(TuckError::SearchNoSolution {
                 region: region.id(),
@@ -167,7 +167,11 @@ pub fn choose(
     })
 }
 
-/// The other root combinations for the t-points of `fin`.
+/// The most t-points whose other root combinations are listed beside a fin (2^8 - 1 = 255
+/// fins built); a larger fin lists none, so a design cannot ask for 2^m builds.
+pub const MAX_ALTERNATIVES_M: usize = 8;
+
+/// The other root combinations for the t-points of `fin` (none past [`MAX_ALTERNATIVES_M`]).
 fn alternatives_of(
     strip: &Strip,
     region: &Region,
@@ -177,6 +181,9 @@ fn alternatives_of(
     tol: &Tolerances,
 ) -> Vec<Alternative> {
     let m = fin.m();
+    if m > MAX_ALTERNATIVES_M {
+        return Vec::new();
+    }
     let placement = if spec.t_mode == TMode::Extend {
         Placement::Extend
     } else {

@@ -61,6 +61,20 @@ pub enum TuckError {
         /// Counts per status and class, formatted.
         counts: String,
     },
+    /// The search would try more entries than its budget, before any is tried.
+    #[error(
+        "search_too_large for region {region}: m = {m} t-points give {entries} entries (s-tuples x 2^m root combinations), over the limit of {limit}; give the roots (and s) instead of search = true"
+    )]
+    SearchTooLarge {
+        /// Region id.
+        region: String,
+        /// t-points.
+        m: usize,
+        /// Entries the search would try (saturating).
+        entries: u128,
+        /// [`crate::tuck::search::MAX_ENTRIES`].
+        limit: usize,
+    },
 }
 
 impl TuckError {
@@ -72,6 +86,7 @@ impl TuckError {
             TuckError::TrilaterationNoSolution { .. } => "trilateration_no_solution",
             TuckError::TrilaterationDegenerate { .. } => "trilateration_degenerate",
             TuckError::SearchNoSolution { .. } => "search_no_solution",
+            TuckError::SearchTooLarge { .. } => "search_too_large",
         }
     }
 }

@@ -1,7 +1,7 @@
 //! The automatic search of geometry S12: every s-tuple on a grid and every root combination,
 //! classified and tested for penetration; the best penetration-free entry is chosen.
 
-use super::fin::{Fin, FinClass, Placement, build_fin};
+use super::fin::{FinClass, Placement, build_fin};
 use super::penetration::{SurfaceSet, fin_hits, penetration_free};
 use crate::geometry::orientation::Side;
 use crate::geometry::{Region, Strip};
@@ -56,6 +56,27 @@ pub struct SearchResult {
     pub on_surface: usize,
     /// Mixed.
     pub mixed: usize,
+}
+
+/// The most entries one search tries: the S12 grid's largest (m = 6: 84 s-tuples x 64 root
+/// combinations = 5 376) fits; an `extend` search (roots only) up to m = 12 does.
+pub const MAX_ENTRIES: usize = 6000;
+
+/// Entries a search of a region with `m` t-points would try, counted without making them.
+pub fn entry_count(m: usize, extend: bool) -> u128 {
+    let roots = if m >= 127 { u128::MAX } else { 1u128 << m };
+    let tuples = if extend {
+        1
+    } else {
+        // C(denominator - 1, m): the strictly increasing m-tuples of s_grid.
+        let k = if m == 1 { 19 } else { 9 };
+        if m > k {
+            0
+        } else {
+            (0..m as u128).fold(1u128, |c, j| c * (k as u128 - j) / (j + 1))
+        }
+    };
+    tuples.saturating_mul(roots)
 }
 
 /// Strictly increasing m-tuples of `k / denominator`, `k = 1..denominator-1` (S12 grid).
@@ -133,7 +154,8 @@ pub fn best_entry(entries: &[SearchEntry], m: usize, prefer: Option<Prefer>) -> 
         })
 }
 
-/// Run the S12 search on one region; with `extend`, only the roots vary.
+/// Run the S12 search on one region; with `extend`, only the roots vary. Refused before any
+/// entry is tried when it would try more than [`MAX_ENTRIES`].
 pub fn search(
     strip: &Strip,
     region: &Region,
@@ -142,15 +164,23 @@ pub fn search(
     outside: Side,
     prefer: Option<Prefer>,
     tol: &Tolerances,
-) -> SearchResult {
+) -> Result<SearchResult, super::TuckError> {
     let m = region.q.len();
+    let count = entry_count(m, extend);
+    if count > MAX_ENTRIES as u128 {
+        return Err(super::TuckError::SearchTooLarge {
+            region: region.id(),
+            m,
+            entries: count,
+            limit: MAX_ENTRIES,
+        });
+    }
     let placements: Vec<Placement> = if extend {
         vec![Placement::Extend]
     } else {
         s_grid(m).into_iter().map(Placement::S).collect()
     };
     let mut entries = Vec::new();
-    let mut fins: Vec<Option<Fin>> = Vec::new();
     for placement in &placements {
         for roots in root_combos(m) {
             let s_label = match placement {
@@ -176,7 +206,6 @@ pub fn search(
                         class: Some(fin.class),
                         hits: crossings,
                     });
-                    fins.push(Some(fin));
                 }
                 Err(e) => {
                     entries.push(SearchEntry {
@@ -186,14 +215,14 @@ pub fn search(
                         class: None,
                         hits: 0,
                     });
-                    fins.push(None);
                 }
             }
         }
     }
     let best = best_entry(&entries, m, prefer);
+    debug_assert_eq!(entries.len() as u128, count);
     let count = |c: FinClass| entries.iter().filter(|e| e.class == Some(c)).count();
-    SearchResult {
+    Ok(SearchResult {
         region: region.id(),
         tried: entries.len(),
         free: entries.iter().filter(|e| e.status == "ok").count(),
@@ -203,12 +232,13 @@ pub fn search(
         mixed: count(FinClass::Mixed),
         best,
         entries,
-    }
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::tuck::fin::Fin;
 
     fn entry(s: &[f64], roots: &[i8], status: &str, class: FinClass) -> SearchEntry {
         SearchEntry {
@@ -295,7 +325,7 @@ mod tests {
         assert_eq!(regions[0].id(), "R:4-10");
         let outside = crate::geometry::orientation::outside(&strip);
         let surface = SurfaceSet::new(&strip, &tol);
-        let result = search(&strip, &regions[0], false, &surface, outside, None, &tol);
+        let result = search(&strip, &regions[0], false, &surface, outside, None, &tol).unwrap();
         let (s, roots) = (vec![0.3, 0.5], vec![1, -1]);
         let entry = result
             .entries
@@ -326,6 +356,53 @@ mod tests {
         assert_eq!(entry.status, "penetrates");
         assert_eq!(entry.hits, pairs);
         assert_eq!(entry.hits, 3);
+    }
+
+    #[test]
+    fn a_search_past_its_budget_is_refused_before_any_entry_is_built() {
+        use crate::geometry::{ForwardSpec, find_regions};
+        let tol = Tolerances::default();
+        let spec = ForwardSpec {
+            order: 12,
+            phi: 100f64.to_radians(),
+            radii: vec![
+                31.5, 36.8, 58.1, 74.4, 85.1, 111.5, 101.6, 143.6, 125.0, 177.9, 165.0, 200.0,
+            ],
+            branch: vec![],
+            free_angles: Default::default(),
+        };
+        let strip =
+            crate::test_support::edited_strip(&spec, &[(6, -6.0, 4.0), (8, 3.0, 0.0)], &tol);
+        let mut region = find_regions(&strip, &tol).remove(0);
+        let outside = crate::geometry::orientation::outside(&strip);
+        let surface = SurfaceSet::new(&strip, &tol);
+        // 13 t-points: 2^13 = 8 192 root combinations (their vertices are never looked at).
+        region.q = vec![region.q[0]; 13];
+        let e = search(&strip, &region, true, &surface, outside, None, &tol).unwrap_err();
+        assert_eq!(e.kind(), "search_too_large");
+        assert!(
+            e.to_string().contains("m = 13 t-points give 8192 entries"),
+            "{e}"
+        );
+        // 200 of them: no overflow, the count saturates.
+        region.q = vec![region.q[0]; 200];
+        let e = search(&strip, &region, true, &surface, outside, None, &tol).unwrap_err();
+        assert!(matches!(
+            e,
+            crate::tuck::TuckError::SearchTooLarge { m: 200, .. }
+        ));
+    }
+
+    #[test]
+    fn the_entry_count_is_the_grid_and_an_extend_search_is_bounded() {
+        for m in 1..=10 {
+            let grid = (s_grid(m).len() * root_combos(m).len()) as u128;
+            assert_eq!(entry_count(m, false), grid, "m = {m}");
+        }
+        assert!(entry_count(6, false) <= MAX_ENTRIES as u128);
+        assert_eq!(entry_count(12, true), 4096);
+        assert!(entry_count(13, true) > MAX_ENTRIES as u128);
+        assert_eq!(entry_count(200, true), u128::MAX);
     }
 
     #[test]

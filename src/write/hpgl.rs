@@ -37,14 +37,18 @@ fn layer_header(out: &mut String, layer: &Layer, device: &Device) {
         let _ = write!(out, "SP{};", layer.tool.pen);
     }
     if device.speed_command {
-        // VS takes cm/s.
-        let cm_s = (layer.tool.speed_mm_s / 10.0).max(1.0);
-        let _ = write!(out, "VS{};", cm_s.round() as i64);
+        let _ = write!(out, "VS{};", vs_cm_s(layer.tool.speed_mm_s));
     }
     if device.force_command {
         let _ = write!(out, "FS{};", force_arg(layer.tool.force, device));
     }
     out.push('\n');
+}
+
+/// The `VS` argument for a speed: whole cm/s, at least 1 (plot refuses speeds below 10 mm/s
+/// and warns where it rounds).
+pub fn vs_cm_s(speed_mm_s: f64) -> i64 {
+    (speed_mm_s / 10.0).round().max(1.0) as i64
 }
 
 /// Write a job as HPGL. Points outside the device range are an error.

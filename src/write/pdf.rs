@@ -168,8 +168,15 @@ fn layer_ops(layer: &Layer, ops: &mut Vec<Op>) {
             });
         }
     }
-    for shape in &layer.shapes {
-        shape_ops(shape, ops);
+    if !layer.shapes.is_empty() {
+        // Shapes draw solid, in their own colours and widths.
+        ops.push(Op::SetLineDashPattern {
+            dash: LineDashPattern::solid(),
+        });
+        let mut stroke = None;
+        for shape in &layer.shapes {
+            shape_ops(shape, &mut stroke, ops);
+        }
     }
     for label in &layer.labels {
         ops.push(Op::StartTextSection);
@@ -233,14 +240,17 @@ fn line_points(path: &crate::job::Path) -> Vec<LinePoint> {
 }
 
 /// A picture's polygon or line with its own colours (solid lines).
-fn shape_ops(shape: &crate::job::Shape, ops: &mut Vec<Op>) {
+fn shape_ops(shape: &crate::job::Shape, stroke: &mut Option<([u8; 3], f64)>, ops: &mut Vec<Op>) {
     let points = line_points(&shape.path);
-    ops.push(Op::SetLineDashPattern {
-        dash: LineDashPattern::solid(),
-    });
+    // Colour and width are set where they change: a picture of many faces is most of a guide.
     if let Some((rgb, width)) = shape.stroke {
-        ops.push(Op::SetOutlineColor { col: colour(rgb) });
-        ops.push(Op::SetOutlineThickness { pt: pt(width) });
+        if stroke.map(|s| s.0) != Some(rgb) {
+            ops.push(Op::SetOutlineColor { col: colour(rgb) });
+        }
+        if stroke.map(|s| s.1) != Some(width) {
+            ops.push(Op::SetOutlineThickness { pt: pt(width) });
+        }
+        *stroke = Some((rgb, width));
     }
     match (shape.fill, shape.path.closed) {
         (Some(rgb), true) => {

@@ -1,6 +1,7 @@
 //! Integration tests: the `tuckplot` binary on every sample and on bad inputs.
 
 mod fit;
+mod hostile;
 mod names;
 mod studio;
 mod util;
@@ -305,6 +306,38 @@ fn flat_threshold_is_configurable() {
 /// (file in tests/bad, substrings the message must contain).
 const BAD: &[(&str, &[&str])] = &[
     ("malformed.toml", &["malformed.toml:6", "toml_syntax"]),
+    (
+        "profile-absolute.toml",
+        &[
+            "profile-absolute.toml:10",
+            "fabrication.profile",
+            "\"/etc/shadow\"",
+            "a relative path without `..`",
+        ],
+    ),
+    (
+        "profile-dotdot.toml",
+        &[
+            "profile-dotdot.toml:10",
+            "fabrication.profile",
+            "without `..`",
+        ],
+    ),
+    (
+        "profile-dev-stdin.toml",
+        &[
+            "profile-dev-stdin.toml:10",
+            "fabrication.profile",
+            "\"/dev/stdin\"",
+        ],
+    ),
+    (
+        "design-name-300-bytes.toml",
+        &[
+            "design-name-300-bytes.toml:3",
+            "longer than 200 bytes in UTF-8",
+        ],
+    ),
     (
         "design-name-dotdot.toml",
         &["design-name-dotdot.toml:3", "name \"..\" starts with a dot"],
@@ -1706,7 +1739,10 @@ const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
     (
         "profile-zero-speed.toml",
         "--profile",
-        &["profile-zero-speed.toml:", "mountain.speed_mm_s = 0"],
+        &[
+            "profile-zero-speed.toml:",
+            "mountain.speed_mm_s = 0 must be in [1, 2000]",
+        ],
     ),
     (
         "radii-collapsed.toml",
@@ -1778,7 +1814,7 @@ const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
         "--device",
         &[
             "device-units-collapse.toml:4:1",
-            "units_per_mm = 0.000000001 must be in [1, 1000]",
+            "units_per_mm = 1e-9 must be in [1, 1000]",
         ],
     ),
     (
@@ -1812,7 +1848,39 @@ const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
         "--device",
         &[
             "device-negative-travel.toml:11:1",
-            "travel_speed_mm_s must be positive",
+            "travel_speed_mm_s = -300 must be in [1, 2000] mm/s",
+        ],
+    ),
+    (
+        "device-denormal-travel.toml",
+        "--device",
+        &[
+            "device-denormal-travel.toml:11:1",
+            "travel_speed_mm_s = 5e-324 must be in [1, 2000] mm/s",
+        ],
+    ),
+    (
+        "profile-denormal-speed.toml",
+        "--profile",
+        &[
+            "profile-denormal-speed.toml:11:1",
+            "mountain.speed_mm_s = 5e-324 must be in [1, 2000] mm/s",
+        ],
+    ),
+    (
+        "profile-slow-speed.toml",
+        "--profile",
+        &[
+            "speed_out_of_range",
+            "the mountain speed of 5 mm/s is below what device generic-hpgl can send (VS1 = 10 mm/s",
+        ],
+    ),
+    (
+        "profile-builtin-name.toml",
+        "--profile",
+        &[
+            "profile-builtin-name.toml:3:1",
+            "name \"polypropylene-0.75mm\" is a built-in profile's",
         ],
     ),
     // Not a profile: a design that builds (inspect exits 0) but must not be plotted.
@@ -2155,13 +2223,13 @@ fn a_profile_named_in_the_design_is_found_beside_it() {
 
 #[test]
 fn input_files_are_read_only_up_to_their_limits() {
-    // A profile that never ends and a design file over 16 MiB are refused before validation,
-    // naming the file and the limit.
+    // A device that never ends is not a regular file; a design file over 16 MiB is refused
+    // before validation, naming the file and the limit.
     let err = tuckplot(["plot", "samples/dome.toml", "--profile", "/dev/zero"])
         .user_error()
         .to_string();
     assert!(
-        err.contains("/dev/zero") && err.contains("over the limit of 1048576 bytes"),
+        err.contains("/dev/zero") && err.contains("it is a device, not a regular file"),
         "{err}"
     );
     let dir = temp_dir("huge-design");
@@ -2293,13 +2361,15 @@ fn plot_stool(formats: &str, out: &str) {
     .ok();
 }
 
-/// Put a folder back to a snapshot (every entry replaced).
+/// Put a folder back to the old plot, written by a run of ours (so its record lists it, as a
+/// plot a user made would), and check it is the snapshot.
 fn restore(dir: &std::path::Path, snap: &[(String, Vec<u8>)]) {
     let _ = std::fs::remove_dir_all(dir);
-    std::fs::create_dir_all(dir).unwrap();
-    for (name, bytes) in snap {
-        std::fs::write(dir.join(name), bytes).unwrap();
-    }
+    plot_stool("hpgl,svg", dir.to_str().unwrap());
+    assert!(
+        snapshot(dir) == snap,
+        "the old plot is made again byte for byte"
+    );
 }
 
 #[test]
@@ -2360,9 +2430,15 @@ fn a_run_killed_at_any_step_leaves_the_old_set_or_the_new() {
             );
         }
         // The next run plays the journal back: exactly the old set or the new one.
-        assert!(
+        let left = now
+            .iter()
+            .any(|(n, _)| n == ".tuckplot-journal" || n.ends_with(".lock"));
+        assert!(left, "step {k}: no journal");
+        // The killed run was this user's: its journal is played back, nothing left alone.
+        assert_eq!(
             tuckplot::output::recover(&out).unwrap(),
-            "step {k}: no journal"
+            Vec::<String>::new(),
+            "step {k}"
         );
         let after = snapshot(&out);
         if after == old {

@@ -1,8 +1,10 @@
 //! Fuzz target over the command line's paths and names (proptest, each case a run of the
 //! binary in a sandbox): hostile design `name`s and file stems, with and without `--out`, for
-//! `plot`, `export` and `guide`. Whatever the input: exit 0 or 2, never a panic, nothing
-//! written outside the output folder, a planted link never written through, no temporary or
-//! journal file left behind. `FUZZ_CASES=N` runs more cases.
+//! `plot`, `export` and `guide`, into folders where a stranger left a journal and backup, a
+//! manifest, or beside a design whose profile is a FIFO. Whatever the input: exit 0 or 2 within
+//! a minute (never blocked), never a panic, nothing written outside the output folder, a planted
+//! link never written through, the user's files never replaced or removed, no temporary or
+//! journal file of ours left behind. `FUZZ_CASES=N` runs more cases.
 
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};
@@ -49,7 +51,9 @@ fn tree(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
             let p = e.path();
             let rel = p.strip_prefix(dir).unwrap().to_path_buf();
             let meta = p.symlink_metadata().unwrap();
-            if meta.file_type().is_symlink() {
+            if std::os::unix::fs::FileTypeExt::is_fifo(&meta.file_type()) {
+                out.push((rel, b"<fifo>".to_vec()));
+            } else if meta.file_type().is_symlink() {
                 let target = std::fs::read_link(&p).unwrap();
                 out.push((rel, target.to_string_lossy().as_bytes().to_vec()));
             } else if meta.is_dir() {
@@ -70,6 +74,9 @@ struct Case {
     name: Option<String>,
     stem: String,
     out: Option<String>,
+    /// What a stranger left: 0 nothing, 1 a journal and backup in `o`, 2 a manifest in `o`
+    /// listing the user's files, 3 a FIFO as the design's profile.
+    planted: usize,
 }
 
 fn case() -> impl Strategy<Value = Case> {
@@ -80,12 +87,14 @@ fn case() -> impl Strategy<Value = Case> {
         prop::option::of(prop::sample::select(
             &["o", "o/deeper", "designs/IN", "planted/x"][..],
         )),
+        0usize..4,
     )
-        .prop_map(|(command, name, stem, out)| Case {
+        .prop_map(|(command, name, stem, out, planted)| Case {
             command,
             name,
             stem,
             out: out.map(str::to_string),
+            planted,
         })
 }
 
@@ -111,6 +120,38 @@ fn run_case(k: &Case, n: usize) -> Result<(), TestCaseError> {
     let design = work.join("designs").join(&file);
     if design.parent() != Some(&work.join("designs")) || file.starts_with("..") {
         return Ok(()); // not a file name this test can create
+    }
+    // The user's notes in `o`, and what a stranger left there or beside the design.
+    std::fs::create_dir_all(work.join("o")).unwrap();
+    std::fs::write(work.join("o/notes.txt"), "mine").unwrap();
+    match k.planted {
+        1 => {
+            std::fs::write(
+                work.join("o/.tuckplot-0011223344556677.bak"),
+                "a stranger's",
+            )
+            .unwrap();
+            std::fs::write(
+                work.join("o/.tuckplot-journal"),
+                "tuckplot-journal 1\n-\t.tuckplot-0011223344556677.bak\t0\tnotes.txt\n",
+            )
+            .unwrap();
+        }
+        2 => std::fs::write(
+            work.join("o/manifest.json"),
+            r#"{"files": [{"file": "notes.txt"}, {"file": "../designs/d.toml"}]}"#,
+        )
+        .unwrap(),
+        3 => {
+            text.push_str("\n[fabrication]\nprofile = \"pp.toml\"\n");
+            let fifo = work.join("designs/pp.toml");
+            let made = Command::new("mkfifo").arg(&fifo).status().unwrap();
+            prop_assert!(made.success());
+        }
+        _ => {}
+    }
+    if design.exists() {
+        return Ok(()); // the stem named the FIFO
     }
     std::fs::write(&design, &text).unwrap();
     let rel = format!("designs/{file}");
@@ -139,11 +180,22 @@ fn run_case(k: &Case, n: usize) -> Result<(), TestCaseError> {
     }
     let before_outside = tree(&outside);
     let before = tree(&work);
-    let run = Command::new(env!("CARGO_BIN_EXE_tuckplot"))
+    let mut child = Command::new(env!("CARGO_BIN_EXE_tuckplot"))
         .args(&args)
         .current_dir(&work)
-        .output()
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
         .unwrap();
+    let start = std::time::Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if start.elapsed() > std::time::Duration::from_secs(60) {
+            let _ = child.kill();
+            prop_assert!(false, "{args:?}: still running after a minute (blocked)");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let run = child.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&run.stderr);
     let code = run.status.code();
     prop_assert!(
@@ -169,6 +221,13 @@ fn run_case(k: &Case, n: usize) -> Result<(), TestCaseError> {
         text,
         "the design was replaced"
     );
+    let notes = std::fs::read_to_string(work.join("o/notes.txt")).ok();
+    prop_assert_eq!(
+        notes.as_deref(),
+        Some("mine"),
+        "{:?}: the user's notes were replaced or removed",
+        args
+    );
     // Every new or changed entry lies in one output folder, and none is ours and hidden.
     let changed: Vec<&PathBuf> = after
         .iter()
@@ -180,7 +239,9 @@ fn run_case(k: &Case, n: usize) -> Result<(), TestCaseError> {
         let hidden = p
             .file_name()
             .is_some_and(|f| f.to_string_lossy().starts_with(".tuckplot-"));
-        prop_assert!(!hidden, "{args:?}: left {s}");
+        // A planted journal is moved aside (and named in a warning), not deleted.
+        let aside = s.ends_with(".foreign-journal") && k.planted == 1;
+        prop_assert!(!hidden || aside, "{args:?}: left {s}");
         prop_assert!(
             s.starts_with("out") || s.starts_with('o'),
             "{args:?}: wrote {s} outside the output folders"
