@@ -28,7 +28,9 @@
 //!
 //! `geometry`, `tuck` and `crease` know nothing of files, sheets or plotters; `model` runs the
 //! geometry pipeline of one design; `report` turns a model into the table and the JSON report,
-//! `preview` into an OBJ file; `output` writes files atomically.
+//! `preview` into an OBJ file; `output` writes files atomically (and, with the user's seal and
+//! record, trusts nothing a stranger left in a folder); `input` reads only regular files, and
+//! `shown` bounds what a message echoes of them.
 //! Inside, lengths are millimetres and angles radians; degrees appear only in `design` and
 //! `report`.
 //!
@@ -59,6 +61,7 @@ pub mod preview;
 pub mod profile;
 pub mod render;
 pub mod report;
+pub mod shown;
 pub mod spatial;
 pub mod stage;
 pub mod studio;

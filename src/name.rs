@@ -34,17 +34,6 @@ pub fn check(name: &str) -> Result<(), &'static str> {
     Ok(())
 }
 
-/// `text` as a message shows it: quoted, and cut to its first 60 characters (with its length)
-/// when longer, so a hostile input cannot fill the terminal.
-pub fn shown(text: &str) -> String {
-    const SHOWN: usize = 60;
-    if text.chars().count() <= SHOWN {
-        return format!("{text:?}");
-    }
-    let head: String = text.chars().take(SHOWN).collect();
-    format!("{head:?}... ({} bytes)", text.len())
-}
-
 /// A name made usable from a file stem: control characters and separators become `_`, leading
 /// dots go, and what is left is cut to [`MAX_CHARS`]; `design` if nothing is left.
 pub fn from_stem(stem: &str) -> String {
@@ -94,10 +83,6 @@ mod tests {
         assert!(check(&"テ".repeat(67)).is_err(), "201 bytes");
         assert!(check(&"テ".repeat(100)).is_err(), "300 bytes");
         assert_eq!(from_stem(&"テ".repeat(100)).len(), 198);
-        assert_eq!(
-            shown(&"x".repeat(2 << 20)).len(),
-            62 + " (2097152 bytes)".len() + 3
-        );
         for stem in ["..", "x/..", "\u{7}", &"z".repeat(300), &"テ".repeat(100)] {
             assert!(check(&from_stem(stem)).is_ok(), "{stem:?}");
         }

@@ -185,7 +185,7 @@ pub fn write_plot(
     }
     // Files an earlier plot into this folder made and this one does not (a sheet fewer, a
     // format dropped) go in the same step, so the folder never holds jobs of two plots; only
-    // those the folder's sealed record lists as a plot's and nobody changed since.
+    // those the user's record of the folder lists as a plot's and nobody changed since.
     let earlier = tuckplot::output::Earlier::Replace {
         producer: "plot",
         inputs,
@@ -243,19 +243,26 @@ pub fn write_plot(
     write_stdout(&text)
 }
 
-/// Whether standard output was closed when the process started. Rust's runtime opens
-/// `/dev/null` read-write in place of a closed descriptor 1; a shell's `>/dev/null` opens it
-/// write-only, so the access mode tells the two apart.
-fn stdout_was_closed() -> bool {
-    // SAFETY: fstat writes into the zeroed struct we own; fcntl(F_GETFL) only reads flags.
-    let mut st: libc::stat = unsafe { std::mem::zeroed() };
-    if unsafe { libc::fstat(1, &mut st) } != 0 {
-        return true;
+/// Whether descriptor 1 was closed when the process started (`>&-`). Rust's runtime opens
+/// `/dev/null` in place of a closed descriptor before `main`, so this is read earlier, by a
+/// function the loader runs from `.init_array` (as the `ctor` crate does).
+static STDOUT_CLOSED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+#[cfg(target_os = "linux")]
+#[used]
+#[unsafe(link_section = ".init_array")]
+static CHECK_STDOUT_AT_START: extern "C" fn() = check_stdout_at_start;
+
+#[cfg(target_os = "linux")]
+extern "C" fn check_stdout_at_start() {
+    // SAFETY: F_GETFD only reads the descriptor's flags; it fails (EBADF) on a closed one.
+    if unsafe { libc::fcntl(1, libc::F_GETFD) } == -1 {
+        STDOUT_CLOSED.store(true, std::sync::atomic::Ordering::Relaxed);
     }
-    let flags = unsafe { libc::fcntl(1, libc::F_GETFL) };
-    let dev_null =
-        (st.st_mode & libc::S_IFMT) == libc::S_IFCHR && st.st_rdev == libc::makedev(1, 3);
-    dev_null && flags != -1 && (flags & libc::O_ACCMODE) == libc::O_RDWR
+}
+
+fn stdout_was_closed() -> bool {
+    STDOUT_CLOSED.load(std::sync::atomic::Ordering::Relaxed)
 }
 
 /// Write to standard output; a closed pipe (`| head`) is not an error, a closed standard output

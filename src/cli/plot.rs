@@ -55,7 +55,8 @@ pub fn run(args: PlotArgs) -> anyhow::Result<()> {
     let min_margin = tuckplot::stage::register::min_margin_mm();
     if !(margin_mm.is_finite() && margin_mm >= min_margin) {
         return Err(user(format!(
-            "--margin-mm {margin_mm}: at least {min_margin} mm (the pin holes, check marks and the orientation glyph live in it)"
+            "--margin-mm {}: at least {min_margin} mm (the pin holes, check marks and the orientation glyph live in it)",
+            tuckplot::shown::number(margin_mm)
         )));
     }
     let options = PlotOptions {
@@ -72,6 +73,9 @@ pub fn run(args: PlotArgs) -> anyhow::Result<()> {
         max_strokes: tuckplot::plot::MAX_STROKES,
     };
     let formats = formats_of(&format);
+    if formats.contains(&Format::Hpgl) {
+        tuckplot::plot::check_sheet_fits(options.sheet_mm, &options.device).map_err(user)?;
+    }
     if guide || formats.contains(&Format::Pdf) {
         warn_pdf_text(&design.name);
     }

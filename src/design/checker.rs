@@ -93,13 +93,3 @@ pub(super) fn key_at(source: &str, offset: usize) -> String {
         _ => String::new(),
     }
 }
-
-/// A number for a message: plain where it reads well, in exponent form when it is huge or tiny
-/// (a typed `1e308` is echoed as `1e308`, not as 309 digits).
-pub(super) fn num(x: f64) -> String {
-    if x == 0.0 || (1e-4..1e9).contains(&x.abs()) || !x.is_finite() {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}

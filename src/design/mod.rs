@@ -155,7 +155,7 @@ impl Design {
                     kind: "invalid_input",
                     message: format!(
                         "profile {}: {} is a symbolic link; a design's profile is read only from a file beside it (give another file with --profile)",
-                        crate::name::shown(&name),
+                        crate::shown::text(&name),
                         path.display()
                     ),
                 });
@@ -325,7 +325,7 @@ fn name(
                     "invalid_input",
                     format!(
                         "name {} {why}: it names the output files",
-                        crate::name::shown(&s)
+                        crate::shown::text(&s)
                     ),
                 ));
             }

@@ -1,12 +1,13 @@
 //! The `[shape]` table: the order, phi, the radii and the choices of the forward design (S3).
 
-use super::checker::{Checker, num};
+use super::checker::Checker;
 use super::raw::RawShape;
 use super::{
     DesignError, FLAT_CENTRE_SNAP_MM, MAX_ORDER, MAX_ORDER_TIMES_RADII, MAX_RADII, MAX_RADIUS_MM,
     MIN_RADIUS_RATIO,
 };
 use crate::geometry::ForwardSpec;
+use crate::shown::number as num;
 use std::collections::BTreeMap;
 
 pub(super) fn shape(ck: &Checker<'_>, raw: &RawShape) -> Result<ForwardSpec, DesignError> {

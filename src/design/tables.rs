@@ -1,9 +1,10 @@
 //! The `[[edit]]`, `[[tuck]]` and `[fabrication]` tables.
 
-use super::checker::{Checker, num};
+use super::checker::Checker;
 use super::raw::{RawEdit, RawFabrication, RawTuck};
 use super::{DesignError, EditSpec, Fabrication, MAX_SHEET_MM, TMode, TuckSpec};
 use crate::geometry::{Edit, EditMode};
+use crate::shown::number as num;
 
 /// The `e`-th `[[edit]]` table (from 1) of a strip of `n` radii.
 pub(super) fn edit(
@@ -219,7 +220,7 @@ pub(super) fn fabrication(
                     Some(p.span()),
                     "fabrication.profile",
                     "invalid_input",
-                    format!("profile {}: {why}", crate::name::shown(name)),
+                    format!("profile {}: {why}", crate::shown::text(name)),
                 ));
             }
             Some(name.to_string())

@@ -271,9 +271,12 @@ pub fn check(request: &FitRequest) -> Result<(), FitError> {
     // A folded size is below the sheet's, and at least a millimetre: the file's lengths are
     // written to 1e-6 mm.
     let sizes = MIN_SIZE_MM..=design::MAX_SHEET_MM;
+    let n = crate::shown::number;
     if !(sizes.contains(&w) && sizes.contains(&h)) {
         return bad(format!(
-            "--size {w}x{h}: width and height must be between {MIN_SIZE_MM} and {} mm",
+            "--size {}x{}: width and height must be between {MIN_SIZE_MM} and {} mm",
+            n(w),
+            n(h),
             design::MAX_SHEET_MM
         ));
     }
@@ -282,7 +285,7 @@ pub fn check(request: &FitRequest) -> Result<(), FitError> {
     if !(request.margin_mm >= min_margin && request.margin_mm.is_finite()) {
         return bad(format!(
             "--margin-mm {}: at least {min_margin} mm, as plot keeps (the pin holes, check marks and the orientation glyph live in it)",
-            request.margin_mm
+            n(request.margin_mm)
         ));
     }
     if !(sw > 2.0 * request.margin_mm && sh > 2.0 * request.margin_mm)
@@ -290,10 +293,17 @@ pub fn check(request: &FitRequest) -> Result<(), FitError> {
         || sh > design::MAX_SHEET_MM
     {
         return bad(format!(
-            "--sheet {sw}x{sh}: each side must exceed twice the margin ({} mm) and be at most {} mm",
-            request.margin_mm,
+            "--sheet {}x{}: each side must exceed twice the margin ({} mm) and be at most {} mm",
+            n(sw),
+            n(sh),
+            n(request.margin_mm),
             design::MAX_SHEET_MM
         ));
+    }
+    // The design written plots with the default device: its sheet must fit that device.
+    if let Ok(device) = crate::profile::device(crate::plot::DEFAULT_DEVICE) {
+        crate::plot::check_sheet_fits(glam::DVec2::new(sw, sh), &device)
+            .map_err(|e| FitError::InvalidInput(format!("--sheet {sw}x{sh}: {e}")))?;
     }
     if !(1..=MAX_TOP).contains(&request.top) {
         return bad(format!(

@@ -86,9 +86,10 @@ fn stools_of_order_6_10_and_12() {
 }
 
 #[test]
-fn stools_from_300_and_700_mm_sheets() {
+fn stools_from_300_and_600_mm_sheets() {
     assert_fits(&request(Family::Stool, 8, 300.0, (132.0, 90.0)));
-    assert_fits(&request(Family::Stool, 8, 700.0, (308.0, 210.0)));
+    // 600 mm: the widest sheet the default device takes (610 mm) in round numbers.
+    assert_fits(&request(Family::Stool, 8, 600.0, (264.0, 180.0)));
 }
 
 #[test]

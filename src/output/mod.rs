@@ -149,24 +149,36 @@ pub struct Committed {
     pub removed: Vec<PathBuf>,
     /// Earlier outputs left in place, each with why.
     pub kept: Vec<String>,
-    /// Things found in the folder that were not acted on (a journal or record not this user's).
+    /// What was found and not acted on (a journal not this user's, a kept file changed since),
+    /// or could not be done (the record not kept).
     pub warnings: Vec<String>,
 }
 
-/// Whether `path` can be written before the work that makes its content starts: its folder
-/// exists (or can be made) and takes new files, and nothing but a regular file is there.
+/// Whether `path` can be written before the work that makes its content starts (nothing is
+/// created): nothing but a regular file is there, and its folder, or the nearest folder above it
+/// that exists, takes new entries.
 pub fn check_writable(path: &Path) -> Result<(), OutputError> {
     use std::os::unix::ffi::OsStrExt;
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    std::fs::create_dir_all(dir).map_err(io(dir))?;
     if let Some(what) = path.symlink_metadata().ok().as_ref().and_then(not_regular) {
         return Err(OutputError::NotARegularFile {
             path: path.to_path_buf(),
             what,
         });
+    }
+    let mut dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    while dir.symlink_metadata().is_err() {
+        dir = match dir.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+    }
+    if !dir.is_dir() {
+        return Err(io(dir)(std::io::Error::from(
+            std::io::ErrorKind::NotADirectory,
+        )));
     }
     let c =
         std::ffi::CString::new(dir.as_os_str().as_bytes()).map_err(|_| OutputError::BadName {

@@ -135,7 +135,7 @@ fn a_lock_file_left_by_a_run_killed_before_its_journal_is_removed() {
     assert_eq!(names, [".tuckplot-fedcba9876543210.lock", "a.txt"]);
 }
 
-/// The earlier outputs a plot may remove: the ones the folder's sealed record lists for it.
+/// The earlier outputs a plot may remove: the ones the user's record of the folder lists for it.
 fn plot_commit(dir: &Path, files: &[(&str, &str)], inputs: &[&Path]) -> Committed {
     let files: Vec<(String, &[u8])> = files
         .iter()
@@ -146,11 +146,6 @@ fn plot_commit(dir: &Path, files: &[(&str, &str)], inputs: &[&Path]) -> Committe
         inputs,
     };
     commit(dir, &files, earlier).unwrap()
-}
-
-/// The listing (the record is not in the folder).
-fn outputs(dir: &Path) -> Vec<(String, String)> {
-    listing(dir)
 }
 
 #[test]
@@ -180,7 +175,7 @@ fn stale_outputs_go_with_the_commit_only_when_ours_and_unchanged() {
         )]
     );
     assert_eq!(
-        outputs(&dir),
+        listing(&dir),
         pairs(&[
             ("g.pdf", "remade"),
             ("notes.txt", "mine"),

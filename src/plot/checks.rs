@@ -106,6 +106,25 @@ pub fn check_forces(options: &PlotOptions) -> Result<Vec<String>, PlotError> {
     Ok(warnings)
 }
 
+/// Refuse a sheet larger than the device's range: every job is drawn on the sheet, pin holes at
+/// its corners, so a sheet the device cannot reach would fail at the first point off it.
+pub fn check_sheet_fits(
+    sheet: glam::DVec2,
+    device: &crate::profile::Device,
+) -> Result<(), PlotError> {
+    let [rw, rh] = device.range_mm;
+    if sheet.x > rw + 1e-9 || sheet.y > rh + 1e-9 {
+        return Err(PlotError::SheetOutsideDevice {
+            w: sheet.x,
+            h: sheet.y,
+            device: device.name.clone(),
+            rw,
+            rh,
+        });
+    }
+    Ok(())
+}
+
 /// The smallest speed a device with a speed command sends, mm/s: `VS` takes whole cm/s.
 pub const VS_STEP_MM_S: f64 = 10.0;
 

@@ -118,10 +118,9 @@ impl Manifest {
         }
     }
 
-    /// The job files an earlier manifest (its JSON text) lists: the outputs a new plot into the
-    /// same folder removes when it does not make them again. Only plain names with the
-    /// extensions a plot writes are taken, so a manifest someone else put there cannot name a
-    /// file that is not an output.
+    /// The job files a manifest (its JSON text) lists, for showing them (the studio). Only plain
+    /// names with the extensions a plot writes are taken. Nothing is removed by a manifest:
+    /// earlier outputs go by the user's record of the folder (`output::record`).
     pub fn listed_files(json: &str) -> Vec<String> {
         let Ok(value) = serde_json::from_str::<serde_json::Value>(json) else {
             return Vec::new();

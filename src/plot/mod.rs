@@ -22,7 +22,7 @@ mod render;
 
 pub use checks::{
     MAX_SEGMENTS, MAX_SHEETS, MAX_STROKES, VS_STEP_MM_S, check_forces, check_plottable,
-    check_resolution, check_size, check_speeds,
+    check_resolution, check_sheet_fits, check_size, check_speeds,
 };
 pub use manifest::{LayerForce, Manifest, ManifestEntry, RunStep, run_order};
 pub use render::{OutputFile, render};
@@ -102,6 +102,22 @@ pub enum PlotError {
         h: f64,
         /// Margin.
         margin: f64,
+    },
+    /// The sheet does not fit the device (checked before any work where HPGL is written).
+    #[error(
+        "sheet_outside_device: a sheet of {w} x {h} mm does not fit device {device} ({rw} x {rh} mm); use a smaller --sheet (a larger pattern is tiled onto it)"
+    )]
+    SheetOutsideDevice {
+        /// Sheet width.
+        w: f64,
+        /// Sheet height.
+        h: f64,
+        /// The device.
+        device: String,
+        /// Its range.
+        rw: f64,
+        /// Its range.
+        rh: f64,
     },
     /// The pattern would need more sheets than a plot may have (checked before any work).
     #[error(

@@ -16,15 +16,6 @@ pub const MIN_SPEED_MM_S: f64 = 1.0;
 /// The fastest, mm/s.
 pub const MAX_SPEED_MM_S: f64 = 2000.0;
 
-/// A number as a message shows it: short (`1e308`, not its 309 digits).
-pub fn shown_number(x: f64) -> String {
-    if x != 0.0 && (x.abs() >= 1e6 || x.abs() < 1e-3) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
-    }
-}
-
 /// The built-in material profiles: (name, TOML text).
 pub const MATERIALS: &[(&str, &str)] = &[
     (
@@ -338,7 +329,7 @@ fn text_of(
 /// (`profiles/*.toml`): the testcut would write into the built-in's folder, and the manifest
 /// would name a profile that is not the one used.
 fn check_name(src: &Source, name: &str) -> Result<(), ProfileError> {
-    let shown = crate::name::shown(name);
+    let shown = crate::shown::text(name);
     crate::name::check(name).map_err(|why| src.bad("name", format!("name {shown} {why}")))?;
     let taken = MATERIALS
         .iter()
@@ -359,7 +350,7 @@ fn check_operation(src: &Source, label: &str, op: &Operation) -> Result<(), Prof
             &format!("{label}.force_g"),
             format!(
                 "{label}.force_g = {} must be in (0, 10000] g",
-                shown_number(op.force_g)
+                crate::shown::number(op.force_g)
             ),
         ));
     }
@@ -368,7 +359,7 @@ fn check_operation(src: &Source, label: &str, op: &Operation) -> Result<(), Prof
             &format!("{label}.speed_mm_s"),
             format!(
                 "{label}.speed_mm_s = {} must be in [{MIN_SPEED_MM_S}, {MAX_SPEED_MM_S}] mm/s",
-                shown_number(op.speed_mm_s)
+                crate::shown::number(op.speed_mm_s)
             ),
         ));
     }
@@ -383,7 +374,7 @@ fn check_operation(src: &Source, label: &str, op: &Operation) -> Result<(), Prof
             &format!("{label}.stop_short_mm"),
             format!(
                 "{label}.stop_short_mm = {} must be in [0, 20]",
-                shown_number(op.stop_short_mm)
+                crate::shown::number(op.stop_short_mm)
             ),
         ));
     }
@@ -422,7 +413,7 @@ pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
             format!(
                 "tabs = {} must be 0..64 and tab_width_mm = {} in [0.1, 5]",
                 m.tabs,
-                shown_number(m.tab_width_mm)
+                crate::shown::number(m.tab_width_mm)
             ),
         ));
     }
@@ -431,7 +422,7 @@ pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
             "thickness_mm",
             format!(
                 "thickness_mm = {} must be in (0, 10]",
-                shown_number(m.thickness_mm)
+                crate::shown::number(m.thickness_mm)
             ),
         ));
     }
@@ -441,7 +432,7 @@ pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
             "double_score_above_deg",
             format!(
                 "double_score_above_deg = {} must be in [0, 180]",
-                shown_number(m.double_score_above_deg)
+                crate::shown::number(m.double_score_above_deg)
             ),
         ));
     }
@@ -473,7 +464,7 @@ pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
             "units_per_mm",
             format!(
                 "units_per_mm = {} must be in [1, 1000]",
-                shown_number(d.units_per_mm)
+                crate::shown::number(d.units_per_mm)
             ),
         ));
     }
@@ -519,7 +510,7 @@ pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
             "travel_speed_mm_s",
             format!(
                 "travel_speed_mm_s = {} must be in [{MIN_SPEED_MM_S}, {MAX_SPEED_MM_S}] mm/s",
-                shown_number(d.travel_speed_mm_s)
+                crate::shown::number(d.travel_speed_mm_s)
             ),
         ));
     }
@@ -532,7 +523,10 @@ pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
         if !(value.is_finite() && (0.0..=max).contains(&value)) {
             return Err(src.bad(
                 key,
-                format!("{key} = {} must be in [0, {max}]", shown_number(value)),
+                format!(
+                    "{key} = {} must be in [0, {max}]",
+                    crate::shown::number(value)
+                ),
             ));
         }
     }

@@ -253,6 +253,14 @@ fn a_full_or_closed_standard_error_stops_nothing() {
         .unwrap();
     assert_eq!(closed.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&closed.stderr).contains("standard output"));
+    // /dev/null opened read-write (as Python's DEVNULL and Rust's Stdio::null do) is not closed.
+    let null = Command::new(env!("CARGO_BIN_EXE_tuckplot"))
+        .args(["inspect", "samples/dome.toml"])
+        .current_dir(super::util::root())
+        .stdout(Stdio::null())
+        .status()
+        .unwrap();
+    assert_eq!(null.code(), Some(0));
     // A closed pipe (`| head`) is not an error.
     let piped = Command::new("sh")
         .args(["-c", "\"$0\" inspect --json --segments samples/stool.toml | head -c 10 >/dev/null; exit ${PIPESTATUS:-0}"])
@@ -327,6 +335,49 @@ fn limits_agree_across_commands() {
     .user_error()
     .to_string();
     assert!(err.contains("--margin-mm 0: at least 8 mm"), "{err}");
+    // ... and the device's range: a sheet the default device cannot take is refused by both
+    // (plot where it writes HPGL; an SVG for a hobby cutter's software is not bound by it).
+    let err = tuckplot([
+        "plot",
+        "samples/dome.toml",
+        "--sheet",
+        "1000x1000",
+        "--out",
+        s(&dir.join("big")),
+    ])
+    .user_error()
+    .to_string();
+    assert!(
+        err.contains("sheet_outside_device") && err.contains("610 x 2000 mm"),
+        "{err}"
+    );
+    tuckplot([
+        "plot",
+        "samples/dome.toml",
+        "--sheet",
+        "1000x1000",
+        "--format",
+        "svg",
+        "--out",
+        s(&dir.join("big-svg")),
+    ])
+    .ok();
+    let err = tuckplot([
+        "fit",
+        "--family",
+        "dome",
+        "--order",
+        "8",
+        "--size",
+        "600x300",
+        "--sheet",
+        "1400x1400",
+        "--out",
+        s(&dir.join("f.toml")),
+    ])
+    .user_error()
+    .to_string();
+    assert!(err.contains("sheet_outside_device"), "{err}");
     // fit refuses an output it cannot write before its search (nothing printed).
     std::fs::create_dir_all(dir.join("taken.toml")).unwrap();
     let run = tuckplot([

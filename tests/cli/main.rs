@@ -1782,7 +1782,10 @@ const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
     (
         "device-small-range.toml",
         "--device",
-        &["outside the device range 300 x 300 mm"],
+        &[
+            "sheet_outside_device",
+            "a sheet of 500 x 500 mm does not fit device small (300 x 300 mm)",
+        ],
     ),
     (
         "profile-nan-force.toml",
