@@ -68,6 +68,15 @@ for folder in sys.argv[1:]:
                         subprocess.run(["qpdf", "--qdf", "--object-streams=disable", pdf, q], check=True)
                         drawn = len(re.findall(rb"\n[-\d.]+ [-\d.]+ l\n", open(q, "rb").read()))
                     check(r.returncode == 0 and drawn > 0, f"{path}: LibreCAD dxf2pdf draws it ({drawn} line ops)")
+                    # Printed to its limits (-a), a job's page is its sheet ($LIMMIN/$LIMMAX).
+                    if entry["side"] != "crease_pattern" and shutil.which("pdfinfo"):
+                        os.remove(pdf)
+                        subprocess.run(["librecad", "dxf2pdf", "-a", os.path.basename(path)], cwd=d, env=env, capture_output=True, timeout=120)
+                        info = subprocess.run(["pdfinfo", pdf], capture_output=True, text=True).stdout if os.path.exists(pdf) else ""
+                        size = re.search(r"Page size:\s+([\d.]+) x ([\d.]+) pts", info)
+                        pts = (w * 72 / 25.4, h * 72 / 25.4)
+                        ok = size is not None and all(abs(float(size.group(k + 1)) - pts[k]) <= 2.0 for k in range(2))
+                        check(ok, f"{path}: LibreCAD prints it on a page of its sheet ({size.groups() if size else None} pt, the sheet {pts[0]:.0f} x {pts[1]:.0f} pt)")
             if entry["side"] == "crease_pattern":
                 check(doc.dxfversion == "AC1009", f"{path}: interchange DXF is R12")
                 types = {e.dxftype() for e in doc.modelspace()}
@@ -126,6 +135,9 @@ for folder in sys.argv[1:]:
             nums = [float(v) for p in root.iter(ns + "path") for v in re.findall(r"-?[\d.]+", p.get("d"))]
             check(nums and min(nums) >= -1e-6 and max(nums) <= max(w, h) + 1e-6, f"{path}: every point on the sheet")
             check("reference" not in " ".join(groups).lower(), f"{path}: no reference geometry")
+            xs_all, ys_all = nums[0::2], nums[1::2]
+            check(groups[-1:] == ["SHEET_FRAME"] and (min(xs_all), min(ys_all), max(xs_all), max(ys_all)) == (0, 0, w, h),
+                  f"{path}: its content bounds are the sheet (the SHEET_FRAME group), as every job of the sheet")
             if vpype is not None:
                 doc = vpype.read_multilayer_svg(path, quantization=0.05)
                 px = 96 / 25.4
@@ -188,7 +200,8 @@ if vpype is not None:
             w, h = manifest["sheet_mm"]
             root = __import__("xml.etree.ElementTree").etree.ElementTree.parse(os.path.join(folder, stem + ".svg")).getroot()
             strokes = []
-            for p in root.iter("{http://www.w3.org/2000/svg}path"):
+            cut = [g for g in root.iter("{http://www.w3.org/2000/svg}g") if g.get("id") != "SHEET_FRAME"]
+            for p in (p for g in cut for p in g.iter("{http://www.w3.org/2000/svg}path")):
                 nums = [float(v) for v in re.findall(r"-?[\d.]+", p.get("d"))]
                 pts = [(nums[i], h - nums[i + 1]) for i in range(0, len(nums), 2)]
                 if p.get("d").rstrip().endswith("Z"):

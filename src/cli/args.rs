@@ -176,6 +176,10 @@ pub struct FitArgs {
     /// Stock sheet: WxH in mm, in inches (12x12in) or a4, a3, a2.
     #[arg(long, default_value = "500x500")]
     pub sheet: String,
+    /// The device the design will be plotted on (as `plot --device`): the usable sheet is the
+    /// smaller of the sheet and the device's range.
+    #[arg(long, value_name = "NAME|FILE", default_value = tuckplot::plot::DEFAULT_DEVICE)]
+    pub device: String,
     /// Folded size WIDTHxHEIGHT in mm: the footprint's width (its larger extent) and the height.
     #[arg(long)]
     pub size: String,

@@ -13,10 +13,20 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         "the fitted design (standard output has the table)",
     )?;
     let size = parse_size(&args.size)?;
+    // The usable sheet: the device reaches only its range (a roll cutter's width).
+    let device = tuckplot::profile::device(&args.device).map_err(user)?;
+    let (sw, sh) = parse_sheet(&args.sheet)?;
+    let sheet = tuckplot::fit::usable_sheet((sw, sh), &device);
+    if sheet != (sw, sh) {
+        note(&format!(
+            "device {} reaches {} x {} mm: the design uses a {} x {} mm sheet",
+            device.name, device.range_mm[0], device.range_mm[1], sheet.0, sheet.1
+        ));
+    }
     let request = FitRequest {
         family: args.family,
         order: args.order,
-        sheet: parse_sheet(&args.sheet)?,
+        sheet,
         size,
         margin_mm: args.margin_mm,
         tucks: args.tucks,

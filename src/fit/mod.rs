@@ -257,6 +257,11 @@ fn objective(request: &FitRequest, x: &[f64]) -> f64 {
     }
 }
 
+/// The part of a sheet a device reaches: the smaller of each side and the device's range.
+pub fn usable_sheet((w, h): (f64, f64), device: &crate::profile::Device) -> (f64, f64) {
+    (w.min(device.range_mm[0]), h.min(device.range_mm[1]))
+}
+
 /// Refuse a request whose numbers are out of range, before any search (fit does it too).
 pub fn check(request: &FitRequest) -> Result<(), FitError> {
     let bad = |s: String| Err(FitError::InvalidInput(s));
@@ -299,11 +304,6 @@ pub fn check(request: &FitRequest) -> Result<(), FitError> {
             n(request.margin_mm),
             design::MAX_SHEET_MM
         ));
-    }
-    // The design written plots with the default device: its sheet must fit that device.
-    if let Ok(device) = crate::profile::device(crate::plot::DEFAULT_DEVICE) {
-        crate::plot::check_sheet_fits(glam::DVec2::new(sw, sh), &device)
-            .map_err(|e| FitError::InvalidInput(format!("--sheet {sw}x{sh}: {e}")))?;
     }
     if !(1..=MAX_TOP).contains(&request.top) {
         return bad(format!(

@@ -88,6 +88,37 @@ pub enum Role {
     Reference,
 }
 
+/// How a layer of one role is named and coloured in every writer (DXF, SVG, PDF), so a CAM user
+/// maps the same names and colours whichever file they import. The colours are AutoCAD's
+/// indexed colours and their exact RGB values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct LayerStyle {
+    /// The layer's name (DXF layer, SVG group id and label, PDF layer).
+    pub name: &'static str,
+    /// AutoCAD colour index (DXF).
+    pub aci: u8,
+    /// The same colour as RGB (SVG, PDF).
+    pub rgb: [u8; 3],
+}
+
+impl Role {
+    /// The role's layer name and colour (see [`LayerStyle`]): the pin holes, cut, in a colour
+    /// of their own; the check marks and the glyph, drawn, in another.
+    pub fn style(self) -> LayerStyle {
+        let (name, aci, rgb) = match self {
+            Role::Mountain => ("SCORE_MOUNTAIN", 1, [255, 0, 0]),
+            Role::Valley => ("SCORE_VALLEY", 5, [0, 0, 255]),
+            Role::Flat => ("SCORE_FLAT", 3, [0, 255, 0]),
+            Role::Pins => ("PIN_HOLES", 30, [255, 127, 0]),
+            Role::Registration => ("CHECK_MARKS", 6, [255, 0, 255]),
+            Role::Orientation => ("ORIENTATION", 6, [255, 0, 255]),
+            Role::Cut => ("CUT", 7, [0, 0, 0]),
+            Role::Reference => ("REFERENCE", 8, [128, 128, 128]),
+        };
+        LayerStyle { name, aci, rgb }
+    }
+}
+
 /// Resolved tool settings of a layer.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Tool {
@@ -275,6 +306,46 @@ impl TileId {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_cam_user_can_tell_the_pin_holes_from_the_drawn_marks() {
+        let all = [
+            Role::Mountain,
+            Role::Valley,
+            Role::Flat,
+            Role::Pins,
+            Role::Registration,
+            Role::Orientation,
+            Role::Cut,
+            Role::Reference,
+        ];
+        // One name per role; the pin holes' colour is no other layer's.
+        let names: std::collections::BTreeSet<_> = all.iter().map(|r| r.style().name).collect();
+        assert_eq!(names.len(), all.len());
+        let pins = Role::Pins.style();
+        for r in all.iter().filter(|r| **r != Role::Pins) {
+            assert_ne!(r.style().aci, pins.aci, "{r:?}");
+            assert_ne!(r.style().rgb, pins.rgb, "{r:?}");
+        }
+        // The drawn marks share one colour, not the cut's.
+        assert_eq!(
+            Role::Registration.style().rgb,
+            Role::Orientation.style().rgb
+        );
+        assert_ne!(Role::Registration.style().rgb, Role::Cut.style().rgb);
+        // ACI colours and their RGB values agree (AutoCAD's table).
+        for (aci, rgb) in [
+            (1, [255, 0, 0]),
+            (3, [0, 255, 0]),
+            (5, [0, 0, 255]),
+            (6, [255, 0, 255]),
+            (30, [255, 127, 0]),
+        ] {
+            for r in all.iter().filter(|r| r.style().aci == aci) {
+                assert_eq!(r.style().rgb, rgb, "{r:?}");
+            }
+        }
+    }
 
     #[test]
     fn tile_rows_past_z_get_two_letters() {

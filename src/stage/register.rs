@@ -1,5 +1,6 @@
 //! Registration: pin holes cut on the front, check marks on the back at the same places (they
-//! are symmetric about the flip axis, so they coincide after the flip), an asymmetric
+//! are symmetric about the flip axis, so they coincide after the flip, and not under the other
+//! mirror or a half turn, so a wrong flip puts marks off their holes), an asymmetric
 //! orientation glyph ("F") that reads right on each side only after the correct flip, and a
 //! 100 mm reference square on a non-cutting layer, in a corner of the sheet that the part leaves
 //! free (nothing of it is plotted, but a reader that imports the layer anyway must not cut
@@ -13,15 +14,33 @@ pub const PIN_RADIUS_MM: f64 = 1.5;
 /// Half-size of the back's check marks, mm.
 pub const CHECK_MM: f64 = 3.0;
 
-/// Pin positions: the four corners inset by half the margin (symmetric about both centre lines).
-pub fn pin_positions(sheet: DVec2, margin: f64) -> [DVec2; 4] {
+/// How far one pair of pins is moved along its edge, mm: a sheet turned over the wrong axis (or
+/// turned round) puts two check marks this far off their holes, plainly visible beside marks
+/// of [`CHECK_MM`].
+pub const PIN_SHIFT_MM: f64 = 10.0;
+
+/// Pin positions: the four corners inset by half the margin, the pair on the edge opposite the
+/// first pin moved [`PIN_SHIFT_MM`] inward along that edge. The set is symmetric about the flip
+/// axis only (not about the other centre line, nor under a half turn).
+pub fn pin_positions(sheet: DVec2, margin: f64, flip: FlipAxis) -> [DVec2; 4] {
     let i = margin / 2.0;
-    [
-        DVec2::new(i, i),
-        DVec2::new(sheet.x - i, i),
-        DVec2::new(i, sheet.y - i),
-        DVec2::new(sheet.x - i, sheet.y - i),
-    ]
+    let d = PIN_SHIFT_MM;
+    match flip {
+        // Mirrored left to right: the top pair moves in from the corners.
+        FlipAxis::Vertical => [
+            DVec2::new(i, i),
+            DVec2::new(sheet.x - i, i),
+            DVec2::new(i + d, sheet.y - i),
+            DVec2::new(sheet.x - i - d, sheet.y - i),
+        ],
+        // Mirrored top to bottom: the right pair moves in from the corners.
+        FlipAxis::Horizontal => [
+            DVec2::new(i, i),
+            DVec2::new(sheet.x - i, i + d),
+            DVec2::new(i, sheet.y - i),
+            DVec2::new(sheet.x - i, sheet.y - i - d),
+        ],
+    }
 }
 
 fn circle(c: DVec2, r: f64) -> Path {
@@ -92,7 +111,7 @@ pub fn reference_spot(sheet: DVec2, margin: f64, part: &[Path]) -> Option<DVec2>
 /// clear of.
 pub fn register(mut job: Job, margin: f64, cut: Tool, mark: Tool, part: &[Path]) -> Job {
     let sheet = job.sheet_mm;
-    let pins = pin_positions(sheet, margin);
+    let pins = pin_positions(sheet, margin, job.flip_axis);
     let mut reg = if job.side() == Side::Front {
         Layer::new(Role::Pins, cut)
     } else {
@@ -147,4 +166,49 @@ pub fn register(mut job: Job, margin: f64, cut: Tool, mark: Tool, part: &[Path])
     job.layers.insert(0, reg);
     job.layers.push(reference);
     job
+}
+
+#[cfg(test)]
+mod pin_tests {
+    use super::*;
+
+    /// The largest distance from a pin of `a` to the nearest pin of `b`.
+    fn miss(a: &[DVec2], b: &[DVec2]) -> f64 {
+        a.iter()
+            .map(|p| {
+                b.iter()
+                    .map(|q| p.distance(*q))
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn the_pins_match_after_the_right_flip_only() {
+        let sheet = DVec2::new(500.0, 300.0);
+        for flip in [FlipAxis::Vertical, FlipAxis::Horizontal] {
+            let pins = pin_positions(sheet, 15.0, flip);
+            let about_x = |p: &DVec2| DVec2::new(sheet.x - p.x, p.y);
+            let about_y = |p: &DVec2| DVec2::new(p.x, sheet.y - p.y);
+            let (right, wrong): (Vec<DVec2>, Vec<DVec2>) = match flip {
+                FlipAxis::Vertical => (
+                    pins.iter().map(about_x).collect(),
+                    pins.iter().map(about_y).collect(),
+                ),
+                FlipAxis::Horizontal => (
+                    pins.iter().map(about_y).collect(),
+                    pins.iter().map(about_x).collect(),
+                ),
+            };
+            let turned: Vec<DVec2> = pins.iter().map(|p| sheet - *p).collect();
+            assert!(miss(&right, &pins) < 1e-12, "{flip:?}");
+            assert!(miss(&wrong, &pins) >= 5.0, "{flip:?}: the other mirror");
+            assert!(miss(&turned, &pins) >= 5.0, "{flip:?}: a half turn");
+            // Every pin stays on the line half a margin in from its edge.
+            for p in pins {
+                let to_edge = p.x.min(p.y).min(sheet.x - p.x).min(sheet.y - p.y);
+                assert!((to_edge - 7.5).abs() < 1e-12, "{flip:?}: {p}");
+            }
+        }
+    }
 }

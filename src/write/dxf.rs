@@ -1,6 +1,7 @@
 //! DXF, in two flavours (conventions.md):
 //! * **cutting** (one job): R2000, `$INSUNITS = 4` (mm), one layer per operation
-//!   (`SCORE_MOUNTAIN`, `SCORE_VALLEY`, `SCORE_FLAT`, `REGISTRATION`, `CUT`, `REFERENCE`),
+//!   (the names and colours of [`crate::job::Role::style`]: `SCORE_MOUNTAIN`, `SCORE_VALLEY`,
+//!   `SCORE_FLAT`, `PIN_HOLES`, `CHECK_MARKS`, `ORIENTATION`, `CUT`, `REFERENCE`),
 //!   LWPOLYLINE strokes (perforations already real dashes), the 100 mm reference square;
 //! * **interchange** (the whole crease pattern, for ORIPA / Oriedita / CAD): R12, LINE entities
 //!   only, layers `MountainLine` (ACI 1), `ValleyLine` (ACI 5), `CutLine` (ACI 3), `AuxLine`
@@ -11,7 +12,7 @@
 
 use super::{WriteError, check_finite};
 use crate::crease::CreaseKind;
-use crate::job::{Job, Role, Segment};
+use crate::job::{Job, Segment};
 use chrono::TimeZone;
 use dxf::entities::{Entity, EntityType, Line, LwPolyline, Text};
 use dxf::enums::{AcadVersion, Units};
@@ -19,22 +20,11 @@ use dxf::tables::Layer as DxfLayer;
 use dxf::{Color, Drawing, LwPolylineVertex, Point};
 use glam::DVec2;
 
-/// The DXF layer name and ACI colour of a job layer's role (cutting flavour).
-pub fn cutting_layer(role: Role) -> (&'static str, u8) {
-    match role {
-        Role::Mountain => ("SCORE_MOUNTAIN", 1),
-        Role::Valley => ("SCORE_VALLEY", 5),
-        Role::Flat => ("SCORE_FLAT", 3),
-        Role::Pins | Role::Registration => ("REGISTRATION", 6),
-        Role::Orientation => ("ORIENTATION", 6),
-        Role::Cut => ("CUT", 7),
-        Role::Reference => ("REFERENCE", 8),
-    }
-}
-
 fn fixed_header(drawing: &mut Drawing, version: AcadVersion) {
     drawing.header.version = version;
     drawing.header.default_drawing_units = Units::Millimeters;
+    // `$MEASUREMENT`: a metric drawing (readers pick metric hatch patterns and page sizes).
+    drawing.header.drawing_units = dxf::enums::DrawingUnits::Metric;
     let epoch = chrono::Utc.timestamp_opt(0, 0).unwrap();
     drawing.header.creation_date = epoch.with_timezone(&chrono::Local);
     drawing.header.update_date = epoch.with_timezone(&chrono::Local);
@@ -125,8 +115,15 @@ pub fn write_cutting(job: &Job) -> Result<Vec<u8>, WriteError> {
         d.header.minimum_drawing_extents = Point::new(lo.x, lo.y, 0.0);
         d.header.maximum_drawing_extents = Point::new(hi.x, hi.y, 0.0);
     }
+    // The limits are the sheet (model and paper space): a reader that prints to the limits
+    // (LibreCAD's `dxf2pdf -a`) prints the sheet at 1:1, not the writer's 12 x 9 default.
+    let sheet = Point::new(job.sheet_mm.x, job.sheet_mm.y, 0.0);
+    d.header.minimum_drawing_limits = Point::origin();
+    d.header.maximum_drawing_limits = sheet.clone();
+    d.header.paperspace_minimum_drawing_limits = Point::origin();
+    d.header.paperspace_maximum_drawing_limits = sheet;
     for layer in &job.layers {
-        let (name, aci) = cutting_layer(layer.role);
+        let crate::job::LayerStyle { name, aci, .. } = layer.role.style();
         add_layer(&mut d, name, aci, layer.cut_by_device);
         for path in &layer.paths {
             let mut poly = LwPolyline::default();

@@ -93,19 +93,6 @@ pub fn printable(text: &str) -> std::borrow::Cow<'_, str> {
         .into()
 }
 
-/// The PDF layer name and the stroke colour (RGB 0-255) of a role.
-fn pdf_layer(role: Role) -> (&'static str, [u8; 3]) {
-    match role {
-        Role::Mountain => ("MountainLine", [255, 0, 0]),
-        Role::Valley => ("ValleyLine", [0, 0, 255]),
-        Role::Flat => ("FlatLine", [0, 160, 0]),
-        Role::Pins | Role::Registration => ("Registration", [255, 0, 255]),
-        Role::Orientation => ("Orientation", [255, 0, 255]),
-        Role::Cut => ("CutLine", [0, 0, 0]),
-        Role::Reference => ("Reference", [128, 128, 128]),
-    }
-}
-
 /// Write jobs as a PDF, one page per job.
 pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
     let mut doc = PdfDocument::new(title);
@@ -115,7 +102,7 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
         let mut ops = Vec::new();
         for (k, layer) in job.layers.iter().enumerate() {
             let id = LayerInternalId(format!("L{page_index}x{k}"));
-            let name = layer.label.unwrap_or(pdf_layer(layer.role).0);
+            let name = layer.label.unwrap_or(layer.role.style().name);
             doc.resources.layers.map.insert(
                 id.clone(),
                 PdfLayer::new(&format!("{} {}", job.stem(), name)),
@@ -138,7 +125,7 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
 /// What a layer draws: its paths (filled where it has a fill colour) and its labels, in its
 /// role's colour, thickness and dash.
 fn layer_ops(layer: &Layer, ops: &mut Vec<Op>) {
-    let col = colour(pdf_layer(layer.role).1);
+    let col = colour(layer.role.style().rgb);
     ops.push(Op::SetOutlineColor { col: col.clone() });
     ops.push(Op::SetOutlineThickness {
         pt: Pt(if layer.role == Role::Cut { 0.6 } else { 0.4 }),

@@ -8,18 +8,12 @@
 use crate::job::{Job, Role};
 use std::fmt::Write as _;
 
-/// The group id and colour of a role in a cutter SVG (`None`: not in the file).
-pub fn cutter_group(role: Role) -> Option<(&'static str, &'static str)> {
-    match role {
-        Role::Mountain => Some(("score-mountain", "#ff0000")),
-        Role::Valley => Some(("score-valley", "#0000ff")),
-        Role::Flat => Some(("score-light", "#00a000")),
-        Role::Pins => Some(("pin-holes", "#000000")),
-        Role::Registration => Some(("check-marks", "#ff00ff")),
-        Role::Orientation => Some(("orientation", "#ff00ff")),
-        Role::Cut => Some(("cut", "#000000")),
-        Role::Reference => None,
-    }
+/// The group id and colour of a role in a cutter SVG (`None`: not in the file): the role's
+/// [`crate::job::Role::style`].
+pub fn cutter_group(role: Role) -> Option<(&'static str, String)> {
+    let style = role.style();
+    let [r, g, b] = style.rgb;
+    (role != Role::Reference).then(|| (style.name, format!("#{r:02x}{g:02x}{b:02x}")))
 }
 
 /// Text for XML character data and attribute values.
@@ -80,6 +74,16 @@ pub fn cutter(job: &Job) -> Result<String, super::WriteError> {
         }
         o.push_str("</g>\n");
     }
+    // The sheet's frame, last and not to be cut: every job of a sheet then has the same
+    // content bounds, so software that places an import by its bounds keeps them registered.
+    let _ = writeln!(
+        o,
+        "<g id=\"{SHEET_FRAME}\" inkscape:groupmode=\"layer\" inkscape:label=\"{SHEET_FRAME} (do not cut)\" fill=\"none\" stroke=\"#808080\" stroke-width=\"0.25\">\n<path d=\"M0,0 L{w},0 L{w},{h} L0,{h} Z\"/>\n</g>"
+    );
     o.push_str("</svg>\n");
     Ok(o)
 }
+
+/// The group of a cutter SVG that frames the sheet: never cut (hide or delete it after the
+/// import has placed the jobs).
+pub const SHEET_FRAME: &str = "SHEET_FRAME";

@@ -362,22 +362,34 @@ fn limits_agree_across_commands() {
         s(&dir.join("big-svg")),
     ])
     .ok();
-    let err = tuckplot([
+    // fit uses the part of a 700 mm sheet the default device reaches (610 mm), and the design it
+    // writes plots as written.
+    let fitted = dir.join("f.toml");
+    let run = tuckplot([
         "fit",
         "--family",
         "dome",
         "--order",
         "8",
         "--size",
-        "600x300",
+        "250x120",
         "--sheet",
-        "1400x1400",
+        "700x700",
         "--out",
-        s(&dir.join("f.toml")),
-    ])
-    .user_error()
-    .to_string();
-    assert!(err.contains("sheet_outside_device"), "{err}");
+        s(&fitted),
+    ]);
+    run.ok();
+    assert!(
+        run.stderr.contains("the design uses a 610 x 700 mm sheet"),
+        "{}",
+        run.stderr
+    );
+    assert!(
+        std::fs::read_to_string(&fitted)
+            .unwrap()
+            .contains("sheet_mm = [610.0, 700.0]")
+    );
+    tuckplot(["plot", s(&fitted), "--out", s(&dir.join("fitted"))]).ok();
     // fit refuses an output it cannot write before its search (nothing printed).
     std::fs::create_dir_all(dir.join("taken.toml")).unwrap();
     let run = tuckplot([

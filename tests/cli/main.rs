@@ -1246,10 +1246,10 @@ fn assert_run_order(out: &std::path::Path, manifest: &Value, sample: &str) {
             .unwrap()["tile"]
             .to_string();
         let svg = std::fs::read_to_string(out.join(&svg_name)).unwrap();
-        if svg.contains("id=\"score-valley\"") {
+        if svg.contains("id=\"SCORE_VALLEY\"") {
             last_valley.insert(tile.clone(), k);
         }
-        let svg_cut = svg.contains("id=\"cut\"");
+        let svg_cut = svg.contains("id=\"CUT\"");
         let hpgl = std::fs::read_to_string(out.join(format!("{job}.hpgl"))).unwrap();
         // The cut tool (SP2 in the shipped profiles) on more than the pin holes' 9.4 mm.
         let hpgl_cut = hpgl_tool_runs(&hpgl).iter().any(|(tool, run)| {
@@ -1393,7 +1393,9 @@ fn the_stools_outline_is_one_closed_path_per_pass_with_an_overcut() {
     }
     let svg = std::fs::read_to_string(out.join("stool-cut.svg")).unwrap();
     assert!(svg.contains("width=\"500mm\" height=\"500mm\" viewBox=\"0 0 500 500\""));
-    assert_eq!(svg.matches("<path ").count(), 1);
+    // The outline, and the sheet's frame (not cut) after it.
+    assert_eq!(svg.matches("<path ").count(), 2);
+    assert!(svg.contains("<g id=\"SHEET_FRAME\""));
     assert!(svg.contains(" Z\"/>"), "the outline is Z-closed");
     let dxf = std::fs::read_to_string(out.join("stool-cut.dxf")).unwrap();
     assert_eq!(
