@@ -152,7 +152,7 @@ pub fn picture(pattern: &CreasePattern, fin_class: &[&str], view: View) -> Pictu
 
 /// The most pairs of faces whose screen boxes meet that the drawing order is refined over
 /// (each is tested where the two faces overlap).
-pub const MAX_REFINED_PAIRS: usize = 1_000_000;
+pub const MAX_REFINED_PAIRS: usize = 300_000;
 
 /// The centroid order corrected where two faces overlap on the screen: at a point both cover,
 /// the nearer must be drawn after the farther. The constraints are met by a topological sort

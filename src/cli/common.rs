@@ -226,10 +226,22 @@ pub fn write_plot(
                         .is_some_and(|n| n.starts_with(|c: char| c.is_ascii_digit()))
             })
         };
+        // A device with one holder runs one file per tool, changed by hand.
         for e in manifest.files.iter().filter(|e| of_job(&e.file)) {
-            if let (Some(g), true) = (e.dial_force_g, e.file.ends_with(".hpgl")) {
+            if !e.file.ends_with(".hpgl") {
+                continue;
+            }
+            let mut first = Vec::new();
+            if let Some(tool) = &e.holder_tool {
+                first.push(format!("put {tool} in the holder"));
+            }
+            if let Some(g) = e.dial_force_g {
+                first.push(format!("set {g} g on the panel"));
+            }
+            if !first.is_empty() {
                 text.push_str(&format!(
-                    "     set {g} g on the panel, then send {}\n",
+                    "     {}, then send {}\n",
+                    first.join(" and "),
                     e.file
                 ));
             }

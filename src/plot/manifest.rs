@@ -23,6 +23,9 @@ pub struct ManifestEntry {
     /// For a device without a force command: the force to set on its panel before this file.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub dial_force_g: Option<f64>,
+    /// For a device with one tool holder: the tool to put in before this file.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub holder_tool: Option<String>,
     /// HPGL: the force each device layer sends, in run order.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub forces: Vec<LayerForce>,

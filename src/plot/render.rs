@@ -30,6 +30,7 @@ impl OutputFile {
             bytes: bytes.len(),
             sha256: crate::output::seal::sha256_hex(&bytes),
             dial_force_g: None,
+            holder_tool: None,
             forces: Vec::new(),
             summary: None,
         };
@@ -55,11 +56,34 @@ fn layer_forces(job: &Job, device: &crate::profile::Device) -> Vec<LayerForce> {
 }
 
 /// A rendered file before it gets its name: format, the job it is of, a file-name suffix,
-/// extension, bytes, and the force to dial in first (panel-force devices).
-type Rendered = (Format, Job, String, &'static str, Vec<u8>, Option<f64>);
+/// extension, bytes, and what the person at the cutter does before sending it.
+type Rendered = (Format, Job, String, &'static str, Vec<u8>, Before);
 
-/// The HPGL files of a job: one, or for a device without a force command one per run of
-/// layers with the same force (`-1-350g`, `-2-180g`, ...), so each runs at its own setting.
+/// What is done at the cutter before a file is sent: the force to dial in (a device without a
+/// force command), the tool to put in the one holder (a device without a pen command).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Before {
+    /// Force to set on the panel, g.
+    pub dial_force_g: Option<f64>,
+    /// The tool to put in the holder (`the blade (tool 2)`).
+    pub holder_tool: Option<String>,
+}
+
+/// The tool a layer runs with, as the person at the cutter names it: the blade cuts the pin
+/// holes and the outline, the creasing tool scores and draws the marks.
+fn tool_name(layer: &crate::job::Layer) -> String {
+    use crate::job::Role;
+    match layer.role {
+        Role::Pins | Role::Cut => format!("the blade (tool {})", layer.tool.pen),
+        _ => format!("the creasing tool (tool {})", layer.tool.pen),
+    }
+}
+
+/// The HPGL files of a job: one, or one per run of layers the device cannot switch between by
+/// itself, each with what to do first: a device without a force command needs one file per
+/// force (`-1-350g`, `-2-180g`, ...), set on its panel; a device with one holder (no pen
+/// command) one file per tool (`-1-tool2`, ...), changed by hand, so the blade's pin holes are
+/// never scored with the creasing tool nor the scores cut with the blade.
 fn hpgl_files(job: &Job, options: &PlotOptions) -> Result<Vec<Rendered>, PlotError> {
     let device = &options.device;
     let mut groups: Vec<Job> = Vec::new();
@@ -68,38 +92,48 @@ fn hpgl_files(job: &Job, options: &PlotOptions) -> Result<Vec<Rendered>, PlotErr
         .iter()
         .filter(|l| l.cut_by_device && !l.paths.is_empty())
     {
+        let same = |g: &Job| {
+            let first = &g.layers[0].tool;
+            (device.force_command || first.force == layer.tool.force)
+                && (device.pen_command || first.pen == layer.tool.pen)
+        };
         match groups.last_mut() {
-            Some(g) if device.force_command || g.layers[0].tool.force == layer.tool.force => {
-                g.layers.push(layer.clone())
-            }
+            Some(g) if same(g) => g.layers.push(layer.clone()),
             _ => groups.push(Job {
                 layers: vec![layer.clone()],
                 ..job.clone()
             }),
         }
     }
+    let before = |g: &Job| Before {
+        dial_force_g: (!device.force_command).then(|| g.layers[0].tool.force),
+        holder_tool: (!device.pen_command).then(|| tool_name(&g.layers[0])),
+    };
     if groups.len() <= 1 {
         let bytes = write::hpgl::write(job, device)?.into_bytes();
-        let dial = (!device.force_command)
-            .then(|| groups.first().map(|g| g.layers[0].tool.force))
-            .flatten();
+        let first = groups.first().map(before).unwrap_or_default();
         return Ok(vec![(
             Format::Hpgl,
             job.clone(),
             String::new(),
             "hpgl",
             bytes,
-            dial,
+            first,
         )]);
     }
     groups
         .into_iter()
         .enumerate()
         .map(|(k, g)| {
-            let force = g.layers[0].tool.force;
+            let tool = &g.layers[0].tool;
             let bytes = write::hpgl::write(&g, device)?.into_bytes();
-            let suffix = format!("-{}-{}g", k + 1, force);
-            Ok((Format::Hpgl, g, suffix, "hpgl", bytes, Some(force)))
+            let suffix = if device.force_command {
+                format!("-{}-tool{}", k + 1, tool.pen)
+            } else {
+                format!("-{}-{}g", k + 1, tool.force)
+            };
+            let first = before(&g);
+            Ok((Format::Hpgl, g, suffix, "hpgl", bytes, first))
         })
         .collect()
 }
@@ -119,7 +153,10 @@ pub fn render(
     let text_of = |job: &Job| -> Result<Vec<Rendered>, PlotError> {
         let mut out = Vec::new();
         for &format in formats {
-            let one = |ext, bytes| (format, job.clone(), String::new(), ext, bytes, None);
+            let one = |ext, bytes| {
+                let nothing = Before::default();
+                (format, job.clone(), String::new(), ext, bytes, nothing)
+            };
             match format {
                 Format::Dxf => out.push(one("dxf", write::dxf::write_cutting(job)?)),
                 Format::Svg => out.push(one("svg", write::svg::cutter(job)?.into_bytes())),
@@ -166,11 +203,18 @@ pub fn render(
     };
     for ((job, mut outputs), pdf) in plan.jobs.iter().zip(text).zip(pdfs) {
         if let Some(pdf) = pdf {
-            outputs.push((Format::Pdf, job.clone(), String::new(), "pdf", pdf, None));
+            outputs.push((
+                Format::Pdf,
+                job.clone(),
+                String::new(),
+                "pdf",
+                pdf,
+                Before::default(),
+            ));
         }
         // Manifest order follows the requested formats.
         outputs.sort_by_key(|(f, ..)| formats.iter().position(|x| x == f));
-        for (format, part, suffix, ext, bytes, dial_force_g) in outputs {
+        for (format, part, suffix, ext, bytes, before) in outputs {
             let file = format!("{}{suffix}.{ext}", job.stem());
             files.push(OutputFile {
                 entry: ManifestEntry {
@@ -180,7 +224,8 @@ pub fn render(
                     tile: job.tile.map(|t| t.name()),
                     bytes: bytes.len(),
                     sha256: crate::output::seal::sha256_hex(&bytes),
-                    dial_force_g,
+                    dial_force_g: before.dial_force_g,
+                    holder_tool: before.holder_tool,
                     forces: if format == Format::Hpgl {
                         layer_forces(&part, &options.device)
                     } else {
@@ -204,6 +249,7 @@ pub fn render(
                 bytes: bytes.len(),
                 sha256: crate::output::seal::sha256_hex(&bytes),
                 dial_force_g: None,
+                holder_tool: None,
                 forces: Vec::new(),
                 summary: None,
             },

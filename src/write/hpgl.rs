@@ -120,7 +120,8 @@ pub fn write(job: &Job, device: &Device) -> Result<String, WriteError> {
     }
     // Park where the device profile says (the ordering and the time estimate assume it).
     let (px, py) = to_device(DVec2::from_array(device.park_mm), job.sheet_mm, device);
-    out.push_str("PU;SP0;");
+    // A device without a pen command takes no `SP` (its one holder is changed by hand).
+    out.push_str(if device.pen_command { "PU;SP0;" } else { "PU;" });
     out.push_str(if device.absolute { "PU" } else { "PA;PU" });
     let _ = writeln!(out, "{px},{py};");
     Ok(out)
@@ -215,6 +216,12 @@ mod tests {
                 |d| d.park_mm = [5.0, 60.0],
                 1,
                 "IN;PA;\nPU;SP2;VS10;FS150;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU5,60;\n",
+            ),
+            (
+                // One holder: no pen selected, none put away.
+                |d| d.pen_command = false,
+                1,
+                "IN;PA;\nPU;VS10;FS150;\nPU10,20;PD30,20,30,50;\nPU;PU0,0;\n",
             ),
             (
                 // Scores (open paths) get no overcut: only closed cuts do.

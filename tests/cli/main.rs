@@ -1,5 +1,6 @@
 //! Integration tests: the `tuckplot` binary on every sample and on bad inputs.
 
+mod cutter;
 mod fit;
 mod hostile;
 mod names;
