@@ -76,8 +76,9 @@ pub fn store(path: &Path, record: &Record) -> std::io::Result<()> {
         .recursive(true)
         .mode(0o700)
         .create(dir)?;
-    let fresh = path.with_extension(format!("{}.new", std::process::id()));
-    let _ = std::fs::remove_file(&fresh);
+    let mut tag = [0u8; 8];
+    getrandom::fill(&mut tag).map_err(|e| std::io::Error::other(e.to_string()))?;
+    let fresh = path.with_extension(format!("{}.new", super::seal::sha256_hex(&tag)));
     let mut f = std::fs::OpenOptions::new()
         .write(true)
         .create_new(true)

@@ -81,8 +81,11 @@ impl Seal {
             // process making one at the same time reads the winner's.
             let mut key = [0u8; KEY_BYTES];
             getrandom::fill(&mut key).ok()?;
-            let fresh = dir.join(format!("{KEY_FILE}.{}.new", std::process::id()));
-            let _ = std::fs::remove_file(&fresh);
+            // Its own name per writer (threads of one process too), so no writer links another's
+            // half-written key.
+            let mut tag = [0u8; 8];
+            getrandom::fill(&mut tag).ok()?;
+            let fresh = dir.join(format!("{KEY_FILE}.{}.new", hex(&tag)));
             let mut f = std::fs::OpenOptions::new()
                 .write(true)
                 .create_new(true)

@@ -60,12 +60,7 @@ pub fn check_forces(options: &PlotOptions) -> Result<Vec<String>, PlotError> {
     };
     let m = &options.material;
     let mut warnings = Vec::new();
-    for (operation, op) in [
-        ("mountain", &m.mountain),
-        ("valley", &m.valley),
-        ("flat", &m.flat),
-        ("cut", &m.cut),
-    ] {
+    for (operation, op) in m.operations() {
         let level = (op.force_g / per_level).round();
         let (what, limit, sent) = if level > max as f64 {
             (
@@ -137,12 +132,7 @@ pub fn check_speeds(options: &PlotOptions) -> Result<Vec<String>, PlotError> {
     }
     let m = &options.material;
     let mut warnings = Vec::new();
-    for (operation, op) in [
-        ("mountain", &m.mountain),
-        ("valley", &m.valley),
-        ("flat", &m.flat),
-        ("cut", &m.cut),
-    ] {
+    for (operation, op) in m.operations() {
         if op.speed_mm_s < VS_STEP_MM_S {
             return Err(PlotError::SpeedOutOfRange {
                 profile: m.name.clone(),

@@ -171,6 +171,18 @@ pub struct Material {
     pub cut: Operation,
 }
 
+impl Material {
+    /// The four operations with their names, in the order profiles list them.
+    pub fn operations(&self) -> [(&'static str, &Operation); 4] {
+        [
+            ("mountain", &self.mountain),
+            ("valley", &self.valley),
+            ("flat", &self.flat),
+            ("cut", &self.cut),
+        ]
+    }
+}
+
 fn tab_width() -> f64 {
     0.8
 }
@@ -436,12 +448,7 @@ pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
             ),
         ));
     }
-    for (label, op) in [
-        ("mountain", &m.mountain),
-        ("valley", &m.valley),
-        ("flat", &m.flat),
-        ("cut", &m.cut),
-    ] {
+    for (label, op) in m.operations() {
         check_operation(&src, label, op)?;
     }
     Ok(m)

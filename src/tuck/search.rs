@@ -304,10 +304,10 @@ mod tests {
         out
     }
 
-    #[test]
-    fn a_crossing_of_two_wedge0_fin_faces_is_one_hit() {
+    /// An order-12 design whose two edits open the one region R:4-10 (m = 3), with its outside
+    /// and surface.
+    fn r4_10() -> (Strip, Vec<Region>, Side, SurfaceSet, Tolerances) {
         use crate::geometry::{ForwardSpec, find_regions};
-        use crate::tuck::contact::{Contact, triangle_contact};
         let tol = Tolerances::default();
         let spec = ForwardSpec {
             order: 12,
@@ -321,10 +321,17 @@ mod tests {
         let strip =
             crate::test_support::edited_strip(&spec, &[(6, -6.0, 4.0), (8, 3.0, 0.0)], &tol);
         let regions = find_regions(&strip, &tol);
-        assert_eq!(regions.len(), 1);
-        assert_eq!(regions[0].id(), "R:4-10");
         let outside = crate::geometry::orientation::outside(&strip);
         let surface = SurfaceSet::new(&strip, &tol);
+        (strip, regions, outside, surface, tol)
+    }
+
+    #[test]
+    fn a_crossing_of_two_wedge0_fin_faces_is_one_hit() {
+        use crate::tuck::contact::{Contact, triangle_contact};
+        let (strip, regions, outside, surface, tol) = r4_10();
+        assert_eq!(regions.len(), 1);
+        assert_eq!(regions[0].id(), "R:4-10");
         let result = search(&strip, &regions[0], false, &surface, outside, None, &tol).unwrap();
         let (s, roots) = (vec![0.3, 0.5], vec![1, -1]);
         let entry = result
@@ -360,22 +367,8 @@ mod tests {
 
     #[test]
     fn a_search_past_its_budget_is_refused_before_any_entry_is_built() {
-        use crate::geometry::{ForwardSpec, find_regions};
-        let tol = Tolerances::default();
-        let spec = ForwardSpec {
-            order: 12,
-            phi: 100f64.to_radians(),
-            radii: vec![
-                31.5, 36.8, 58.1, 74.4, 85.1, 111.5, 101.6, 143.6, 125.0, 177.9, 165.0, 200.0,
-            ],
-            branch: vec![],
-            free_angles: Default::default(),
-        };
-        let strip =
-            crate::test_support::edited_strip(&spec, &[(6, -6.0, 4.0), (8, 3.0, 0.0)], &tol);
-        let mut region = find_regions(&strip, &tol).remove(0);
-        let outside = crate::geometry::orientation::outside(&strip);
-        let surface = SurfaceSet::new(&strip, &tol);
+        let (strip, mut regions, outside, surface, tol) = r4_10();
+        let mut region = regions.remove(0);
         // 13 t-points: 2^13 = 8 192 root combinations (their vertices are never looked at).
         region.q = vec![region.q[0]; 13];
         let e = search(&strip, &region, true, &surface, outside, None, &tol).unwrap_err();

@@ -1,25 +1,14 @@
 //! Every cutter as written (issue 27): a device with one tool holder, the layers a CAM user
 //! maps, the DXF header readers print by, SVG jobs that stay registered in any importer.
 
-use super::util::{path, tuckplot};
-use std::path::{Path, PathBuf};
-
-fn sandbox(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("tuckplot-cutter-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
+use super::util::{path, s, sandbox, tuckplot};
+use std::path::Path;
 
 fn manifest(dir: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap()).unwrap()
 }
 
-/// The pens an HPGL file selects and the force it sends (none: no `SP` / `FS`).
+/// The `SP` commands of an HPGL file.
 fn pens(hpgl: &str) -> Vec<String> {
     hpgl.split(';')
         .filter(|c| c.trim_start().starts_with("SP"))
@@ -29,7 +18,7 @@ fn pens(hpgl: &str) -> Vec<String> {
 
 #[test]
 fn a_device_with_one_holder_gets_one_file_per_tool_and_is_told_to_change_it() {
-    let dir = sandbox("one-holder");
+    let dir = sandbox("cutter-one-holder");
     let device = std::fs::read_to_string(path("profiles/device-generic-hpgl.toml"))
         .unwrap()
         .replace("name = \"generic-hpgl\"", "name = \"one-holder\"")
@@ -103,7 +92,7 @@ fn a_device_with_one_holder_gets_one_file_per_tool_and_is_told_to_change_it() {
 
 #[test]
 fn the_dxf_header_is_metric_and_limited_to_the_sheet() {
-    let dir = sandbox("dxf");
+    let dir = sandbox("cutter-dxf");
     tuckplot([
         "plot",
         "samples/dome.toml",
@@ -146,7 +135,7 @@ fn the_dxf_header_is_metric_and_limited_to_the_sheet() {
 
 #[test]
 fn every_svg_job_of_a_sheet_has_the_sheets_bounds() {
-    let dir = sandbox("svg");
+    let dir = sandbox("cutter-svg");
     tuckplot([
         "plot",
         "samples/stool.toml",

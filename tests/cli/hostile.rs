@@ -2,21 +2,10 @@
 //! profiles named by a design outside its folder, searches and drawings past their budgets,
 //! standard error and output that fail. Each case runs the binary in a folder of its own.
 
-use super::util::{path, tuckplot};
-use std::path::{Path, PathBuf};
+use super::util::{path, s, sandbox, tuckplot};
+use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
-
-fn sandbox(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("tuckplot-hostile-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
 
 /// Run the binary with a deadline: a run that blocks (on a FIFO) is killed and fails the test
 /// instead of hanging it. Returns (exit code, stdout, stderr).
@@ -53,7 +42,7 @@ fn mkfifo(p: &Path) {
 
 #[test]
 fn a_planted_journal_and_backup_replace_no_file() {
-    let dir = sandbox("journal");
+    let dir = sandbox("hostile-journal");
     std::fs::write(dir.join("dome.toml"), "the user's design").unwrap();
     std::fs::write(dir.join("notes.txt"), "notes").unwrap();
     std::fs::write(
@@ -92,7 +81,7 @@ fn a_planted_journal_and_backup_replace_no_file() {
 
 #[test]
 fn plot_removes_only_its_own_unchanged_outputs_and_says_so() {
-    let dir = sandbox("stale");
+    let dir = sandbox("hostile-stale");
     let out = dir.join("out");
     let o = s(&out);
     tuckplot(["plot", "samples/dome.toml", "--guide", "--out", o]).ok();
@@ -168,7 +157,7 @@ fn plot_removes_only_its_own_unchanged_outputs_and_says_so() {
 
 #[test]
 fn fifos_devices_and_proc_are_refused_without_blocking() {
-    let dir = sandbox("fifo");
+    let dir = sandbox("hostile-fifo");
     let fifo = dir.join("design.toml");
     mkfifo(&fifo);
     let limit = Duration::from_secs(60);
@@ -192,7 +181,7 @@ fn fifos_devices_and_proc_are_refused_without_blocking() {
         assert!(stderr.contains("not a regular file"), "{args:?}: {stderr}");
     }
     // A design naming a FIFO beside it as its profile.
-    let kit = sandbox("fifo-kit");
+    let kit = sandbox("hostile-fifo-kit");
     mkfifo(&kit.join("pp.toml"));
     let mut design = std::fs::read_to_string(path("samples/dome.toml")).unwrap();
     design.push_str("\n[fabrication]\nprofile = \"pp.toml\"\n");
@@ -204,7 +193,7 @@ fn fifos_devices_and_proc_are_refused_without_blocking() {
     assert_eq!(code, Some(2), "{stderr}");
     assert!(stderr.contains("a FIFO"), "{stderr}");
     // ... or a symbolic link beside it (to any file of the reader's).
-    let linked = sandbox("link-kit");
+    let linked = sandbox("hostile-link-kit");
     std::os::unix::fs::symlink("/etc/passwd", linked.join("pp.toml")).unwrap();
     std::fs::write(linked.join("d.toml"), design).unwrap();
     let (code, _, stderr) = within(
@@ -223,7 +212,7 @@ fn fifos_devices_and_proc_are_refused_without_blocking() {
 
 #[test]
 fn a_full_or_closed_standard_error_stops_nothing() {
-    let dir = sandbox("stderr");
+    let dir = sandbox("hostile-stderr");
     // The stool on 300 mm sheets has notes for stderr; /dev/full fails every write.
     let full = std::fs::OpenOptions::new()
         .write(true)
@@ -273,7 +262,7 @@ fn a_full_or_closed_standard_error_stops_nothing() {
 
 #[test]
 fn svg_3d_has_the_guides_budget() {
-    let dir = sandbox("svg3d");
+    let dir = sandbox("hostile-svg3d");
     // N = 360 with 20 rings: 431 bytes, 21 600 creases.
     let radii: Vec<String> = (0..20)
         .map(|k| {
@@ -317,7 +306,7 @@ fn svg_3d_has_the_guides_budget() {
 
 #[test]
 fn limits_agree_across_commands() {
-    let dir = sandbox("limits");
+    let dir = sandbox("hostile-limits");
     // fit takes plot's margin minimum.
     let err = tuckplot([
         "fit",
@@ -465,7 +454,7 @@ fn limits_agree_across_commands() {
 
 #[test]
 fn messages_do_not_echo_unbounded_input() {
-    let dir = sandbox("echo");
+    let dir = sandbox("hostile-echo");
     let long = "x".repeat(2 << 20);
     let design = std::fs::read_to_string(path("samples/dome.toml"))
         .unwrap()
@@ -494,7 +483,7 @@ fn messages_do_not_echo_unbounded_input() {
 
 #[test]
 fn short_outlines_that_lose_their_tabs_are_said() {
-    let dir = sandbox("tabs");
+    let dir = sandbox("hostile-tabs");
     let run = tuckplot([
         "plot",
         "samples/dome.toml",

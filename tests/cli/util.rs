@@ -143,3 +143,16 @@ pub fn snapshot(dir: &Path) -> Vec<(String, Vec<u8>)> {
     v.sort();
     v
 }
+
+/// A fresh folder for one test, `tag` naming it.
+pub fn sandbox(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("tuckplot-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A path as an argument.
+pub fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
