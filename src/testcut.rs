@@ -52,11 +52,16 @@ pub fn testcut_plan(name: &str, options: &PlotOptions) -> Result<Plan, PlotError
     let rungs_y = [40.0, 28.0, 16.0, 4.0, -8.0];
     let rung = |role: Role, op: &crate::profile::Operation, k: usize, a: DVec2, b: DVec2| {
         let mut tool = stage::split::tool_of(op);
-        tool.force = (op.force_g * LADDER[k]).round().max(1.0);
+        tool.force = rung_force(op, k);
         let mut l = Layer::new(role, tool);
         l.dash_mm = op.perforation.map(|p| [p.on_mm, p.off_mm]);
         l.paths.push(crate::job::Path::open(vec![a, b]));
         l
+    };
+    // A label says what the device is sent where it counts in levels (`V 260 g FS31`).
+    let with_level = |text: String, force: f64| match sent_level(force, &options.device) {
+        Some(sent) => format!("{text} {sent}"),
+        None => text,
     };
     let mut plan = plan_with(&testcut_segments(), name, options, |[front, back, _]| {
         let mut labels = Layer::new(Role::Reference, crate::job::Tool::none());
@@ -70,14 +75,14 @@ pub fn testcut_plan(name: &str, options: &PlotOptions) -> Result<Plan, PlotError
             let l = rung(Role::Mountain, &m.mountain, k, a, b);
             labels.labels.push(label(
                 DVec2::new(-18.0, y - 1.0),
-                format!("M {} g", l.tool.force),
+                with_level(format!("M {} g", l.tool.force), l.tool.force),
             ));
             front.layers.push(l);
             let (a, b) = (DVec2::new(5.0, y), DVec2::new(35.0, y));
             let l = rung(Role::Valley, &m.valley, k, a, b);
             labels.labels.push(label(
                 DVec2::new(37.0, y - 1.0),
-                format!("V {} g", l.tool.force),
+                with_level(format!("V {} g", l.tool.force), l.tool.force),
             ));
             back.layers.push(l);
         }
@@ -86,9 +91,8 @@ pub fn testcut_plan(name: &str, options: &PlotOptions) -> Result<Plan, PlotError
                 let x = -50.0 + 21.0 * k as f64;
                 let (a, b) = (DVec2::new(x, -24.0), DVec2::new(x + 14.0, -24.0));
                 let l = rung(Role::Flat, &m.flat, k, a, b);
-                labels
-                    .labels
-                    .push(label(DVec2::new(x, -21.0), format!("L {} g", l.tool.force)));
+                let text = with_level(format!("L {} g", l.tool.force), l.tool.force);
+                labels.labels.push(label(DVec2::new(x, -21.0), text));
                 front.layers.push(l);
             }
         }
@@ -100,5 +104,58 @@ pub fn testcut_plan(name: &str, options: &PlotOptions) -> Result<Plan, PlotError
     })?;
     // The square cut out measures 110 mm: a scale check of its own, so no note.
     plan.notes.clear();
+    plan.warnings.extend(alike_rungs(options));
     Ok(plan)
+}
+
+/// A rung's force as the ladder sets it, g.
+fn rung_force(op: &crate::profile::Operation, k: usize) -> f64 {
+    (op.force_g * LADDER[k]).round().max(1.0)
+}
+
+/// What a rung of `force_g` sends (`FS31`) on a device that counts force in levels; `None`
+/// where the file's force is the grams themselves (or set on the panel).
+fn sent_level(force_g: f64, device: &crate::profile::Device) -> Option<String> {
+    (device.force_command && device.grams_per_force_level.is_some())
+        .then(|| format!("FS{}", crate::write::hpgl::force_arg(force_g, device)))
+}
+
+/// Rungs of one kind that send the same level (a clamped or coarse device): they score alike,
+/// so the ladder cannot tell them apart.
+fn alike_rungs(options: &PlotOptions) -> Vec<String> {
+    let m = &options.material;
+    let mut warnings = Vec::new();
+    let kinds = [
+        ("mountain", &m.mountain),
+        ("valley", &m.valley),
+        ("flat", &m.flat),
+    ];
+    for (kind, op) in kinds {
+        if kind == "flat" && m.flat_creases != crate::profile::FlatCreases::Light {
+            continue;
+        }
+        let rungs: Vec<(f64, Option<String>)> = (0..LADDER.len())
+            .map(|k| rung_force(op, k))
+            .map(|f| (f, sent_level(f, &options.device)))
+            .collect();
+        for (i, (_, sent)) in rungs.iter().enumerate() {
+            let Some(sent) = sent else { continue };
+            let first = rungs.iter().position(|(_, s)| s.as_ref() == Some(sent));
+            if first == Some(i) {
+                let same: Vec<String> = rungs
+                    .iter()
+                    .filter(|(_, s)| s.as_ref() == Some(sent))
+                    .map(|(g, _)| format!("{g} g"))
+                    .collect();
+                if same.len() > 1 {
+                    warnings.push(format!(
+                        "the {kind} rungs of {} all send {sent} on {}: they score alike",
+                        same.join(", "),
+                        options.device.name
+                    ));
+                }
+            }
+        }
+    }
+    warnings
 }

@@ -179,3 +179,41 @@ fn every_svg_job_of_a_sheet_has_the_sheets_bounds() {
     }
     assert!(seen >= 9, "{seen} SVG jobs");
 }
+
+#[test]
+fn testcut_rungs_that_a_clamped_device_sends_alike_are_said() {
+    let dir = sandbox("cutter-testcut");
+    let run = tuckplot([
+        "testcut",
+        "--device",
+        "graphtec-style",
+        "--clamp-forces",
+        "--format",
+        "dxf",
+        "--out",
+        s(&dir),
+    ]);
+    run.ok();
+    assert!(
+        run.stderr.contains(
+            "the valley rungs of 230 g, 260 g all send FS31 on graphtec-style: they score alike"
+        ),
+        "{}",
+        run.stderr
+    );
+    // The labels say what each rung sends.
+    let front = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.to_string_lossy().ends_with("-front.dxf"))
+        .unwrap();
+    let dxf = std::fs::read_to_string(front).unwrap();
+    assert!(
+        dxf.contains("V 260 g FS31") && dxf.contains("V 230 g FS31"),
+        "the labels"
+    );
+    // A device that takes grams sends each rung its own force: no warning, no level.
+    let grams = tuckplot(["testcut", "--format", "dxf", "--out", s(&dir.join("g"))]);
+    grams.ok();
+    assert!(!grams.stderr.contains("alike"), "{}", grams.stderr);
+}
