@@ -170,17 +170,19 @@ proptest! {
         let banded = stage::tile(&front, lo, hi, margin, 15.0);
         let total_banded: f64 = banded.iter().map(|t| layer_length(t, Role::Mountain)).sum();
         prop_assert!(total_banded >= length_of(&segs, CreaseKind::Mountain) - 1e-6);
-        // For plotting the band is a glue tab on one side of each seam: the scores of the
-        // pieces add up to the whole again, each line scored once.
-        let plotted = stage::tile::tile_sheet(&front, (lo, hi), margin, 15.0, stage::tile::Piece::Back, &[]);
-        let total_plotted: f64 = plotted.iter().map(|t| layer_length(t, Role::Mountain)).sum();
-        prop_assert!((total_plotted - length_of(&segs, CreaseKind::Mountain)).abs() < 1e-6, "{} vs {}", total_plotted, length_of(&segs, CreaseKind::Mountain));
-        // Equal tiles that span the pattern: none is a sliver.
-        let (cols, rows, step) = stage::tile::grid(lo, hi, DVec2::splat(sheet - 2.0 * margin), 15.0);
-        prop_assert!(cols * rows == plotted.len());
-        if cols > 1 {
-            prop_assert!((cols as f64 * step.x + 15.0 - (hi.x - lo.x)).abs() < 1e-9);
-            prop_assert!(step.x + 15.0 <= sheet - 2.0 * margin + 1e-9);
+        // For plotting each piece carries its own share of the pattern: the pieces' scores add
+        // up to the whole again, each line scored once, and no piece is wider than the sheet.
+        let usable = DVec2::splat(sheet - 2.0 * margin);
+        let (cols, rows, _) = stage::tile::grid(lo, hi, usable, 15.0);
+        if let Ok(tiling) = stage::seams::layout(&segs, &[], (lo, hi), (cols, rows), usable, 15.0) {
+            let plotted = stage::tile::tile_sheet(&front, &tiling, margin, stage::tile::TileJob::Back, &[]);
+            let total_plotted: f64 = plotted.iter().map(|t| layer_length(t, Role::Mountain)).sum();
+            prop_assert!((total_plotted - length_of(&segs, CreaseKind::Mountain)).abs() < 1e-6, "{} vs {}", total_plotted, length_of(&segs, CreaseKind::Mountain));
+            prop_assert!(cols * rows == plotted.len());
+            for p in &tiling.pieces {
+                let e = p.extent();
+                prop_assert!((e.hi - e.lo).cmple(usable + 1e-9).all(), "piece {} is {:?}", p.id.name(), e.hi - e.lo);
+            }
         }
     }
 
@@ -524,65 +526,83 @@ fn the_reference_square_keeps_clear_of_the_part_on_every_sheet() {
 
 #[test]
 fn every_tiled_piece_of_the_stool_is_cut_free_along_its_seams() {
-    // On 480 and 300 mm sheets the stool's pieces: the outline clipped to the tile and the
-    // tile's edges inside the part join into closed loops (every end meets another), so each
-    // piece comes free; the tabs carry no scores.
+    // On 480 mm, 300 mm and 12 in sheets: each piece's cut is closed loops, outline and seams
+    // together, that hold exactly its share of the part and its glue laps (the areas add up to
+    // the part's and the laps'); every piece letters its id; no scored crease comes within the
+    // clearance of a lap.
     let segs = sample_segments("stool");
-    for (sheet, tiles) in [(480.0, 4), (300.0, 4)] {
-        let p = plan(
-            &segs,
-            "stool",
-            &options(profile::material("polypropylene-0.75mm").unwrap(), sheet),
-        )
-        .unwrap();
-        // The ids on the tabs: A1 has two (under A2 and B1), A2 and B1 one, B2 none.
-        let drawn = |tile: &str| {
+    let area = |p: &Path| {
+        let n = p.points.len();
+        0.5 * (0..n)
+            .map(|i| p.points[i].perp_dot(p.points[(i + 1) % n]))
+            .sum::<f64>()
+    };
+    let cut_area = |jobs: &[Job]| -> f64 {
+        jobs.iter()
+            .filter(|j| j.step == Step::Cut)
+            .flat_map(|j| j.layers.iter().filter(|l| l.role == Role::Cut))
+            .flat_map(|l| &l.paths)
+            .map(|p| {
+                assert!(p.closed, "a closed cut");
+                area(p).abs()
+            })
+            .sum()
+    };
+    let material = || profile::material("polypropylene-0.75mm").unwrap();
+    let whole = plan(&segs, "stool", &options(material(), 600.0)).unwrap();
+    assert!(whole.tiling.is_none());
+    let part = cut_area(&whole.jobs);
+    for sheet in [480.0, 300.0, 304.8] {
+        let p = plan(&segs, "stool", &options(material(), sheet)).unwrap();
+        let (tiling, _) = p.tiling.as_ref().expect("tiled");
+        assert_eq!(tiling.grid, (2, 2), "{sheet}");
+        let laps: f64 = tiling
+            .laps()
+            .map(|l| (l.rect.hi - l.rect.lo).element_product())
+            .sum();
+        let cuts = cut_area(&p.jobs);
+        assert!(
+            (cuts - part - laps).abs() < 1e-6,
+            "{sheet}: cut {cuts} = part {part} + laps {laps}"
+        );
+        for piece in &tiling.pieces {
             let front = p
                 .jobs
                 .iter()
-                .find(|j| j.step == Step::Front && j.stem().ends_with(tile))
+                .find(|j| j.step == Step::Front && j.tile == Some(piece.id))
                 .unwrap();
-            front
+            // Its marks are more than its ticks: the id's letters.
+            let marks: usize = front
                 .layers
                 .iter()
                 .filter(|l| l.role == Role::Registration)
                 .map(|l| l.paths.len())
-                .sum::<usize>()
-        };
-        let per_id = |text: &str| {
-            tuckplot::stage::lettering::text_paths(text, DVec2::ZERO, DVec2::X, 5.0).len()
-        };
-        assert_eq!(drawn("-A1"), per_id("A1>A2") + per_id("A1>B1"), "{sheet}");
-        assert_eq!(drawn("-A2"), per_id("A2>B2"), "{sheet}");
-        assert_eq!(drawn("-B1"), per_id("B1>B2"), "{sheet}");
-        assert_eq!(drawn("-B2"), 0, "{sheet}");
-        let cuts: Vec<&Job> = p.jobs.iter().filter(|j| j.step == Step::Cut).collect();
-        assert_eq!(cuts.len(), tiles, "{sheet}: one cut job per piece");
-        assert_eq!(p.jobs.len(), 3 * tiles, "{sheet}: no job for an empty tile");
-        for job in cuts {
-            let ends: Vec<DVec2> = job
-                .layers
+                .sum();
+            let ticks: usize = tiling
+                .laps()
+                .filter(|l| l.owner == piece.id || l.under == piece.id)
+                .map(|l| l.ticks.len())
+                .sum();
+            assert!(
+                marks > ticks,
+                "{sheet}: {} letters its id ({marks} marks, {ticks} ticks)",
+                piece.id.name()
+            );
+        }
+        for lap in tiling.laps() {
+            let c = tuckplot::stage::seams::CLEARANCE_MM - 1e-9;
+            for s in segs
                 .iter()
-                .filter(|l| l.role == Role::Cut)
-                .flat_map(|l| &l.paths)
-                .filter(|p| !p.closed)
-                .flat_map(|p| {
-                    let (a, b) = p.ends();
-                    [a, b]
-                })
-                .collect();
-            assert!(ends.len() >= 4, "{sheet}: {}: seams are cut", job.stem());
-            for (i, e) in ends.iter().enumerate() {
-                let partners = ends
-                    .iter()
-                    .enumerate()
-                    .filter(|(j, f)| *j != i && e.distance(**f) < 1e-6)
-                    .count();
-                assert_eq!(
-                    partners,
-                    1,
-                    "{sheet}: {}: the cut end {e} meets {partners} others",
-                    job.stem()
+                .filter(|s| matches!(s.kind, CreaseKind::Mountain | CreaseKind::Valley))
+            {
+                let near =
+                    tuckplot::stage::tile::clip_segment(s.a, s.b, lap.rect.lo - c, lap.rect.hi + c);
+                assert!(
+                    near.is_none(),
+                    "{sheet}: a crease {:?}-{:?} in lap {:?}",
+                    s.a,
+                    s.b,
+                    lap.rect
                 );
             }
         }

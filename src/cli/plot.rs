@@ -85,7 +85,8 @@ pub fn run(args: PlotArgs) -> anyhow::Result<()> {
     let step = 1.0 / options.device.units_per_mm;
     tuckplot::plot::check_resolution(&segs, step, &options.device.name).map_err(in_file)?;
     let plan = tuckplot::plot::plan(&segs, &design.name, &options).map_err(|e| match e {
-        e @ tuckplot::plot::PlotError::TooManyStrokes { .. } => in_file(e),
+        e @ (tuckplot::plot::PlotError::TooManyStrokes { .. }
+        | tuckplot::plot::PlotError::NoSeamPlacement { .. }) => in_file(e),
         e => user(e),
     })?;
     for w in &plan.warnings {

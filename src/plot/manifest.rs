@@ -60,10 +60,62 @@ pub struct Manifest {
     pub flip_axis: FlipAxis,
     /// Tiles (columns, rows).
     pub tiles: [usize; 2],
+    /// The pieces of a tiled part (empty when it fits one sheet).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub pieces: Vec<PieceEntry>,
     /// The jobs in the order a person runs them, with what to do before each.
     pub run_order: Vec<RunStep>,
     /// Every file.
     pub files: Vec<ManifestEntry>,
+}
+
+/// A piece of a tiled part, in the crease pattern's frame with its origin at the pattern's
+/// bounding-box minimum (`inspect --json`'s `bbox_cp_mm[0]`), mm.
+#[derive(Debug, Clone, Serialize)]
+pub struct PieceEntry {
+    /// Its name, on the material and in its files' names.
+    pub id: String,
+    /// The part of the pattern it carries: `[x0, y0, x1, y1]`.
+    pub rect_mm: [f64; 4],
+    /// Its glue laps (plain material under the neighbour named in `under`).
+    pub laps_mm: Vec<LapEntry>,
+}
+
+/// A glue lap of a piece.
+#[derive(Debug, Clone, Serialize)]
+pub struct LapEntry {
+    /// `[x0, y0, x1, y1]`, the frame of [`PieceEntry::rect_mm`].
+    pub rect_mm: [f64; 4],
+    /// The piece glued over it.
+    pub under: String,
+}
+
+/// The manifest's pieces of a plan.
+fn pieces(plan: &Plan) -> Vec<PieceEntry> {
+    let Some((tiling, origin)) = &plan.tiling else {
+        return Vec::new();
+    };
+    let round = |v: f64| (v * 1000.0).round() / 1000.0;
+    let rect = |r: &crate::stage::seams::Rect| {
+        let (a, b) = (r.lo - *origin, r.hi - *origin);
+        [a.x, a.y, b.x, b.y].map(round)
+    };
+    tiling
+        .pieces
+        .iter()
+        .map(|p| PieceEntry {
+            id: p.id.name(),
+            rect_mm: rect(&p.body),
+            laps_mm: p
+                .laps
+                .iter()
+                .map(|l| LapEntry {
+                    rect_mm: rect(&l.rect),
+                    under: l.under.name(),
+                })
+                .collect(),
+        })
+        .collect()
 }
 
 /// One job of the run order.
@@ -116,6 +168,7 @@ impl Manifest {
             sheet_mm: options.sheet_mm.to_array(),
             flip_axis: options.flip_axis,
             tiles: [plan.grid.0, plan.grid.1],
+            pieces: pieces(plan),
             run_order: run_order(plan),
             files: files.iter().map(|f| f.entry.clone()).collect(),
         }

@@ -139,6 +139,24 @@ pub enum PlotError {
         /// [`MAX_SHEETS`].
         limit: usize,
     },
+    /// No placement of the tile seams glues a pair of pieces off the scored creases.
+    #[error(
+        "no_seam_placement: on sheets of {w} x {h} mm no placement of the seams gives pieces {a} and {b} {min} mm of glue lap clear of the scored creases (the most: {lap_mm:.1} mm); use another --sheet (a glued crease cannot fold)"
+    )]
+    NoSeamPlacement {
+        /// One piece of the pair.
+        a: String,
+        /// The other.
+        b: String,
+        /// The most lap the search found for them, mm.
+        lap_mm: f64,
+        /// The least it needs ([`stage::seams::MIN_LAP_MM`]).
+        min: f64,
+        /// Sheet width.
+        w: f64,
+        /// Sheet height.
+        h: f64,
+    },
     /// A profile force the device cannot send.
     #[error(
         "force_out_of_range: profile {profile}: the {operation} force of {force_g} g is {what} what device {device} can send ({limit}); change the profile, or pass --clamp-forces to send the nearest it can"
@@ -183,7 +201,7 @@ pub enum PlotError {
     },
     /// More strokes than one plot may order and send.
     #[error(
-        "too_many_strokes: the plot would send {strokes} strokes to the cutter (crease lines, seam cuts and marks on {sheets} sheet(s)), over the limit of {limit}; use a larger --sheet, or a design with fewer rings or a lower order N"
+        "too_many_strokes: the plot would send {strokes} strokes to the cutter (crease lines, seam cuts and marks on {sheets} sheet(s)), over the limit of {limit}; use a larger --sheet, a profile with longer perforation dashes, or a design with fewer rings or a lower order N"
     )]
     TooManyStrokes {
         /// Strokes of all jobs.
@@ -222,6 +240,8 @@ pub struct Plan {
     pub lines: Vec<Segment>,
     /// Columns and rows of tiles (1 x 1 when the pattern fits).
     pub grid: (usize, usize),
+    /// The pieces when tiled, with the pattern's bounding-box minimum (CP frame).
+    pub tiling: Option<(stage::seams::Tiling, DVec2)>,
     /// What the user should know (forces clamped).
     pub warnings: Vec<String>,
     /// Notes: sheets with no room for the 100 mm reference square.
@@ -269,7 +289,8 @@ pub(crate) fn plan_with(
     let (front, back, cut) = stage::split(segs, &options.material, name, sheet, options.flip_axis);
     let mut three = [front, back, cut];
     adjust(&mut three);
-    let (sheets, grid) = lay_out(segs, three, options)?;
+    let (sheets, tiling) = lay_out(segs, three, options)?;
+    let grid = tiling.as_ref().map_or((1, 1), |t| t.0.grid);
     let mut untabbed = Vec::new();
     let prepared: Vec<Job> = sheets
         .into_iter()
@@ -314,6 +335,7 @@ pub(crate) fn plan_with(
         jobs,
         lines,
         grid,
+        tiling,
         warnings,
         notes,
     })
@@ -336,13 +358,13 @@ pub fn tile_grid(
 }
 
 /// The (front, back, cut) jobs of every sheet, in the sheet frame: placed in the middle of one
-/// sheet when the pattern fits, else tiled (with the tile grid).
+/// sheet when the pattern fits, else tiled (with the pieces and the bounding-box minimum).
 #[allow(clippy::type_complexity)]
 fn lay_out(
     segs: &[Segment],
     [front, back, cut]: [Job; 3],
     options: &PlotOptions,
-) -> Result<(Vec<[Job; 3]>, (usize, usize)), PlotError> {
+) -> Result<(Vec<[Job; 3]>, Option<(stage::seams::Tiling, DVec2)>), PlotError> {
     let (sheet, m) = (options.sheet_mm, options.margin_mm);
     let (lo, hi) = segs
         .iter()
@@ -352,7 +374,7 @@ fn lay_out(
     let Some((cols, rows)) = tile_grid((lo, hi), sheet, m, options.overlap_mm) else {
         let offset = stage::place::centring(lo, hi, sheet);
         let place = |job| stage::place(job, offset);
-        return Ok((vec![[place(front), place(back), place(cut)]], (1, 1)));
+        return Ok((vec![[place(front), place(back), place(cut)]], None));
     };
     if cols.saturating_mul(rows) > MAX_SHEETS {
         return Err(PlotError::TooManySheets {
@@ -365,15 +387,31 @@ fn lay_out(
             limit: MAX_SHEETS,
         });
     }
-    use stage::tile::{Piece, tile_sheet};
+    use stage::tile::{TileJob, tile_sheet};
     let outlines = stage::tile::outlines(&cut);
-    let tiles =
-        |job: &Job, piece| tile_sheet(job, (lo, hi), m, options.overlap_mm, piece, &outlines);
+    let usable = sheet - DVec2::splat(2.0 * m);
+    let tiling = stage::seams::layout(
+        segs,
+        &outlines,
+        (lo, hi),
+        (cols, rows),
+        usable,
+        options.overlap_mm,
+    )
+    .map_err(|short| PlotError::NoSeamPlacement {
+        a: short.pair.0.name(),
+        b: short.pair.1.name(),
+        lap_mm: short.lap_mm.max(0.0),
+        min: stage::seams::MIN_LAP_MM,
+        w: sheet.x,
+        h: sheet.y,
+    })?;
+    let tiles = |job: &Job, kind| tile_sheet(job, &tiling, m, kind, &outlines);
     let mark = stage::split::tool_of(&options.material.flat);
     let (f, b, c) = (
-        tiles(&front, Piece::Front(mark)),
-        tiles(&back, Piece::Back),
-        tiles(&cut, Piece::Cuts),
+        tiles(&front, TileJob::Front(mark)),
+        tiles(&back, TileJob::Back),
+        tiles(&cut, TileJob::Cuts),
     );
     let sheets = f
         .into_iter()
@@ -381,7 +419,7 @@ fn lay_out(
         .zip(c)
         .map(|((f, b), c)| [f, b, c])
         .collect();
-    Ok((sheets, (cols, rows)))
+    Ok((sheets, Some((tiling, lo))))
 }
 
 /// One sheet's jobs as the cutter runs them: the front and the mirrored back registered and

@@ -1,4 +1,4 @@
-//! Single-stroke lettering a cutter can draw on the material (tile ids on the glue tabs): capital
+//! Single-stroke lettering a cutter can draw on the material (piece ids on the glue laps): capital
 //! letters, digits, `-` and `>`, each glyph polylines on a 2 x 4 grid, advanced by 3 units.
 
 use crate::job::Path;

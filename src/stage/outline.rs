@@ -136,7 +136,7 @@ pub fn inside(q: DVec2, poly: &[DVec2]) -> bool {
 }
 
 /// A closed path through `points` that starts at the middle of its longest edge.
-fn start_mid_longest(points: Vec<DVec2>) -> Path {
+pub(super) fn start_mid_longest(points: Vec<DVec2>) -> Path {
     let n = points.len();
     let longest = (0..n)
         .max_by(|&i, &j| {

@@ -1,11 +1,12 @@
-//! Tiling: a pattern larger than the sheet (minus margins) is split into a grid of tiles of equal
-//! size that covers the pattern (not the sheet: no slivers), with exact clipping, an overlap
-//! band and alignment ticks across every seam. Each tile becomes its own job, placed on its own
-//! sheet. For plotting ([`tile_sheet`]) the band is a glue tab: the lower-left piece of a seam
-//! keeps it as plain material under the neighbour (its scores stop at the seam), the neighbour
-//! carries the pattern over it, and both are cut along their tile edges where the part
-//! crosses them, so every piece comes free.
+//! Tiling: a pattern larger than the sheet (minus margins) is split into a grid of tiles that
+//! covers the pattern (not the sheet: no slivers), with exact clipping. [`tile`] makes equal
+//! tiles overlapping by a band, with alignment ticks across every seam (the guide's pages).
+//! For plotting ([`tile_sheet`]) the pieces are those of a [`Tiling`] (`seams`): each piece's
+//! scores stop at its seams, its glue laps are plain material under the neighbour, and its cut
+//! is its share of the part, laps included, as closed loops. Each becomes its own job, placed on
+//! its own sheet.
 
+use super::seams::{Lap, Piece, Rect, TICK_MM, Tiling};
 use crate::job::{Job, Layer, Path, Role, TileId, Tool};
 use glam::DVec2;
 
@@ -124,15 +125,14 @@ pub fn tile(job: &Job, lo: DVec2, hi: DVec2, margin: f64, overlap: f64) -> Vec<J
 
 /// Which job of a sheet [`tile_sheet`] tiles.
 #[derive(Debug, Clone, PartialEq)]
-pub enum Piece {
-    /// The front's scores, which stop at the seam where the tile keeps the glue tab, and on
-    /// each tab the piece's id and its neighbour's (`A1>A2`: glue A1's tab under A2), drawn
-    /// with this tool.
+pub enum TileJob {
+    /// The front's scores, stopping at the piece's seams, and drawn with this tool: on each glue
+    /// lap the piece's id and its neighbour's (`A1>A2`: glue A1's lap under A2), on a piece with
+    /// no lap its id over a neighbour's lap, and the alignment ticks across every lap's seam.
     Front(Tool),
     /// The back's scores, stopping at the seams as the front's.
     Back,
-    /// Through-cuts: the outline in the whole tile, and the tile's edges where they cross the
-    /// part (closed outlines of `job`, CP frame).
+    /// Through-cuts: each piece's share of the part, body and laps, as closed loops.
     Cuts,
 }
 
@@ -145,109 +145,180 @@ pub fn outlines(job: &Job) -> Vec<Path> {
         .collect()
 }
 
-/// Tile one job of a sheet for plotting: [`tile`], with the glue tabs, tab ids and seam cuts of
-/// [`Piece`]; `outlines` are the part's closed outlines (CP frame, [`outlines`] of the cut job).
+/// Tile one job of a sheet for plotting into the pieces of `tiling`; `outlines` are the part's
+/// closed outlines (CP frame, [`outlines`] of the cut job). Each piece is moved so that its
+/// extent (laps included) starts at `(margin, margin)` of its sheet.
 pub fn tile_sheet(
     job: &Job,
-    (lo, hi): (DVec2, DVec2),
+    tiling: &Tiling,
     margin: f64,
-    overlap: f64,
-    piece: Piece,
+    kind: TileJob,
     outlines: &[Path],
 ) -> Vec<Job> {
-    let usable = job.sheet_mm - DVec2::splat(2.0 * margin);
-    let (cols, rows, _) = grid(lo, hi, usable, overlap);
-    tiles_with(job, lo, hi, margin, overlap, |(t_lo, t_hi), id| {
-        // Tabs on the right and top edges of a tile that has a neighbour there.
-        let right = id.col + 1 < cols;
-        let top = id.row + 1 < rows;
-        match &piece {
-            Piece::Front(_) | Piece::Back => {
-                let content_hi = t_hi
-                    - DVec2::new(
-                        if right { overlap } else { 0.0 },
-                        if top { overlap } else { 0.0 },
-                    );
-                let mut scores = clip(job, t_lo, content_hi);
-                if let Piece::Front(tool) = &piece {
-                    let marks = tab_marks(id, (t_lo, t_hi), (right, top), overlap, outlines);
-                    if !marks.is_empty() {
-                        // Drawn first, with the other marks.
-                        let mut l = Layer::new(Role::Registration, tool.clone());
-                        l.paths = marks;
-                        scores.layers.insert(0, l);
+    tiling
+        .pieces
+        .iter()
+        .map(|piece| {
+            let body = piece.body;
+            let mut out = match &kind {
+                TileJob::Front(_) | TileJob::Back => clip(job, body.lo, body.hi),
+                TileJob::Cuts => {
+                    let mut open = job.clone();
+                    for l in open.layers.iter_mut().filter(|l| l.role == Role::Cut) {
+                        l.paths.retain(|p| !p.closed);
                     }
-                }
-                scores
-            }
-            Piece::Cuts => {
-                let edges = [
-                    (id.col > 0).then_some((t_lo, DVec2::new(t_lo.x, t_hi.y))),
-                    right.then_some((DVec2::new(t_hi.x, t_lo.y), t_hi)),
-                    (id.row > 0).then_some((t_lo, DVec2::new(t_hi.x, t_lo.y))),
-                    top.then_some((DVec2::new(t_lo.x, t_hi.y), t_hi)),
-                ];
-                let mut clipped = clip(job, t_lo, t_hi);
-                if let Some(cut) = clipped.layers.iter_mut().find(|l| l.role == Role::Cut) {
-                    for (a, b) in edges.into_iter().flatten() {
-                        cut.paths.extend(inside_runs(a, b, outlines));
+                    let mut clipped = clip(&open, body.lo, body.hi);
+                    // The outline touches the bounding box: the body's outer edges go past it.
+                    let b = tiling.bounds;
+                    let out = |v: f64, edge: f64, by: f64| if v == edge { v + by } else { v };
+                    let reach = Rect {
+                        lo: DVec2::new(out(body.lo.x, b.lo.x, -1.0), out(body.lo.y, b.lo.y, -1.0)),
+                        hi: DVec2::new(out(body.hi.x, b.hi.x, 1.0), out(body.hi.y, b.hi.y, 1.0)),
+                    };
+                    let rects: Vec<Rect> = std::iter::once(reach)
+                        .chain(piece.laps.iter().map(|l| l.rect))
+                        .collect();
+                    let loops = super::region::cut_loops(outlines, &rects);
+                    match clipped.layers.iter_mut().find(|l| l.role == Role::Cut) {
+                        Some(cut) => cut.paths.splice(0..0, loops).for_each(drop),
+                        None => {
+                            let mut cut = Layer::new(Role::Cut, Tool::none());
+                            cut.paths = loops;
+                            clipped.layers.push(cut);
+                        }
                     }
+                    clipped
                 }
-                clipped
+            };
+            if let TileJob::Front(tool) = &kind {
+                let marks = piece_marks(piece, tiling);
+                if !marks.is_empty() {
+                    // Drawn first, with the other marks.
+                    let mut l = Layer::new(Role::Registration, tool.clone());
+                    l.paths = marks;
+                    out.layers.insert(0, l);
+                }
             }
-        }
-    })
+            out.tile = Some(piece.id);
+            let mut reference = Layer::new(Role::Reference, Tool::none());
+            reference.label = Some("TileMarks");
+            reference.paths = std::iter::once(body)
+                .chain(piece.laps.iter().map(|l| l.rect))
+                .map(rectangle)
+                .collect();
+            out.layers.push(reference);
+            let offset = DVec2::splat(margin) - piece.extent().lo;
+            out.map_points(|p| p + offset)
+        })
+        .collect()
 }
 
-/// The ids on a tile's glue tabs (right and top, where it has a neighbour): `A1>A2` on the tab
-/// that goes under A2, along the tab's centre line.
-fn tab_marks(
-    id: TileId,
-    (t_lo, t_hi): (DVec2, DVec2),
-    (right, top): (bool, bool),
-    band: f64,
-    outlines: &[Path],
-) -> Vec<Path> {
+/// A rectangle as a closed path.
+fn rectangle(r: Rect) -> Path {
+    Path::closed(vec![
+        r.lo,
+        DVec2::new(r.hi.x, r.lo.y),
+        r.hi,
+        DVec2::new(r.lo.x, r.hi.y),
+    ])
+}
+
+/// What a piece's front draws at its seams: the ids on its laps (`A1>A2`, on the longest lap it
+/// has under each neighbour), its id alone where no such text fits (on a lap of its own or over
+/// a neighbour's one its owner has not lettered, longest first), and the ticks across every
+/// seam it shares a lap on (on the lap's side for the piece over it).
+fn piece_marks(piece: &Piece, tiling: &Tiling) -> Vec<Path> {
     let mut out = Vec::new();
-    let name = |row, col| TileId { row, col }.name();
-    if right {
-        let x = t_hi.x - band / 2.0;
-        let text = format!("{}>{}", id.name(), name(id.row, id.col + 1));
-        let line = (DVec2::new(x, t_lo.y), DVec2::new(x, t_hi.y));
-        out.extend(tab_text(&text, line, band, outlines));
+    let by_length = |a: &&Lap, b: &&Lap| b.length().total_cmp(&a.length());
+    // The longest lap of each (owner, under) pair, in piece order.
+    let longest = |laps: &[&Lap]| -> Vec<Lap> {
+        let mut best: Vec<Lap> = Vec::new();
+        for l in laps {
+            let key = (l.owner, l.under);
+            match best.iter_mut().find(|b| (b.owner, b.under) == key) {
+                Some(b) if b.length() < l.length() => *b = (*l).clone(),
+                Some(_) => {}
+                None => best.push((*l).clone()),
+            }
+        }
+        best
+    };
+    let own: Vec<&Lap> = piece.laps.iter().collect();
+    for lap in longest(&own) {
+        let text = format!("{}>{}", lap.owner.name(), lap.under.name());
+        out.extend(lap_text(&text, &lap));
     }
-    if top {
-        let y = t_hi.y - band / 2.0;
-        let text = format!("{}>{}", id.name(), name(id.row + 1, id.col));
-        let line = (DVec2::new(t_lo.x, y), DVec2::new(t_hi.x, y));
-        out.extend(tab_text(&text, line, band, outlines));
+    let covers: Vec<&Lap> = tiling.laps().filter(|l| l.under == piece.id).collect();
+    if out.is_empty() {
+        let lettered: Vec<Lap> = tiling
+            .pieces
+            .iter()
+            .flat_map(|p| longest(&p.laps.iter().collect::<Vec<_>>()))
+            .collect();
+        let mut places: Vec<&Lap> = own.clone();
+        places.extend(covers.iter().copied().filter(|l| !lettered.contains(l)));
+        places.sort_by(by_length);
+        let mut rest: Vec<&Lap> = covers
+            .iter()
+            .copied()
+            .filter(|l| lettered.contains(l))
+            .collect();
+        rest.sort_by(by_length);
+        places.extend(rest);
+        if let Some(text) = places
+            .iter()
+            .map(|l| lap_text(&piece.id.name(), l))
+            .find(|t| !t.is_empty())
+        {
+            out.extend(text);
+        }
+    }
+    for lap in &piece.laps {
+        for t in &lap.ticks {
+            out.push(Path::open(vec![t.at, t.at + lap.into_owner * t.owner_mm]));
+        }
+    }
+    for lap in covers {
+        // Over the lap, which holds no crease; no longer than it is wide.
+        let width = (lap.rect.hi - lap.rect.lo).min_element();
+        for t in &lap.ticks {
+            out.push(Path::open(vec![
+                t.at,
+                t.at - lap.into_owner * TICK_MM.min(width),
+            ]));
+        }
     }
     out
 }
 
-/// `text` along the centre line `line` of a glue tab `band` mm wide, centred on the longest
-/// stretch of it inside the part, a third of the band high; nothing where it does not fit.
-fn tab_text(text: &str, line: (DVec2, DVec2), band: f64, outlines: &[Path]) -> Vec<Path> {
-    let height = band / 3.0;
-    let length = super::lettering::text_length(text, height);
-    let Some(run) = inside_runs(line.0, line.1, outlines)
-        .into_iter()
-        .max_by(|a, b| a.length().total_cmp(&b.length()))
-    else {
-        return Vec::new();
+/// The smallest letters drawn on a lap, mm.
+const LETTER_MIN_MM: f64 = 2.0;
+
+/// `text` along the middle of a lap, a third of its width high (less where it is long, down to
+/// [`LETTER_MIN_MM`]) with a letter height clear at each end; nothing where it does not fit.
+fn lap_text(text: &str, lap: &Lap) -> Vec<Path> {
+    let size = lap.rect.hi - lap.rect.lo;
+    let along = if size.x >= size.y { DVec2::X } else { DVec2::Y };
+    let (long, short) = if size.x >= size.y {
+        (size.x, size.y)
+    } else {
+        (size.y, size.x)
     };
-    if run.length() < length + 2.0 * height {
+    // The text's length is linear in its height.
+    let per_height = super::lettering::text_length(text, 1.0);
+    let height = (short / 3.0).min(long / (per_height + 2.0));
+    if height < LETTER_MIN_MM {
         return Vec::new();
     }
-    let (a, b) = run.ends();
-    let dir = (b - a).normalize();
-    // Centred on the line: the baseline half a height to the glyphs' down side.
-    let start = 0.5 * (a + b) - dir * (length / 2.0) - dir.perp() * (height / 2.0);
-    super::lettering::text_paths(text, start, dir, height)
+    let length = per_height * height;
+    let centre = 0.5 * (lap.rect.lo + lap.rect.hi);
+    // Centred: the baseline half a height to the glyphs' down side.
+    let start = centre - along * (length / 2.0) - along.perp() * (height / 2.0);
+    super::lettering::text_paths(text, start, along, height)
 }
 
 /// The parts of the segment `a b` inside the closed `outlines` (even-odd), as open paths.
-fn inside_runs(a: DVec2, b: DVec2, outlines: &[Path]) -> Vec<Path> {
+pub(super) fn inside_runs(a: DVec2, b: DVec2, outlines: &[Path]) -> Vec<Path> {
     let d = b - a;
     let mut ts = vec![0.0, 1.0];
     for p in outlines {

@@ -1767,13 +1767,23 @@ const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
         ],
     ),
     (
-        "too-many-strokes.toml",
+        "no-seam-placement.toml",
         "",
         &[
-            "too-many-strokes.toml",
+            "no-seam-placement.toml",
+            "no_seam_placement",
+            "pieces C1 and C2 10 mm of glue lap",
+            "(the most: 0.0 mm)",
+        ],
+    ),
+    (
+        "too-many-dashes.toml",
+        "--profile",
+        &[
+            "samples/stool.toml",
             "too_many_strokes",
-            "22175 strokes",
-            "77 sheet(s)",
+            "88913 strokes",
+            "1 sheet(s)",
             "limit of 20000",
         ],
     ),
