@@ -35,7 +35,15 @@ pub fn run(args: GuideArgs) -> anyhow::Result<()> {
         .sheet_mm()
         .unwrap_or(tuckplot::plot::DEFAULT_SHEET_MM);
     warn_pdf_text(&design.name);
-    let bytes = guide_pdf(&design, &model, paper, &material, sheet, FlipAxis::Vertical)?;
+    let bytes = guide_pdf(
+        &design,
+        &model,
+        paper,
+        &material,
+        sheet,
+        FlipAxis::Vertical,
+        Vec::new(),
+    )?;
     let path = out.unwrap_or_else(|| {
         PathBuf::from("out")
             .join(&design.name)
@@ -54,9 +62,11 @@ pub fn guide_pdf(
     material: &str,
     sheet: (f64, f64),
     flip_axis: FlipAxis,
+    pieces: Vec<tuckplot::stage::seams::Piece>,
 ) -> anyhow::Result<Vec<u8>> {
-    let info =
+    let mut info =
         tuckplot::guide::GuideInfo::of(&design.name, model, paper, material, sheet, flip_axis);
+    info.pieces = pieces;
     let pages = tuckplot::guide::pages(&model.pattern, &info)
         .map_err(|e| user(format!("{}: {e}", design.file.display())))?;
     let refs: Vec<&tuckplot::job::Job> = pages.iter().collect();

@@ -108,6 +108,9 @@ pub fn run(args: PlotArgs) -> anyhow::Result<()> {
             &options.material.name,
             (w, h),
             options.flip_axis,
+            plan.tiling
+                .as_ref()
+                .map_or_else(Vec::new, |t| t.0.pieces.clone()),
         )?;
         let file = tuckplot::plot::OutputFile::guide(format!("{}-guide.pdf", design.name), bytes);
         manifest.files.push(file.entry.clone());

@@ -48,7 +48,7 @@ fn page_map(lo: DVec2, size: DVec2, (cols, rows): (usize, usize)) -> Layer {
                 at + DVec2::splat(cell),
                 at + DVec2::Y * cell,
             ]));
-            let name = crate::job::TileId { row: r, col: c }.name();
+            let name = super::page_name(crate::job::TileId { row: r, col: c }, cols);
             // A label fits its cell: about 0.6 of the height per character.
             let height = (cell * 0.3)
                 .min(0.8 * cell / (0.6 * name.len() as f64))

@@ -35,6 +35,8 @@ pub struct GuideInfo {
     pub fins: Vec<(String, String)>,
     /// Which side is the outside.
     pub outside: String,
+    /// The pieces a tiled plot cuts (CP frame), drawn on a page of their own; empty otherwise.
+    pub pieces: Vec<crate::stage::seams::Piece>,
 }
 
 /// A4 portrait, mm: the guide's default paper.
@@ -62,6 +64,7 @@ impl GuideInfo {
                 .map(|f| (f.fin.region.clone(), f.fin.class.as_str().to_string()))
                 .collect(),
             outside: model.outside.as_str().to_string(),
+            pieces: Vec::new(),
         }
     }
 }
@@ -195,6 +198,19 @@ fn margin_text(y: f64, height: f64, s: impl Into<String>) -> Label {
     text(DVec2::new(PAGE_MARGIN_MM, y), height, s)
 }
 
+/// [`margin_text`] on one line between the margins of a page `width` mm wide: `height` high,
+/// or less where it is long (a design's name may be).
+fn margin_line(y: f64, height: f64, width: f64, s: impl Into<String>) -> Label {
+    let s = s.into();
+    let room = width - 2.0 * PAGE_MARGIN_MM;
+    let per_height = text_box(&text(DVec2::ZERO, 1.0, s.as_str())).1.x;
+    text(
+        DVec2::new(PAGE_MARGIN_MM, y),
+        height.min(room / per_height.max(1e-9)),
+        s,
+    )
+}
+
 /// The guide's pages of a side take the step of that side's job.
 fn step_of(side: Side) -> Step {
     match side {
@@ -253,7 +269,7 @@ fn cp_job(pattern: &CreasePattern, info: &GuideInfo, mirror_x: Option<f64>, labe
 /// The pages that join a tiled page on each side, as the pages are printed (a back page's tiles
 /// are of the mirrored pattern, so they lay out the same way).
 fn neighbours(t: crate::job::TileId, (cols, rows): (usize, usize)) -> String {
-    let name = |row: usize, col: usize| crate::job::TileId { row, col }.name();
+    let name = |row: usize, col: usize| page_name(crate::job::TileId { row, col }, cols);
     let (left, right) = (
         t.col.checked_sub(1),
         (t.col + 1 < cols).then_some(t.col + 1),
@@ -278,6 +294,26 @@ fn neighbours(t: crate::job::TileId, (cols, rows): (usize, usize)) -> String {
     }
 }
 
+/// A page's name: `P` and its number, row by row from the bottom left (not `A1`, which names
+/// the plot's pieces).
+pub fn page_name(t: crate::job::TileId, cols: usize) -> String {
+    format!("P{}", t.row * cols + t.col + 1)
+}
+
+/// How near the paper's edge a text may come, mm: inside what printers leave unprinted.
+pub const PRINTABLE_INSET_MM: f64 = 3.0;
+
+/// Move every label of a page inward so all of it is printed (a fin's label by a tile's edge
+/// would run off the page).
+fn keep_labels_on(page: &mut Job, paper: DVec2) {
+    let (lo, hi) = (DVec2::splat(PRINTABLE_INSET_MM), paper - PRINTABLE_INSET_MM);
+    for label in page.layers.iter_mut().flat_map(|l| l.labels.iter_mut()) {
+        let (a, b) = text_box(label);
+        let shift = (hi - b).min(DVec2::ZERO) + (lo - a).max(DVec2::ZERO);
+        label.at += shift;
+    }
+}
+
 /// How many pages the guide has (counted without drawing them): the cover, the map's page if
 /// the map does not fit the cover, the tiles of both sides, the overview.
 pub fn page_count(pattern: &CreasePattern, info: &GuideInfo) -> usize {
@@ -288,10 +324,11 @@ pub fn page_count(pattern: &CreasePattern, info: &GuideInfo) -> usize {
     cols.saturating_mul(rows)
         .saturating_mul(2)
         .saturating_add(2 + sequence + usize::from(!map_on_cover(info, (cols, rows))))
+        .saturating_add(usize::from(!info.pieces.is_empty()))
 }
 
 /// The pages of the guide: the cover (and the page map on a page of its own when it does not
-/// fit the cover), the front's tiles, the back's, the overview.
+/// fit the cover), the front's tiles, the back's, the overview, and a tiled plot's pieces.
 pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Result<Vec<Job>, GuideError> {
     let paper = info.paper_mm;
     let too_small = |need_h: f64| GuideError::PaperTooSmall {
@@ -347,29 +384,34 @@ pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Result<Vec<Job>, Guid
             let mut notes = reference("PageNotes");
             let what = match side {
                 Side::Front => "FRONT (crease pattern as drawn)",
-                Side::Back => "BACK - mirrored about the flip axis: lay it on the reverse",
+                Side::Back => "BACK, mirrored: lay it on the reverse",
             };
-            notes.labels.push(margin_text(
+            notes.labels.push(margin_line(
                 paper.y - 6.5,
                 3.5,
+                paper.x,
                 format!(
                     "{} - page {} of {} x {} - {what}",
                     info.name,
-                    t.name(),
+                    page_name(t, cols),
                     rows,
                     cols
                 ),
             ));
-            notes
-                .labels
-                .push(margin_text(paper.y - 9.8, 2.5, neighbours(t, (cols, rows))));
+            notes.labels.push(margin_line(
+                paper.y - 9.8,
+                2.5,
+                paper.x,
+                neighbours(t, (cols, rows)),
+            ));
             // One footer: the PDF writer's caption, placed clear of what is drawn.
             tile.caption = Some(format!(
                 "{} - page {} ({}) - 1:1, print at 100 % / actual size; glue the overlap bands, matching the ticks",
                 info.name,
-                t.name(),
+                page_name(t, cols),
                 side.as_str()
             ));
+            keep_labels_on(&mut tile, paper);
             // The orientation glyph next to the pattern's lower-left corner; on the back it is
             // at the mirrored corner and reads right only when the sheet was turned correctly.
             if t.row == 0
@@ -401,6 +443,7 @@ pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Result<Vec<Job>, Guid
         }
     }
     out.push(overview(pattern, info));
+    out.extend(views::pieces_page(pattern, info));
     Ok(out)
 }
 

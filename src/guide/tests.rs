@@ -22,6 +22,7 @@ fn info() -> GuideInfo {
         flip_axis: FlipAxis::Vertical,
         fins: vec![("R:2-8".into(), "tuck".into())],
         outside: "front".into(),
+        pieces: Vec::new(),
     }
 }
 
@@ -175,7 +176,12 @@ fn the_page_map_stays_clear_of_the_notes_or_gets_its_own_page() {
             row: grid.1 - 1,
             col: grid.0 - 1,
         };
-        assert!(map.labels.iter().any(|t| t.text == last.name()), "{grid:?}");
+        assert!(
+            map.labels
+                .iter()
+                .any(|t| t.text == super::page_name(last, grid.0)),
+            "{grid:?}"
+        );
         assert_eq!(map.paths.len(), grid.0 * grid.1);
     }
 }
@@ -566,4 +572,99 @@ fn a_segment_meets_a_box_when_it_crosses_or_touches_it() {
     assert!(meets(DVec2::splat(0.5), DVec2::splat(0.6), lo, hi));
     assert!(!meets(DVec2::new(-1.0, 1.5), DVec2::new(2.0, 1.5), lo, hi));
     assert!(!meets(DVec2::new(1.5, -1.0), DVec2::new(3.0, 0.4), lo, hi));
+}
+
+/// Every text of every page is on the page, where printers print (a fin's label by a tile's
+/// edge used to run off it: the stool's "tip V" on its first pages).
+#[test]
+fn every_text_is_on_its_page() {
+    for (name, _, pages) in sample_guides() {
+        for (k, page) in pages.iter().enumerate() {
+            for l in page.layers.iter().flat_map(|l| &l.labels) {
+                let (lo, hi) = text_box(l);
+                let edge = DVec2::splat(PRINTABLE_INSET_MM);
+                assert!(
+                    lo.cmpge(edge - 1e-9).all() && hi.cmple(page.sheet_mm - edge + 1e-9).all(),
+                    "{name} page {}: {:?} runs off ({lo} .. {hi})",
+                    k + 1,
+                    l.text
+                );
+            }
+        }
+    }
+}
+
+/// A tiled plot's guide has a page of its pieces: each outlined with its id, each lap hatched;
+/// the crease-pattern pages are named P1, P2, .., never like a piece.
+#[test]
+fn a_tiled_plots_guide_shows_its_pieces_and_its_pages_are_named_apart_from_them() {
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/samples/stool.toml");
+    let design = crate::design::load(std::path::Path::new(file)).unwrap();
+    let model = build(&design, &ModelOptions::default()).unwrap();
+    let segs = crate::plot::segments(&model);
+    let options = crate::plot::PlotOptions {
+        material: crate::profile::material("polypropylene-0.75mm").unwrap(),
+        device: crate::profile::device("generic-hpgl").unwrap(),
+        sheet_mm: DVec2::splat(300.0),
+        flip_axis: FlipAxis::Vertical,
+        margin_mm: 12.0,
+        overlap_mm: 15.0,
+        clamp_forces: false,
+        max_strokes: crate::plot::MAX_STROKES,
+    };
+    let plan = crate::plot::plan(&segs, "stool", &options).unwrap();
+    let (tiling, _) = plan.tiling.expect("tiled");
+    let mut info = GuideInfo::of(
+        "stool",
+        &model,
+        A4_MM,
+        "polypropylene-0.75mm",
+        (300.0, 300.0),
+        FlipAxis::Vertical,
+    );
+    let untiled = pages(&model.pattern, &info).unwrap().len();
+    info.pieces = tiling.pieces.clone();
+    let pages = pages(&model.pattern, &info).unwrap();
+    assert_eq!(pages.len(), untiled + 1);
+    assert_eq!(page_count(&model.pattern, &info), pages.len());
+    let page = pages.last().unwrap();
+    let layer = |label| page.layers.iter().find(|l| l.label == Some(label)).unwrap();
+    let ids: Vec<&str> = layer("Pieces")
+        .labels
+        .iter()
+        .map(|l| l.text.as_str())
+        .collect();
+    assert_eq!(ids, ["A1", "A2", "B1", "B2"]);
+    let laps = tiling.laps().count();
+    let closed = layer("Pieces").paths.iter().filter(|p| p.closed).count();
+    assert_eq!(closed, 4 + laps, "every piece and lap outlined");
+    assert!(layer("Pieces").paths.len() > closed + laps, "laps hatched");
+    let texts: Vec<(DVec2, DVec2)> = page
+        .layers
+        .iter()
+        .flat_map(|l| &l.labels)
+        .map(text_box)
+        .collect();
+    for (i, a) in texts.iter().enumerate() {
+        for b in &texts[i + 1..] {
+            assert!(a.1.x <= b.0.x || b.1.x <= a.0.x || a.1.y <= b.0.y || b.1.y <= a.0.y);
+        }
+    }
+    // Page names: the notes of every pattern page say "page P<n>", and no page is called A1.
+    let tiled: Vec<&Job> = pages.iter().filter(|p| p.tile.is_some()).collect();
+    assert!(!tiled.is_empty());
+    for p in tiled {
+        let caption = p.caption.as_deref().unwrap();
+        let name = caption
+            .split(" - page ")
+            .nth(1)
+            .unwrap()
+            .split(' ')
+            .next()
+            .unwrap();
+        assert!(
+            name.starts_with('P') && name[1..].parse::<usize>().is_ok(),
+            "{caption}"
+        );
+    }
 }

@@ -1,6 +1,6 @@
 //! Pictures of the pattern: the views of the folded shape and the reduced overview page.
 
-use super::{GuideInfo, PAGE_MARGIN_MM, cp_job, margin_text, reference, text};
+use super::{GuideInfo, PAGE_MARGIN_MM, cp_job, margin_line, margin_text, reference, text};
 use crate::crease::{CreasePattern, FaceOrigin};
 use crate::job::{Job, Layer, Path};
 use crate::render::View;
@@ -74,9 +74,10 @@ pub(super) fn overview(pattern: &CreasePattern, info: &GuideInfo) -> Job {
     let mut job =
         cp_job(pattern, info, None, false).map_points(|p| paper / 2.0 + (p - centre) * scale);
     let mut notes = reference("Overview");
-    notes.labels.push(margin_text(
+    notes.labels.push(margin_line(
         paper.y - 12.0,
-        6.0,
+        5.0,
+        paper.x,
         format!(
             "{} - overview - NOT TO SCALE ({:.0} %)",
             info.name,
@@ -86,4 +87,69 @@ pub(super) fn overview(pattern: &CreasePattern, info: &GuideInfo) -> Job {
     job.layers.push(notes);
     job.caption = Some(format!("{} overview - NOT TO SCALE", info.name));
     job
+}
+
+/// A tiled plot's pieces over a reduced crease pattern: each piece's share outlined with its id,
+/// its glue laps hatched and named with the piece they go under; `None` when not tiled.
+pub(super) fn pieces_page(pattern: &CreasePattern, info: &GuideInfo) -> Option<Job> {
+    if info.pieces.is_empty() {
+        return None;
+    }
+    let paper = info.paper_mm;
+    let (lo, hi) = pattern.bbox_cp();
+    let box_size = paper - DVec2::new(2.0 * PAGE_MARGIN_MM, 2.0 * PAGE_MARGIN_MM + 40.0);
+    let scale = (box_size.x / (hi.x - lo.x)).min(box_size.y / (hi.y - lo.y));
+    let centre = (lo + hi) / 2.0;
+    let place = |p: DVec2| paper / 2.0 - DVec2::Y * 10.0 + (p - centre) * scale;
+    let mut job = cp_job(pattern, info, None, false).map_points(place);
+    let rectangle = |a: DVec2, b: DVec2| {
+        let (a, b) = (place(a), place(b));
+        Path::closed(vec![a, DVec2::new(b.x, a.y), b, DVec2::new(a.x, b.y)])
+    };
+    let mut pieces = reference("Pieces");
+    for piece in &info.pieces {
+        pieces.paths.push(rectangle(piece.body.lo, piece.body.hi));
+        let mid = place((piece.body.lo + piece.body.hi) / 2.0);
+        pieces
+            .labels
+            .push(text(mid - DVec2::new(4.0, 3.0), 6.0, piece.id.name()));
+        for lap in &piece.laps {
+            let (a, b) = (place(lap.rect.lo), place(lap.rect.hi));
+            pieces.paths.push(rectangle(lap.rect.lo, lap.rect.hi));
+            // Hatched at 45 degrees, 1.5 mm apart on the page.
+            let size = b - a;
+            let mut k = 0.0;
+            while k < size.x + size.y {
+                let p = a + DVec2::new(k.min(size.x), (k - size.x).max(0.0));
+                let q = a + DVec2::new((k - size.y).max(0.0), k.min(size.y));
+                pieces.paths.push(Path::open(vec![p, q]));
+                k += 1.5;
+            }
+        }
+    }
+    let mut notes = reference("PiecesNotes");
+    let lines = [
+        format!(
+            "{} - the pieces the plot cuts ({} x {} on {:.0} x {:.0} mm sheets) - NOT TO SCALE ({:.0} %)",
+            info.name,
+            info.pieces.iter().map(|p| p.id.col).max().unwrap_or(0) + 1,
+            info.pieces.iter().map(|p| p.id.row).max().unwrap_or(0) + 1,
+            info.sheet_mm.x,
+            info.sheet_mm.y,
+            scale * 100.0
+        ),
+        "Each piece's id is drawn on it. Hatched: glue laps, plain material of the piece that goes under its neighbour; the id on a lap (A1>A2: A1's lap under A2) says which. Lay the neighbour over the lap edge to edge, line up the ticks across the seam, glue. No lap holds a crease.".into(),
+    ];
+    let mut y = paper.y - 12.0;
+    for (k, line) in lines.into_iter().enumerate() {
+        let height = if k == 0 { 4.0 } else { 3.0 };
+        for part in super::wrap(&line, height, paper.x - 2.0 * PAGE_MARGIN_MM) {
+            notes.labels.push(margin_text(y, height, part));
+            y -= 1.5 * height;
+        }
+    }
+    job.layers.push(pieces);
+    job.layers.push(notes);
+    job.caption = Some(format!("{} pieces - NOT TO SCALE", info.name));
+    Some(job)
 }
