@@ -13,6 +13,7 @@ bounding box at 1:1) and rsvg-convert.
 import json, os, re, shutil, subprocess, sys, tempfile
 
 import ezdxf
+import ezdxf.colors
 
 try:
     import vpype
@@ -95,7 +96,7 @@ for folder in sys.argv[1:]:
                     check(all(l.dxf.plot == 0 for l in doc.layers if l.dxf.name == "REFERENCE"), f"{path}: the reference layer is not plotted")
                 else:
                     closed = [e for e in doc.modelspace() if e.dxftype() == "LWPOLYLINE" and e.closed]
-                    check(len(closed) >= 1 or manifest["tiles"] != [1, 1], f"{path}: the outline is a closed LWPOLYLINE")
+                    check(len(closed) >= 1, f"{path}: the outline (a tile's: its share, laps and seams included) is a closed LWPOLYLINE")
         elif entry["format"] == "pdf" and entry["side"] == "guide":
             r = subprocess.run(["qpdf", "--check", path], capture_output=True, text=True)
             check(r.returncode == 0, f"{path}: qpdf --check")
@@ -138,6 +139,21 @@ for folder in sys.argv[1:]:
             xs_all, ys_all = nums[0::2], nums[1::2]
             check(groups[-1:] == ["SHEET_FRAME"] and (min(xs_all), min(ys_all), max(xs_all), max(ys_all)) == (0, 0, w, h),
                   f"{path}: its content bounds are the sheet (the SHEET_FRAME group), as every job of the sheet")
+            # The same layer names and colours as the job's DXF: each group's stroke is the RGB
+            # of its DXF layer's AutoCAD colour, by ezdxf's palette.
+            sibling = path[:-4] + ".dxf"
+            if os.path.exists(sibling):
+                dxf_layers = {l.dxf.name: l.dxf.color for l in ezdxf.readfile(sibling).layers}
+                for g in root.iter(ns + "g"):
+                    gid, stroke = g.get("id"), g.get("stroke")
+                    if gid == "SHEET_FRAME":
+                        continue
+                    name = re.sub(r"-\d+$", "", gid)
+                    aci = dxf_layers.get(name)
+                    # ACI 7 is black on a white page (white on a dark screen).
+                    rgb = None if aci is None else (0, 0, 0) if aci == 7 else tuple(ezdxf.colors.aci2rgb(aci))
+                    check(rgb is not None and "#%02x%02x%02x" % tuple(rgb) == stroke,
+                          f"{path}: group {gid} ({stroke}) has its DXF layer's colour ({rgb})")
             if vpype is not None:
                 doc = vpype.read_multilayer_svg(path, quantization=0.05)
                 px = 96 / 25.4

@@ -10,6 +10,7 @@ use glam::DVec2;
 /// Force factors of the testcut's ladder: each kind is scored at these multiples of the
 /// profile's force, so one run shows which setting folds cleanly.
 pub const LADDER: [f64; 5] = [0.7, 0.85, 1.0, 1.15, 1.3];
+const _: () = assert!(LADDER.len() <= crate::job::MAX_RUNGS, "a colour per rung");
 
 /// The testcut's sheet, mm: room for the 110 mm square and the pins.
 pub const TESTCUT_SHEET_MM: f64 = 160.0;
@@ -46,7 +47,9 @@ pub fn testcut_segments() -> Vec<Segment> {
 /// The plan of `tuckplot testcut`: [`testcut_segments`] plus, inside the square, a ladder of
 /// scores per kind (mountain on the front, valley on the back, light when the profile scores
 /// almost flat creases) at the [`LADDER`] multiples of the profile's force, each rung its own
-/// layer with its own force and a label (`M 180 g`) on the front's reference layer.
+/// layer (its own name and colour in every writer) with its own force, lettered beside it on
+/// the front in single strokes with the light tool (`M 180`, g; `V 260 FS31` where the device
+/// counts in levels).
 pub fn testcut_plan(name: &str, options: &PlotOptions) -> Result<Plan, PlotError> {
     let m = &options.material;
     let rungs_y = [40.0, 28.0, 16.0, 4.0, -8.0];
@@ -54,35 +57,36 @@ pub fn testcut_plan(name: &str, options: &PlotOptions) -> Result<Plan, PlotError
         let mut tool = stage::split::tool_of(op);
         tool.force = rung_force(op, k);
         let mut l = Layer::new(role, tool);
+        l.rung = Some(k);
         l.dash_mm = op.perforation.map(|p| [p.on_mm, p.off_mm]);
         l.paths.push(crate::job::Path::open(vec![a, b]));
         l
     };
-    // A label says what the device is sent where it counts in levels (`V 260 g FS31`).
-    let with_level = |text: String, force: f64| match sent_level(force, &options.device) {
-        Some(sent) => format!("{text} {sent}"),
-        None => text,
+    // What the device is sent, where it counts in levels (`V 260 FS31`).
+    let force_text = |kind: &str, force: f64| {
+        let text = format!("{kind} {}", crate::shown::number(force));
+        match sent_level(force, &options.device) {
+            Some(sent) => format!("{text} {sent}"),
+            None => text,
+        }
     };
+    let letters =
+        |text: &str, at: DVec2| stage::lettering::text_paths(text, at, DVec2::X, LETTER_MM);
     let mut plan = plan_with(&testcut_segments(), name, options, |[front, back, _]| {
-        let mut labels = Layer::new(Role::Reference, crate::job::Tool::none());
-        let label = |at: DVec2, text: String| crate::job::Label {
-            at,
-            height: 2.5,
-            text,
-        };
+        let mut lettering = Layer::new(Role::Registration, stage::split::tool_of(&m.flat));
         for (k, &y) in rungs_y.iter().enumerate() {
             let (a, b) = (DVec2::new(-50.0, y), DVec2::new(-20.0, y));
             let l = rung(Role::Mountain, &m.mountain, k, a, b);
-            labels.labels.push(label(
+            lettering.paths.extend(letters(
+                &force_text("M", l.tool.force),
                 DVec2::new(-18.0, y - 1.0),
-                with_level(format!("M {} g", l.tool.force), l.tool.force),
             ));
             front.layers.push(l);
             let (a, b) = (DVec2::new(5.0, y), DVec2::new(35.0, y));
             let l = rung(Role::Valley, &m.valley, k, a, b);
-            labels.labels.push(label(
+            lettering.paths.extend(letters(
+                &force_text("V", l.tool.force),
                 DVec2::new(37.0, y - 1.0),
-                with_level(format!("V {} g", l.tool.force), l.tool.force),
             ));
             back.layers.push(l);
         }
@@ -91,15 +95,20 @@ pub fn testcut_plan(name: &str, options: &PlotOptions) -> Result<Plan, PlotError
                 let x = -50.0 + 21.0 * k as f64;
                 let (a, b) = (DVec2::new(x, -24.0), DVec2::new(x + 14.0, -24.0));
                 let l = rung(Role::Flat, &m.flat, k, a, b);
-                let text = with_level(format!("L {} g", l.tool.force), l.tool.force);
-                labels.labels.push(label(DVec2::new(x, -21.0), text));
+                lettering.paths.extend(letters(
+                    &force_text("L", l.tool.force),
+                    DVec2::new(x, -21.5),
+                ));
                 front.layers.push(l);
             }
         }
-        labels.labels.push(label(
-            DVec2::new(-30.0, -42.0),
-            "180 deg: double score".into(),
-        ));
+        front.layers.insert(0, lettering);
+        let mut labels = Layer::new(Role::Reference, crate::job::Tool::none());
+        labels.labels.push(crate::job::Label {
+            at: DVec2::new(-30.0, -42.0),
+            height: 2.5,
+            text: "180 deg: double score".into(),
+        });
         front.layers.push(labels);
     })?;
     // The square cut out measures 110 mm: a scale check of its own, so no note.
@@ -107,6 +116,9 @@ pub fn testcut_plan(name: &str, options: &PlotOptions) -> Result<Plan, PlotError
     plan.warnings.extend(alike_rungs(options));
     Ok(plan)
 }
+
+/// The height of the forces lettered beside the rungs, mm.
+const LETTER_MM: f64 = 2.0;
 
 /// A rung's force as the ladder sets it, g.
 fn rung_force(op: &crate::profile::Operation, k: usize) -> f64 {

@@ -91,10 +91,10 @@ pub enum Role {
 /// How a layer of one role is named and coloured in every writer (DXF, SVG, PDF), so a CAM user
 /// maps the same names and colours whichever file they import. The colours are AutoCAD's
 /// indexed colours and their exact RGB values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct LayerStyle {
     /// The layer's name (DXF layer, SVG group id and label, PDF layer).
-    pub name: &'static str,
+    pub name: String,
     /// AutoCAD colour index (DXF).
     pub aci: u8,
     /// The same colour as RGB (SVG, PDF).
@@ -115,9 +115,54 @@ impl Role {
             Role::Cut => ("CUT", 7, [0, 0, 0]),
             Role::Reference => ("REFERENCE", 8, [128, 128, 128]),
         };
-        LayerStyle { name, aci, rgb }
+        LayerStyle {
+            name: name.to_string(),
+            aci,
+            rgb,
+        }
     }
 }
+
+/// The colours of a calibration ladder's rungs per scoring role (AutoCAD index, RGB), shades of
+/// the role's hue apart from each other and from every role's colour.
+const RUNG_COLOURS: [(Role, [Colour; MAX_RUNGS]); 3] = [
+    (
+        Role::Mountain,
+        [
+            (240, [255, 0, 63]),
+            (12, [165, 0, 0]),
+            (20, [255, 63, 0]),
+            (14, [127, 0, 0]),
+            (230, [255, 0, 127]),
+        ],
+    ),
+    (
+        Role::Valley,
+        [
+            (150, [0, 127, 255]),
+            (172, [0, 0, 165]),
+            (174, [0, 0, 127]),
+            (130, [0, 255, 255]),
+            (134, [0, 127, 127]),
+        ],
+    ),
+    (
+        Role::Flat,
+        [
+            (92, [0, 165, 0]),
+            (94, [0, 127, 0]),
+            (60, [191, 255, 0]),
+            (114, [0, 127, 63]),
+            (74, [63, 127, 0]),
+        ],
+    ),
+];
+
+/// How many rungs a ladder may have: one colour each.
+pub const MAX_RUNGS: usize = 5;
+
+/// An AutoCAD colour index and its RGB.
+type Colour = (u8, [u8; 3]);
 
 /// Resolved tool settings of a layer.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -225,6 +270,9 @@ pub struct Layer {
     pub label: Option<&'static str>,
     /// What it is.
     pub role: Role,
+    /// The rung of a calibration ladder (0-based, below [`MAX_RUNGS`]) a scoring layer is: its
+    /// own layer (`SCORE_MOUNTAIN_R1`, ..) and colour in every writer.
+    pub rung: Option<usize>,
     /// Whether the cutter runs it (false for reference geometry).
     pub cut_by_device: bool,
     /// Tool settings (for `cut_by_device` layers).
@@ -258,6 +306,7 @@ impl Layer {
         Layer {
             label: None,
             role,
+            rung: None,
             cut_by_device: role != Role::Reference,
             tool,
             dash_mm: None,
@@ -265,6 +314,23 @@ impl Layer {
             paths: Vec::new(),
             shapes: Vec::new(),
             labels: Vec::new(),
+        }
+    }
+
+    /// The layer's name and colour in every writer: its role's, or its rung's.
+    pub fn style(&self) -> LayerStyle {
+        let base = self.role.style();
+        let rung = self.rung.and_then(|k| {
+            let (_, colours) = RUNG_COLOURS.iter().find(|(r, _)| *r == self.role)?;
+            colours.get(k).map(|c| (k, *c))
+        });
+        match rung {
+            Some((k, (aci, rgb))) => LayerStyle {
+                name: format!("{}_R{}", base.name, k + 1),
+                aci,
+                rgb,
+            },
+            None => base,
         }
     }
 
@@ -306,6 +372,35 @@ impl TileId {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_rung_has_a_colour_and_name_of_its_own() {
+        let roles = [
+            Role::Mountain,
+            Role::Valley,
+            Role::Flat,
+            Role::Pins,
+            Role::Registration,
+            Role::Orientation,
+            Role::Cut,
+            Role::Reference,
+        ];
+        let mut seen: Vec<LayerStyle> = roles.iter().map(|r| r.style()).collect();
+        for role in [Role::Mountain, Role::Valley, Role::Flat] {
+            for k in 0..MAX_RUNGS {
+                let mut layer = Layer::new(role, Tool::none());
+                layer.rung = Some(k);
+                let style = layer.style();
+                assert_eq!(style.name, format!("{}_R{}", role.style().name, k + 1));
+                for other in &seen {
+                    assert_ne!(style.name, other.name);
+                    assert_ne!(style.aci, other.aci, "{} and {}", style.name, other.name);
+                    assert_ne!(style.rgb, other.rgb, "{} and {}", style.name, other.name);
+                }
+                seen.push(style);
+            }
+        }
+    }
 
     #[test]
     fn a_cam_user_can_tell_the_pin_holes_from_the_drawn_marks() {

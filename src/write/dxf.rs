@@ -123,7 +123,8 @@ pub fn write_cutting(job: &Job) -> Result<Vec<u8>, WriteError> {
     d.header.paperspace_minimum_drawing_limits = Point::origin();
     d.header.paperspace_maximum_drawing_limits = sheet;
     for layer in &job.layers {
-        let crate::job::LayerStyle { name, aci, .. } = layer.role.style();
+        let crate::job::LayerStyle { name, aci, .. } = layer.style();
+        let name = name.as_str();
         add_layer(&mut d, name, aci, layer.cut_by_device);
         for path in &layer.paths {
             let mut poly = LwPolyline::default();

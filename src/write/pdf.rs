@@ -102,7 +102,8 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
         let mut ops = Vec::new();
         for (k, layer) in job.layers.iter().enumerate() {
             let id = LayerInternalId(format!("L{page_index}x{k}"));
-            let name = layer.label.unwrap_or(layer.role.style().name);
+            let style = layer.style();
+            let name = layer.label.unwrap_or(&style.name);
             doc.resources.layers.map.insert(
                 id.clone(),
                 PdfLayer::new(&format!("{} {}", job.stem(), name)),
@@ -125,7 +126,7 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
 /// What a layer draws: its paths (filled where it has a fill colour) and its labels, in its
 /// role's colour, thickness and dash.
 fn layer_ops(layer: &Layer, ops: &mut Vec<Op>) {
-    let col = colour(layer.role.style().rgb);
+    let col = colour(layer.style().rgb);
     ops.push(Op::SetOutlineColor { col: col.clone() });
     ops.push(Op::SetOutlineThickness {
         pt: Pt(if layer.role == Role::Cut { 0.6 } else { 0.4 }),

@@ -8,12 +8,12 @@
 use crate::job::{Job, Role};
 use std::fmt::Write as _;
 
-/// The group id and colour of a role in a cutter SVG (`None`: not in the file): the role's
-/// [`crate::job::Role::style`].
-pub fn cutter_group(role: Role) -> Option<(&'static str, String)> {
-    let style = role.style();
+/// The group id and colour of a layer in a cutter SVG (`None`: not in the file): the layer's
+/// [`crate::job::Layer::style`].
+pub fn cutter_group(layer: &crate::job::Layer) -> Option<(String, String)> {
+    let style = layer.style();
     let [r, g, b] = style.rgb;
-    (role != Role::Reference).then(|| (style.name, format!("#{r:02x}{g:02x}{b:02x}")))
+    (layer.role != Role::Reference).then(|| (style.name, format!("#{r:02x}{g:02x}{b:02x}")))
 }
 
 /// Text for XML character data and attribute values.
@@ -35,20 +35,20 @@ pub fn cutter(job: &Job) -> Result<String, super::WriteError> {
         "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" width=\"{w}mm\" height=\"{h}mm\" viewBox=\"0 0 {w} {h}\">"
     );
     let _ = writeln!(o, "<title>{}</title>", xml_escape(&job.stem()));
-    let mut seen: Vec<&str> = Vec::new();
+    let mut seen: Vec<String> = Vec::new();
     for layer in job
         .layers
         .iter()
         .filter(|l| l.cut_by_device && !l.paths.is_empty())
     {
-        let Some((id, colour)) = cutter_group(layer.role) else {
+        let Some((id, colour)) = cutter_group(layer) else {
             continue;
         };
         // Ids are unique: a second layer of one role gets a number.
         let count = seen.iter().filter(|s| **s == id).count();
-        seen.push(id);
+        seen.push(id.clone());
         let id = if count == 0 {
-            id.to_string()
+            id
         } else {
             format!("{id}-{}", count + 1)
         };

@@ -201,16 +201,74 @@ fn testcut_rungs_that_a_clamped_device_sends_alike_are_said() {
         "{}",
         run.stderr
     );
-    // The labels say what each rung sends.
-    let front = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .find(|p| p.to_string_lossy().ends_with("-front.dxf"))
-        .unwrap();
-    let dxf = std::fs::read_to_string(front).unwrap();
+    // Each rung is its own DXF layer in a colour of its own, and its force, with the level the
+    // device is sent, is lettered on the material (the drawn strokes are as long as the
+    // lettering of the expected texts).
+    let file = |side: &str| {
+        std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .find(|p| p.to_string_lossy().ends_with(&format!("-{side}.dxf")))
+            .unwrap()
+    };
+    let front = dxf::Drawing::load_file(file("front")).unwrap();
+    let back = dxf::Drawing::load_file(file("back")).unwrap();
+    let mut colours = std::collections::BTreeSet::new();
+    for (drawing, kind) in [(&front, "MOUNTAIN"), (&back, "VALLEY")] {
+        for k in 1..=5 {
+            let name = format!("SCORE_{kind}_R{k}");
+            let layer = drawing
+                .layers()
+                .find(|l| l.name == name)
+                .unwrap_or_else(|| panic!("{name}"));
+            assert!(
+                colours.insert(layer.color.index().unwrap()),
+                "{name}: a colour of its own"
+            );
+            assert_eq!(
+                drawing
+                    .entities()
+                    .filter(|e| e.common.layer == name)
+                    .count(),
+                1,
+                "{name}"
+            );
+        }
+    }
+    let drawn: f64 = front
+        .entities()
+        .filter(|e| e.common.layer == "CHECK_MARKS")
+        .map(|e| match &e.specific {
+            dxf::entities::EntityType::LwPolyline(p) => p
+                .vertices
+                .windows(2)
+                .map(|w| ((w[1].x - w[0].x).powi(2) + (w[1].y - w[0].y).powi(2)).sqrt())
+                .sum::<f64>(),
+            _ => 0.0,
+        })
+        .sum();
+    let texts = [
+        "M 126 FS18",
+        "M 153 FS22",
+        "M 180 FS26",
+        "M 207 FS30",
+        "M 234 FS31",
+        "V 140 FS20",
+        "V 170 FS24",
+        "V 200 FS29",
+        "V 230 FS31",
+        "V 260 FS31",
+    ];
+    let expected: f64 = texts
+        .iter()
+        .flat_map(|t| {
+            tuckplot::stage::lettering::text_paths(t, glam::DVec2::ZERO, glam::DVec2::X, 2.0)
+        })
+        .map(|p| p.length())
+        .sum();
     assert!(
-        dxf.contains("V 260 g FS31") && dxf.contains("V 230 g FS31"),
-        "the labels"
+        (drawn - expected).abs() < 1e-3,
+        "lettered {drawn} mm, the forces {expected} mm"
     );
     // A device that takes grams sends each rung its own force: no warning, no level.
     let grams = tuckplot(["testcut", "--format", "dxf", "--out", s(&dir.join("g"))]);
