@@ -308,6 +308,46 @@ fn stop_short_at_busy_vertices_only() {
     }
 }
 
+#[test]
+fn many_score_ends_at_a_vertex_are_spread_a_millimetre_apart() {
+    // On-surface's centre: 24 scores meet there. At the 1 mm stop-short their ends were 0.26 mm
+    // apart (a tear point); now they stop where the nearest two are 1 mm apart, and no further.
+    let m = profile::material("polypropylene-0.75mm").unwrap();
+    let segs = sample_segments("on-surface");
+    let (front, back, _) = stage::split(&segs, &m, "t", DVec2::splat(500.0), FlipAxis::Vertical);
+    let ends: Vec<DVec2> = [&front, &back]
+        .iter()
+        .flat_map(|j| j.layers.iter().filter(|l| l.cut_by_device))
+        .flat_map(|l| &l.paths)
+        .flat_map(|p| [p.points[0], *p.points.last().unwrap()])
+        .filter(|q| q.length() < 6.0)
+        .collect();
+    assert_eq!(ends.len(), 24, "24 ends at the centre");
+    let mut nearest = f64::INFINITY;
+    for (i, a) in ends.iter().enumerate() {
+        for b in &ends[i + 1..] {
+            nearest = nearest.min(a.distance(*b));
+        }
+    }
+    assert!(
+        nearest >= tuckplot::stage::split::MIN_END_GAP_MM - 1e-6,
+        "{nearest}"
+    );
+    assert!(
+        nearest < tuckplot::stage::split::MIN_END_GAP_MM + 0.05,
+        "no further: {nearest}"
+    );
+    let r = ends[0].length();
+    assert!(
+        ends.iter().all(|q| (q.length() - r).abs() < 1e-9),
+        "on one circle"
+    );
+    assert!(
+        (r - 0.5 / (std::f64::consts::PI / 24.0).sin()).abs() < 1e-9,
+        "{r}"
+    );
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
 

@@ -42,6 +42,59 @@ fn shortened(a: DVec2, b: DVec2, cut_a: f64, cut_b: f64) -> Option<(DVec2, DVec2
     Some((a + d * cut_a, b - d * cut_b))
 }
 
+/// Score ends spread evenly round a busy vertex are at least this far apart, mm: many ends
+/// crowded closer leave slivers of sheet between grooves that tear (on-surface's centre: 24
+/// ends 0.26 mm apart on the 1 mm stop-short circle).
+pub const MIN_END_GAP_MM: f64 = 1.0;
+/// The farthest a score is pulled back from a busy vertex to spread its ends, mm.
+pub const MAX_STOP_MM: f64 = 5.0;
+
+/// The scoring operation of a segment, `None` where it is not scored.
+fn operation<'a>(s: &Segment, material: &'a Material) -> Option<&'a Operation> {
+    match s.kind {
+        CreaseKind::Mountain => Some(&material.mountain),
+        CreaseKind::Valley => Some(&material.valley),
+        CreaseKind::Flat => (material.flat_creases == FlatCreases::Light
+            && s.fold.abs() > UNFOLDED_DEG.to_radians())
+        .then_some(&material.flat),
+        CreaseKind::Boundary | CreaseKind::BlankEdge => None,
+    }
+}
+
+/// The stop-short radius of every busy vertex: the largest stop-short of the scores that end
+/// there, or more where they are many: the radius at which `n` ends evenly spread round it (as
+/// at a centre) are [`MIN_END_GAP_MM`] apart, `gap / (2 sin(pi / n))`, up to [`MAX_STOP_MM`]. Two creases meeting at a narrow angle (a fin's
+/// tip) keep close ends: no pull-back that leaves the crease scored separates them.
+fn stop_radii(
+    segments: &[Segment],
+    material: &Material,
+    busy: &impl Fn(DVec2) -> bool,
+) -> HashMap<(i64, i64), f64> {
+    let mut ends: HashMap<(i64, i64), (f64, usize)> = HashMap::new();
+    for s in segments {
+        let Some(op) = operation(s, material) else {
+            continue;
+        };
+        for v in [s.a, s.b] {
+            if busy(v) && op.stop_short_mm > 0.0 {
+                let e = ends.entry(key(v)).or_insert((0.0, 0));
+                e.0 = f64::max(e.0, op.stop_short_mm);
+                e.1 += 1;
+            }
+        }
+    }
+    ends.into_iter()
+        .map(|(k, (base, n))| {
+            let spread = if n < 2 {
+                0.0
+            } else {
+                0.5 * MIN_END_GAP_MM / (std::f64::consts::PI / n as f64).sin()
+            };
+            (k, base.max(spread.min(MAX_STOP_MM)))
+        })
+        .collect()
+}
+
 /// Split segments into the (front, back, cut) jobs of a sheet in the CP frame (mm, unplaced):
 /// the scores of each side, and the through-cuts as closed outlines (`outline::chain`) in a
 /// job of their own that runs after the back, so nothing is freed before the last score.
@@ -65,6 +118,7 @@ pub fn split(
     }
     let busy =
         |p: DVec2| degree.get(&key(p)).copied().unwrap_or(0) >= material.stop_short_min_creases;
+    let stop = stop_radii(segments, material, &busy);
     let mountains_in_front = material.scoring_side == ScoringSide::Convex;
     let mut mountain = Layer::new(Role::Mountain, tool_of(&material.mountain));
     let mut valley = Layer::new(Role::Valley, tool_of(&material.valley));
@@ -76,22 +130,23 @@ pub fn split(
     let mut through: Vec<(DVec2, DVec2)> = Vec::new();
     let double_above = material.double_score_above_deg.to_radians();
     for s in segments {
-        let (target, op) = match s.kind {
-            CreaseKind::Mountain => (&mut mountain, &material.mountain),
-            CreaseKind::Valley => (&mut valley, &material.valley),
-            CreaseKind::Flat => match material.flat_creases {
-                FlatCreases::Light if s.fold.abs() > UNFOLDED_DEG.to_radians() => {
-                    (&mut flat, &material.flat)
-                }
-                _ => continue,
-            },
-            CreaseKind::Boundary | CreaseKind::BlankEdge => {
-                through.push((s.a, s.b));
-                continue;
-            }
+        if matches!(s.kind, CreaseKind::Boundary | CreaseKind::BlankEdge) {
+            through.push((s.a, s.b));
+            continue;
+        }
+        let Some(op) = operation(s, material) else {
+            continue;
         };
-        let cut_a = if busy(s.a) { op.stop_short_mm } else { 0.0 };
-        let cut_b = if busy(s.b) { op.stop_short_mm } else { 0.0 };
+        let target = match s.kind {
+            CreaseKind::Mountain => &mut mountain,
+            CreaseKind::Valley => &mut valley,
+            _ => &mut flat,
+        };
+        let stop_at = |p: DVec2| match stop.get(&key(p)) {
+            Some(&r) if op.stop_short_mm > 0.0 => r.max(op.stop_short_mm),
+            _ => 0.0,
+        };
+        let (cut_a, cut_b) = (stop_at(s.a), stop_at(s.b));
         let Some((a, b)) = shortened(s.a, s.b, cut_a, cut_b) else {
             continue;
         };
