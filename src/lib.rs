@@ -44,6 +44,8 @@
 //! assert_eq!(report.creases["boundary"], 16); // the outline edge p3 p4 in each of 2N halves
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod crease;
 pub mod design;
 pub mod fit;

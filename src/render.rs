@@ -15,7 +15,9 @@ use std::fmt::Write as _;
 /// A direction to look from: screen right and up (unit, orthogonal, in model space).
 #[derive(Debug, Clone, Copy)]
 pub struct View {
+    /// Screen right.
     pub right: DVec3,
+    /// Screen up.
     pub up: DVec3,
 }
 
@@ -47,6 +49,7 @@ impl View {
         self.up.cross(self.right)
     }
 
+    /// `p` on the screen: its right and up coordinates.
     pub fn project(&self, p: DVec3) -> DVec2 {
         DVec2::new(p.dot(self.right), p.dot(self.up))
     }
@@ -80,8 +83,11 @@ pub(crate) fn line_colour(kind: CreaseKind) -> [u8; 3] {
 
 /// A picture in view coordinates (mm of the model, unscaled): shapes far to near.
 pub struct Picture {
+    /// The shapes, far to near.
     pub shapes: Vec<Shape>,
+    /// Lower-left corner of their bounds.
     pub lo: DVec2,
+    /// Upper-right corner of their bounds.
     pub hi: DVec2,
 }
 

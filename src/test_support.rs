@@ -57,7 +57,6 @@ pub fn tool(pen: u32, force: f64) -> Tool {
     Tool {
         pen,
         force,
-        force_unit: "g".into(),
         speed_mm_s: 100.0,
         passes: 1,
     }

@@ -123,7 +123,7 @@ pub fn add_fin(
 
 /// The folds that the dihedral cannot give (S10): the tip crease on the symmetry line (the two
 /// halves coincide) takes the fin's stacking-rule value, and a seam crease whose fin face lies in
-/// the plane of its surface face (wedge test `on`) is told apart by [`on_seam_fold`].
+/// the plane of its surface face (wedge test `on`) is told apart by `on_seam_fold`.
 /// `outside > 0`: the front is the outside; `flat` (radians) is the almost-flat threshold.
 pub fn apply_fin_folds(pattern: &mut CreasePattern, fins: &[&Fin], outside: Side, flat: f64) {
     let faces = &pattern.faces;

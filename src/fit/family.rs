@@ -24,8 +24,11 @@ pub enum Family {
 /// One parameter of a family: its name in the report and the design's comment, its range.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Parameter {
+    /// Its name in the report and the design's comment.
     pub name: &'static str,
+    /// Lowest value.
     pub lo: f64,
+    /// Highest value.
     pub hi: f64,
     /// What it changes, one line.
     pub doc: &'static str,

@@ -36,6 +36,7 @@ impl TuckWish {
         }
     }
 
+    /// The wish as `--tucks` spells it.
     pub fn name(self) -> &'static str {
         match self {
             TuckWish::Inside => "inside",
@@ -49,7 +50,9 @@ impl TuckWish {
 /// pattern or surface is invalid) or its tucks (a fin of the wrong class, a penetration).
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Failure {
+    /// The shape: it does not build, or its crease pattern or surface is invalid.
     Shape(String),
+    /// The tucks: a fin of the wrong class, or one that penetrates.
     Tucks(String),
 }
 

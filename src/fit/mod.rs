@@ -51,7 +51,9 @@ const BUDGET: Budget = Budget {
 /// What the user asks for.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FitRequest {
+    /// The family of designs searched.
     pub family: Family,
+    /// Rotational order N.
     pub order: usize,
     /// Stock sheet (w, h), mm.
     pub sheet: (f64, f64),
@@ -59,9 +61,11 @@ pub struct FitRequest {
     pub size: (f64, f64),
     /// Kept clear on every side of the sheet, mm.
     pub margin_mm: f64,
+    /// Which fins are acceptable (inside, outside, any).
     pub tucks: TuckWish,
     /// Candidates reported.
     pub top: usize,
+    /// Seed of the search's sampling: the same seed, the same candidates.
     pub seed: u64,
 }
 
@@ -69,11 +73,17 @@ pub struct FitRequest {
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum FitError {
     #[error("invalid_input: {0}")]
+    /// A request out of range or inconsistent; the message says which field.
     InvalidInput(String),
     /// The family reaches no member within the tolerance: `constraint` says what stops it,
     /// `closest` what came nearest.
     #[error("unreachable: {constraint}; {closest}")]
-    Unreachable { constraint: String, closest: String },
+    Unreachable {
+        /// What stops the family reaching the target.
+        constraint: String,
+        /// What came nearest.
+        closest: String,
+    },
 }
 
 /// One fitted design.
@@ -103,7 +113,9 @@ impl Candidate {
 /// The outcome of a fit: the best candidates, best first, and the work done.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FitResult {
+    /// The best candidates, best first.
     pub candidates: Vec<Candidate>,
+    /// How many members were built and measured.
     pub evaluated: usize,
 }
 

@@ -6,7 +6,9 @@
 /// A point of the unit cube and its objective.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scored {
+    /// The point, each coordinate in [0, 1].
     pub x: Vec<f64>,
+    /// Its objective (lower is better).
     pub value: f64,
 }
 
@@ -27,6 +29,7 @@ pub struct Budget {
 pub struct SplitMix(u64);
 
 impl SplitMix {
+    /// The generator of `seed`.
     pub fn new(seed: u64) -> SplitMix {
         SplitMix(seed)
     }

@@ -12,10 +12,15 @@ use thiserror::Error;
 /// OBJ preview, and the shaded picture of the folded form.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum ExportFormat {
+    /// FOLD 1.2 JSON: the crease pattern and the folded form.
     Fold,
+    /// The crease pattern as SVG lines coloured by kind.
     Svg,
+    /// ORIPA `.cp` text.
     Cp,
+    /// The folded form as Wavefront OBJ.
     Obj,
+    /// The folded form as ASCII STL.
     Stl,
     /// The folded form shaded, seen obliquely (what the guide's cover and the README show).
     #[value(name = "svg-3d")]

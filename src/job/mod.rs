@@ -169,10 +169,8 @@ type Colour = (u8, [u8; 3]);
 pub struct Tool {
     /// Tool / pen number (HPGL `SP`).
     pub pen: u32,
-    /// Force in device units (grams or levels, see `force_unit`).
+    /// Force, g (the HPGL writer converts to the device's levels).
     pub force: f64,
-    /// `g` or `level`.
-    pub force_unit: String,
     /// Speed, mm/s.
     pub speed_mm_s: f64,
     /// How many times each path is run.
@@ -185,7 +183,6 @@ impl Tool {
         Tool {
             pen: 0,
             force: 0.0,
-            force_unit: "g".into(),
             speed_mm_s: 1.0,
             passes: 1,
         }
@@ -293,6 +290,7 @@ pub struct Layer {
 /// A filled polygon or a coloured line of a picture, in sheet millimetres.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Shape {
+    /// Its outline (sheet mm).
     pub path: Path,
     /// Fill colour (RGB 0-255) of a closed path.
     pub fill: Option<[u8; 3]>,

@@ -37,20 +37,41 @@ use std::sync::atomic::{AtomicU64, Ordering};
 /// Why a set of files could not be written (the folder is then as it was).
 #[derive(Debug, thiserror::Error)]
 pub enum OutputError {
+    /// A target that is not a plain file (a link, a folder, a device).
     #[error("{path} is {what}, not a regular file: refusing to write over it")]
-    NotARegularFile { path: PathBuf, what: &'static str },
+    NotARegularFile {
+        /// The target.
+        path: PathBuf,
+        /// What it is.
+        what: &'static str,
+    },
+    /// Another run holds the folder's journal.
     #[error(
         "another tuckplot run is writing into {dir} (it holds {dir}/{}); try again when it is done",
         journal::FILE
     )]
-    Busy { dir: PathBuf },
+    Busy {
+        /// The folder.
+        dir: PathBuf,
+    },
+    /// A name that is not a plain file name of the folder.
     #[error("{name:?} cannot be an output file name")]
-    BadName { name: String },
+    BadName {
+        /// The name.
+        name: String,
+    },
+    /// One name given to two files of a set.
     #[error("{name} is twice in one set of outputs")]
-    Twice { name: String },
+    Twice {
+        /// The name.
+        name: String,
+    },
+    /// The system refused a read or write.
     #[error("{path}: {source}")]
     Io {
+        /// The file.
         path: PathBuf,
+        /// What the system said.
         source: std::io::Error,
     },
 }

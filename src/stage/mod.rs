@@ -28,7 +28,7 @@ pub mod tile;
 
 pub use order::order;
 pub use perforate::perforate;
-pub use place::{PlaceError, mirror, place};
+pub use place::{mirror, place};
 pub use register::register;
 pub use split::split;
 pub use summary::{JobSummary, summarize};

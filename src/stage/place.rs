@@ -2,22 +2,6 @@
 
 use crate::job::{FlipAxis, Job};
 use glam::DVec2;
-use thiserror::Error;
-
-/// The sheet cannot hold the pattern (even tiled) or the margins leave no room.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum PlaceError {
-    /// Margins larger than the sheet.
-    #[error("the sheet {w} x {h} mm is smaller than twice the {margin} mm margin")]
-    SheetTooSmall {
-        /// Width.
-        w: f64,
-        /// Height.
-        h: f64,
-        /// Margin.
-        margin: f64,
-    },
-}
 
 /// The translation that centres the CP bounding box `(lo, hi)` on the sheet.
 pub fn centring(lo: DVec2, hi: DVec2, sheet: DVec2) -> DVec2 {

@@ -13,7 +13,6 @@ pub fn tool_of(op: &Operation) -> Tool {
     Tool {
         pen: op.tool,
         force: op.force_g,
-        force_unit: "g".into(),
         speed_mm_s: op.speed_mm_s,
         passes: op.passes,
     }

@@ -12,14 +12,20 @@ use toml_edit::{DocumentMut, Item, Table};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DesignDoc {
+    /// `format`: the file format's version (1).
     pub format: i64,
+    /// `name`: the design's name.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
+    /// `[shape]`.
     pub shape: ShapeDoc,
+    /// The `[[edit]]` tables.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub edit: Vec<EditDoc>,
+    /// The `[[tuck]]` tables.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub tuck: Vec<TuckDoc>,
+    /// `[fabrication]`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fabrication: Option<FabricationDoc>,
 }
@@ -28,15 +34,22 @@ pub struct DesignDoc {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShapeDoc {
+    /// `order`: N.
     pub order: i64,
+    /// `phi_deg`.
     pub phi_deg: f64,
+    /// `radii_mm`.
     pub radii_mm: Vec<f64>,
+    /// `branch`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub branch: Option<Vec<i64>>,
+    /// `free_angles_deg`, by vertex.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub free_angles_deg: Option<BTreeMap<String, f64>>,
+    /// `outside`: `front` or `back`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub outside: Option<String>,
+    /// `flat_centre`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub flat_centre: Option<bool>,
 }
@@ -45,13 +58,18 @@ pub struct ShapeDoc {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EditDoc {
+    /// `vertex`: i of `P_i`.
     pub vertex: i64,
+    /// `du_mm`: radial move.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub du_mm: Option<f64>,
+    /// `dv_mm`: move along z.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub dv_mm: Option<f64>,
+    /// `mode`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mode: Option<String>,
+    /// `to`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub to: Option<String>,
 }
@@ -60,15 +78,21 @@ pub struct EditDoc {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TuckDoc {
+    /// `region`: the blank region's id.
     pub region: String,
+    /// `s`: t-point parameters.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub s: Option<Vec<f64>>,
+    /// `roots`: +1 or -1 per t-point.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub roots: Option<Vec<i64>>,
+    /// `t_mode`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub t_mode: Option<String>,
+    /// `search`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub search: Option<bool>,
+    /// `prefer`: `tuck` or `flap`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub prefer: Option<String>,
 }
@@ -77,8 +101,10 @@ pub struct TuckDoc {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FabricationDoc {
+    /// `profile`: the material profile.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub profile: Option<String>,
+    /// `sheet_mm`: the stock sheet.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sheet_mm: Option<Vec<f64>>,
 }

@@ -38,6 +38,7 @@ pub struct View {
 /// A face of the folded form.
 #[derive(Debug, Clone, Serialize)]
 pub struct Face {
+    /// Its vertices (indices of the folded form's vertices).
     pub v: [usize; 3],
     /// `surface`, or the class of its fin (`flap`, `tuck`, `on_surface`, `mixed`).
     pub class: &'static str,
@@ -47,8 +48,11 @@ pub struct Face {
 /// `du` along `h` (radial) and `dv` along z.
 #[derive(Debug, Clone, Serialize)]
 pub struct Handle {
+    /// The vertex index i of `P_i`.
     pub vertex: usize,
+    /// Where it is, mm.
     pub at: [f64; 3],
+    /// The radial direction `h` of its plane (unit).
     pub h: [f64; 3],
     /// The plane's normal.
     pub n: [f64; 3],
@@ -57,45 +61,60 @@ pub struct Handle {
 /// A region and its copies (the symmetric polygon of wedge 0 rotated N times), CP mm.
 #[derive(Debug, Clone, Serialize)]
 pub struct RegionView {
+    /// Its id (`B:3-7`).
     pub id: String,
+    /// Blank space or overlap.
     pub kind: RegionKind,
+    /// Its polygon in each of the N wedges.
     pub copies: Vec<Vec<[f64; 2]>>,
 }
 
 /// A closed blank region: the segment `p_a p_b` on its symmetry line where the t-points go.
 #[derive(Debug, Clone, Serialize)]
 pub struct TuckSite {
+    /// The region's id.
     pub region: String,
     /// Off-line chain vertices: the number of t-points.
     pub m: usize,
+    /// `p_a` (CP mm).
     pub a: [f64; 2],
+    /// `p_b` (CP mm).
     pub b: [f64; 2],
     /// The `[[tuck]]` table of the design that names it (index), if one does.
     pub spec: Option<usize>,
     /// The fin built there, if any: class and whether it penetrates.
     pub class: Option<FinClass>,
+    /// Whether that fin penetrates the surface.
     pub penetrates: bool,
     /// Its t-points (CP) and parameters.
     pub t: Vec<[f64; 2]>,
+    /// The t-points' parameters along `p_a p_b`.
     pub s: Vec<f64>,
+    /// The trilateration root of each t-point (+1 or -1).
     pub roots: Vec<i8>,
 }
 
 /// The sheet the design is plotted on.
 #[derive(Debug, Clone, Serialize)]
 pub struct SheetView {
+    /// Width, mm.
     pub w: f64,
+    /// Height, mm.
     pub h: f64,
+    /// Margin kept clear on every side, mm.
     pub margin: f64,
     /// Whether the pattern fits inside the margins; else the tile grid.
     pub fits: bool,
+    /// Tiles (columns, rows) when it does not fit.
     pub tiles: [usize; 2],
 }
 
 /// A design the page cannot show: the command line's error kind and message.
 #[derive(Debug, Clone, Serialize)]
 pub struct Problem {
+    /// The error's kind (`untucked_blank`, ...).
     pub kind: String,
+    /// The message as the command line prints it.
     pub message: String,
     /// The design field it is about, when one is named.
     pub field: String,

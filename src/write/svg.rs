@@ -2,8 +2,6 @@
 //! Space, ScanNCut, LightBurn) and Inkscape import: millimetre units (`width="500mm"` with a
 //! matching viewBox), the right way up, one group (an Inkscape layer) per operation with an id
 //! and a colour, closed cuts as `Z`-closed paths, and nothing that is not cut or scored.
-//! [`strokes`]: the device strokes in the sheet frame unchanged (no Y flip), for the travel
-//! comparisons with vpype.
 
 use crate::job::{Job, Role};
 use std::fmt::Write as _;

@@ -1,7 +1,7 @@
 //! `tuckplot fit`: the design it writes is what its table says, and what inspect and plot
 //! take; a target out of reach is exit 2 naming the constraint.
 
-use super::temp_dir;
+use super::util::temp_dir;
 use super::util::{inspect, tuckplot};
 use serde_json::Value;
 

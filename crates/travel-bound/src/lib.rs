@@ -11,6 +11,8 @@
 //! Strokes are `tuckplot::stage::order::Ends`; the nearest-neighbour grid and the upper
 //! bounds come from the ordering stage itself.
 
+#![warn(missing_docs)]
+
 use glam::DVec2;
 use tuckplot::job::Path;
 use tuckplot::stage::order::ends_of;

@@ -69,6 +69,7 @@ pub struct MoatDual {
     free: usize,
     /// Point ids of the start and the finish, if fixed (after the stroke ends).
     pub start: Option<u32>,
+    /// Point id of the finish, if fixed.
     pub finish: Option<u32>,
     /// Whether every set above the points is odd (an exact dual's blossoms; grown moats also
     /// keep the even components they merged into), so that any values `>= 0` on them stay

@@ -15,6 +15,7 @@ pub struct Grid {
 }
 
 impl Grid {
+    /// A grid over `points`, about one point per cell.
     pub fn new(points: &[DVec2]) -> Grid {
         let (lo, hi) = points
             .iter()
@@ -163,6 +164,7 @@ pub struct NearestEnds {
 }
 
 impl NearestEnds {
+    /// The `k` nearest other ends of every stroke end.
     pub fn new(ends: &[Ends], k: usize) -> NearestEnds {
         let points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
         let grid = Grid::new(&points);

@@ -8,7 +8,9 @@ use glam::DVec2;
 /// A stroke's two ends in its current orientation: the pen goes down at `a` and up at `b`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ends {
+    /// Where the pen goes down.
     pub a: DVec2,
+    /// Where it comes up.
     pub b: DVec2,
 }
 
@@ -25,7 +27,9 @@ impl Ends {
 /// One place in an order: which stroke, and whether it is drawn from its end to its start.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct OrientedStroke {
+    /// The stroke's index.
     pub stroke: usize,
+    /// Drawn from its end to its start.
     pub reversed: bool,
 }
 
