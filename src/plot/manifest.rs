@@ -12,8 +12,8 @@ pub struct ManifestEntry {
     pub file: String,
     /// Format.
     pub format: Format,
-    /// `front`, `back`, or `crease_pattern` for the interchange DXF.
-    pub side: String,
+    /// What the file is.
+    pub side: FileSide,
     /// Tile name, if tiled.
     pub tile: Option<String>,
     /// Size in bytes.
@@ -32,6 +32,33 @@ pub struct ManifestEntry {
     /// Figures of the job (absent for the interchange DXF).
     #[serde(flatten)]
     pub summary: Option<JobSummary>,
+}
+
+/// What a file of a plot is: a job of one side of a sheet, the interchange crease pattern or
+/// the fold guide.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FileSide {
+    /// The front job.
+    Front,
+    /// The back job.
+    Back,
+    /// The cut job.
+    Cut,
+    /// The whole crease pattern for CAD (DXF).
+    CreasePattern,
+    /// The fold guide (PDF).
+    Guide,
+}
+
+impl From<crate::job::Step> for FileSide {
+    fn from(step: crate::job::Step) -> FileSide {
+        match step {
+            crate::job::Step::Front => FileSide::Front,
+            crate::job::Step::Back => FileSide::Back,
+            crate::job::Step::Cut => FileSide::Cut,
+        }
+    }
 }
 
 /// The force a device layer sends.

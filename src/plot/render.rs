@@ -1,7 +1,7 @@
 //! The files of a plan: every job in every asked format, and the interchange DXF of the whole
 //! crease pattern.
 
-use super::manifest::{LayerForce, ManifestEntry};
+use super::manifest::{FileSide, LayerForce, ManifestEntry};
 use super::{Format, Plan, PlotError, PlotOptions};
 use crate::job::Job;
 use crate::stage;
@@ -25,7 +25,7 @@ impl OutputFile {
         let entry = ManifestEntry {
             file: name.clone(),
             format: Format::Pdf,
-            side: "guide".into(),
+            side: FileSide::Guide,
             tile: None,
             bytes: bytes.len(),
             sha256: crate::output::seal::sha256_hex(&bytes),
@@ -220,7 +220,7 @@ pub fn render(
                 entry: ManifestEntry {
                     file: file.clone(),
                     format,
-                    side: job.step.as_str().into(),
+                    side: job.step.into(),
                     tile: job.tile.map(|t| t.name()),
                     bytes: bytes.len(),
                     sha256: crate::output::seal::sha256_hex(&bytes),
@@ -244,7 +244,7 @@ pub fn render(
             entry: ManifestEntry {
                 file: file.clone(),
                 format: Format::Dxf,
-                side: "crease_pattern".into(),
+                side: FileSide::CreasePattern,
                 tile: None,
                 bytes: bytes.len(),
                 sha256: crate::output::seal::sha256_hex(&bytes),
