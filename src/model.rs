@@ -253,20 +253,21 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
     // Tucks.
     let surface = SurfaceSet::new(&strip, &tol);
     let mut fins: Vec<TuckedFin> = Vec::with_capacity(design.tucks.len());
-    for (k, spec) in design.tucks.iter().enumerate() {
+    for (k, table) in design.tucks.iter().enumerate() {
+        let spec = &table.spec;
         let place = format!("tuck[{}] (region {})", k + 1, spec.region);
         if let Some(first) = design.tucks[..k]
             .iter()
-            .position(|t| t.region == spec.region)
+            .position(|t| t.spec.region == spec.region)
         {
             let e = TuckError::InvalidTuck {
                 region: spec.region.clone(),
                 reason: format!("region already tucked by tuck[{}]", first + 1),
             };
-            return Err(fail(spec.line, place, e.into()));
+            return Err(fail(table.line, place, e.into()));
         }
         let tf = tuck::choice::choose(&strip, &regions, spec, k, &surface, outside, &tol)
-            .map_err(|e| fail(spec.line, place, e.into()))?;
+            .map_err(|e| fail(table.line, place, e.into()))?;
         if let Some(why) = &tf.replaced {
             warnings.push(Warning::TuckReplaced {
                 region: tf.fin.region.clone(),

@@ -13,7 +13,7 @@ mod tables;
 pub use error::DesignError;
 
 use crate::geometry::{Edit, ForwardSpec};
-use crate::tuck::Prefer;
+use crate::tuck::TuckSpec;
 use checker::{Checker, key_at};
 use raw::{FormatProbe, RawDesign};
 use serde::Deserialize;
@@ -51,10 +51,11 @@ pub enum OutsideChoice {
     Back,
 }
 
-/// How the t-points of a tuck are placed (geometry S8).
+/// How the file spells the placement of a tuck's t-points (`t_mode`); the tucking stage's is
+/// [`crate::tuck::Placement`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
 #[serde(rename_all = "snake_case")]
-pub enum TMode {
+pub(crate) enum TMode {
     /// `t_j = p_a + s_j (p_b - p_a)`.
     #[default]
     S,
@@ -62,21 +63,12 @@ pub enum TMode {
     Extend,
 }
 
-/// One `[[tuck]]` table, checked for form (the region is resolved by the tucking stage).
+/// One `[[tuck]]` table, checked for form (the region is resolved by the tucking stage): the
+/// tucking stage's request and the table's line in the file.
 #[derive(Debug, Clone, PartialEq)]
-pub struct TuckSpec {
-    /// Region id, e.g. `B:3-7`.
-    pub region: String,
-    /// Increasing parameters in `[0, 1]` (empty: default `j / (m + 1)`, or searched).
-    pub s: Vec<f64>,
-    /// `+1/-1` per t-point (empty: all `+1`).
-    pub roots: Vec<i8>,
-    /// Placement of the t-points.
-    pub t_mode: TMode,
-    /// Choose `s` and `roots` automatically.
-    pub search: bool,
-    /// Class ranked first by the search.
-    pub prefer: Option<Prefer>,
+pub struct TuckTable {
+    /// What the tucking stage is asked.
+    pub spec: TuckSpec,
     /// Line of the table in the file.
     pub line: usize,
 }
@@ -118,7 +110,7 @@ pub struct Design {
     /// `[[edit]]` tables in order.
     pub edits: Vec<EditSpec>,
     /// `[[tuck]]` tables in order.
-    pub tucks: Vec<TuckSpec>,
+    pub tucks: Vec<TuckTable>,
     /// `[fabrication]`, if present.
     pub fabrication: Option<Fabrication>,
 }

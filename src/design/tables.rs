@@ -2,9 +2,10 @@
 
 use super::checker::Checker;
 use super::raw::{RawEdit, RawFabrication, RawTuck};
-use super::{DesignError, EditSpec, Fabrication, MAX_SHEET_MM, TMode, TuckSpec};
+use super::{DesignError, EditSpec, Fabrication, MAX_SHEET_MM, TMode, TuckTable};
 use crate::geometry::{Edit, EditMode};
 use crate::shown::number as num;
+use crate::tuck::{Placement, TuckSpec};
 
 /// The `e`-th `[[edit]]` table (from 1) of a strip of `n` radii.
 pub(super) fn edit(
@@ -98,7 +99,7 @@ fn region_id_form(id: &str) -> bool {
 }
 
 /// The `t`-th `[[tuck]]` table (from 1).
-pub(super) fn tuck(ck: &Checker<'_>, t: usize, raw: &RawTuck) -> Result<TuckSpec, DesignError> {
+pub(super) fn tuck(ck: &Checker<'_>, t: usize, raw: &RawTuck) -> Result<TuckTable, DesignError> {
     let field = format!("tuck[{t}]");
     let region = raw.region.get_ref().trim().to_string();
     if !region_id_form(&region) {
@@ -188,13 +189,18 @@ pub(super) fn tuck(ck: &Checker<'_>, t: usize, raw: &RawTuck) -> Result<TuckSpec
             "prefer only applies with search = true",
         ));
     }
-    Ok(TuckSpec {
-        region,
-        s,
-        roots,
-        t_mode: raw.t_mode,
-        search: raw.search,
-        prefer: raw.prefer,
+    let placement = match raw.t_mode {
+        TMode::Extend => Placement::Extend,
+        TMode::S => Placement::S(s),
+    };
+    Ok(TuckTable {
+        spec: TuckSpec {
+            region,
+            placement,
+            roots,
+            search: raw.search,
+            prefer: raw.prefer,
+        },
         line: ck.line_of(&raw.region.span()),
     })
 }

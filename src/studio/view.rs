@@ -218,7 +218,7 @@ fn tuck_sites(design: &Design, model: &Model) -> Vec<TuckSite> {
         .filter(|r| r.kind == RegionKind::Blank)
         .map(|r| {
             let id = r.id();
-            let spec = design.tucks.iter().position(|t| t.region == id);
+            let spec = design.tucks.iter().position(|t| t.spec.region == id);
             let fin = model.fins.iter().position(|f| f.fin.region == id);
             let built = fin.map(|k| &model.fins[k].fin);
             TuckSite {

@@ -2,8 +2,7 @@
 //! (S12) when it asks for one or its choice fails; with the other root combinations reported
 //! beside it.
 
-use super::{Fin, FinClass, Placement, SearchResult, SurfaceSet, TuckError};
-use crate::design::{TMode, TuckSpec};
+use super::{Fin, FinClass, Placement, Prefer, SearchResult, SurfaceSet, TuckError};
 use crate::geometry::orientation::Side;
 use crate::geometry::{Region, RegionKind, Strip};
 use crate::tolerance::Tolerances;
@@ -58,10 +57,31 @@ pub fn blank_region<'a>(regions: &'a [Region], id: &str) -> Result<&'a Region, T
     Ok(region)
 }
 
-fn placement_of(spec: &TuckSpec) -> Placement {
-    match spec.t_mode {
-        TMode::Extend => Placement::Extend,
-        TMode::S => Placement::S(spec.s.clone()),
+/// What the tucking stage is asked for one blank region (a design's `[[tuck]]` table, a fit's
+/// member): where the t-points go and how the search may choose them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TuckSpec {
+    /// Region id, e.g. `B:3-7`.
+    pub region: String,
+    /// Placement of the t-points (`S` with no parameters: default `j / (m + 1)`, or searched).
+    pub placement: Placement,
+    /// `+1/-1` per t-point (empty: all `+1`).
+    pub roots: Vec<i8>,
+    /// Choose the parameters and `roots` automatically.
+    pub search: bool,
+    /// Class ranked first by the search.
+    pub prefer: Option<Prefer>,
+}
+
+impl TuckSpec {
+    /// Whether the t-points go on the extensions (the paper's Sec. 3.2).
+    pub fn extends(&self) -> bool {
+        self.placement == Placement::Extend
+    }
+
+    /// Whether it names a choice of its own (parameters, roots or the extension).
+    fn gives_a_choice(&self) -> bool {
+        !self.roots.is_empty() || !matches!(&self.placement, Placement::S(s) if s.is_empty())
     }
 }
 
@@ -80,18 +100,8 @@ pub fn choose(
     // With `search = true` and an explicit choice, the choice is kept when it is buildable,
     // penetration-free and not mixed; otherwise the search replaces it (and says why).
     let mut replaced = None;
-    let given = || {
-        super::build_fin(
-            strip,
-            region,
-            &placement_of(spec),
-            &spec.roots,
-            outside,
-            tol,
-        )
-    };
-    if spec.search && (!spec.s.is_empty() || !spec.roots.is_empty() || spec.t_mode == TMode::Extend)
-    {
+    let given = || super::build_fin(strip, region, &spec.placement, &spec.roots, outside, tol);
+    if spec.search && spec.gives_a_choice() {
         match given() {
             Ok(fin) => {
                 let hits = super::fin_hits(strip, surface, &[&fin]);
@@ -115,15 +125,7 @@ pub fn choose(
     }
     let (fin, search) = if spec.search {
         let prefer = spec.prefer;
-        let result = super::search(
-            strip,
-            region,
-            spec.t_mode == TMode::Extend,
-            surface,
-            outside,
-            prefer,
-            tol,
-        )?;
+        let result = super::search(strip, region, spec.extends(), surface, outside, prefer, tol)?;
         let Some(best) = result.best else {
             return Err(TuckError::SearchNoSolution {
                 region: region.id(),
@@ -139,7 +141,7 @@ pub fn choose(
             });
         };
         let entry = &result.entries[best];
-        let placement = if spec.t_mode == TMode::Extend {
+        let placement = if spec.extends() {
             Placement::Extend
         } else {
             Placement::S(entry.s.clone())
@@ -184,7 +186,7 @@ fn alternatives_of(
     if m > MAX_ALTERNATIVES_M {
         return Vec::new();
     }
-    let placement = if spec.t_mode == TMode::Extend {
+    let placement = if spec.extends() {
         Placement::Extend
     } else {
         Placement::S(fin.s.clone())

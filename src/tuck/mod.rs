@@ -12,7 +12,7 @@ pub mod penetration;
 pub mod search;
 pub mod trilateration;
 
-pub use choice::{Alternative, TuckedFin};
+pub use choice::{Alternative, TuckSpec, TuckedFin};
 pub use contact::Contact;
 pub use error::TuckError;
 pub use fin::{Fin, FinClass, FinFace, FinVertex, Placement, Seam, SeamSide, Tip, build_fin};
