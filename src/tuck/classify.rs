@@ -1,7 +1,7 @@
 //! Where a fin lies (S10): the wedge test at each seam, the fin's class from its seams, and the
 //! fold of its tip by the stacking rule.
 
-use super::fin::{FinClass, FinFace, FinVertex, Seam, SeamSide, Tip};
+use super::parts::{FinClass, FinFace, FinVertex, Seam, SeamSide, Tip};
 use crate::geometry::orientation::Side;
 use crate::geometry::{Parity, Strip};
 use glam::DVec3;

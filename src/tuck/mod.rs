@@ -8,6 +8,7 @@ pub mod contact;
 pub mod error;
 pub mod fin;
 mod origin;
+mod parts;
 pub mod penetration;
 pub mod search;
 pub mod trilateration;

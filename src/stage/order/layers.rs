@@ -7,6 +7,7 @@
 //! where the next one can start. Jobs of up to `EXIT_CHOICE_STROKES` strokes are also ordered
 //! with the earlier layers ending towards the park, and the shorter of the two orders is kept.
 
+use super::local_search::LIN_KERNIGHAN_STROKES;
 use super::nearest::Grid;
 use super::stroke::{Ends, OrientedStroke, ends_of, oriented, travel};
 use super::{
@@ -21,13 +22,6 @@ use glam::DVec2;
 /// slow big plots down, and from the patched order the search can end longer than from nearest
 /// neighbour (`docs/ordering.md`).
 pub(super) const EVERY_CONSTRUCTION_STROKES: usize = 10_000;
-
-/// Layers of up to this many strokes get the Lin-Kernighan search and the full local search;
-/// larger ones the fast settings (short moves, a smaller budget). The search on larger layers
-/// shortens the travel, but costs more per stroke there than below (its reversals are
-/// O(sqrt(n)) on the two-level tour, and it starts from the fast settings' rougher order),
-/// which the scale sweep would show as a step (`docs/ordering.md`).
-pub(super) const LIN_KERNIGHAN_STROKES: usize = 25_000;
 
 /// Budget of the Lin-Kernighan descent: candidate evaluations per stroke (it usually ends, at
 /// a local optimum, well inside it).

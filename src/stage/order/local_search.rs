@@ -6,10 +6,16 @@
 //! is O(span) (the rotation or reversal and the position refresh).
 
 use super::OrderOptions;
-use super::layers::LIN_KERNIGHAN_STROKES;
 use super::nearest::NearestEnds;
 use super::stroke::{Ends, OrientedStroke, reverse_run};
 use glam::DVec2;
+
+/// Layers of up to this many strokes get the Lin-Kernighan search and the full local search;
+/// larger ones the fast settings (short moves, a smaller budget). The search on larger layers
+/// shortens the travel, but costs more per stroke there than below (its reversals are
+/// O(sqrt(n)) on the two-level tour, and it starts from the fast settings' rougher order),
+/// which the scale sweep would show as a step (`docs/ordering.md`).
+pub(super) const LIN_KERNIGHAN_STROKES: usize = 25_000;
 
 /// Gains at or below this (mm) are treated as none (rounding).
 const GAIN_MM: f64 = 1e-9;
