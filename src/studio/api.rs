@@ -2,8 +2,9 @@
 //! the search of a region, saving, and the commands of the buttons. Every design goes through
 //! the command line's own parser and build, so the page sees the same errors.
 
+use super::action::{Action, Outcome, Runner};
 use super::doc::{DesignDoc, updated_text};
-use super::server::{Action, Outcome, Runner};
+use super::reply::Reply;
 use super::view::{Problem, build_view};
 use crate::interchange::ExportFormat;
 use serde::Deserialize;
@@ -11,30 +12,9 @@ use serde_json::{Value, json};
 use std::path::PathBuf;
 use std::time::UNIX_EPOCH;
 
-/// An answer: status, content type and body.
-pub struct Reply {
-    pub status: u16,
-    pub content_type: &'static str,
-    pub body: Vec<u8>,
-}
-
-impl Reply {
-    pub fn json(status: u16, value: &Value) -> Reply {
-        Reply {
-            status,
-            content_type: "application/json",
-            body: serde_json::to_vec(value).expect("JSON of plain data"),
-        }
-    }
-
-    /// A refusal with its reason, as JSON.
-    pub fn refused(status: u16, why: &str) -> Reply {
-        Reply::json(status, &json!({ "error": why }))
-    }
-
-    fn problem(p: &Problem) -> Reply {
-        Reply::json(422, &json!({ "problem": p }))
-    }
+/// The page's answer to a design it cannot show.
+fn problem(p: &Problem) -> Reply {
+    Reply::json(422, &json!({ "problem": p }))
 }
 
 /// What the server remembers between requests.
@@ -111,7 +91,7 @@ pub fn build(state: &State, body: &[u8]) -> Reply {
     };
     match build_view(&state.design, &request.doc.to_toml()) {
         Ok((_, _, view)) => Reply::json(200, &json!({ "view": view })),
-        Err(p) => Reply::problem(&p),
+        Err(p) => problem(&p),
     }
 }
 
@@ -134,14 +114,14 @@ pub fn search(state: &State, body: &[u8]) -> Reply {
     };
     let (_, model, _) = match build_view(&state.design, &request.doc.to_toml()) {
         Ok(built) => built,
-        Err(p) => return Reply::problem(&p),
+        Err(p) => return problem(&p),
     };
     match crate::model::search_region(&model, &request.region, request.extend, request.prefer) {
         Ok(result) => Reply::json(
             200,
             &json!({ "table": crate::report::search_table(&result), "result": result }),
         ),
-        Err(e) => Reply::problem(&Problem {
+        Err(e) => problem(&Problem {
             kind: e.kind().to_string(),
             message: format!("--search {}: {e}", request.region),
             field: String::new(),
@@ -162,7 +142,7 @@ pub fn save(state: &State, body: &[u8]) -> Reply {
     };
     let text = updated_text(&original, &request.doc);
     if let Err(e) = crate::design::parse(&state.design, &text) {
-        return Reply::problem(&Problem::of_design(&e));
+        return problem(&Problem::of_design(&e));
     }
     let done = match crate::output::write_atomic(&state.design, text.as_bytes()) {
         Ok(done) => done,

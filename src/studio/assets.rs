@@ -1,7 +1,7 @@
 //! The page's files, embedded in the binary: our own (`web/studio/`) and three.js with its
 //! licence (installed by `build.rs`). Nothing is fetched when the studio runs.
 
-use super::api::Reply;
+use super::reply::Reply;
 
 /// Why the 3D view is missing (empty when three.js was built in).
 pub const THREE_UNAVAILABLE: &str =

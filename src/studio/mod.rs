@@ -4,12 +4,17 @@
 //! * `doc.rs`: the design as the page edits it, and saving it into the user's file;
 //! * `view.rs`: what the page draws, from a design and its model;
 //! * `api.rs`: the requests; `server.rs`: the HTTP server and its checks; `assets.rs`: the
-//!   page's files, embedded.
+//!   page's files, embedded; `reply.rs`: the answers; `action.rs`: what the buttons run.
+//!
+//! Imports run one way: server -> api -> (doc, view, action, reply), and assets -> reply.
 
+mod action;
 mod api;
 mod assets;
 pub mod doc;
+mod reply;
 mod server;
 pub mod view;
 
-pub use server::{Action, MAX_BODY, Outcome, Runner, Studio};
+pub use action::{Action, Outcome, Runner};
+pub use server::{MAX_BODY, Studio};

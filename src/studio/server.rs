@@ -4,42 +4,16 @@
 //! request body is at most `MAX_BODY` bytes. It writes only the design file (`save`) and, through
 //! the commands it runs, the usual output folders.
 
-use super::api::{self, Reply};
+use super::action::Runner;
+use super::api;
 use super::assets;
-use crate::interchange::ExportFormat;
+use super::reply::Reply;
 use std::io::Read;
 use std::path::PathBuf;
 use tiny_http::{Header, Method, Request, Response, Server};
 
 /// The largest request body accepted, bytes (a design is a few kilobytes).
 pub const MAX_BODY: usize = 1 << 20;
-
-/// What the studio's buttons run: a command of the binary on the saved design.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Action {
-    /// `plot` (with the guide) into the design's output folder.
-    Plot,
-    /// `guide`: the fold guide PDF.
-    Guide,
-    /// `export` in one format.
-    Export(ExportFormat),
-}
-
-/// What a command run by a button did: its files (in `folder`) or why it refused.
-#[derive(Debug, Clone)]
-pub struct Outcome {
-    /// Whether it succeeded.
-    pub ok: bool,
-    /// The command's message (its error, or what it wrote).
-    pub message: String,
-    /// Where its files are.
-    pub folder: PathBuf,
-    /// The files written, by name.
-    pub files: Vec<String>,
-}
-
-/// Runs a button's command on the design file.
-pub type Runner<'a> = dyn Fn(&std::path::Path, Action) -> Outcome + Sync + 'a;
 
 /// A bound studio: the server, its token and the design it edits.
 pub struct Studio {
