@@ -1,12 +1,38 @@
-//! The cut of a piece: the boundary of the part (closed outlines, even-odd) inside a region made
-//! of rectangles that meet along their edges (a piece's body and its laps), as closed loops, so
-//! the knife runs each loop once with its overcut and leaves no bridge where outline and seam
-//! meet.
+//! The part (closed outlines, even-odd) against rectangles: the stretches of a segment inside
+//! it, and the cut of a piece: the boundary of the part inside a region made of rectangles that
+//! meet along their edges (a piece's body and its laps), as closed loops, so the knife runs each
+//! loop once with its overcut and leaves no bridge where outline and seam meet.
 
-use super::seams::Rect;
 use crate::job::Path;
 use glam::DVec2;
 use std::collections::BTreeMap;
+
+/// Slack of [`Rect::contains`], mm.
+const RECT_SLACK: f64 = 1e-9;
+
+/// An axis-aligned rectangle, `lo <= hi`, CP frame (mm).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rect {
+    /// Lower-left corner.
+    pub lo: DVec2,
+    /// Upper-right corner.
+    pub hi: DVec2,
+}
+
+impl Rect {
+    /// The smallest rectangle holding both.
+    pub fn union(self, other: Rect) -> Rect {
+        Rect {
+            lo: self.lo.min(other.lo),
+            hi: self.hi.max(other.hi),
+        }
+    }
+
+    /// Whether `q` is inside or on the edge.
+    pub fn contains(&self, q: DVec2) -> bool {
+        q.cmpge(self.lo - RECT_SLACK).all() && q.cmple(self.hi + RECT_SLACK).all()
+    }
+}
 
 /// How far off an edge a side is probed, mm (well above the rectangles' slack).
 const PROBE: f64 = 1e-6;
@@ -192,6 +218,42 @@ fn counter_clockwise(mut points: Vec<DVec2>) -> Path {
         points.reverse();
     }
     super::outline::start_mid_longest(points)
+}
+
+/// The parts of the segment `a b` inside the closed `outlines` (even-odd), as open paths.
+pub fn inside_runs(a: DVec2, b: DVec2, outlines: &[Path]) -> Vec<Path> {
+    let d = b - a;
+    let mut ts = vec![0.0, 1.0];
+    for p in outlines {
+        let n = p.points.len();
+        for i in 0..n {
+            let (c, e) = (p.points[i], p.points[(i + 1) % n]);
+            let f = e - c;
+            let denom = d.perp_dot(f);
+            if denom.abs() < 1e-12 {
+                continue;
+            }
+            let t = (c - a).perp_dot(f) / denom;
+            let u = (c - a).perp_dot(d) / denom;
+            if (0.0..=1.0).contains(&t) && (0.0..1.0).contains(&u) {
+                ts.push(t);
+            }
+        }
+    }
+    ts.sort_by(f64::total_cmp);
+    ts.dedup_by(|x, y| (*x - *y).abs() < 1e-12);
+    let inside = |q: DVec2| {
+        outlines
+            .iter()
+            .filter(|p| super::outline::inside(q, &p.points))
+            .count()
+            % 2
+            == 1
+    };
+    ts.windows(2)
+        .filter(|w| (w[1] - w[0]) * d.length() > 1e-6 && inside(a + d * (0.5 * (w[0] + w[1]))))
+        .map(|w| Path::open(vec![a + d * w[0], a + d * w[1]]))
+        .collect()
 }
 
 #[cfg(test)]

@@ -5,7 +5,8 @@
 //! seams. Each seam's position and the side its laps are on are searched for the most lap on the
 //! worst-joined pair of pieces; a layout where some pair gets less than [`MIN_LAP_MM`] is refused.
 
-use super::tile::inside_runs;
+pub use super::region::Rect;
+use super::region::inside_runs;
 use crate::crease::CreaseKind;
 use crate::job::{Path, Segment, TileId};
 use glam::DVec2;
@@ -28,30 +29,6 @@ const MIN_SHARE: f64 = 0.5;
 const STEP_MM: f64 = 0.5;
 /// Slack of the size checks, mm.
 const EPS: f64 = 1e-9;
-
-/// An axis-aligned rectangle, `lo <= hi`, CP frame (mm).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Rect {
-    /// Lower-left corner.
-    pub lo: DVec2,
-    /// Upper-right corner.
-    pub hi: DVec2,
-}
-
-impl Rect {
-    /// The smallest rectangle holding both.
-    pub fn union(self, other: Rect) -> Rect {
-        Rect {
-            lo: self.lo.min(other.lo),
-            hi: self.hi.max(other.hi),
-        }
-    }
-
-    /// Whether `q` is inside or on the edge.
-    pub fn contains(&self, q: DVec2) -> bool {
-        q.cmpge(self.lo - EPS).all() && q.cmple(self.hi + EPS).all()
-    }
-}
 
 /// A glue lap: material of `owner` that goes under `under`.
 #[derive(Debug, Clone, PartialEq)]

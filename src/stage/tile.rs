@@ -317,42 +317,6 @@ fn lap_text(text: &str, lap: &Lap) -> Vec<Path> {
     super::lettering::text_paths(text, start, along, height)
 }
 
-/// The parts of the segment `a b` inside the closed `outlines` (even-odd), as open paths.
-pub(super) fn inside_runs(a: DVec2, b: DVec2, outlines: &[Path]) -> Vec<Path> {
-    let d = b - a;
-    let mut ts = vec![0.0, 1.0];
-    for p in outlines {
-        let n = p.points.len();
-        for i in 0..n {
-            let (c, e) = (p.points[i], p.points[(i + 1) % n]);
-            let f = e - c;
-            let denom = d.perp_dot(f);
-            if denom.abs() < 1e-12 {
-                continue;
-            }
-            let t = (c - a).perp_dot(f) / denom;
-            let u = (c - a).perp_dot(d) / denom;
-            if (0.0..=1.0).contains(&t) && (0.0..1.0).contains(&u) {
-                ts.push(t);
-            }
-        }
-    }
-    ts.sort_by(f64::total_cmp);
-    ts.dedup_by(|x, y| (*x - *y).abs() < 1e-12);
-    let inside = |q: DVec2| {
-        outlines
-            .iter()
-            .filter(|p| super::outline::inside(q, &p.points))
-            .count()
-            % 2
-            == 1
-    };
-    ts.windows(2)
-        .filter(|w| (w[1] - w[0]) * d.length() > 1e-6 && inside(a + d * (0.5 * (w[0] + w[1]))))
-        .map(|w| Path::open(vec![a + d * w[0], a + d * w[1]]))
-        .collect()
-}
-
 /// The tiles of `job`: each made by `finish` from the tile's rectangle and id (the job clipped
 /// to it, as it needs), with alignment ticks, moved onto its sheet.
 fn tiles_with(
