@@ -14,6 +14,7 @@ pub mod orientation;
 pub mod regions;
 pub mod step;
 pub mod strip;
+pub mod triangle;
 pub mod unfold;
 
 pub use angles::{VertexClass, angle_sums, classify};

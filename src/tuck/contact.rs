@@ -1,6 +1,6 @@
 //! Triangle/triangle contact in 3D for the penetration test (geometry S11).
 
-use crate::crease::overlap::triangles_overlap;
+use crate::geometry::triangle::triangles_overlap;
 use glam::{DVec2, DVec3};
 
 /// How two triangles meet.
