@@ -2,8 +2,9 @@
 //! plain material of one piece that goes under its neighbour; a scored crease inside a lap is
 //! glued flat and cannot fold, so a lap is a stretch of a seam's band with no scored crease and
 //! no outline edge in it (clear of them by [`CLEARANCE_MM`]) and clear of the other axis's
-//! seams. Each seam's position and the side its laps are on are searched for the most lap on the
-//! worst-joined pair of pieces; a layout where some pair gets less than [`MIN_LAP_MM`] is refused.
+//! seams. Each seam's position and the side its laps are on are searched for the best score
+//! (enough lap on the worst-joined pair, then the fewest creases along the seam, then more lap);
+//! a layout where some pair gets less than [`MIN_LAP_MM`] is refused.
 
 pub use super::region::Rect;
 use super::region::inside_runs;
