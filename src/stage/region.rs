@@ -256,6 +256,33 @@ pub fn inside_runs(a: DVec2, b: DVec2, outlines: &[Path]) -> Vec<Path> {
         .collect()
 }
 
+/// The part of segment `a b` in the closed rectangle `[lo, hi]` (Liang-Barsky), a point where it
+/// only touches; `None` outside.
+pub fn clip_closed(a: DVec2, b: DVec2, lo: DVec2, hi: DVec2) -> Option<(DVec2, DVec2)> {
+    let d = b - a;
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (p, q) in [
+        (-d.x, a.x - lo.x),
+        (d.x, hi.x - a.x),
+        (-d.y, a.y - lo.y),
+        (d.y, hi.y - a.y),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let r = q / p;
+            if p < 0.0 {
+                t0 = t0.max(r);
+            } else {
+                t1 = t1.min(r);
+            }
+        }
+    }
+    (t0 <= t1).then(|| (a + d * t0, a + d * t1))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -7,7 +7,7 @@
 //! a layout where some pair gets less than [`MIN_LAP_MM`] is refused.
 
 pub use super::region::Rect;
-use super::region::inside_runs;
+use super::region::{clip_closed, inside_runs};
 use crate::crease::CreaseKind;
 use crate::job::{Path, Segment, TileId};
 use glam::DVec2;
@@ -448,32 +448,6 @@ struct Score {
     near: f64,
     worst: f64,
     total: f64,
-}
-
-/// The part of segment `a b` in the closed rectangle `[lo, hi]`, a point where it only touches.
-fn clip_closed(a: DVec2, b: DVec2, lo: DVec2, hi: DVec2) -> Option<(DVec2, DVec2)> {
-    let d = b - a;
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (p, q) in [
-        (-d.x, a.x - lo.x),
-        (d.x, hi.x - a.x),
-        (-d.y, a.y - lo.y),
-        (d.y, hi.y - a.y),
-    ] {
-        if p == 0.0 {
-            if q < 0.0 {
-                return None;
-            }
-        } else {
-            let r = q / p;
-            if p < 0.0 {
-                t0 = t0.max(r);
-            } else {
-                t1 = t1.min(r);
-            }
-        }
-    }
-    (t0 <= t1).then(|| (a + d * t0, a + d * t1))
 }
 
 #[cfg(test)]

@@ -33,38 +33,9 @@ pub fn grid(lo: DVec2, hi: DVec2, usable: DVec2, overlap: f64) -> (usize, usize,
     )
 }
 
-/// Clip the segment `a b` to the rectangle `[lo, hi]` (Liang-Barsky); `None` if outside.
+/// Clip the segment `a b` to the rectangle `[lo, hi]`; `None` if outside or only touching.
 pub fn clip_segment(a: DVec2, b: DVec2, lo: DVec2, hi: DVec2) -> Option<(DVec2, DVec2)> {
-    let d = b - a;
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (p, q) in [
-        (-d.x, a.x - lo.x),
-        (d.x, hi.x - a.x),
-        (-d.y, a.y - lo.y),
-        (d.y, hi.y - a.y),
-    ] {
-        if p == 0.0 {
-            if q < 0.0 {
-                return None;
-            }
-        } else {
-            let r = q / p;
-            if p < 0.0 {
-                t0 = t0.max(r);
-            } else {
-                t1 = t1.min(r);
-            }
-            if t0 > t1 {
-                return None;
-            }
-        }
-    }
-    let (c0, c1) = (a + d * t0, a + d * t1);
-    if (c1 - c0).length() < 1e-9 {
-        None
-    } else {
-        Some((c0, c1))
-    }
+    super::region::clip_closed(a, b, lo, hi).filter(|(c0, c1)| (*c1 - *c0).length() >= 1e-9)
 }
 
 /// Clip every path of a job to `[lo, hi]`, splitting polylines where they leave it.
