@@ -14,7 +14,6 @@
 use glam::DVec2;
 use std::path::Path;
 use std::time::Instant;
-use tuckplot::job::FlipAxis;
 use tuckplot::plot::{Format, PlotOptions, plan, render, segments};
 use tuckplot::profile;
 use tuckplot::stage;
@@ -27,14 +26,9 @@ fn options(sheet: f64) -> PlotOptions {
     let mut material = profile::material("polypropylene-0.75mm").unwrap();
     material.flat_creases = profile::FlatCreases::Light;
     PlotOptions {
-        material,
-        device,
         sheet_mm: DVec2::splat(sheet),
-        flip_axis: FlipAxis::Vertical,
-        margin_mm: 12.0,
-        overlap_mm: 15.0,
-        clamp_forces: false,
         max_strokes: usize::MAX,
+        ..PlotOptions::new(material, device)
     }
 }
 

@@ -5,9 +5,7 @@
 
 /// Runs every stage the input gets through; true when it reached the writers.
 pub fn pipeline(text: &str) -> bool {
-    use glam::DVec2;
     use std::path::Path;
-    use tuckplot::job::FlipAxis;
     use tuckplot::plot::{Format, PlotOptions};
     use tuckplot::{ModelOptions, profile};
 
@@ -34,16 +32,10 @@ pub fn pipeline(text: &str) -> bool {
     if tuckplot::plot::check_plottable(&model).is_err() {
         return false;
     }
-    let options = PlotOptions {
-        material: profile::material("polypropylene-0.75mm").unwrap(),
-        device: profile::device("generic-hpgl").unwrap(),
-        sheet_mm: DVec2::new(500.0, 500.0),
-        flip_axis: FlipAxis::Vertical,
-        margin_mm: 12.0,
-        overlap_mm: 15.0,
-        clamp_forces: false,
-        max_strokes: tuckplot::plot::MAX_STROKES,
-    };
+    let options = PlotOptions::new(
+        profile::material("polypropylene-0.75mm").unwrap(),
+        profile::device("generic-hpgl").unwrap(),
+    );
     let segs = tuckplot::plot::segments(&model);
     let Ok(plan) = tuckplot::plot::plan(&segs, &design.name, &options) else {
         return false;

@@ -4,7 +4,6 @@
 
 use glam::DVec2;
 use std::path::PathBuf;
-use tuckplot::job::FlipAxis;
 use tuckplot::plot::{Format, PlotOptions, render};
 use tuckplot::profile::{self, Origin};
 use tuckplot::testcut::{TESTCUT_SHEET_MM, testcut_plan};
@@ -14,14 +13,8 @@ fn options() -> PlotOptions {
     device.units_per_mm = 1.0;
     device.origin = Origin::LowerLeft;
     PlotOptions {
-        material: profile::material("paper-160gsm").unwrap(),
-        device,
         sheet_mm: DVec2::splat(TESTCUT_SHEET_MM),
-        flip_axis: FlipAxis::Vertical,
-        margin_mm: 12.0,
-        overlap_mm: 15.0,
-        clamp_forces: false,
-        max_strokes: tuckplot::plot::MAX_STROKES,
+        ..PlotOptions::new(profile::material("paper-160gsm").unwrap(), device)
     }
 }
 

@@ -78,14 +78,8 @@ fn layer_length(job: &Job, role: Role) -> f64 {
 
 fn options(material: Material, sheet: f64) -> PlotOptions {
     PlotOptions {
-        material,
-        device: profile::device("generic-hpgl").unwrap(),
         sheet_mm: DVec2::splat(sheet),
-        flip_axis: FlipAxis::Vertical,
-        margin_mm: 12.0,
-        overlap_mm: 15.0,
-        clamp_forces: false,
-        max_strokes: tuckplot::plot::MAX_STROKES,
+        ..PlotOptions::new(material, profile::device("generic-hpgl").unwrap())
     }
 }
 

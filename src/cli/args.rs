@@ -4,6 +4,7 @@
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use tuckplot::interchange::ExportFormat;
+use tuckplot::job::FlipAxis;
 use tuckplot::plot::Format;
 
 /// Fabrication pipeline for tucked axisymmetric origami on cutting plotters.
@@ -48,43 +49,6 @@ pub enum ProfilesCommand {
     },
 }
 
-#[derive(Clone, Copy, clap::ValueEnum)]
-pub enum FlipArg {
-    Vertical,
-    Horizontal,
-}
-
-#[derive(Clone, Copy, PartialEq, clap::ValueEnum)]
-pub enum FormatArg {
-    Dxf,
-    Hpgl,
-    Pdf,
-    Svg,
-}
-
-impl FormatArg {
-    pub fn format(self) -> Format {
-        match self {
-            FormatArg::Dxf => Format::Dxf,
-            FormatArg::Hpgl => Format::Hpgl,
-            FormatArg::Pdf => Format::Pdf,
-            FormatArg::Svg => Format::Svg,
-        }
-    }
-}
-
-/// The asked formats, each once, in the order first asked (`dxf,dxf` would write one file of
-/// the set twice).
-pub fn formats_of(asked: &[FormatArg]) -> Vec<Format> {
-    let mut out: Vec<Format> = Vec::new();
-    for f in asked.iter().map(|f| f.format()) {
-        if !out.contains(&f) {
-            out.push(f);
-        }
-    }
-    out
-}
-
 /// The arguments of `tuckplot plot`.
 #[derive(clap::Args)]
 pub struct PlotArgs {
@@ -101,11 +65,11 @@ pub struct PlotArgs {
     #[arg(long, value_name = "WxH")]
     pub sheet: Option<String>,
     /// The line the sheet is turned over for the back.
-    #[arg(long, value_enum, default_value_t = FlipArg::Vertical)]
-    pub flip_axis: FlipArg,
+    #[arg(long, value_enum, default_value_t = FlipAxis::Vertical)]
+    pub flip_axis: FlipAxis,
     /// Formats to write, comma-separated.
     #[arg(long, value_delimiter = ',', default_value = "dxf,hpgl,pdf,svg")]
-    pub format: Vec<FormatArg>,
+    pub format: Vec<Format>,
     /// Output folder (default out/<name>).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -173,9 +137,9 @@ pub struct FitArgs {
     /// Order of symmetry N.
     #[arg(long)]
     pub order: usize,
-    /// Stock sheet: WxH in mm, in inches (12x12in) or a4, a3, a2.
-    #[arg(long, default_value = "500x500")]
-    pub sheet: String,
+    /// Stock sheet: WxH in mm, in inches (12x12in) or a4, a3, a2 (default 500x500, as plot's).
+    #[arg(long, value_name = "WxH")]
+    pub sheet: Option<String>,
     /// The device the design will be plotted on (as `plot --device`): the usable sheet is the
     /// smaller of the sheet and the device's range.
     #[arg(long, value_name = "NAME|FILE", default_value = tuckplot::plot::DEFAULT_DEVICE)]
@@ -194,10 +158,10 @@ pub struct FitArgs {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Candidates shown.
-    #[arg(long, default_value_t = 5)]
+    #[arg(long, default_value_t = tuckplot::fit::DEFAULT_TOP)]
     pub top: usize,
     /// Seed of the search's sampled start (the same seed gives the same result).
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = tuckplot::fit::DEFAULT_SEED)]
     pub seed: u64,
 }
 
@@ -219,7 +183,7 @@ pub struct TestcutArgs {
     pub device: String,
     /// Formats to write.
     #[arg(long, value_delimiter = ',', default_value = "dxf,hpgl,pdf,svg")]
-    pub format: Vec<FormatArg>,
+    pub format: Vec<Format>,
     /// Output folder (default out/testcut-<profile>-<device>).
     #[arg(long)]
     pub out: Option<PathBuf>,

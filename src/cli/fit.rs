@@ -3,8 +3,8 @@
 
 use super::args::FitArgs;
 use super::common::*;
-use std::path::PathBuf;
-use tuckplot::fit::{FitRequest, fit};
+use tuckplot::command::fit::{FitCommand, FitRunError};
+use tuckplot::fit::FitRequest;
 
 /// Run `tuckplot fit`.
 pub fn run(args: FitArgs) -> anyhow::Result<()> {
@@ -13,40 +13,31 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         "the fitted design (standard output has the table)",
     )?;
     let size = parse_size(&args.size)?;
-    // The usable sheet: the device reaches only its range (a roll cutter's width).
-    let device = tuckplot::profile::device(&args.device).map_err(user)?;
-    let (sw, sh) = parse_sheet(&args.sheet)?;
-    let sheet = tuckplot::fit::usable_sheet((sw, sh), &device);
-    if sheet != (sw, sh) {
-        note(&format!(
-            "device {} reaches {} x {} mm: the design uses a {} x {} mm sheet",
-            device.name, device.range_mm[0], device.range_mm[1], sheet.0, sheet.1
-        ));
-    }
-    let request = FitRequest {
-        family: args.family,
-        order: args.order,
-        sheet,
-        size,
+    let mut request = FitRequest {
         margin_mm: args.margin_mm,
         tucks: args.tucks,
         top: args.top,
         seed: args.seed,
+        ..FitRequest::new(args.family, args.order, size)
     };
-    let name = tuckplot::fit::name(&request);
-    let path = args.out.unwrap_or_else(|| {
-        PathBuf::from("out")
-            .join(&name)
-            .join(format!("{name}.toml"))
-    });
-    // A request out of range, or a destination that cannot be written, is refused before the
-    // search, not after it.
-    tuckplot::fit::check(&request).map_err(user)?;
-    tuckplot::output::check_writable(&path)
-        .map_err(|e| user(format!("--out {}: {e}", path.display())))?;
-    let result = fit(&request).map_err(user)?;
-    write_stdout(&table(&request, &result))?;
-    write_single(&path, result.candidates[0].design.as_bytes())
+    if let Some(sheet) = &args.sheet {
+        request.sheet = parse_sheet(sheet)?;
+    }
+    let command = FitCommand {
+        device: args.device,
+        out: args.out,
+        ..FitCommand::new(request)
+    };
+    let done = tuckplot::command::fit::run(&command).map_err(|e| match e {
+        // A field is named as the user gave it: `--margin-mm 0: ...`.
+        FitRunError::Field { field, problem } => {
+            user(format!("--{} {problem}", field.name().replace('_', "-")))
+        }
+        FitRunError::Command(e) => failed(e),
+    })?;
+    print_remarks(&done.remarks);
+    write_stdout(&done.table())?;
+    print_written(&done.written)
 }
 
 /// `WIDTHxHEIGHT` in mm (or inches, `8.5x6in`).
@@ -57,71 +48,6 @@ fn parse_size(s: &str) -> anyhow::Result<(f64, f64)> {
             "--size {s}: expected WIDTHxHEIGHT in mm (220x150) or inches (8.5x6in)"
         ))),
     }
-}
-
-/// The candidates, best first: folded size and its error, the crease pattern and the part of
-/// the sheet it uses, the fins, the robustness margins.
-fn table(request: &FitRequest, result: &tuckplot::fit::FitResult) -> String {
-    let mut out = format!(
-        "fit {} of order {} to {} x {} x {} mm on {} x {} mm (margin {} mm): {} candidates evaluated\n",
-        request.family.name(),
-        request.order,
-        request.size.0,
-        request.size.0,
-        request.size.1,
-        request.sheet.0,
-        request.sheet.1,
-        request.margin_mm,
-        result.evaluated
-    );
-    out.push_str(&format!(
-        "{:>2}  {:>23}  {:>6}  {:>15}  {:>5}  {:<16}  {:>8}  {:>9}  {}\n",
-        "#",
-        "folded x y z (mm)",
-        "error",
-        "pattern (mm)",
-        "sheet",
-        "fins",
-        "fin deg",
-        "clear mm",
-        "parameters"
-    ));
-    for (k, c) in result.candidates.iter().enumerate() {
-        let m = &c.measure;
-        let fins = if m.fins.is_empty() {
-            "none".to_string()
-        } else {
-            m.fins
-                .iter()
-                .map(|(r, class)| format!("{r} {}", class.as_str()))
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
-        let opt = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.1}"));
-        let params: Vec<String> = request
-            .family
-            .parameters()
-            .iter()
-            .zip(&c.values)
-            .map(|(p, v)| format!("{}={v:.3}", p.name))
-            .collect();
-        out.push_str(&format!(
-            "{:>2}  {:>7.1} {:>7.1} {:>7.1}  {:>5.1}%  {:>7.1} {:>7.1}  {:>4.0}%  {:<16}  {:>8}  {:>9}  {}\n",
-            k + 1,
-            m.folded.x,
-            m.folded.y,
-            m.folded.z,
-            c.size_error * 100.0,
-            m.sheet.x,
-            m.sheet.y,
-            c.sheet_use(request) * 100.0,
-            fins,
-            opt(m.min_fin_angle_deg),
-            opt(m.clearance_mm),
-            params.join(" ")
-        ));
-    }
-    out
 }
 
 #[cfg(test)]

@@ -1,6 +1,8 @@
 //! The commands of the `tuckplot` binary: their arguments (`args`), one module per subcommand
-//! with its `run`, and what they share (`common`: exit-2 errors, writing files and output).
-//! The library does the work; these read arguments, call it, and report.
+//! with its `run`, and what they share (`common`: exit-2 errors, printing what a command did;
+//! `values`: what clap does not parse; `stdout`: the standard streams). Each `run` turns its
+//! arguments into a request, makes the one library call (`tuckplot::command`), and prints the
+//! outcome.
 
 pub mod args;
 pub mod common;
@@ -10,5 +12,7 @@ pub mod guide;
 pub mod inspect;
 pub mod plot;
 pub mod profiles;
+pub mod stdout;
 pub mod studio;
 pub mod testcut;
+pub mod values;

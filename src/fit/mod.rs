@@ -69,12 +69,67 @@ pub struct FitRequest {
     pub seed: u64,
 }
 
+/// A field of a [`FitRequest`], as errors name it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FitField {
+    /// [`FitRequest::order`].
+    Order,
+    /// [`FitRequest::size`].
+    Size,
+    /// [`FitRequest::margin_mm`].
+    MarginMm,
+    /// [`FitRequest::sheet`].
+    Sheet,
+    /// [`FitRequest::top`].
+    Top,
+}
+
+impl FitField {
+    /// Its name in the request (`margin_mm`).
+    pub fn name(self) -> &'static str {
+        match self {
+            FitField::Order => "order",
+            FitField::Size => "size",
+            FitField::MarginMm => "margin_mm",
+            FitField::Sheet => "sheet",
+            FitField::Top => "top",
+        }
+    }
+}
+
+/// Candidates reported by default.
+pub const DEFAULT_TOP: usize = 5;
+/// The search's seed by default.
+pub const DEFAULT_SEED: u64 = 1;
+
+impl FitRequest {
+    /// `family` of `order` folded to `size` on the default sheet (less the default margin), any
+    /// inside tucks, the default number of candidates and seed.
+    pub fn new(family: Family, order: usize, size: (f64, f64)) -> FitRequest {
+        FitRequest {
+            family,
+            order,
+            sheet: crate::plot::DEFAULT_SHEET_MM,
+            size,
+            margin_mm: crate::plot::DEFAULT_MARGIN_MM,
+            tucks: TuckWish::Inside,
+            top: DEFAULT_TOP,
+            seed: DEFAULT_SEED,
+        }
+    }
+}
+
 /// A request that cannot be met or makes no sense.
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum FitError {
-    #[error("invalid_input: {0}")]
-    /// A request out of range or inconsistent; the message says which field.
-    InvalidInput(String),
+    #[error("invalid_input: {} {problem}", field.name())]
+    /// A request's field out of range or inconsistent.
+    InvalidInput {
+        /// The field.
+        field: FitField,
+        /// Its value and the rule it breaks (`2 must be between 3 and 48`).
+        problem: String,
+    },
     /// The family reaches no member within the tolerance: `constraint` says what stops it,
     /// `closest` what came nearest.
     #[error("unreachable: {constraint}; {closest}")]
@@ -276,52 +331,61 @@ pub fn usable_sheet((w, h): (f64, f64), device: &crate::profile::Device) -> (f64
 
 /// Refuse a request whose numbers are out of range, before any search (fit does it too).
 pub fn check(request: &FitRequest) -> Result<(), FitError> {
-    let bad = |s: String| Err(FitError::InvalidInput(s));
+    let bad = |field, problem| Err(FitError::InvalidInput { field, problem });
     let (sw, sh) = request.sheet;
     let (w, h) = request.size;
     if !(3..=MAX_ORDER).contains(&request.order) {
-        return bad(format!(
-            "--order {} must be between 3 and {MAX_ORDER}",
-            request.order
-        ));
+        return bad(
+            FitField::Order,
+            format!("{} must be between 3 and {MAX_ORDER}", request.order),
+        );
     }
     // A folded size is below the sheet's, and at least a millimetre: the file's lengths are
     // written to 1e-6 mm.
     let sizes = MIN_SIZE_MM..=design::MAX_SHEET_MM;
     let n = crate::shown::number;
     if !(sizes.contains(&w) && sizes.contains(&h)) {
-        return bad(format!(
-            "--size {}x{}: width and height must be between {MIN_SIZE_MM} and {} mm",
-            n(w),
-            n(h),
-            design::MAX_SHEET_MM
-        ));
+        return bad(
+            FitField::Size,
+            format!(
+                "{}x{}: width and height must be between {MIN_SIZE_MM} and {} mm",
+                n(w),
+                n(h),
+                design::MAX_SHEET_MM
+            ),
+        );
     }
     // The margin plot needs for its marks: a design fitted closer to the edge would not plot.
     let min_margin = crate::stage::register::min_margin_mm();
     if !(request.margin_mm >= min_margin && request.margin_mm.is_finite()) {
-        return bad(format!(
-            "--margin-mm {}: at least {min_margin} mm, as plot keeps (the pin holes, check marks and the orientation glyph live in it)",
-            n(request.margin_mm)
-        ));
+        return bad(
+            FitField::MarginMm,
+            format!(
+                "{}: at least {min_margin} mm, as plot keeps (the pin holes, check marks and the orientation glyph live in it)",
+                n(request.margin_mm)
+            ),
+        );
     }
     if !(sw > 2.0 * request.margin_mm && sh > 2.0 * request.margin_mm)
         || sw > design::MAX_SHEET_MM
         || sh > design::MAX_SHEET_MM
     {
-        return bad(format!(
-            "--sheet {}x{}: each side must exceed twice the margin ({} mm) and be at most {} mm",
-            n(sw),
-            n(sh),
-            n(request.margin_mm),
-            design::MAX_SHEET_MM
-        ));
+        return bad(
+            FitField::Sheet,
+            format!(
+                "{}x{}: each side must exceed twice the margin ({} mm) and be at most {} mm",
+                n(sw),
+                n(sh),
+                n(request.margin_mm),
+                design::MAX_SHEET_MM
+            ),
+        );
     }
     if !(1..=MAX_TOP).contains(&request.top) {
-        return bad(format!(
-            "--top {} must be between 1 and {MAX_TOP}",
-            request.top
-        ));
+        return bad(
+            FitField::Top,
+            format!("{} must be between 1 and {MAX_TOP}", request.top),
+        );
     }
     Ok(())
 }

@@ -148,20 +148,20 @@ fn unreachable_targets_name_the_sheet_the_proportion_or_the_tucks() {
 #[test]
 fn a_request_out_of_range_is_invalid_input() {
     let mut r = request(Family::Dome, 2, 500.0, (220.0, 150.0));
-    assert!(matches!(fit(&r), Err(FitError::InvalidInput(_))));
+    assert!(matches!(fit(&r), Err(FitError::InvalidInput { .. })));
     r.order = 8;
     r.margin_mm = 300.0;
-    assert!(matches!(fit(&r), Err(FitError::InvalidInput(_))));
+    assert!(matches!(fit(&r), Err(FitError::InvalidInput { .. })));
     r.margin_mm = 12.0;
     // Sizes whose lengths the file could not hold, and an unbounded count of candidates.
     for size in [(1e300, 150.0), (220.0, 1e-9), (f64::NAN, 150.0)] {
         r.size = size;
         assert!(
-            matches!(fit(&r), Err(FitError::InvalidInput(_))),
+            matches!(fit(&r), Err(FitError::InvalidInput { .. })),
             "{size:?}"
         );
     }
     r.size = (220.0, 150.0);
     r.top = 1_000_000;
-    assert!(matches!(fit(&r), Err(FitError::InvalidInput(_))));
+    assert!(matches!(fit(&r), Err(FitError::InvalidInput { .. })));
 }

@@ -603,14 +603,11 @@ fn a_tiled_plots_guide_shows_its_pieces_and_its_pages_are_named_apart_from_them(
     let model = build(&design, &ModelOptions::default()).unwrap();
     let segs = crate::plot::segments(&model);
     let options = crate::plot::PlotOptions {
-        material: crate::profile::material("polypropylene-0.75mm").unwrap(),
-        device: crate::profile::device("generic-hpgl").unwrap(),
         sheet_mm: DVec2::splat(300.0),
-        flip_axis: FlipAxis::Vertical,
-        margin_mm: 12.0,
-        overlap_mm: 15.0,
-        clamp_forces: false,
-        max_strokes: crate::plot::MAX_STROKES,
+        ..crate::plot::PlotOptions::new(
+            crate::profile::material("polypropylene-0.75mm").unwrap(),
+            crate::profile::device("generic-hpgl").unwrap(),
+        )
     };
     let plan = crate::plot::plan(&segs, "stool", &options).unwrap();
     let (tiling, _) = plan.tiling.expect("tiled");

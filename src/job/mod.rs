@@ -56,7 +56,7 @@ impl Step {
 }
 
 /// The line the sheet is turned over for the back job.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
 #[serde(rename_all = "snake_case")]
 pub enum FlipAxis {
     /// The vertical centre line `x = W/2` (default).

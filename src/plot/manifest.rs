@@ -200,27 +200,4 @@ impl Manifest {
             files: files.iter().map(|f| f.entry.clone()).collect(),
         }
     }
-
-    /// The job files a manifest (its JSON text) lists, for showing them (the studio). Only plain
-    /// names with the extensions a plot writes are taken. Nothing is removed by a manifest:
-    /// earlier outputs go by the user's record of the folder (`output::record`).
-    pub fn listed_files(json: &str) -> Vec<String> {
-        let Ok(value) = serde_json::from_str::<serde_json::Value>(json) else {
-            return Vec::new();
-        };
-        let Some(files) = value.get("files").and_then(|f| f.as_array()) else {
-            return Vec::new();
-        };
-        files
-            .iter()
-            .filter_map(|f| f.get("file")?.as_str())
-            .filter(|n| crate::name::check(n).is_ok())
-            .filter(|n| {
-                [".dxf", ".hpgl", ".pdf", ".svg"]
-                    .iter()
-                    .any(|e| n.ends_with(e))
-            })
-            .map(str::to_string)
-            .collect()
-    }
 }

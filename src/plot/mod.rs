@@ -27,8 +27,8 @@ pub use checks::{
 pub use manifest::{LayerForce, Manifest, ManifestEntry, RunStep, run_order};
 pub use render::{OutputFile, render};
 
-/// Output formats.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+/// Output formats of a plot's jobs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
 #[serde(rename_all = "snake_case")]
 pub enum Format {
     /// DXF (cutting flavour per job, interchange flavour of the whole pattern).
@@ -39,6 +39,11 @@ pub enum Format {
     Pdf,
     /// Cutter SVG per job (hobby cutters' software, Inkscape).
     Svg,
+}
+
+impl Format {
+    /// Every format, in the order a plot writes them by default.
+    pub const ALL: [Format; 4] = [Format::Dxf, Format::Hpgl, Format::Pdf, Format::Svg];
 }
 
 /// The material profile when neither the command line nor the design names one.
@@ -73,6 +78,23 @@ pub struct PlotOptions {
     /// The most strokes the plan may order (all sheets, crease pieces, seam cuts and marks):
     /// [`MAX_STROKES`] for the commands; the benchmarks raise it.
     pub max_strokes: usize,
+}
+
+impl PlotOptions {
+    /// A plot with this material and device on the default sheet, margin and glue band, the
+    /// back flipped about the vertical axis, forces refused out of range.
+    pub fn new(material: Material, device: Device) -> PlotOptions {
+        PlotOptions {
+            material,
+            device,
+            sheet_mm: DVec2::from(DEFAULT_SHEET_MM),
+            flip_axis: FlipAxis::Vertical,
+            margin_mm: DEFAULT_MARGIN_MM,
+            overlap_mm: OVERLAP_MM,
+            clamp_forces: false,
+            max_strokes: MAX_STROKES,
+        }
+    }
 }
 
 /// Why a model cannot be plotted.

@@ -16,5 +16,5 @@ mod reply;
 mod server;
 pub mod view;
 
-pub use action::{Action, Outcome, Runner};
+pub use action::{Action, Outcome, Runner, run};
 pub use server::{MAX_BODY, Studio};

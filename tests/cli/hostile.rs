@@ -394,7 +394,7 @@ fn limits_agree_across_commands() {
     ]);
     let err = run.user_error().to_string();
     assert!(
-        err.contains("--out") && err.contains("is a folder"),
+        err.contains("output file") && err.contains("taken.toml") && err.contains("is a folder"),
         "{err}"
     );
     // A speed the device rounds is said; one it cannot send is refused (the bad corpus).

@@ -1,0 +1,97 @@
+//! `guide`: the printable fold guide of a design, one PDF.
+
+use super::deliver::{Destination, Written, default_folder, single};
+use super::{CommandError, Remark, in_file, input, pdf_text_warning};
+use crate::job::FlipAxis;
+use crate::{Design, Model};
+
+/// The smallest line a printed guide shows (a hundredth of a millimetre, under a printer's dot).
+pub const GUIDE_STEP_MM: f64 = 0.01;
+
+/// What guide to print; [`GuideRequest::new`] has the defaults.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GuideRequest {
+    /// The paper, mm (width, height).
+    pub paper_mm: (f64, f64),
+    /// Where the PDF goes (`out/<design>/<design>-guide.pdf` by default).
+    pub out: Destination,
+}
+
+impl GuideRequest {
+    /// A4, into the design's folder.
+    pub fn new() -> GuideRequest {
+        GuideRequest {
+            paper_mm: crate::guide::A4_MM,
+            out: Destination::Default,
+        }
+    }
+}
+
+impl Default for GuideRequest {
+    fn default() -> Self {
+        GuideRequest::new()
+    }
+}
+
+/// What a guide run wrote.
+#[derive(Debug, Clone)]
+pub struct GuideOutcome {
+    /// What the user should know (a name the PDF's font cannot show).
+    pub remarks: Vec<Remark>,
+    /// The PDF written (or its bytes for standard output).
+    pub written: Written,
+}
+
+/// Print the fold guide of `design`.
+pub fn run(design: &Design, request: &GuideRequest) -> Result<GuideOutcome, CommandError> {
+    let model = crate::build(design, &crate::ModelOptions::default()).map_err(input)?;
+    // A guide folds what a plot would cut: an invalid, untucked or penetrating design has no
+    // guide either.
+    crate::plot::check_plottable(&model).map_err(in_file(&design.file))?;
+    let segs = crate::plot::segments(&model);
+    crate::plot::check_resolution(&segs, GUIDE_STEP_MM, "the printed guide")
+        .map_err(in_file(&design.file))?;
+    // The cover names the profile as the design writes it.
+    let material = design
+        .fabrication
+        .as_ref()
+        .and_then(|f| f.profile.clone())
+        .unwrap_or_else(|| crate::plot::DEFAULT_PROFILE.into());
+    let sheet = design.sheet_mm().unwrap_or(crate::plot::DEFAULT_SHEET_MM);
+    let remarks = pdf_text_warning(&design.name).into_iter().collect();
+    let bytes = pdf(
+        design,
+        &model,
+        request.paper_mm,
+        &material,
+        sheet,
+        FlipAxis::Vertical,
+        Vec::new(),
+    )?;
+    let name = format!("{}-guide.pdf", design.name);
+    let written = single(
+        &request.out,
+        || default_folder(&design.name).join(name),
+        bytes,
+        &[&design.file],
+    )?;
+    Ok(GuideOutcome { remarks, written })
+}
+
+/// The fold guide PDF of a built model; `pieces` are a tiled plot's, for its pieces page.
+pub(crate) fn pdf(
+    design: &Design,
+    model: &Model,
+    paper: (f64, f64),
+    material: &str,
+    sheet: (f64, f64),
+    flip_axis: FlipAxis,
+    pieces: Vec<crate::stage::seams::Piece>,
+) -> Result<Vec<u8>, CommandError> {
+    let mut info =
+        crate::guide::GuideInfo::of(&design.name, model, paper, material, sheet, flip_axis);
+    info.pieces = pieces;
+    let pages = crate::guide::pages(&model.pattern, &info).map_err(in_file(&design.file))?;
+    let refs: Vec<&crate::job::Job> = pages.iter().collect();
+    crate::write::pdf::write(&refs, &format!("{} fold guide", design.name)).map_err(input)
+}
