@@ -38,6 +38,13 @@ try {
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.goto(url);
   await page.waitForFunction(() => window.studio?.view && window.studioApi?.view3d());
+  // The Export menu is the command line's list of export formats.
+  const menu = await page.evaluate(() => [...document.querySelectorAll('#export-format option')].map((o) => o.value));
+  const help = execFileSync(bin, ['export', '--help'], { encoding: 'utf8' });
+  const listed = [...help.matchAll(/^\s+- ([a-z0-9-]+):/gm)].map((m) => m[1]);
+  assert.ok(listed.length >= 6, help);
+  assert.deepEqual(menu, listed);
+  step(`the export menu is the command line's: ${menu.join(' ')}`);
   const before = await page.evaluate(() => ({
     blank: window.studio.view.report.regions.filter((r) => r.kind === 'blank').length,
     lines: document.querySelectorAll('#cp line.crease').length,

@@ -20,7 +20,7 @@ use tuckplot::stage;
 
 fn options(sheet: f64) -> PlotOptions {
     let mut device = profile::device("generic-hpgl").unwrap();
-    device.range_mm = [sheet, sheet];
+    device.motion.range_mm = [sheet, sheet];
     // Light scores of almost flat creases, as the shipped profiles had when the travel tables
     // were measured: gen-32x120's 8 512 light strokes stay in its ordering case.
     let mut material = profile::material("polypropylene-0.75mm").unwrap();

@@ -128,7 +128,7 @@ fn rung_force(op: &crate::profile::Operation, k: usize) -> f64 {
 /// What a rung of `force_g` sends (`FS31`) on a device that counts force in levels; `None`
 /// where the file's force is the grams themselves (or set on the panel).
 fn sent_level(force_g: f64, device: &crate::profile::Device) -> Option<String> {
-    (device.force_command && device.grams_per_force_level.is_some())
+    (device.dialect.force_command && device.dialect.grams_per_force_level.is_some())
         .then(|| format!("FS{}", crate::write::hpgl::force_arg(force_g, device)))
 }
 

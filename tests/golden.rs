@@ -10,8 +10,8 @@ use tuckplot::testcut::{TESTCUT_SHEET_MM, testcut_plan};
 
 fn options() -> PlotOptions {
     let mut device = profile::device("generic-hpgl").unwrap();
-    device.units_per_mm = 1.0;
-    device.origin = Origin::LowerLeft;
+    device.motion.units_per_mm = 1.0;
+    device.motion.origin = Origin::LowerLeft;
     PlotOptions {
         sheet_mm: DVec2::splat(TESTCUT_SHEET_MM),
         ..PlotOptions::new(profile::material("paper-160gsm").unwrap(), device)

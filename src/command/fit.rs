@@ -74,7 +74,7 @@ pub fn run(command: &FitCommand) -> Result<FitOutcome, FitRunError> {
     if sheet != stock {
         remarks.push(Remark::Note(format!(
             "device {} reaches {} x {} mm: the design uses a {} x {} mm sheet",
-            device.name, device.range_mm[0], device.range_mm[1], sheet.0, sheet.1
+            device.name, device.motion.range_mm[0], device.motion.range_mm[1], sheet.0, sheet.1
         )));
     }
     let request = FitRequest {

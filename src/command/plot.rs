@@ -118,7 +118,7 @@ pub fn run(design: &Design, request: &PlotRequest) -> Result<PlotOutcome, Comman
         ..PlotOptions::new(material, device)
     };
     let formats = &once_each(&request.formats);
-    if formats.contains(&Format::Hpgl) {
+    if formats.iter().any(|f| f.writer().sent_to_device()) {
         crate::plot::check_sheet_fits(options.sheet_mm, &options.device).map_err(input)?;
     }
     let mut remarks = Vec::new();
@@ -127,7 +127,7 @@ pub fn run(design: &Design, request: &PlotRequest) -> Result<PlotOutcome, Comman
     }
     let segs = crate::plot::segments(&model);
     crate::plot::check_size(&segs).map_err(in_file(&design.file))?;
-    let step = 1.0 / options.device.units_per_mm;
+    let step = 1.0 / options.device.motion.units_per_mm;
     crate::plot::check_resolution(&segs, step, &options.device.name)
         .map_err(in_file(&design.file))?;
     let plan = crate::plot::plan(&segs, &design.name, &options).map_err(|e| match e {

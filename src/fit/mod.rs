@@ -326,7 +326,10 @@ fn objective(request: &FitRequest, x: &[f64]) -> f64 {
 
 /// The part of a sheet a device reaches: the smaller of each side and the device's range.
 pub fn usable_sheet((w, h): (f64, f64), device: &crate::profile::Device) -> (f64, f64) {
-    (w.min(device.range_mm[0]), h.min(device.range_mm[1]))
+    (
+        w.min(device.motion.range_mm[0]),
+        h.min(device.motion.range_mm[1]),
+    )
 }
 
 /// Refuse a request whose numbers are out of range, before any search (fit does it too).

@@ -49,36 +49,34 @@ pub fn check_plottable(model: &Model) -> Result<(), PlotError> {
 /// send is an error, or with `clamp_forces` a warning (returned) and the nearest level is sent.
 pub fn check_forces(options: &PlotOptions) -> Result<Vec<String>, PlotError> {
     let device = &options.device;
-    if !device.force_command {
+    if !device.dialect.force_command {
         return Ok(Vec::new());
     }
     // A device that takes grams: `FS` is a whole number of grams, at least 1.
-    let per_level = device.grams_per_force_level.unwrap_or(1.0);
-    let max = match device.grams_per_force_level {
-        Some(_) => device.max_force_level.unwrap_or(31),
-        None => u32::MAX,
-    };
+    let dialect = &device.dialect;
+    let per_level = dialect.grams_per_step();
     let m = &options.material;
     let mut warnings = Vec::new();
     for (operation, op) in m.operations() {
-        let level = (op.force_g / per_level).round();
-        let (what, limit, sent) = if level > max as f64 {
+        let Err(clamped) = dialect.force_step(op.force_g) else {
+            continue;
+        };
+        let sent = clamped.sent;
+        let (what, limit) = if clamped.above {
+            let max = dialect.max_step();
             (
                 "above",
                 format!(
                     "{max} levels x {per_level} g = {} g",
                     max as f64 * per_level
                 ),
-                max,
             )
-        } else if level < 1.0 {
-            let least = match device.grams_per_force_level {
+        } else {
+            let least = match dialect.grams_per_force_level {
                 Some(g) => format!("level 1 = {g} g"),
                 None => "1 g".to_string(),
             };
-            ("below", least, 1)
-        } else {
-            continue;
+            ("below", least)
         };
         let error = PlotError::ForceOutOfRange {
             profile: m.name.clone(),
@@ -107,7 +105,7 @@ pub fn check_sheet_fits(
     sheet: glam::DVec2,
     device: &crate::profile::Device,
 ) -> Result<(), PlotError> {
-    let [rw, rh] = device.range_mm;
+    let [rw, rh] = device.motion.range_mm;
     if sheet.x > rw + 1e-9 || sheet.y > rh + 1e-9 {
         return Err(PlotError::SheetOutsideDevice {
             w: sheet.x,
@@ -127,7 +125,7 @@ pub const VS_STEP_MM_S: f64 = 10.0;
 /// 10 mm/s) is an error, a speed it rounds is a warning (returned) naming what is sent.
 pub fn check_speeds(options: &PlotOptions) -> Result<Vec<String>, PlotError> {
     let device = &options.device;
-    if !device.speed_command {
+    if !device.dialect.speed_command {
         return Ok(Vec::new());
     }
     let m = &options.material;

@@ -28,7 +28,7 @@ pub struct ManifestEntry {
     pub holder_tool: Option<String>,
     /// HPGL: the force each device layer sends, in run order.
     #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub forces: Vec<LayerForce>,
+    pub forces: Vec<crate::write::LayerForce>,
     /// Figures of the job (absent for the interchange DXF).
     #[serde(flatten)]
     pub summary: Option<JobSummary>,
@@ -59,17 +59,6 @@ impl From<crate::job::Step> for FileSide {
             crate::job::Step::Cut => FileSide::Cut,
         }
     }
-}
-
-/// The force a device layer sends.
-#[derive(Debug, Clone, Serialize)]
-pub struct LayerForce {
-    /// The layer's role.
-    pub layer: crate::job::Role,
-    /// The profile's force, g.
-    pub force_g: f64,
-    /// What the file sends (`FS26`), or `panel` where the device takes no force command.
-    pub sent: String,
 }
 
 /// The manifest of a plot.

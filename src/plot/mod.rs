@@ -13,38 +13,20 @@ use crate::profile::{Device, Material};
 use crate::stage;
 use crate::write::WriteError;
 use glam::DVec2;
-use serde::Serialize;
 use thiserror::Error;
 
 mod checks;
 mod manifest;
 mod render;
 
+pub use crate::write::Format;
+pub use crate::write::LayerForce;
 pub use checks::{
     MAX_SEGMENTS, MAX_SHEETS, MAX_STROKES, VS_STEP_MM_S, check_forces, check_plottable,
     check_resolution, check_sheet_fits, check_size, check_speeds,
 };
-pub use manifest::{LayerForce, Manifest, ManifestEntry, RunStep, run_order};
+pub use manifest::{Manifest, ManifestEntry, RunStep, run_order};
 pub use render::{OutputFile, render};
-
-/// Output formats of a plot's jobs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
-#[serde(rename_all = "snake_case")]
-pub enum Format {
-    /// DXF (cutting flavour per job, interchange flavour of the whole pattern).
-    Dxf,
-    /// HPGL per job.
-    Hpgl,
-    /// PDF per job.
-    Pdf,
-    /// Cutter SVG per job (hobby cutters' software, Inkscape).
-    Svg,
-}
-
-impl Format {
-    /// Every format, in the order a plot writes them by default.
-    pub const ALL: [Format; 4] = [Format::Dxf, Format::Hpgl, Format::Pdf, Format::Svg];
-}
 
 /// The material profile when neither the command line nor the design names one.
 pub const DEFAULT_PROFILE: &str = "polypropylene-0.75mm";
@@ -341,8 +323,8 @@ pub(crate) fn plan_with(
         });
     }
     let order = stage::order::OrderOptions {
-        max_join_turn_deg: options.device.max_join_turn_deg,
-        park: DVec2::from_array(options.device.park_mm),
+        max_join_turn_deg: options.device.motion.max_join_turn_deg,
+        park: DVec2::from_array(options.device.motion.park_mm),
         ..stage::order::OrderOptions::default()
     };
     // Ordering dominates on big jobs, and the jobs are independent: one per core.

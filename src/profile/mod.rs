@@ -8,7 +8,10 @@ use serde::{Deserialize, Serialize};
 use std::path::Path;
 use thiserror::Error;
 
+mod device;
 mod place;
+
+pub use device::{DEFAULT_MAX_FORCE_LEVEL, Device, ForceClamped, HpglDialect, Motion, device};
 
 /// The slowest speed a profile may ask for, mm/s (a device with a speed command sends at least
 /// 10; see [`crate::plot::check_speeds`]).
@@ -199,63 +202,6 @@ pub enum Origin {
     LowerLeft,
     /// Upper left corner, Y down (some vinyl cutters).
     UpperLeft,
-}
-
-/// A device (HPGL cutter) profile.
-#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct Device {
-    /// Must be 1.
-    pub format: u32,
-    /// Profile name.
-    pub name: String,
-    /// A line for people.
-    #[serde(default)]
-    pub description: String,
-    /// Plotter units per millimetre (40 for HPGL).
-    pub units_per_mm: f64,
-    /// Where the origin is.
-    pub origin: Origin,
-    /// Largest area the device reaches, mm.
-    pub range_mm: [f64; 2],
-    /// Accepts `FS` (force).
-    pub force_command: bool,
-    /// Force in levels instead of grams: grams per level (`FS` takes `round(g / this)`).
-    pub grams_per_force_level: Option<f64>,
-    /// Largest force level.
-    pub max_force_level: Option<u32>,
-    /// Accepts `VS` (speed, in cm/s).
-    pub speed_command: bool,
-    /// Accepts `SP` (tool select).
-    pub pen_command: bool,
-    /// Absolute (`PA`) or relative (`PR`) coordinates.
-    pub absolute: bool,
-    /// Pen-up travel speed used for time estimates, mm/s.
-    pub travel_speed_mm_s: f64,
-    /// Largest turn (degrees) at which strokes meeting end to end are joined into one: 0 for drag
-    /// blades (they must not turn mid-stroke), larger for pens.
-    #[serde(default)]
-    pub max_join_turn_deg: f64,
-    /// Where the head parks after a job, mm (default the origin).
-    #[serde(default)]
-    pub park_mm: [f64; 2],
-    /// Drag-knife blade offset we compensate on closed cuts, mm: 0 (default) when the device
-    /// does it itself or the knife is tangential.
-    #[serde(default)]
-    pub blade_offset_mm: f64,
-    /// Closed cuts run this far past their start so the loop is cut through, mm.
-    #[serde(default)]
-    pub overcut_mm: f64,
-    /// With a blade offset: corners turning more than this many degrees get a swivel arc.
-    #[serde(default = "swivel_default")]
-    pub swivel_above_deg: f64,
-    /// Seconds a tool lift and plunge takes, for the time estimate.
-    #[serde(default)]
-    pub lift_s: f64,
-}
-
-fn swivel_default() -> f64 {
-    20.0
 }
 
 fn invalid(source_name: &str, text: &str, e: toml::de::Error) -> ProfileError {
@@ -454,92 +400,6 @@ pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
     Ok(m)
 }
 
-/// Load a device profile by built-in name or path.
-pub fn device(name_or_path: &str) -> Result<Device, ProfileError> {
-    let src = text_of("device", name_or_path, DEVICES)?;
-    let d: Device = toml::from_str(&src.text).map_err(|e| invalid(&src.name, &src.text, e))?;
-    check_name(&src, &d.name)?;
-    if d.format != 1 {
-        return Err(src.bad(
-            "format",
-            format!("format = {} is not supported (1)", d.format),
-        ));
-    }
-    // Below one unit per mm points a plotter grid apart collapse onto each other.
-    if !(d.units_per_mm.is_finite() && (1.0..=1000.0).contains(&d.units_per_mm)) {
-        return Err(src.bad(
-            "units_per_mm",
-            format!(
-                "units_per_mm = {} must be in [1, 1000]",
-                crate::shown::number(d.units_per_mm)
-            ),
-        ));
-    }
-    if d.max_force_level == Some(0) {
-        return Err(src.bad(
-            "max_force_level",
-            "max_force_level must be at least 1".into(),
-        ));
-    }
-    if d.range_mm.iter().any(|r| !(r.is_finite() && *r > 0.0)) {
-        return Err(src.bad("range_mm", "range_mm must be two positive lengths".into()));
-    }
-    if let Some(g) = d.grams_per_force_level
-        && !(g.is_finite() && g > 0.0)
-    {
-        return Err(src.bad(
-            "grams_per_force_level",
-            "grams_per_force_level must be positive".into(),
-        ));
-    }
-    if !(d.max_join_turn_deg.is_finite() && (0.0..=180.0).contains(&d.max_join_turn_deg)) {
-        return Err(src.bad(
-            "max_join_turn_deg",
-            "max_join_turn_deg must be in [0, 180]".into(),
-        ));
-    }
-    if d.park_mm.iter().any(|p| !p.is_finite() || *p < 0.0) {
-        return Err(src.bad("park_mm", "park_mm must be two non-negative lengths".into()));
-    }
-    if d.park_mm[0] > d.range_mm[0] || d.park_mm[1] > d.range_mm[1] {
-        return Err(src.bad(
-            "park_mm",
-            format!(
-                "park_mm = [{}, {}] lies outside the device range {} x {} mm",
-                d.park_mm[0], d.park_mm[1], d.range_mm[0], d.range_mm[1]
-            ),
-        ));
-    }
-    if !(d.travel_speed_mm_s.is_finite()
-        && (MIN_SPEED_MM_S..=MAX_SPEED_MM_S).contains(&d.travel_speed_mm_s))
-    {
-        return Err(src.bad(
-            "travel_speed_mm_s",
-            format!(
-                "travel_speed_mm_s = {} must be in [{MIN_SPEED_MM_S}, {MAX_SPEED_MM_S}] mm/s",
-                crate::shown::number(d.travel_speed_mm_s)
-            ),
-        ));
-    }
-    for (key, value, max) in [
-        ("blade_offset_mm", d.blade_offset_mm, 2.0),
-        ("overcut_mm", d.overcut_mm, 10.0),
-        ("swivel_above_deg", d.swivel_above_deg, 180.0),
-        ("lift_s", d.lift_s, 10.0),
-    ] {
-        if !(value.is_finite() && (0.0..=max).contains(&value)) {
-            return Err(src.bad(
-                key,
-                format!(
-                    "{key} = {} must be in [0, {max}]",
-                    crate::shown::number(value)
-                ),
-            ));
-        }
-    }
-    Ok(d)
-}
-
 /// A profile's settings as TOML (every value, defaults filled in), for `profiles show`: a
 /// built-in material or device, or a file of either kind (a device profile is the one that
 /// sets `units_per_mm`).
@@ -556,7 +416,7 @@ pub fn show(name_or_path: &str) -> Result<String, ProfileError> {
             .contains_key("units_per_mm")
     };
     let text = if is_device {
-        toml::to_string_pretty(&device(name_or_path)?)
+        toml::to_string_pretty(&device::DeviceFile::from(&device(name_or_path)?))
     } else {
         toml::to_string_pretty(&material(name_or_path)?)
     };

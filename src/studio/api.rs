@@ -60,6 +60,7 @@ pub fn design(state: &State) -> Reply {
         "mtime": state.mtime().to_string(),
         "text": text,
         "doc": DesignDoc::of_text(&text),
+        "exports": crate::interchange::ExportFormat::ALL.map(|f| f.name()),
     });
     match build_view(&state.design, &text) {
         Ok((_, _, view)) => out["view"] = json!(view),

@@ -274,6 +274,31 @@ pub fn strip_r12(bytes: &[u8]) -> Vec<u8> {
     out.into_bytes()
 }
 
+/// The DXF writer: the cutting flavour per job, the interchange flavour of the whole pattern.
+pub struct Dxf;
+
+impl super::Writer for Dxf {
+    fn extension(&self) -> &'static str {
+        "dxf"
+    }
+    fn about(&self) -> &'static str {
+        "DXF R2000 per job, a layer per operation (cutter software, CAD); the whole crease pattern as R12 lines by kind (ORIPA, CAD)"
+    }
+    fn reader(&self) -> &'static str {
+        "ezdxf (strict read, audit) and LibreCAD (`dxf2pdf`)"
+    }
+    fn job_files(
+        &self,
+        job: &Job,
+        _device: &crate::profile::Device,
+    ) -> Result<Vec<super::JobFile>, WriteError> {
+        Ok(vec![super::JobFile::whole(job, write_cutting(job)?)])
+    }
+    fn pattern_file(&self, lines: &[Segment], name: &str) -> Option<Result<Vec<u8>, WriteError>> {
+        Some(write_interchange(lines, name))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

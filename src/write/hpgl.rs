@@ -2,44 +2,43 @@
 //! where the device takes them, one `PU x,y;` and one `PD ...;` run per stroke (passes expanded),
 //! `PU;SP0;` and the park position at the end. Integer plotter units, lower-left origin.
 
-use super::{WriteError, check_finite, knife};
-use crate::job::{Job, Layer};
+use super::{Before, JobFile, LayerForce, WriteError, check_finite, knife};
+use crate::job::{Job, Layer, Role};
 use crate::profile::{Device, Origin};
 use glam::DVec2;
 use std::fmt::Write as _;
 
 /// Map a sheet point (mm, lower-left origin, Y up) to device units.
 pub fn to_device(p: DVec2, sheet: DVec2, device: &Device) -> (i64, i64) {
-    let y = match device.origin {
+    let y = match device.motion.origin {
         Origin::LowerLeft => p.y,
         Origin::UpperLeft => sheet.y - p.y,
     };
     (
-        (p.x * device.units_per_mm).round() as i64,
-        (y * device.units_per_mm).round() as i64,
+        (p.x * device.motion.units_per_mm).round() as i64,
+        (y * device.motion.units_per_mm).round() as i64,
     )
 }
 
-/// The `FS` argument: grams, or force levels for devices that count in levels.
+/// The `FS` argument: grams, or force levels for devices that count in levels; a force out of
+/// the device's range is sent as the nearest end (the plot has refused or warned).
 pub fn force_arg(force_g: f64, device: &Device) -> String {
-    match device.grams_per_force_level {
-        Some(g) => {
-            let max = device.max_force_level.unwrap_or(31) as f64;
-            format!("{}", (force_g / g).round().clamp(1.0, max) as i64)
-        }
-        None => format!("{}", force_g.round().max(1.0) as i64),
-    }
+    let step = device
+        .dialect
+        .force_step(force_g)
+        .unwrap_or_else(|clamped| clamped.sent);
+    format!("{step}")
 }
 
 fn layer_header(out: &mut String, layer: &Layer, device: &Device) {
     out.push_str("PU;");
-    if device.pen_command {
+    if device.dialect.pen_command {
         let _ = write!(out, "SP{};", layer.tool.pen);
     }
-    if device.speed_command {
+    if device.dialect.speed_command {
         let _ = write!(out, "VS{};", vs_cm_s(layer.tool.speed_mm_s));
     }
-    if device.force_command {
+    if device.dialect.force_command {
         let _ = write!(out, "FS{};", force_arg(layer.tool.force, device));
     }
     out.push('\n');
@@ -54,7 +53,7 @@ pub fn vs_cm_s(speed_mm_s: f64) -> i64 {
 /// Write a job as HPGL. Points outside the device range are an error.
 pub fn write(job: &Job, device: &Device) -> Result<String, WriteError> {
     check_finite(job)?;
-    let [rw, rh] = device.range_mm;
+    let [rw, rh] = device.motion.range_mm;
     for p in job
         .layers
         .iter()
@@ -72,15 +71,19 @@ pub fn write(job: &Job, device: &Device) -> Result<String, WriteError> {
         }
     }
     let knife = knife::Knife {
-        offset_mm: device.blade_offset_mm,
-        overcut_mm: device.overcut_mm,
-        swivel_above: device.swivel_above_deg.to_radians(),
+        offset_mm: device.motion.blade_offset_mm,
+        overcut_mm: device.motion.overcut_mm,
+        swivel_above: device.motion.swivel_above_deg.to_radians(),
     };
     let mut out = String::from("IN;");
-    out.push_str(if device.absolute { "PA;\n" } else { "\n" });
+    out.push_str(if device.dialect.absolute {
+        "PA;\n"
+    } else {
+        "\n"
+    });
     let mut at = (0i64, 0i64);
     let coord = |out: &mut String, (x, y): (i64, i64), at: &mut (i64, i64)| {
-        if device.absolute {
+        if device.dialect.absolute {
             let _ = write!(out, "{x},{y}");
         } else {
             let _ = write!(out, "{},{}", x - at.0, y - at.1);
@@ -105,7 +108,11 @@ pub fn write(job: &Job, device: &Device) -> Result<String, WriteError> {
                 .map(|&p| to_device(p, job.sheet_mm, device))
                 .collect();
             for _ in 0..layer.tool.passes {
-                out.push_str(if device.absolute { "PU" } else { "PR;PU" });
+                out.push_str(if device.dialect.absolute {
+                    "PU"
+                } else {
+                    "PR;PU"
+                });
                 coord(&mut out, pts[0], &mut at);
                 out.push_str(";PD");
                 for (k, &p) in pts[1..].iter().enumerate() {
@@ -119,12 +126,126 @@ pub fn write(job: &Job, device: &Device) -> Result<String, WriteError> {
         }
     }
     // Park where the device profile says (the ordering and the time estimate assume it).
-    let (px, py) = to_device(DVec2::from_array(device.park_mm), job.sheet_mm, device);
+    let (px, py) = to_device(
+        DVec2::from_array(device.motion.park_mm),
+        job.sheet_mm,
+        device,
+    );
     // A device without a pen command takes no `SP` (its one holder is changed by hand).
-    out.push_str(if device.pen_command { "PU;SP0;" } else { "PU;" });
-    out.push_str(if device.absolute { "PU" } else { "PA;PU" });
+    out.push_str(if device.dialect.pen_command {
+        "PU;SP0;"
+    } else {
+        "PU;"
+    });
+    out.push_str(if device.dialect.absolute {
+        "PU"
+    } else {
+        "PA;PU"
+    });
     let _ = writeln!(out, "{px},{py};");
     Ok(out)
+}
+
+/// The HPGL writer: a file per job, or per run of layers the device cannot switch between.
+pub struct Hpgl;
+
+impl super::Writer for Hpgl {
+    fn extension(&self) -> &'static str {
+        "hpgl"
+    }
+    fn about(&self) -> &'static str {
+        "HPGL for the device of the plot (its dialect: force, tool and coordinate commands)"
+    }
+    fn reader(&self) -> &'static str {
+        "hp2xx (parses), and every coordinate checked inside the sheet"
+    }
+    fn sent_to_device(&self) -> bool {
+        true
+    }
+
+    /// A device without a force command needs one file per force (`-1-350g`, `-2-180g`, ...),
+    /// set on its panel; a device with one holder (no pen command) one file per tool
+    /// (`-1-tool2`, ...), changed by hand, so the blade's pin holes are never scored with the
+    /// creasing tool nor the scores cut with the blade.
+    fn job_files(&self, job: &Job, device: &Device) -> Result<Vec<JobFile>, WriteError> {
+        let dialect = &device.dialect;
+        let mut groups: Vec<Job> = Vec::new();
+        for layer in job
+            .layers
+            .iter()
+            .filter(|l| l.cut_by_device && !l.paths.is_empty())
+        {
+            let same = |g: &Job| {
+                let first = &g.layers[0].tool;
+                (dialect.force_command || first.force == layer.tool.force)
+                    && (dialect.pen_command || first.pen == layer.tool.pen)
+            };
+            match groups.last_mut() {
+                Some(g) if same(g) => g.layers.push(layer.clone()),
+                _ => groups.push(Job {
+                    layers: vec![layer.clone()],
+                    ..job.clone()
+                }),
+            }
+        }
+        let before = |g: &Job| Before {
+            dial_force_g: (!dialect.force_command).then(|| g.layers[0].tool.force),
+            holder_tool: (!dialect.pen_command).then(|| tool_name(&g.layers[0])),
+        };
+        if groups.len() <= 1 {
+            let bytes = write(job, device)?.into_bytes();
+            return Ok(vec![JobFile {
+                before: groups.first().map(before).unwrap_or_default(),
+                forces: layer_forces(job, device),
+                ..JobFile::whole(job, bytes)
+            }]);
+        }
+        groups
+            .into_iter()
+            .enumerate()
+            .map(|(k, g)| {
+                let tool = &g.layers[0].tool;
+                let suffix = if dialect.force_command {
+                    format!("-{}-tool{}", k + 1, tool.pen)
+                } else {
+                    format!("-{}-{}g", k + 1, tool.force)
+                };
+                Ok(JobFile {
+                    suffix,
+                    bytes: write(&g, device)?.into_bytes(),
+                    before: before(&g),
+                    forces: layer_forces(&g, device),
+                    part: g,
+                })
+            })
+            .collect()
+    }
+}
+
+/// The tool a layer runs with, as the person at the cutter names it: the blade cuts the pin
+/// holes and the outline, the creasing tool scores and draws the marks.
+fn tool_name(layer: &Layer) -> String {
+    match layer.role {
+        Role::Pins | Role::Cut => format!("the blade (tool {})", layer.tool.pen),
+        _ => format!("the creasing tool (tool {})", layer.tool.pen),
+    }
+}
+
+/// The forces of a job's device layers as the device gets them.
+fn layer_forces(job: &Job, device: &Device) -> Vec<LayerForce> {
+    job.layers
+        .iter()
+        .filter(|l| l.cut_by_device && !l.paths.is_empty())
+        .map(|l| LayerForce {
+            layer: l.role,
+            force_g: l.tool.force,
+            sent: if device.dialect.force_command {
+                format!("FS{}", force_arg(l.tool.force, device))
+            } else {
+                "panel".into()
+            },
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -136,25 +257,28 @@ mod tests {
     fn unit_device() -> Device {
         // One plotter unit per mm, so every number below can be checked by hand.
         Device {
-            format: 1,
             name: "unit".into(),
             description: String::new(),
-            units_per_mm: 1.0,
-            origin: Origin::LowerLeft,
-            range_mm: [100.0, 100.0],
-            force_command: true,
-            grams_per_force_level: None,
-            max_force_level: None,
-            speed_command: true,
-            pen_command: true,
-            absolute: true,
-            travel_speed_mm_s: 100.0,
-            max_join_turn_deg: 0.0,
-            park_mm: [0.0, 0.0],
-            blade_offset_mm: 0.0,
-            overcut_mm: 0.0,
-            swivel_above_deg: 20.0,
-            lift_s: 0.0,
+            motion: crate::profile::Motion {
+                units_per_mm: 1.0,
+                origin: Origin::LowerLeft,
+                range_mm: [100.0, 100.0],
+                travel_speed_mm_s: 100.0,
+                max_join_turn_deg: 0.0,
+                park_mm: [0.0, 0.0],
+                lift_s: 0.0,
+                blade_offset_mm: 0.0,
+                overcut_mm: 0.0,
+                swivel_above_deg: 20.0,
+            },
+            dialect: crate::profile::HpglDialect {
+                force_command: true,
+                grams_per_force_level: None,
+                max_force_level: None,
+                speed_command: true,
+                pen_command: true,
+                absolute: true,
+            },
         }
     }
 
@@ -189,43 +313,43 @@ mod tests {
                 "IN;PA;\nPU;SP2;VS10;FS150;\nPU10,20;PD30,20,30,50;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n",
             ),
             (
-                |d| d.force_command = false,
+                |d| d.dialect.force_command = false,
                 1,
                 "IN;PA;\nPU;SP2;VS10;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n",
             ),
             (
                 |d| {
-                    d.grams_per_force_level = Some(7.0);
-                    d.max_force_level = Some(31);
+                    d.dialect.grams_per_force_level = Some(7.0);
+                    d.dialect.max_force_level = Some(31);
                 },
                 1,
                 "IN;PA;\nPU;SP2;VS10;FS21;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n",
             ),
             (
-                |d| d.absolute = false,
+                |d| d.dialect.absolute = false,
                 1,
                 "IN;\nPU;SP2;VS10;FS150;\nPR;PU10,20;PD20,0,0,30;\nPU;SP0;PA;PU0,0;\n",
             ),
             (
-                |d| d.units_per_mm = 40.0,
+                |d| d.motion.units_per_mm = 40.0,
                 1,
                 "IN;PA;\nPU;SP2;VS10;FS150;\nPU400,800;PD1200,800,1200,2000;\nPU;SP0;PU0,0;\n",
             ),
             (
                 // The head parks where the profile says.
-                |d| d.park_mm = [5.0, 60.0],
+                |d| d.motion.park_mm = [5.0, 60.0],
                 1,
                 "IN;PA;\nPU;SP2;VS10;FS150;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU5,60;\n",
             ),
             (
                 // One holder: no pen selected, none put away.
-                |d| d.pen_command = false,
+                |d| d.dialect.pen_command = false,
                 1,
                 "IN;PA;\nPU;VS10;FS150;\nPU10,20;PD30,20,30,50;\nPU;PU0,0;\n",
             ),
             (
                 // Scores (open paths) get no overcut: only closed cuts do.
-                |d| d.overcut_mm = 2.0,
+                |d| d.motion.overcut_mm = 2.0,
                 1,
                 "IN;PA;\nPU;SP2;VS10;FS150;\nPU10,20;PD30,20,30,50;\nPU;SP0;PU0,0;\n",
             ),
@@ -240,7 +364,7 @@ mod tests {
     #[test]
     fn an_upper_left_origin_turns_y_over() {
         let mut d = unit_device();
-        d.origin = Origin::UpperLeft;
+        d.motion.origin = Origin::UpperLeft;
         assert_eq!(
             to_device(DVec2::new(10.0, 20.0), DVec2::new(100.0, 100.0), &d),
             (10, 80)
@@ -262,7 +386,7 @@ mod tests {
             "IN;PA;\nPU;SP0;PU0,0;\n"
         );
         let mut d = unit_device();
-        d.range_mm = [40.0, 40.0];
+        d.motion.range_mm = [40.0, 40.0];
         assert!(matches!(
             write(&job(1), &d),
             Err(WriteError::OutOfRange { .. })

@@ -3,11 +3,13 @@
 //! number formats).
 
 pub mod dxf;
+mod format;
 pub mod hpgl;
 pub mod knife;
 pub mod pdf;
 pub mod svg;
 
+pub use format::{Before, Format, JobFile, LayerForce, Writer};
 use thiserror::Error;
 
 /// A job a writer cannot write.

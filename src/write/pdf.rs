@@ -380,6 +380,35 @@ fn fnv(data: &[u8]) -> u64 {
     })
 }
 
+/// The PDF writer: a page per job, at 1:1.
+pub struct Pdf;
+
+impl super::Writer for Pdf {
+    fn extension(&self) -> &'static str {
+        "pdf"
+    }
+    fn about(&self) -> &'static str {
+        "PDF per job at 1:1, layers by role (printing, checking, cutter software that imports PDF)"
+    }
+    fn reader(&self) -> &'static str {
+        "qpdf (`--check`), pdfinfo (page size) and pdftoppm (renders)"
+    }
+    fn job_files(
+        &self,
+        job: &Job,
+        _device: &crate::profile::Device,
+    ) -> Result<Vec<super::JobFile>, WriteError> {
+        Ok(vec![super::JobFile::whole(
+            job,
+            write(&[job], &job.stem())?,
+        )])
+    }
+    /// printpdf keeps a process-wide id counter: the bytes depend on the order of writing.
+    fn one_thread(&self) -> bool {
+        true
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -85,3 +85,25 @@ pub fn cutter(job: &Job) -> Result<String, super::WriteError> {
 /// The group of a cutter SVG that frames the sheet: never cut (hide or delete it after the
 /// import has placed the jobs).
 pub const SHEET_FRAME: &str = "SHEET_FRAME";
+
+/// The cutter SVG writer: a file per job in mm at 1:1, a group per layer.
+pub struct CutterSvg;
+
+impl super::Writer for CutterSvg {
+    fn extension(&self) -> &'static str {
+        "svg"
+    }
+    fn about(&self) -> &'static str {
+        "SVG per job in mm at 1:1, a group per layer (hobby cutters' software, Inkscape)"
+    }
+    fn reader(&self) -> &'static str {
+        "vpype (page and bounds at 1:1), Inkscape (bounding box) and rsvg-convert"
+    }
+    fn job_files(
+        &self,
+        job: &Job,
+        _device: &crate::profile::Device,
+    ) -> Result<Vec<super::JobFile>, super::WriteError> {
+        Ok(vec![super::JobFile::whole(job, cutter(job)?.into_bytes())])
+    }
+}

@@ -46,6 +46,11 @@ async function start3d() {
 async function load() {
   const { json } = await api('api/design');
   $('file').textContent = json.file;
+  // The export formats are the command line's own (the server lists them).
+  const formats = $('export-format');
+  if (formats.options.length === 0) {
+    for (const name of json.exports ?? []) formats.append(new Option(name, name));
+  }
   state.mtime = json.mtime;
   if (!json.doc) {
     state.problem = json.problem ?? { kind: 'invalid_field', message: 'this file is not a design file the studio can edit' };
