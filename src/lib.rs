@@ -77,6 +77,6 @@ pub mod write;
 mod test_support;
 
 pub use design::{Design, DesignError};
-pub use model::{BuildError, Model, ModelOptions, Warning, build};
+pub use model::{BuildError, BuildPlace, Model, ModelOptions, Warning, build};
 pub use report::Report;
 pub use tolerance::Tolerances;

@@ -44,11 +44,49 @@ pub struct BuildError {
     pub file: String,
     /// The line of the table that failed (`[shape]`, the edit or the tuck).
     pub line: usize,
-    /// `shape`, `edit[2] (vertex 5)`, `tuck[1] (region R:2-6)` or `crease pattern`.
-    pub place: String,
+    /// The table that failed.
+    pub place: BuildPlace,
     /// The error, with its S13 kind.
     #[source]
     pub source: Box<Failure>,
+}
+
+/// Where in a design a build failed.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum BuildPlace {
+    /// The `[shape]` table (forward design).
+    Shape,
+    /// An `[[edit]]` (0-based, in file order) and the vertex it moves.
+    Edit {
+        /// Its index among the edits.
+        index: usize,
+        /// The vertex it moves.
+        vertex: usize,
+    },
+    /// A `[[tuck]]` (0-based, in file order) and its region.
+    Tuck {
+        /// Its index among the tucks.
+        index: usize,
+        /// The region it tucks (`R:2-6`).
+        region: String,
+    },
+    /// Assembling the crease pattern of the whole.
+    CreasePattern,
+}
+
+impl std::fmt::Display for BuildPlace {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            BuildPlace::Shape => f.write_str("shape"),
+            BuildPlace::Edit { index, vertex } => {
+                write!(f, "edit[{}] (vertex {vertex})", index + 1)
+            }
+            BuildPlace::Tuck { index, region } => {
+                write!(f, "tuck[{}] (region {region})", index + 1)
+            }
+            BuildPlace::CreasePattern => f.write_str("crease pattern"),
+        }
+    }
 }
 
 /// A finding that does not stop the build.
@@ -197,10 +235,10 @@ impl Model {
 fn shaped_strip(
     design: &Design,
     tol: &Tolerances,
-    fail: &dyn Fn(usize, String, Failure) -> BuildError,
+    fail: &dyn Fn(usize, BuildPlace, Failure) -> BuildError,
 ) -> Result<(Strip, Vec<Warning>), BuildError> {
     let (mut strip, degenerate) = forward_traced(&design.shape, tol)
-        .map_err(|e| fail(design.shape_line, "shape".into(), e.into()))?;
+        .map_err(|e| fail(design.shape_line, BuildPlace::Shape, e.into()))?;
     let mut warnings: Vec<Warning> = design
         .shape
         .free_angles
@@ -209,7 +247,10 @@ fn shaped_strip(
         .map(|&vertex| Warning::FreeAngleUnused { vertex })
         .collect();
     for (e, spec) in design.edits.iter().enumerate() {
-        let place = format!("edit[{}] (vertex {})", e + 1, spec.edit.vertex);
+        let place = BuildPlace::Edit {
+            index: e,
+            vertex: spec.edit.vertex,
+        };
         let mut edit = spec.edit;
         if spec.to_midpoint {
             // The midpoint of P_{k-1} and its mirror in P_k's plane is its projection onto it.
@@ -231,7 +272,7 @@ fn shaped_strip(
 pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildError> {
     let tol = options.tol;
     let file = design.file.display().to_string();
-    let fail = |line: usize, place: String, source: Failure| BuildError {
+    let fail = |line: usize, place: BuildPlace, source: Failure| BuildError {
         file: file.clone(),
         line,
         place,
@@ -255,7 +296,10 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
     let mut fins: Vec<TuckedFin> = Vec::with_capacity(design.tucks.len());
     for (k, table) in design.tucks.iter().enumerate() {
         let spec = &table.spec;
-        let place = format!("tuck[{}] (region {})", k + 1, spec.region);
+        let place = BuildPlace::Tuck {
+            index: k,
+            region: spec.region.clone(),
+        };
         if let Some(first) = design.tucks[..k]
             .iter()
             .position(|t| t.spec.region == spec.region)
@@ -290,7 +334,7 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
     }
     let fin_refs: Vec<&Fin> = fins.iter().map(|f| &f.fin).collect();
     // The full crease pattern.
-    let mesh_fail = |e: GeometryError| fail(design.shape_line, "crease pattern".into(), e.into());
+    let mesh_fail = |e: GeometryError| fail(design.shape_line, BuildPlace::CreasePattern, e.into());
     let mut builder = crease::surface_builder(&strip, &tol).map_err(mesh_fail)?;
     for (k, fin) in fin_refs.iter().enumerate() {
         crease::add_fin(&mut builder, &strip, k, fin).map_err(mesh_fail)?;

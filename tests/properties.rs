@@ -11,6 +11,7 @@ use tuckplot::geometry::{
     VertexClass, angle_sums, apply_edit, classify, find_regions, forward, unfold,
 };
 use tuckplot::tolerance::Tolerances;
+use tuckplot::tuck::Root;
 
 /// A random forward design with `min_n..=10` radii: N, phi, radii increasing along each ray,
 /// random branches.
@@ -531,7 +532,7 @@ proptest! {
         prop_assume!(s.len() == 1 || s[1] - s[0] > 0.02);
         let sigma = outside(&strip);
         let mut fins = Vec::new();
-        for roots in [vec![1i8; s.len()], vec![-1i8; s.len()]] {
+        for roots in [vec![Root::Plus; s.len()], vec![Root::Minus; s.len()]] {
             match build_fin(&strip, region, &Placement::S(s.clone()), &roots, sigma, &t) {
                 Ok(f) => fins.push(f),
                 Err(TuckError::TrilaterationNoSolution { .. } | TuckError::TrilaterationDegenerate { .. } | TuckError::InvalidTuck { .. }) => {
@@ -639,7 +640,7 @@ fn a_sharp_fold_at_a_seam_gives_the_outside_wedge_next_to_s() {
         &strip,
         &regions[0],
         &Placement::S(vec![0.5732117684601781]),
-        &[1],
+        &[Root::Plus],
         sigma,
         &t,
     )

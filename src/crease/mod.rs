@@ -233,6 +233,7 @@ pub fn interior_vertex_sums(pattern: &CreasePattern) -> Vec<(usize, f64, f64)> {
 mod tests {
     use super::*;
     use crate::geometry::{Edit, EditMode, ForwardSpec, apply_edit, find_regions, forward};
+    use crate::tuck::Root::Plus as P;
     use std::collections::BTreeMap;
 
     fn dome(order: usize) -> Strip {
@@ -294,7 +295,7 @@ mod tests {
             &strip,
             &regions[0],
             &crate::tuck::Placement::Extend,
-            &[1, 1],
+            &[P, P],
             outside,
             &tol,
         )

@@ -155,10 +155,10 @@ pub(super) fn tuck(ck: &Checker<'_>, t: usize, raw: &RawTuck) -> Result<TuckTabl
     let mut roots = Vec::new();
     if let Some(list) = &raw.roots {
         for (j, v) in list.get_ref().iter().enumerate() {
-            match *v.get_ref() {
-                1 => roots.push(1),
-                -1 => roots.push(-1),
-                other => {
+            match crate::tuck::Root::of(*v.get_ref()) {
+                Some(root) => roots.push(root),
+                None => {
+                    let other = v.get_ref();
                     return Err(ck.error(
                         Some(v.span()),
                         format!("{field}.roots[{j}]"),

@@ -212,7 +212,7 @@ fn values_at(family: Family, x: &[f64]) -> Vec<f64> {
 }
 
 /// A fin's choice as found: its region, `s` and `roots`.
-type Choice = (String, Vec<f64>, Vec<i8>);
+type Choice = (String, Vec<f64>, Vec<crate::tuck::Root>);
 
 /// The `[[tuck]]` tables: searched (during the search), or the choice found, written out.
 enum Tucks<'a> {
@@ -238,7 +238,7 @@ fn design_text(request: &FitRequest, values: &[f64], scale: f64, tucks: Tucks) -
                     .iter()
                     .map(|x| format!("{:?}", (x * 1e9).round() / 1e9))
                     .collect();
-                let roots: Vec<String> = roots.iter().map(|r| r.to_string()).collect();
+                let roots: Vec<String> = roots.iter().map(|r| r.value().to_string()).collect();
                 let _ = write!(
                     t,
                     "\n[[tuck]]\nregion = \"{region}\"\ns = [{}]\nroots = [{}]\n",
@@ -277,7 +277,7 @@ fn built(text: &str) -> Result<crate::Model, Failure> {
         let kind = e.source.kind();
         let why = format!("{kind} ({})", e.place);
         let no_region = matches!(kind, "not_a_closed_blank_polygon" | "invalid_tuck");
-        if e.place.starts_with("tuck") && !no_region {
+        if matches!(e.place, crate::model::BuildPlace::Tuck { .. }) && !no_region {
             Failure::Tucks(why)
         } else {
             Failure::Shape(why)

@@ -134,7 +134,7 @@ pub struct ContactCounts {
 #[derive(Debug, Clone, Serialize)]
 pub struct AlternativeReport {
     /// The roots.
-    pub roots: Vec<i8>,
+    pub roots: Vec<crate::tuck::Root>,
     /// `T_j`, if the fin could be built.
     #[serde(rename = "T")]
     pub big_t: Option<Vec<[f64; 3]>>,
@@ -169,7 +169,7 @@ pub struct FinReport {
     /// Parameters of the t-points on `p_a p_b`.
     pub s: Vec<f64>,
     /// The chosen roots.
-    pub roots: Vec<i8>,
+    pub roots: Vec<crate::tuck::Root>,
     /// `t_j` (CP, wedge 0).
     pub t: Vec<[f64; 2]>,
     /// `T_j` (3D, wedge 0).

@@ -3,6 +3,7 @@
 use super::{RegionReport, Report};
 use crate::geometry::RegionKind;
 use crate::model::Model;
+use crate::tuck::Root;
 use crate::tuck::{SeamSide, Tip};
 use std::fmt::Write as _;
 
@@ -127,11 +128,11 @@ impl Report {
                 };
                 let _ = writeln!(
                     o,
-                    "  {:<10} {:<10} s = {:?}  roots = {:?}  tip {tip}  seams [{}]{}",
+                    "  {:<10} {:<10} s = {:?}  roots = {}  tip {tip}  seams [{}]{}",
                     f.region,
                     f.class.as_str(),
                     f.s,
-                    f.roots,
+                    Root::list(&f.roots),
                     seams.join(", "),
                     if f.tip_consistent {
                         ""
@@ -158,7 +159,11 @@ impl Report {
                         (_, Some(e)) => e,
                         _ => "-",
                     };
-                    let _ = writeln!(o, "             alternative roots {:?}: {what}", a.roots);
+                    let _ = writeln!(
+                        o,
+                        "             alternative roots {}: {what}",
+                        Root::list(&a.roots)
+                    );
                 }
                 if let Some(sr) = &f.search {
                     let _ = writeln!(
@@ -275,7 +280,7 @@ pub fn search_table(result: &crate::tuck::SearchResult) -> String {
     for (k, e) in result.entries.iter().enumerate() {
         let mark = if result.best == Some(k) { "*" } else { "" };
         let s: Vec<String> = e.s.iter().map(|x| format!("{x:.2}")).collect();
-        let roots: Vec<String> = e.roots.iter().map(|r| format!("{r:+}")).collect();
+        let roots: Vec<String> = e.roots.iter().map(|r| format!("{:+}", r.value())).collect();
         let _ = writeln!(
             o,
             "{mark:>2} {:<22} {:<14} {:<28} {:<11} {:>4}",
@@ -291,9 +296,9 @@ pub fn search_table(result: &crate::tuck::SearchResult) -> String {
             let e = &result.entries[k];
             let _ = writeln!(
                 o,
-                "best: s = {:?}, roots = {:?} ({})",
+                "best: s = {:?}, roots = {} ({})",
                 e.s,
-                e.roots,
+                Root::list(&e.roots),
                 e.class.map_or("-", |c| c.as_str())
             );
         }

@@ -91,7 +91,7 @@ pub struct TuckSite {
     /// The t-points' parameters along `p_a p_b`.
     pub s: Vec<f64>,
     /// The trilateration root of each t-point (+1 or -1).
-    pub roots: Vec<i8>,
+    pub roots: Vec<crate::tuck::Root>,
 }
 
 /// The sheet the design is plotted on.
@@ -136,7 +136,7 @@ pub fn build_view(file: &Path, text: &str) -> Result<(Design, Model, View), Prob
     let model = crate::build(&design, &crate::ModelOptions::default()).map_err(|e| Problem {
         kind: e.source.kind().to_string(),
         message: e.to_string(),
-        field: e.place.clone(),
+        field: e.place.to_string(),
     })?;
     let view = view(&design, &model);
     Ok((design, model, view))

@@ -12,7 +12,7 @@ use glam::DVec3;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Alternative {
     /// The roots.
-    pub roots: Vec<i8>,
+    pub roots: Vec<crate::tuck::Root>,
     /// The `T_j` and class, or the S13 kind of the failure.
     pub outcome: Result<(Vec<DVec3>, FinClass), &'static str>,
 }
@@ -66,7 +66,7 @@ pub struct TuckSpec {
     /// Placement of the t-points (`S` with no parameters: default `j / (m + 1)`, or searched).
     pub placement: Placement,
     /// `+1/-1` per t-point (empty: all `+1`).
-    pub roots: Vec<i8>,
+    pub roots: Vec<crate::tuck::Root>,
     /// Choose the parameters and `roots` automatically.
     pub search: bool,
     /// Class ranked first by the search.
@@ -154,9 +154,9 @@ pub fn choose(
     let alternatives = alternatives_of(strip, region, &fin, spec, outside, tol);
     let replaced = replaced.map(|why| {
         format!(
-            "{why}; the search chose s = {:?}, roots = {:?} ({})",
+            "{why}; the search chose s = {:?}, roots = {} ({})",
             fin.s,
-            fin.roots,
+            super::Root::list(&fin.roots),
             fin.class.as_str()
         )
     });

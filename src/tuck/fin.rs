@@ -9,6 +9,7 @@
 use super::classify::{classify, seam_tests, tip_fold};
 use super::error::TuckError;
 pub use super::parts::{FinClass, FinFace, FinVertex, Seam, SeamSide, Tip};
+use super::root::Root;
 use super::trilateration::{TriFailure, TriRoots, trilaterate};
 use crate::geometry::frame::cross2;
 use crate::geometry::orientation::Side;
@@ -37,7 +38,7 @@ pub struct Fin {
     /// `s_j` (the parameter of `t_j` along `p_a p_b`, also for `extend`).
     pub s: Vec<f64>,
     /// `+1/-1` per t-point.
-    pub roots: Vec<i8>,
+    pub roots: Vec<Root>,
     /// `t_j` in the CP.
     pub t: Vec<DVec2>,
     /// `T_j` in 3D.
@@ -186,7 +187,7 @@ pub fn build_fin(
     strip: &Strip,
     region: &Region,
     placement: &Placement,
-    roots: &[i8],
+    roots: &[Root],
     outside: Side,
     tol: &Tolerances,
 ) -> Result<Fin, TuckError> {
@@ -197,15 +198,18 @@ pub fn build_fin(
         });
     }
     let m = region.q.len();
-    let roots: Vec<i8> = if roots.is_empty() {
-        vec![1; m]
+    let roots: Vec<Root> = if roots.is_empty() {
+        vec![Root::Plus; m]
     } else {
         roots.to_vec()
     };
-    if roots.len() != m || roots.iter().any(|&r| r != 1 && r != -1) {
+    if roots.len() != m {
         return Err(invalid(
             region,
-            format!("roots = {roots:?}: need m = {m} values of +1 or -1"),
+            format!(
+                "roots = {}: need m = {m} values of +1 or -1",
+                Root::list(&roots)
+            ),
         ));
     }
     let b = region.b.expect("blank regions are closed");
@@ -315,7 +319,7 @@ fn t_points_3d(
     region: &Region,
     chain: &[usize],
     t: &[DVec2],
-    roots: &[i8],
+    roots: &[Root],
     tol: &Tolerances,
 ) -> Result<Vec<DVec3>, TuckError> {
     let m = region.q.len();
@@ -346,7 +350,11 @@ fn t_points_3d(
                 } else {
                     x.z >= y.z
                 };
-                if (roots[j] > 0) == x_is_plus { x } else { y }
+                if (roots[j] == Root::Plus) == x_is_plus {
+                    x
+                } else {
+                    y
+                }
             }
             Err(TriFailure::NoSolution { z2 }) => {
                 return Err(TuckError::TrilaterationNoSolution {
@@ -388,6 +396,7 @@ fn round3(x: f64) -> f64 {
 mod tests {
     use super::*;
     use crate::geometry::Frame;
+    use Root::{Minus as M, Plus as P};
 
     /// The strip, its region `id`, the outside sign and the tolerances of a sample.
     fn sample_region(file: &str, id: &str) -> (Strip, Region, Side, Tolerances) {
@@ -420,7 +429,7 @@ mod tests {
             &strip,
             &region,
             &Placement::S(vec![0.3, 0.7]),
-            &[1, 1],
+            &[P, P],
             sigma,
             &tol,
         )
@@ -459,8 +468,8 @@ mod tests {
     fn the_other_root_keeps_the_distances_and_moves_the_point() {
         let (strip, region, sigma, tol) = sample_region("stool.toml", "R:2-8");
         let place = Placement::S(vec![0.3, 0.7]);
-        let plus = build_fin(&strip, &region, &place, &[1, 1], sigma, &tol).unwrap();
-        let minus = build_fin(&strip, &region, &place, &[-1, 1], sigma, &tol).unwrap();
+        let plus = build_fin(&strip, &region, &place, &[P, P], sigma, &tol).unwrap();
+        let minus = build_fin(&strip, &region, &place, &[M, P], sigma, &tol).unwrap();
         let first = |f: &Fin| f.big_t[0];
         assert!((first(&plus) - first(&minus)).length() > 1.0);
         for fin in [&plus, &minus] {
@@ -483,7 +492,7 @@ mod tests {
     #[test]
     fn bad_roots_and_t_points_are_refused_with_the_reason() {
         let (strip, region, sigma, tol) = sample_region("stool.toml", "R:2-8");
-        let fin = |s: Vec<f64>, roots: &[i8]| match build_fin(
+        let fin = |s: Vec<f64>, roots: &[Root]| match build_fin(
             &strip,
             &region,
             &Placement::S(s),
@@ -494,12 +503,11 @@ mod tests {
             Err(TuckError::InvalidTuck { reason, .. }) => reason,
             other => panic!("{other:?}"),
         };
-        assert!(fin(vec![0.3, 0.7], &[1]).contains("need m = 2 values"));
-        assert!(fin(vec![0.3, 0.7], &[1, 2]).contains("need m = 2 values"));
-        assert!(fin(vec![0.3], &[1, 1]).contains("s has 1 values"));
-        assert!(fin(vec![0.7, 0.3], &[1, 1]).contains("non-decreasing"));
-        assert!(fin(vec![0.3, 1.2], &[1, 1]).contains("non-decreasing values in [0, 1]"));
-        assert!(fin(vec![0.0, 0.7], &[1, 1]).contains("zero area"));
+        assert!(fin(vec![0.3, 0.7], &[P]).contains("need m = 2 values"));
+        assert!(fin(vec![0.3], &[P, P]).contains("s has 1 values"));
+        assert!(fin(vec![0.7, 0.3], &[P, P]).contains("non-decreasing"));
+        assert!(fin(vec![0.3, 1.2], &[P, P]).contains("non-decreasing values in [0, 1]"));
+        assert!(fin(vec![0.0, 0.7], &[P, P]).contains("zero area"));
     }
 
     #[test]

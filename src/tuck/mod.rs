@@ -10,6 +10,7 @@ pub mod fin;
 mod origin;
 mod parts;
 pub mod penetration;
+mod root;
 pub mod search;
 pub mod trilateration;
 
@@ -19,4 +20,5 @@ pub use error::TuckError;
 pub use fin::{Fin, FinClass, FinFace, FinVertex, Placement, Seam, SeamSide, Tip, build_fin};
 pub use origin::FaceOrigin;
 pub use penetration::{Hit, SurfaceSet, fin_hits, penetration_free};
+pub use root::Root;
 pub use search::{Prefer, SearchEntry, SearchResult, search};

@@ -3,6 +3,7 @@
 
 use super::fin::{FinClass, Placement, build_fin};
 use super::penetration::{SurfaceSet, fin_hits, penetration_free};
+use super::root::Root;
 use crate::geometry::orientation::Side;
 use crate::geometry::{Region, Strip};
 use crate::tolerance::Tolerances;
@@ -26,7 +27,7 @@ pub struct SearchEntry {
     /// The s-tuple (empty for `extend`).
     pub s: Vec<f64>,
     /// The roots.
-    pub roots: Vec<i8>,
+    pub roots: Vec<Root>,
     /// `ok`, `penetrates`, or the S13 error kind.
     pub status: String,
     /// The class, when the fin could be built.
@@ -106,11 +107,17 @@ fn s_grid(m: usize) -> Vec<Vec<f64>> {
 }
 
 /// All `{+1, -1}^m`, `+1` first.
-pub fn root_combos(m: usize) -> Vec<Vec<i8>> {
+pub fn root_combos(m: usize) -> Vec<Vec<Root>> {
     (0..1usize << m)
         .map(|bits| {
             (0..m)
-                .map(|j| if bits >> (m - 1 - j) & 1 == 0 { 1 } else { -1 })
+                .map(|j| {
+                    if bits >> (m - 1 - j) & 1 == 0 {
+                        Root::Plus
+                    } else {
+                        Root::Minus
+                    }
+                })
                 .collect()
         })
         .collect()
@@ -145,11 +152,7 @@ pub fn best_entry(entries: &[SearchEntry], m: usize, prefer: Option<Prefer>) -> 
                         .partial_cmp(&centre(&eb.s))
                         .unwrap_or(Ordering::Equal),
                 )
-                .then_with(|| {
-                    let na: Vec<i8> = ea.roots.iter().map(|r| -r).collect();
-                    let nb: Vec<i8> = eb.roots.iter().map(|r| -r).collect();
-                    na.cmp(&nb)
-                })
+                .then_with(|| ea.roots.cmp(&eb.roots))
                 .then(ea.s.partial_cmp(&eb.s).unwrap_or(Ordering::Equal))
         })
 }
@@ -239,8 +242,9 @@ pub fn search(
 mod tests {
     use super::*;
     use crate::tuck::fin::Fin;
+    use Root::{Minus as M, Plus as P};
 
-    fn entry(s: &[f64], roots: &[i8], status: &str, class: FinClass) -> SearchEntry {
+    fn entry(s: &[f64], roots: &[Root], status: &str, class: FinClass) -> SearchEntry {
         SearchEntry {
             s: s.to_vec(),
             roots: roots.to_vec(),
@@ -253,11 +257,11 @@ mod tests {
     #[test]
     fn ranking_follows_s12() {
         let entries = vec![
-            entry(&[0.5], &[1], "penetrates", FinClass::Flap), // centred but not free
-            entry(&[0.4], &[-1], "ok", FinClass::Flap),
-            entry(&[0.4], &[1], "ok", FinClass::Flap), // same s, more +1: wins
-            entry(&[0.7], &[1], "ok", FinClass::Tuck),
-            entry(&[0.45], &[1], "penetrates", FinClass::Mixed),
+            entry(&[0.5], &[P], "penetrates", FinClass::Flap), // centred but not free
+            entry(&[0.4], &[M], "ok", FinClass::Flap),
+            entry(&[0.4], &[P], "ok", FinClass::Flap), // same s, more +1: wins
+            entry(&[0.7], &[P], "ok", FinClass::Tuck),
+            entry(&[0.45], &[P], "penetrates", FinClass::Mixed),
         ];
         assert_eq!(best_entry(&entries, 1, None), Some(2));
         assert_eq!(best_entry(&entries, 1, Some(Prefer::Flap)), Some(2));
@@ -268,15 +272,15 @@ mod tests {
         );
         let none: Vec<SearchEntry> = vec![entry(
             &[0.5],
-            &[1],
+            &[P],
             "trilateration_no_solution",
             FinClass::Flap,
         )];
         assert_eq!(best_entry(&none, 1, None), None);
         // m = 2: distance from (1/3, 2/3).
         let two = vec![
-            entry(&[0.1, 0.9], &[1, 1], "ok", FinClass::Tuck),
-            entry(&[0.3, 0.7], &[-1, -1], "ok", FinClass::Tuck),
+            entry(&[0.1, 0.9], &[P, P], "ok", FinClass::Tuck),
+            entry(&[0.3, 0.7], &[M, M], "ok", FinClass::Tuck),
         ];
         assert_eq!(best_entry(&two, 2, None), Some(1));
     }
@@ -333,7 +337,7 @@ mod tests {
         assert_eq!(regions.len(), 1);
         assert_eq!(regions[0].id(), "R:4-10");
         let result = search(&strip, &regions[0], false, &surface, outside, None, &tol).unwrap();
-        let (s, roots) = (vec![0.3, 0.5], vec![1, -1]);
+        let (s, roots) = (vec![0.3, 0.5], vec![P, M]);
         let entry = result
             .entries
             .iter()
@@ -407,7 +411,7 @@ mod tests {
         assert!(s_grid(2).iter().all(|s| s[0] < s[1]));
         assert_eq!(
             root_combos(2),
-            vec![vec![1, 1], vec![1, -1], vec![-1, 1], vec![-1, -1]]
+            vec![vec![P, P], vec![P, M], vec![M, P], vec![M, M]]
         );
     }
 }
