@@ -70,15 +70,9 @@ fn base(class: Option<&str>) -> [u8; 3] {
     }
 }
 
-/// The line colour of a crease kind (red M, blue V, green F, black outline).
+/// The line colour of a crease kind (its style's).
 pub(crate) fn line_colour(kind: CreaseKind) -> [u8; 3] {
-    match kind {
-        CreaseKind::Mountain => [214, 39, 40],
-        CreaseKind::Valley => [31, 95, 214],
-        CreaseKind::Flat => [44, 160, 44],
-        CreaseKind::Boundary => [20, 20, 20],
-        CreaseKind::BlankEdge => [255, 127, 14],
-    }
+    kind.style().colour
 }
 
 /// A picture in view coordinates (mm of the model, unscaled): shapes far to near.

@@ -43,16 +43,39 @@ pub enum CreaseKind {
     BlankEdge,
 }
 
+/// How people see a crease kind, wherever it is shown: the report, the OBJ groups, the
+/// pictures, the guide and the studio page.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct KindStyle {
+    /// What the report and the JSON call it (`M`, `boundary`).
+    pub label: &'static str,
+    /// Its name in words (`mountain`, `blank_edge`).
+    pub name: &'static str,
+    /// The colour it is drawn in (red M, blue V, green F, near-black outline, orange blank
+    /// edge), sRGB.
+    pub colour: [u8; 3],
+}
+
 impl CreaseKind {
+    /// Its style: the one table of letters, names and colours.
+    pub fn style(self) -> KindStyle {
+        let (label, name, colour) = match self {
+            CreaseKind::Mountain => ("M", "mountain", [214, 39, 40]),
+            CreaseKind::Valley => ("V", "valley", [31, 95, 214]),
+            CreaseKind::Flat => ("F", "flat", [44, 160, 44]),
+            CreaseKind::Boundary => ("boundary", "boundary", [20, 20, 20]),
+            CreaseKind::BlankEdge => ("blank_edge", "blank_edge", [255, 127, 14]),
+        };
+        KindStyle {
+            label,
+            name,
+            colour,
+        }
+    }
+
     /// The name the report prints.
     pub fn as_str(self) -> &'static str {
-        match self {
-            CreaseKind::Mountain => "M",
-            CreaseKind::Valley => "V",
-            CreaseKind::Flat => "F",
-            CreaseKind::Boundary => "boundary",
-            CreaseKind::BlankEdge => "blank_edge",
-        }
+        self.style().label
     }
 
     /// Every kind, in report order.

@@ -49,17 +49,17 @@ impl TuckWish {
 /// Why a member does not do what was asked: its shape (it does not build, or its crease
 /// pattern or surface is invalid) or its tucks (a fin of the wrong class, a penetration).
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Failure {
+pub enum Unmet {
     /// The shape: it does not build, or its crease pattern or surface is invalid.
     Shape(String),
     /// The tucks: a fin of the wrong class, or one that penetrates.
     Tucks(String),
 }
 
-impl std::fmt::Display for Failure {
+impl std::fmt::Display for Unmet {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Failure::Shape(why) | Failure::Tucks(why) => f.write_str(why),
+            Unmet::Shape(why) | Unmet::Tucks(why) => f.write_str(why),
         }
     }
 }
@@ -72,7 +72,7 @@ pub struct Measure {
     /// The crease pattern's bounding box (w, h), mm.
     pub sheet: DVec2,
     /// Why the design does not do what was asked, or `None`.
-    pub failure: Option<Failure>,
+    pub failure: Option<Unmet>,
     /// The fins' (region, class) in order.
     pub fins: Vec<(String, FinClass)>,
     /// The smallest angle of any fin face in the CP, degrees (`None` without fins).
@@ -120,8 +120,8 @@ fn failure(
     regions: &[&str],
     wish: TuckWish,
     fins: &[(String, FinClass)],
-) -> Option<Failure> {
-    let shape = |s: String| Some(Failure::Shape(s));
+) -> Option<Unmet> {
+    let shape = |s: String| Some(Unmet::Shape(s));
     if !model.cp_valid() {
         return shape("the crease pattern is invalid (an overlap or a crossing)".into());
     }
@@ -140,14 +140,14 @@ fn failure(
         return shape(format!("region {r} does not open"));
     }
     if let Some((r, class)) = fins.iter().find(|(_, c)| !wish.accepts(*c)) {
-        return Some(Failure::Tucks(format!(
+        return Some(Unmet::Tucks(format!(
             "the fin of {r} is {} (asked: {})",
             class.as_str(),
             wish.name()
         )));
     }
     if !model.penetration_free() {
-        return Some(Failure::Tucks(
+        return Some(Unmet::Tucks(
             "a fin passes through the surface or another fin".into(),
         ));
     }
@@ -249,7 +249,7 @@ mod tests {
         let m = Measure::of(&model, &["R:2-8"], TuckWish::Outside);
         assert_eq!(
             m.failure,
-            Some(Failure::Tucks(
+            Some(Unmet::Tucks(
                 "the fin of R:2-8 is tuck (asked: outside)".into()
             ))
         );

@@ -9,7 +9,7 @@ pub mod measure;
 pub mod search;
 
 pub use family::Family;
-pub use measure::{Failure, Measure, TuckWish};
+pub use measure::{Measure, TuckWish, Unmet};
 
 use crate::design;
 use crate::model::{ModelOptions, build};
@@ -270,23 +270,23 @@ pub fn name(request: &FitRequest) -> String {
 /// Build a design text, or why the model refuses it: a `[[tuck]]` refused for its fin (no
 /// trilateration, ...) is the tucks' failure; a region that is not a closed blank space, and
 /// anything before the tucks, the shape's.
-fn built(text: &str) -> Result<crate::Model, Failure> {
+fn built(text: &str) -> Result<crate::Model, Unmet> {
     let design =
-        design::parse(Path::new("fit.toml"), text).map_err(|e| Failure::Shape(e.to_string()))?;
+        design::parse(Path::new("fit.toml"), text).map_err(|e| Unmet::Shape(e.to_string()))?;
     build(&design, &ModelOptions::default()).map_err(|e| {
         let kind = e.source.kind();
         let why = format!("{kind} ({})", e.place);
         let no_region = matches!(kind, "not_a_closed_blank_polygon" | "invalid_tuck");
         if matches!(e.place, crate::model::BuildPlace::Tuck { .. }) && !no_region {
-            Failure::Tucks(why)
+            Unmet::Tucks(why)
         } else {
-            Failure::Shape(why)
+            Unmet::Shape(why)
         }
     })
 }
 
 /// A member at scale 1 with its tucks searched: its measure and its fins' choices.
-fn member(request: &FitRequest, values: &[f64]) -> Result<(Measure, Vec<Choice>), Failure> {
+fn member(request: &FitRequest, values: &[f64]) -> Result<(Measure, Vec<Choice>), Unmet> {
     let model = built(&design_text(
         request,
         values,
@@ -303,7 +303,7 @@ fn member(request: &FitRequest, values: &[f64]) -> Result<(Measure, Vec<Choice>)
 }
 
 /// Why the member at `x` fails, if it does.
-fn rejection(request: &FitRequest, x: &[f64]) -> Option<Failure> {
+fn rejection(request: &FitRequest, x: &[f64]) -> Option<Unmet> {
     match member(request, &values_at(request.family, x)) {
         Ok((m, _)) => m.failure,
         Err(f) => Some(f),
@@ -565,16 +565,16 @@ const WHY_SAMPLES: usize = 64;
 /// Why no member works: the tucks where some sampled member builds a valid shape (then the
 /// commonest tuck failure), else the shape (its commonest failure).
 fn no_member(request: &FitRequest, all: &[Scored]) -> FitError {
-    let reasons: Vec<Failure> = all
+    let reasons: Vec<Unmet> = all
         .iter()
         .take(WHY_SAMPLES)
         .filter_map(|s| rejection(request, &s.x))
         .collect();
-    let tucks = reasons.iter().any(|r| matches!(r, Failure::Tucks(_)));
-    let mut counts: std::collections::BTreeMap<&Failure, usize> = Default::default();
+    let tucks = reasons.iter().any(|r| matches!(r, Unmet::Tucks(_)));
+    let mut counts: std::collections::BTreeMap<&Unmet, usize> = Default::default();
     for r in reasons
         .iter()
-        .filter(|r| matches!(r, Failure::Tucks(_)) == tucks)
+        .filter(|r| matches!(r, Unmet::Tucks(_)) == tucks)
     {
         *counts.entry(r).or_default() += 1;
     }

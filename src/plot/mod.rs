@@ -3,7 +3,7 @@
 //!
 //! * here: the options, the errors, the plan (which jobs, on which sheets, in which order);
 //! * `checks.rs`: what must hold before planning (a plottable model, forces, budgets);
-//! * `render.rs`: the files of a plan; `manifest.rs`: the manifest and the run order.
+//! * `files.rs`: the files of a plan; `manifest.rs`: the manifest and the run order.
 
 use crate::crease::CreaseKind;
 use crate::job::{FlipAxis, Job, Path, Role, Segment, Step};
@@ -16,8 +16,8 @@ use glam::DVec2;
 use thiserror::Error;
 
 mod checks;
+mod files;
 mod manifest;
-mod render;
 
 pub use crate::write::Format;
 pub use crate::write::LayerForce;
@@ -25,8 +25,8 @@ pub use checks::{
     MAX_SEGMENTS, MAX_SHEETS, MAX_STROKES, VS_STEP_MM_S, check_forces, check_plottable,
     check_resolution, check_sheet_fits, check_size, check_speeds,
 };
+pub use files::{OutputFile, render};
 pub use manifest::{Manifest, ManifestEntry, RunStep, run_order};
-pub use render::{OutputFile, render};
 
 /// The material profile when neither the command line nor the design names one.
 pub const DEFAULT_PROFILE: &str = "polypropylene-0.75mm";

@@ -49,13 +49,7 @@ pub fn obj(pattern: &CreasePattern, name: &str) -> Result<String, NotFinite> {
         }
     }
     for kind in CreaseKind::ALL {
-        let name = match kind {
-            CreaseKind::Mountain => "mountain",
-            CreaseKind::Valley => "valley",
-            CreaseKind::Flat => "flat",
-            CreaseKind::Boundary => "boundary",
-            CreaseKind::BlankEdge => "blank_edge",
-        };
+        let name = kind.style().name;
         let _ = writeln!(o, "g {name}");
         for c in pattern.creases.iter().filter(|c| c.kind == kind) {
             let _ = writeln!(o, "l {} {}", c.v[0] + 1, c.v[1] + 1);

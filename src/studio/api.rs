@@ -61,12 +61,24 @@ pub fn design(state: &State) -> Reply {
         "text": text,
         "doc": DesignDoc::of_text(&text),
         "exports": crate::interchange::ExportFormat::ALL.map(|f| f.name()),
+        "crease_colours": crease_colours(),
     });
     match build_view(&state.design, &text) {
         Ok((_, _, view)) => out["view"] = json!(view),
         Err(p) => out["problem"] = json!(p),
     }
     Reply::json(200, &out)
+}
+
+/// Each crease kind's colour as the page draws it (`#d62728`), by the label the view uses.
+fn crease_colours() -> serde_json::Value {
+    let mut out = serde_json::Map::new();
+    for kind in crate::crease::CreaseKind::ALL {
+        let style = kind.style();
+        let [r, g, b] = style.colour;
+        out.insert(style.label.into(), json!(format!("#{r:02x}{g:02x}{b:02x}")));
+    }
+    serde_json::Value::Object(out)
 }
 
 /// When the file last changed, for the page to reload a file edited elsewhere.

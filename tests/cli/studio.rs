@@ -177,6 +177,13 @@ fn the_view_is_the_report_of_inspect() {
     assert_eq!(status, 200, "{design}");
     assert_eq!(design["view"]["report"], inspect_json(&studio.design));
     assert_eq!(design["doc"]["shape"]["order"], 8);
+    // The page draws with the library's crease colours and offers the command line's exports.
+    assert_eq!(design["crease_colours"]["M"], "#d62728");
+    assert_eq!(design["crease_colours"]["blank_edge"], "#ff7f0e");
+    assert_eq!(
+        design["exports"],
+        json!(["fold", "svg", "cp", "obj", "stl", "svg-3d"])
+    );
     // A rebuild of the same document gives the same report; the page's files are served.
     let (status, built) = studio.post("api/build", &json!({ "doc": design["doc"] }));
     assert_eq!(status, 200);

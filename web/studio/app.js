@@ -2,7 +2,7 @@
 // server validates, rebuilds and answers with what to draw), keeps undo and redo, saves, and
 // runs the commands of the buttons. Nothing here computes geometry.
 
-import { CpView } from './cp.js';
+import { CpView, CREASE } from './cp.js';
 
 const $ = (id) => document.getElementById(id);
 const clone = (x) => structuredClone(x);
@@ -38,7 +38,8 @@ async function start3d() {
     $('view3d').innerHTML = `<p class="unavailable">The 3D view is not in this build: ${status.three_unavailable}</p>`;
     return;
   }
-  const { View3D } = await import('./view3d.js');
+  const { View3D, CREASE_COLOURS } = await import('./view3d.js');
+  for (const [kind, hex] of Object.entries(CREASE)) CREASE_COLOURS[kind] = parseInt(hex.slice(1), 16);
   view3d = new View3D($('view3d'), onDrag);
   if (state.view) view3d.show(state.view);
 }
@@ -46,6 +47,7 @@ async function start3d() {
 async function load() {
   const { json } = await api('api/design');
   $('file').textContent = json.file;
+  Object.assign(CREASE, json.crease_colours ?? {});
   // The export formats are the command line's own (the server lists them).
   const formats = $('export-format');
   if (formats.options.length === 0) {

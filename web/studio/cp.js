@@ -3,7 +3,8 @@
 // sums (the value on hover), and a handle on every t-point that drags along its segment.
 
 const NS = 'http://www.w3.org/2000/svg';
-const CREASE = { M: '#d62728', V: '#1f5fd6', F: '#2ca02c', boundary: '#111', blank_edge: '#ff7f0e' };
+// The crease kinds' colours: the server's table (`crease_colours` of api/design), set at load.
+export const CREASE = {};
 const FIN = { flap: '#f4a261', tuck: '#2a9d8f', on_surface: '#e9c46a', mixed: '#e63946' };
 const REGION = {
   blank: ['#fff3b0', '#b8860b'], open_blank: ['#e8e8e8', '#888'],

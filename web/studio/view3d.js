@@ -8,9 +8,8 @@ import { OrbitControls } from './OrbitControls.js';
 export const FACE_COLOURS = {
   surface: 0xd9d3c3, flap: 0xf4a261, tuck: 0x2a9d8f, on_surface: 0xe9c46a, mixed: 0xe63946,
 };
-export const CREASE_COLOURS = {
-  M: 0xd62728, V: 0x1f5fd6, F: 0x2ca02c, boundary: 0x111111, blank_edge: 0xff7f0e,
-};
+// The crease kinds' colours: the server's table, set by the page before the first view.
+export const CREASE_COLOURS = {};
 
 export class View3D {
   // `onDrag(vertex, du, dv, done)`: a handle moved by (du, dv) mm from where the drag began;
