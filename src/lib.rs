@@ -64,6 +64,7 @@ pub mod preview;
 pub mod profile;
 pub mod render;
 pub mod report;
+pub mod seeded;
 pub mod shown;
 pub mod spatial;
 pub mod stage;

@@ -43,13 +43,8 @@ mod tests {
     #[test]
     fn the_index_finds_what_the_brute_force_finds() {
         // A deterministic scatter of boxes, some touching, some degenerate (points, segments).
-        let mut seed = 12345u64;
-        let mut next = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::seeded::Rng::new(12345);
+        let mut next = || rng.unit();
         let boxes: Vec<([f64; 2], [f64; 2])> = (0..400)
             .map(|k| {
                 let (x, y) = ((next() * 100.0).round(), (next() * 100.0).round());

@@ -62,38 +62,8 @@ pub fn tool(pen: u32, force: f64) -> Tool {
     }
 }
 
-/// Xorshift64: reproducible pseudo-random numbers for test inputs (the same on every machine).
-pub struct Rng(u64);
-
-impl Rng {
-    /// A generator from a non-zero seed.
-    pub fn new(seed: u64) -> Rng {
-        assert_ne!(seed, 0, "xorshift needs a non-zero seed");
-        Rng(seed)
-    }
-
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-
-    /// A whole number in `0..n`.
-    pub fn below(&mut self, n: usize) -> usize {
-        (self.next_u64() % n as u64) as usize
-    }
-
-    /// A length in `[0, max)` mm, in steps of `1 / per_mm` mm.
-    pub fn mm_in_steps(&mut self, max: f64, per_mm: f64) -> f64 {
-        self.below((max * per_mm).round() as usize) as f64 / per_mm
-    }
-
-    /// A length in `[0, max)` mm, in steps of 0.01 mm.
-    pub fn mm(&mut self, max: f64) -> f64 {
-        self.mm_in_steps(max, 100.0)
-    }
-}
+/// The tests' generator: the library's one (SplitMix64).
+pub use crate::seeded::Rng;
 
 /// The strip of `spec`, then each `(vertex, du, dv)` edit applied in turn (propagate mode).
 pub fn edited_strip(spec: &ForwardSpec, edits: &[(usize, f64, f64)], tol: &Tolerances) -> Strip {

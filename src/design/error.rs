@@ -37,25 +37,3 @@ fn field_part(field: &str) -> String {
         format!(": {field}")
     }
 }
-
-/// 1-based (line, column) of a byte offset in `source` (column in characters).
-pub fn line_column(source: &str, offset: usize) -> (usize, usize) {
-    let offset = offset.min(source.len());
-    let before = &source[..source.floor_char_boundary(offset)];
-    let line = before.matches('\n').count() + 1;
-    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-    (line, column)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn line_and_column_are_one_based() {
-        let s = "a = 1\nbb = 2\n";
-        assert_eq!(line_column(s, 0), (1, 1));
-        assert_eq!(line_column(s, 6), (2, 1));
-        assert_eq!(line_column(s, 8), (2, 3));
-    }
-}

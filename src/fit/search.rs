@@ -25,26 +25,6 @@ pub struct Budget {
     pub evaluations: usize,
 }
 
-/// SplitMix64 (Steele, Lea and Flood 2014): a small generator with a fixed sequence per seed.
-pub struct SplitMix(u64);
-
-impl SplitMix {
-    /// The generator of `seed`.
-    pub fn new(seed: u64) -> SplitMix {
-        SplitMix(seed)
-    }
-
-    /// Uniform in `[0, 1)`.
-    pub fn next_f64(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 /// Every point evaluated, best first (ties by order of evaluation), from `samples` random
 /// starts in `[0, 1]^dim` and a compass search from the best `refined` finite ones.
 /// `evaluate` runs over a batch at once (it may use several threads; the order is kept).
@@ -54,9 +34,9 @@ pub fn search(
     budget: Budget,
     evaluate: &dyn Fn(Vec<Vec<f64>>) -> Vec<f64>,
 ) -> Vec<Scored> {
-    let mut rng = SplitMix::new(seed);
+    let mut rng = crate::seeded::Rng::new(seed);
     let starts: Vec<Vec<f64>> = (0..budget.samples)
-        .map(|_| (0..dim).map(|_| rng.next_f64()).collect())
+        .map(|_| (0..dim).map(|_| rng.unit()).collect())
         .collect();
     let values = evaluate(starts.clone());
     let mut all: Vec<Scored> = starts
@@ -132,17 +112,6 @@ mod tests {
             min_step: 1e-4,
             evaluations: 2000,
         }
-    }
-
-    #[test]
-    fn the_generator_is_splitmix64() {
-        // The reference sequence of SplitMix64 from seed 0 (its first output is
-        // 0xE220A8397B1DCDAF).
-        let mut r = SplitMix::new(0);
-        assert_eq!(
-            r.next_f64(),
-            (0xE220_A839_7B1D_CDAFu64 >> 11) as f64 / (1u64 << 53) as f64
-        );
     }
 
     #[test]

@@ -207,7 +207,7 @@ pub enum Origin {
 fn invalid(source_name: &str, text: &str, e: toml::de::Error) -> ProfileError {
     let place = match e.span() {
         Some(s) => {
-            let (l, c) = crate::design::error::line_column(text, s.start);
+            let (l, c) = crate::input::line_column(text, s.start);
             format!(":{l}:{c}")
         }
         None => String::new(),

@@ -650,10 +650,11 @@ fn held_karp_with(
 mod tests {
     use super::*;
     use crate::fixtures::{an_order, optimum, random_ends};
+    use tuckplot::seeded::Rng;
 
     #[test]
     fn never_above_the_optimum_and_close_to_it() {
-        let mut state = 12345u64;
+        let mut state = Rng::new(12345);
         let (mut ratios, mut flat) = (Vec::new(), Vec::new());
         for case in 0..24 {
             let ends = random_ends(3 + case % 7, &mut state);
@@ -702,7 +703,7 @@ mod tests {
 
     #[test]
     fn the_sparse_search_with_moats_is_valid_too() {
-        let mut state = 31u64;
+        let mut state = Rng::new(31);
         let ends = random_ends(9, &mut state);
         for (o, p) in [
             (Some(DVec2::ZERO), Some(DVec2::new(50.0, 0.0))),
@@ -719,7 +720,7 @@ mod tests {
 
     #[test]
     fn the_sparse_search_gives_a_valid_bound_near_the_exact_one() {
-        let mut state = 99u64;
+        let mut state = Rng::new(99);
         let ends = random_ends(600, &mut state);
         let (o, p) = (Some(DVec2::ZERO), Some(DVec2::new(100.0, 0.0)));
         let exact = held_karp_with(&ends, o, p, 300, usize::MAX, None);

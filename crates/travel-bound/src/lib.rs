@@ -73,6 +73,7 @@ pub fn travel_lower_bound(layers: &[Vec<Path>], origin: DVec2, park: DVec2) -> f
 #[cfg(test)]
 mod fixtures {
     use glam::DVec2;
+    use tuckplot::seeded::Rng;
     use tuckplot::stage::order::{
         Ends, OrderOptions, finish_costs, order_strokes, oriented, travel,
     };
@@ -115,14 +116,9 @@ mod fixtures {
             .fold(f64::INFINITY, f64::min)
     }
 
-    /// `n` strokes with pseudo-random ends in a 100 mm square (xorshift64 from `state`).
-    pub fn random_ends(n: usize, state: &mut u64) -> Vec<Ends> {
-        let mut rnd = || {
-            *state ^= *state << 13;
-            *state ^= *state >> 7;
-            *state ^= *state << 17;
-            (*state % 10_000) as f64 / 100.0
-        };
+    /// `n` strokes with pseudo-random ends in a 100 mm square, on a 0.01 mm grid.
+    pub fn random_ends(n: usize, rng: &mut Rng) -> Vec<Ends> {
+        let mut rnd = || rng.mm(100.0);
         (0..n)
             .map(|_| Ends {
                 a: DVec2::new(rnd(), rnd()),

@@ -481,12 +481,10 @@ impl Solver<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use tuckplot::seeded::Rng;
 
-    fn next(state: &mut u64) -> f64 {
-        *state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (*state >> 11) as f64 / (1u64 << 53) as f64
+    fn next(rng: &mut Rng) -> f64 {
+        rng.unit()
     }
 
     /// The cheapest perfect matching by dynamic programming over subsets (the lowest
@@ -577,7 +575,7 @@ mod tests {
 
     #[test]
     fn matches_the_optimum_of_random_graphs_with_a_tight_dual() {
-        let mut state = 99u64;
+        let mut state = Rng::new(99);
         for case in 0..400 {
             let n = 2 * (1 + case % 7);
             let density = 0.3 + 0.7 * next(&mut state);
@@ -601,7 +599,7 @@ mod tests {
 
     #[test]
     fn matches_the_optimum_of_points_in_the_plane() {
-        let mut state = 5u64;
+        let mut state = Rng::new(5);
         for case in 0..100 {
             let n = 4 + 2 * (case % 6);
             let p: Vec<(f64, f64)> = (0..n)

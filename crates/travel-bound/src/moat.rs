@@ -701,6 +701,7 @@ mod tests {
     use super::*;
     use crate::fixtures::{an_order, optimum, random_ends};
     use crate::held_karp::{held_karp, held_karp_moats};
+    use tuckplot::seeded::Rng;
     use tuckplot::stage::order::{OrientedStroke, oriented, travel};
 
     /// Brute force: every pair loaded beyond its length (same slack as the check).
@@ -724,7 +725,8 @@ mod tests {
     /// Random layers of 2 to 9 strokes, each with a fixed and a free start and finish, and
     /// their optimal travel (dynamic programming).
     type Case = (Vec<Ends>, Option<DVec2>, Option<DVec2>, f64);
-    fn random_cases(mut state: u64) -> Vec<Case> {
+    fn random_cases(seed: u64) -> Vec<Case> {
+        let mut state = Rng::new(seed);
         let mut cases = Vec::new();
         for case in 0..40 {
             let ends = random_ends(2 + case % 8, &mut state);
@@ -840,18 +842,74 @@ mod tests {
         // corners along the sides beats legs into the cluster, so the first matching is too
         // dear (661.0 mm, the optimum 651.9) and its dual overloads five sides. Lowering the
         // potentials alone (no second round) leaves 642.5; the second round is exact.
-        let mut state = 77u64;
-        let mut rnd = || {
-            state = state.wrapping_mul(6364136223846793005).wrapping_add(1);
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
-        let mut ends: Vec<Ends> = (0..10)
-            .map(|_| {
-                let a = DVec2::new(rnd(), rnd()) * 2.0;
-                Ends {
-                    a,
-                    b: a + DVec2::new(rnd(), rnd()),
-                }
+        // The cluster, written out (it was drawn once from a seeded generator).
+        let cluster: [(f64, f64, f64, f64); 10] = [
+            (
+                1.130079463140584,
+                1.4771381503756855,
+                1.196566154763108,
+                1.8597168048931076,
+            ),
+            (
+                0.9753656190806625,
+                1.0847828357415192,
+                1.665757508002618,
+                1.3153458869889427,
+            ),
+            (
+                1.5938753301738384,
+                1.1269399198008507,
+                1.6754582424187037,
+                1.7947898960174817,
+            ),
+            (
+                0.6066183115542731,
+                0.7204343784884364,
+                0.7182416880703919,
+                1.2315283121314016,
+            ),
+            (
+                1.427065292928303,
+                0.9134273362388972,
+                2.027850074472106,
+                1.4189940906730965,
+            ),
+            (
+                0.5923806156157305,
+                0.3670165433989938,
+                1.5862742479383898,
+                0.9978863252493387,
+            ),
+            (
+                0.5395590438039017,
+                0.9579693529551632,
+                1.3764709358243787,
+                1.1454507448728024,
+            ),
+            (
+                1.0113773824848262,
+                1.935804543765184,
+                1.5789539590622355,
+                2.353800176226355,
+            ),
+            (
+                1.3671380777906617,
+                1.6343352495815278,
+                1.845848598125551,
+                2.491506695725885,
+            ),
+            (
+                0.8899901911345931,
+                0.960988222916457,
+                1.1351945080920822,
+                1.2259663824801383,
+            ),
+        ];
+        let mut ends: Vec<Ends> = cluster
+            .iter()
+            .map(|&(ax, ay, bx, by)| Ends {
+                a: DVec2::new(ax, ay),
+                b: DVec2::new(bx, by),
             })
             .collect();
         for k in 0..6 {
@@ -868,7 +926,7 @@ mod tests {
 
     #[test]
     fn the_check_finds_every_pair_the_candidates_missed() {
-        let mut state = 4242u64;
+        let mut state = Rng::new(4242);
         let ends = random_ends(150, &mut state);
         let mut points: Vec<DVec2> = ends.iter().flat_map(|e| [e.a, e.b]).collect();
         points.push(DVec2::ZERO);

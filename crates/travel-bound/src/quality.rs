@@ -5,6 +5,7 @@
 
 use crate::fixtures::{optimum, random_ends};
 use glam::DVec2;
+use tuckplot::seeded::Rng;
 use tuckplot::stage::order::{
     Ends, OrderOptions, finish_costs, nearest_neighbour, order_strokes, oriented, travel,
 };
@@ -20,7 +21,7 @@ fn ordered(ends: &[Ends], park: Option<DVec2>) -> f64 {
 #[ignore = "quality suite: cargo test -p travel-bound -- --ignored"]
 fn small_layers_end_at_the_optimum() {
     // Against the exact optimum (dynamic programming) on 7-stroke layers, parked and free.
-    let mut state = 99u64;
+    let mut state = Rng::new(99);
     let (mut optimal, mut worst) = (0, 1.0f64);
     let cases = 40;
     for case in 0..cases {
@@ -42,13 +43,8 @@ fn small_layers_end_at_the_optimum() {
 fn big_layers_beat_nearest_neighbour_by_five_per_cent() {
     // 10 500 short strokes scattered over 300 mm: past the size where every construction is
     // improved, so the fast path.
-    let mut state = 11u64;
-    let mut r = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state % 3_000_000) as f64 / 10_000.0
-    };
+    let mut state = Rng::new(11);
+    let mut r = || state.mm_in_steps(300.0, 10_000.0);
     let ends: Vec<Ends> = (0..10_500)
         .map(|_| {
             let a = DVec2::new(r(), r());
