@@ -98,7 +98,8 @@ fn child(order: usize, rings: usize) {
     // Ordering alone, on the front job's strokes as they come from the earlier stages.
     // The front's scores and the outline in one job (as the front was before the cut became
     // its own job: the sweep stays comparable with earlier runs).
-    let (mut front, _, cut) = stage::split(&segs, &o.material, "gen", o.sheet_mm, o.flip_axis);
+    let (mut front, _, cut) =
+        stage::scored_split(&segs, &o.material, "gen", o.sheet_mm, o.flip_axis);
     front.layers.extend(cut.layers);
     let front = stage::place(front, o.sheet_mm / 2.0 - (lo + hi) / 2.0);
     let strokes: usize = front.layers.iter().map(|l| l.paths.len()).sum();
@@ -131,7 +132,8 @@ fn order_only(order: usize, rings: usize) {
             (lo.min(s.a).min(s.b), hi.max(s.a).max(s.b))
         });
     let o = options(((hi - lo).max_element() + 40.0).min(10_000.0));
-    let (mut front, back, cut) = stage::split(&segs, &o.material, "gen", o.sheet_mm, o.flip_axis);
+    let (mut front, back, cut) =
+        stage::scored_split(&segs, &o.material, "gen", o.sheet_mm, o.flip_axis);
     front.layers.extend(cut.layers);
     let offset = o.sheet_mm / 2.0 - (lo + hi) / 2.0;
     let (front, back) = (stage::place(front, offset), stage::place(back, offset));
@@ -231,7 +233,7 @@ fn travel_export(dir: &Path) {
             });
         let sheet = ((hi - lo).max_element() + 40.0).min(10_000.0);
         let o = options(sheet);
-        let (front, _, _) = stage::split(&segs, &o.material, &name, o.sheet_mm, o.flip_axis);
+        let (front, _, _) = stage::scored_split(&segs, &o.material, &name, o.sheet_mm, o.flip_axis);
         let front = stage::perforate(stage::place(front, o.sheet_mm / 2.0 - (lo + hi) / 2.0));
         // Only the score layers: the same strokes for both tools.
         let mut scored = front.clone();

@@ -98,7 +98,7 @@ proptest! {
     #[test]
     fn split_partitions_the_pattern(segs in arb_segments()) {
         let m = plain_material();
-        let (front, back, cut) = stage::split(&segs, &m, "t", DVec2::splat(500.0), FlipAxis::Vertical);
+        let (front, back, cut) = stage::scored_split(&segs, &m, "t", DVec2::splat(500.0), FlipAxis::Vertical);
         prop_assert_eq!(front.step, Step::Front);
         prop_assert_eq!(cut.step, Step::Cut);
         prop_assert!((layer_length(&front, Role::Mountain) - length_of(&segs, CreaseKind::Mountain)).abs() < 1e-9);
@@ -114,7 +114,7 @@ proptest! {
     #[test]
     fn mirroring_twice_is_the_identity(segs in arb_segments(), horizontal in prop::bool::ANY) {
         let axis = if horizontal { FlipAxis::Horizontal } else { FlipAxis::Vertical };
-        let (_, back, _) = stage::split(&segs, &plain_material(), "t", DVec2::new(500.0, 400.0), axis);
+        let (_, back, _) = stage::scored_split(&segs, &plain_material(), "t", DVec2::new(500.0, 400.0), axis);
         let back = stage::place(back, DVec2::new(250.0, 200.0));
         let twice = stage::mirror(stage::mirror(back.clone()));
         for (p, q) in back.points().zip(twice.points()) {
@@ -146,7 +146,7 @@ proptest! {
     #[test]
     fn tiling_keeps_every_line_and_stays_inside(segs in arb_segments(), sheet in 90.0f64..200.0) {
         let m = plain_material();
-        let (front, _, _) = stage::split(&segs, &m, "t", DVec2::splat(sheet), FlipAxis::Vertical);
+        let (front, _, _) = stage::scored_split(&segs, &m, "t", DVec2::splat(sheet), FlipAxis::Vertical);
         let (lo, hi) = segs.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), s| (lo.min(s.a).min(s.b), hi.max(s.a).max(s.b)));
         let margin = 12.0;
         // Without an overlap band the pieces add up to the whole; every piece is on its sheet.
@@ -251,7 +251,8 @@ fn double_scores_are_one_thickness_apart() {
         kind: CreaseKind::Mountain,
         fold: -std::f64::consts::PI,
     }];
-    let (front, _, _) = stage::split(&segs, &m, "t", DVec2::splat(200.0), FlipAxis::Vertical);
+    let (front, _, _) =
+        stage::scored_split(&segs, &m, "t", DVec2::splat(200.0), FlipAxis::Vertical);
     let l = front
         .layers
         .iter()
@@ -262,7 +263,8 @@ fn double_scores_are_one_thickness_apart() {
     assert!((gap - 0.75).abs() < 1e-12);
     // Paper (0.2 mm) is not scored twice in one groove: the scores keep the minimum spacing.
     let paper = profile::material("paper-160gsm").unwrap();
-    let (front, _, _) = stage::split(&segs, &paper, "t", DVec2::splat(200.0), FlipAxis::Vertical);
+    let (front, _, _) =
+        stage::scored_split(&segs, &paper, "t", DVec2::splat(200.0), FlipAxis::Vertical);
     let l = front
         .layers
         .iter()
@@ -270,7 +272,7 @@ fn double_scores_are_one_thickness_apart() {
         .unwrap();
     let gap = (l.paths[0].points[0] - l.paths[1].points[0]).length();
     assert!(
-        (gap - stage::split::DOUBLE_SCORE_MIN_MM).abs() < 1e-12,
+        (gap - stage::double_score::DOUBLE_SCORE_MIN_MM).abs() < 1e-12,
         "{gap}"
     );
 }
@@ -290,7 +292,8 @@ fn stop_short_at_busy_vertices_only() {
             }
         })
         .collect();
-    let (front, _, _) = stage::split(&segs, &m, "t", DVec2::splat(200.0), FlipAxis::Vertical);
+    let (front, _, _) =
+        stage::scored_split(&segs, &m, "t", DVec2::splat(200.0), FlipAxis::Vertical);
     let l = front
         .layers
         .iter()
@@ -308,7 +311,8 @@ fn many_score_ends_at_a_vertex_are_spread_a_millimetre_apart() {
     // apart (a tear point); now they stop where the nearest two are 1 mm apart, and no further.
     let m = profile::material("polypropylene-0.75mm").unwrap();
     let segs = sample_segments("on-surface");
-    let (front, back, _) = stage::split(&segs, &m, "t", DVec2::splat(500.0), FlipAxis::Vertical);
+    let (front, back, _) =
+        stage::scored_split(&segs, &m, "t", DVec2::splat(500.0), FlipAxis::Vertical);
     let ends: Vec<DVec2> = [&front, &back]
         .iter()
         .flat_map(|j| j.layers.iter().filter(|l| l.cut_by_device))
@@ -324,11 +328,11 @@ fn many_score_ends_at_a_vertex_are_spread_a_millimetre_apart() {
         }
     }
     assert!(
-        nearest >= tuckplot::stage::split::MIN_END_GAP_MM - 1e-6,
+        nearest >= tuckplot::stage::stop_short::MIN_END_GAP_MM - 1e-6,
         "{nearest}"
     );
     assert!(
-        nearest < tuckplot::stage::split::MIN_END_GAP_MM + 0.05,
+        nearest < tuckplot::stage::stop_short::MIN_END_GAP_MM + 0.05,
         "no further: {nearest}"
     );
     let r = ends[0].length();
@@ -347,7 +351,7 @@ proptest! {
 
     #[test]
     fn ordering_keeps_the_strokes(segs in arb_segments()) {
-        let (front, _, _) = stage::split(&segs, &plain_material(), "t", DVec2::splat(500.0), FlipAxis::Vertical);
+        let (front, _, _) = stage::scored_split(&segs, &plain_material(), "t", DVec2::splat(500.0), FlipAxis::Vertical);
         let placed = stage::place(front, DVec2::splat(250.0));
         let ordered = stage::order(placed.clone());
         for (a, b) in placed.layers.iter().zip(&ordered.layers) {
@@ -366,7 +370,7 @@ proptest! {
     /// The lower bound (Held-Karp, moats, both) never exceeds the travel of the order found.
     #[test]
     fn the_travel_bound_is_below_the_order(segs in arb_segments()) {
-        let (front, _, _) = stage::split(&segs, &plain_material(), "t", DVec2::splat(500.0), FlipAxis::Vertical);
+        let (front, _, _) = stage::scored_split(&segs, &plain_material(), "t", DVec2::splat(500.0), FlipAxis::Vertical);
         let ordered = stage::order(stage::place(front, DVec2::splat(250.0)));
         let device: Vec<_> = ordered.layers.iter().filter(|l| l.cut_by_device).collect();
         let layers: Vec<Vec<_>> = device.iter().map(|l| l.paths.clone()).collect();
@@ -388,7 +392,7 @@ fn ordering_cuts_the_stools_pen_up_travel() {
     // Nearest neighbour is a heuristic (it can lose to a lucky input order), so travel is
     // checked on the real piece, not as a property.
     let segs = sample_segments("stool");
-    let (front, back, _) = stage::split(
+    let (front, back, _) = stage::scored_split(
         &segs,
         &profile::material("polypropylene-0.75mm").unwrap(),
         "stool",
@@ -420,7 +424,7 @@ fn unfolded_creases_are_never_scored() {
     assert_eq!(unfolded.len(), 72);
     let mut material = profile::material("polypropylene-0.75mm").unwrap();
     material.flat_creases = profile::FlatCreases::Light;
-    let (front, back, _) = stage::split(
+    let (front, back, _) = stage::scored_split(
         &segs,
         &material,
         "on-surface",
@@ -450,7 +454,7 @@ fn unfolded_creases_are_never_scored() {
         kind: CreaseKind::Flat,
         fold: 0.3f64.to_radians(),
     }];
-    let (front, _, _) = stage::split(
+    let (front, _, _) = stage::scored_split(
         &bent,
         &material,
         "t",

@@ -189,6 +189,16 @@ impl Tool {
     }
 }
 
+/// What a score is of: the crease's kind and signed fold angle (radians, S9). The side that
+/// scores it is its job's ([`Job::side`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Fold {
+    /// Mountain, valley or flat.
+    pub kind: CreaseKind,
+    /// The signed fold angle, radians.
+    pub angle: f64,
+}
+
 /// A polyline in sheet millimetres.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Path {
@@ -196,6 +206,10 @@ pub struct Path {
     pub points: Vec<DVec2>,
     /// Whether the last point joins the first.
     pub closed: bool,
+    /// The crease it scores, from the split until the ordering joins strokes (a stroke of two
+    /// creases is of neither); `None` for cuts, marks and drawn lines.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fold: Option<Fold>,
 }
 
 impl Path {
@@ -204,6 +218,7 @@ impl Path {
         Path {
             points,
             closed: false,
+            fold: None,
         }
     }
 
@@ -212,6 +227,15 @@ impl Path {
         Path {
             points,
             closed: true,
+            fold: None,
+        }
+    }
+
+    /// The score of one crease, `a` to `b`.
+    pub fn score(a: DVec2, b: DVec2, fold: Fold) -> Path {
+        Path {
+            fold: Some(fold),
+            ..Path::open(vec![a, b])
         }
     }
 

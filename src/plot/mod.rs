@@ -290,7 +290,8 @@ pub(crate) fn plan_with(
             margin: m,
         });
     }
-    let (front, back, cut) = stage::split(segs, &options.material, name, sheet, options.flip_axis);
+    let (front, back, cut) =
+        stage::scored_split(segs, &options.material, name, sheet, options.flip_axis);
     let mut three = [front, back, cut];
     adjust(&mut three);
     let (sheets, tiling) = lay_out(segs, three, options)?;

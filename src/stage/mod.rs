@@ -3,7 +3,8 @@
 //! a hand-made job.
 //!
 //! ```text
-//! segments --split--> front, back, cut (CP frame) --place or tile--> sheet frame(s)
+//! segments --split--> front, back, cut (CP frame, whole scores that know their crease)
+//!   --stop_short, double_score (front, back)--> --place or tile--> sheet frame(s)
 //!   --mirror(back, cut)--> --register(front, back)--> --perforate--> --order--> jobs
 //! ```
 //!
@@ -14,6 +15,7 @@
 //! that saves travel (ordering whole creases and dashing them afterwards costs more pen-up
 //! travel: `docs/ordering.md`).
 
+pub mod double_score;
 pub mod lettering;
 pub mod order;
 pub mod outline;
@@ -23,13 +25,31 @@ pub mod region;
 pub mod register;
 pub mod seams;
 pub mod split;
+pub mod stop_short;
 pub mod summary;
 pub mod tile;
 
+pub use double_score::double_score;
 pub use order::order;
 pub use perforate::perforate;
 pub use place::{mirror, place};
 pub use register::register;
 pub use split::split;
+pub use stop_short::StopShort;
 pub use summary::{JobSummary, summarize};
 pub use tile::tile;
+
+/// The split of a crease pattern with its scores finished: [`split`], then [`StopShort`] and
+/// [`double_score`] on the front and the back (the cut is the outline, as split makes it).
+pub fn scored_split(
+    segments: &[crate::job::Segment],
+    material: &crate::profile::Material,
+    name: &str,
+    sheet_mm: glam::DVec2,
+    flip_axis: crate::job::FlipAxis,
+) -> (crate::job::Job, crate::job::Job, crate::job::Job) {
+    let (front, back, cut) = split(segments, material, name, sheet_mm, flip_axis);
+    let stop = StopShort::new(segments, material);
+    let finish = |job| double_score(stop.apply(job, material), material);
+    (finish(front), finish(back), cut)
+}

@@ -395,7 +395,7 @@ mod tests {
         .unwrap();
         let model = crate::build(&design, &crate::ModelOptions::default()).unwrap();
         let segs = crate::plot::segments(&model);
-        let (mut front, _, cut) = crate::stage::split(
+        let (mut front, _, cut) = crate::stage::scored_split(
             &segs,
             &crate::profile::material("polypropylene-0.75mm").unwrap(),
             "dome",
