@@ -51,18 +51,6 @@ pub enum OutsideChoice {
     Back,
 }
 
-/// How the file spells the placement of a tuck's t-points (`t_mode`); the tucking stage's is
-/// [`crate::tuck::Placement`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub(crate) enum TMode {
-    /// `t_j = p_a + s_j (p_b - p_a)`.
-    #[default]
-    S,
-    /// `t_j` on the extension of `p_{idx(q_j)-1} q_j` (the paper's Sec. 3.2).
-    Extend,
-}
-
 /// One `[[tuck]]` table, checked for form (the region is resolved by the tucking stage): the
 /// tucking stage's request and the table's line in the file.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,6 +1,6 @@
 //! The design file as TOML gives it, before validation: every value with its place in the text.
 
-use super::{OutsideChoice, TMode};
+use super::OutsideChoice;
 use crate::tuck::Prefer;
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -71,4 +71,16 @@ pub(super) struct RawTuck {
 pub(super) struct RawFabrication {
     pub(super) profile: Option<Spanned<String>>,
     pub(super) sheet_mm: Option<Spanned<Vec<Spanned<f64>>>>,
+}
+
+/// `t_mode` as the file spells it; the table's checks turn it and `s` into the tucking stage's
+/// [`crate::tuck::Placement`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum TMode {
+    /// `t_j = p_a + s_j (p_b - p_a)`.
+    #[default]
+    S,
+    /// `t_j` on the extension of `p_{idx(q_j)-1} q_j` (the paper's Sec. 3.2).
+    Extend,
 }

@@ -1,8 +1,9 @@
 //! The `[[edit]]`, `[[tuck]]` and `[fabrication]` tables.
 
 use super::checker::Checker;
+use super::raw::TMode;
 use super::raw::{RawEdit, RawFabrication, RawTuck};
-use super::{DesignError, EditSpec, Fabrication, MAX_SHEET_MM, TMode, TuckTable};
+use super::{DesignError, EditSpec, Fabrication, MAX_SHEET_MM, TuckTable};
 use crate::geometry::{Edit, EditMode};
 use crate::shown::number as num;
 use crate::tuck::{Placement, TuckSpec};

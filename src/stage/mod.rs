@@ -39,8 +39,8 @@ pub use stop_short::StopShort;
 pub use summary::{JobSummary, summarize};
 pub use tile::tile;
 
-/// The split of a crease pattern with its scores finished: [`split`], then [`StopShort`] and
-/// [`double_score`] on the front and the back (the cut is the outline, as split makes it).
+/// The split of a crease pattern with its scores finished: [`split()`], then [`StopShort`] and
+/// [`double_score()`] on the front and the back (the cut is the outline, as split makes it).
 pub fn scored_split(
     segments: &[crate::job::Segment],
     material: &crate::profile::Material,
