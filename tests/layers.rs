@@ -180,3 +180,97 @@ fn the_reader_skips_comments_and_tests() {
     let want = ["design", "job", "tuck"].map(String::from);
     assert_eq!(braces, BTreeSet::from(want));
 }
+
+/// The files of one module (a folder of `src/`) that a file's code names as `super::file`.
+fn sibling_imports(code: &str, siblings: &BTreeSet<String>) -> BTreeSet<String> {
+    let mut out = BTreeSet::new();
+    for (at, _) in code.match_indices("super::") {
+        let rest = &code[at + 7..];
+        let names: Vec<&str> = match rest.strip_prefix('{') {
+            Some(inner) => inner
+                .split('}')
+                .next()
+                .unwrap_or("")
+                .split(',')
+                .map(|s| s.trim().split("::").next().unwrap_or(""))
+                .collect(),
+            None => vec![
+                rest.split(|c: char| !(c.is_alphanumeric() || c == '_'))
+                    .next()
+                    .unwrap_or(""),
+            ],
+        };
+        out.extend(
+            names
+                .into_iter()
+                .filter(|n| siblings.contains(*n))
+                .map(String::from),
+        );
+    }
+    out
+}
+
+#[test]
+fn the_files_of_a_module_import_each_other_without_a_cycle() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut dirs = vec![src.clone()];
+    let mut cycles = Vec::new();
+    while let Some(dir) = dirs.pop() {
+        let mut files = BTreeSet::new();
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                dirs.push(path.clone());
+                // A sub-folder is a sibling by its name (its mod.rs is its face).
+                files.insert(path.file_name().unwrap().to_string_lossy().into_owned());
+            } else if let Some(stem) = path
+                .file_stem()
+                .filter(|_| path.extension().is_some_and(|e| e == "rs"))
+            {
+                files.insert(stem.to_string_lossy().into_owned());
+            }
+        }
+        // mod.rs (and lib.rs) declare the module and re-export its files: not an edge.
+        files.remove("mod");
+        files.remove("tests");
+        if dir == src {
+            continue;
+        }
+        let mut edges: Vec<(String, String)> = Vec::new();
+        for file in &files {
+            let path = dir.join(format!("{file}.rs"));
+            let Ok(text) = std::fs::read_to_string(&path) else {
+                continue;
+            };
+            for to in sibling_imports(&code_of(&text), &files) {
+                if &to != file {
+                    edges.push((file.clone(), to));
+                }
+            }
+        }
+        // Kahn's algorithm: what is left after removing every file nothing imports is a cycle.
+        let mut left: BTreeSet<String> = files.clone();
+        loop {
+            let free: Vec<String> = left
+                .iter()
+                .filter(|f| !edges.iter().any(|(a, b)| a == *f && left.contains(b)))
+                .cloned()
+                .collect();
+            if free.is_empty() {
+                break;
+            }
+            for f in free {
+                left.remove(&f);
+            }
+        }
+        if !left.is_empty() {
+            let rel = dir.strip_prefix(&src).unwrap().display().to_string();
+            cycles.push(format!("{rel}: {left:?}"));
+        }
+    }
+    assert!(
+        cycles.is_empty(),
+        "files importing each other round a cycle:\n{}",
+        cycles.join("\n")
+    );
+}

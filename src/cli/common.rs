@@ -1,23 +1,8 @@
-//! What the commands share: the user-error type (exit 2), argument parsing helpers, and
-//! printing what a library command did.
+//! What the commands share: printing what a library command did, and (re-exported) the
+//! user error, the values clap does not parse and the standard streams.
 
 use tuckplot::command::{CommandError, Remark, Written};
 
-/// A mistake in the user's input: exit code 2.
-#[derive(Debug)]
-pub struct UserError(pub String);
-
-impl std::fmt::Display for UserError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for UserError {}
-
-pub fn user<E: std::fmt::Display>(e: E) -> anyhow::Error {
-    UserError(e.to_string()).into()
-}
 /// Tell what a commit did besides writing: earlier outputs removed (standard output), the ones
 /// kept and what it found and left alone (standard error).
 pub fn report_commit(done: &tuckplot::output::Committed) -> anyhow::Result<()> {
@@ -68,5 +53,6 @@ pub fn print_written(written: &Written) -> anyhow::Result<()> {
     Ok(())
 }
 
+pub use super::error::*;
 pub use super::stdout::*;
 pub use super::values::*;

@@ -1,7 +1,7 @@
 //! The values the commands take that clap does not parse itself: sizes in mm or inches, sheet
 //! names, margins, and where `--out` sends output.
 
-use super::common::user;
+use super::error::user;
 use tuckplot::command::Destination;
 
 /// `WxH` in mm (`220x150`, `220x150mm`) or in inches (`12x12in`), as millimetres rounded to
