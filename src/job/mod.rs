@@ -300,8 +300,6 @@ pub struct Layer {
     pub tool: Tool,
     /// Dash pattern for display (mm on, mm off), e.g. perforated lines in the PDF.
     pub dash_mm: Option<[f64; 2]>,
-    /// Fill colour of closed paths in displays (PDF), e.g. shaded fins in a guide's views.
-    pub fill_rgb: Option<[u8; 3]>,
     /// The geometry.
     pub paths: Vec<Path>,
     /// Pictures for display only (a shaded view): drawn after `paths`, in order, each with its
@@ -332,7 +330,6 @@ impl Layer {
             cut_by_device: role != Role::Reference,
             tool,
             dash_mm: None,
-            fill_rgb: None,
             paths: Vec::new(),
             shapes: Vec::new(),
             labels: Vec::new(),

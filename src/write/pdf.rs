@@ -123,8 +123,8 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
     Ok(save(&doc))
 }
 
-/// What a layer draws: its paths (filled where it has a fill colour) and its labels, in its
-/// role's colour, thickness and dash.
+/// What a layer draws: its paths and labels in its role's colour, thickness and dash, and its
+/// shapes (the guide's pictures) in their own colours.
 fn layer_ops(layer: &Layer, ops: &mut Vec<Op>) {
     let col = colour(layer.style().rgb);
     ops.push(Op::SetOutlineColor { col: col.clone() });
@@ -134,27 +134,13 @@ fn layer_ops(layer: &Layer, ops: &mut Vec<Op>) {
     ops.push(Op::SetLineDashPattern {
         dash: dash_of(layer.role, layer.dash_mm),
     });
-    if let Some(fill) = layer.fill_rgb {
-        ops.push(Op::SetFillColor { col: colour(fill) });
-    }
     for path in &layer.paths {
-        let points = line_points(path);
-        if layer.fill_rgb.is_some() && path.closed {
-            ops.push(Op::DrawPolygon {
-                polygon: Polygon {
-                    rings: vec![PolygonRing { points }],
-                    mode: PaintMode::FillStroke,
-                    winding_order: WindingOrder::NonZero,
-                },
-            });
-        } else {
-            ops.push(Op::DrawLine {
-                line: Line {
-                    points,
-                    is_closed: path.closed,
-                },
-            });
-        }
+        ops.push(Op::DrawLine {
+            line: Line {
+                points: line_points(path),
+                is_closed: path.closed,
+            },
+        });
     }
     if !layer.shapes.is_empty() {
         // Shapes draw solid, in their own colours and widths.
