@@ -1,13 +1,14 @@
 //! Shaded pictures of the folded form: opaque faces, flat shaded, drawn far to near (the
 //! painter's rule, by each face's centroid depth), each face followed by its own edges as thin
 //! lines in their crease colours, so a nearer face covers the creases behind it. Vector output:
-//! the guide's views (as job shapes, for the PDF) and an SVG (`export --format svg-3d`).
+//! the guide's views (as page shapes, for the PDF) and an SVG (`export --format svg-3d`).
 //!
 //! Limit: the painter's rule orders faces by centroid, which can put a long face in front of a
 //! nearer small one where faces of very different sizes overlap in depth.
 
 use crate::crease::{CreaseKind, CreasePattern, FaceOrigin};
-use crate::job::{Path, Shape};
+use crate::job::Path;
+use crate::write::page::Shape;
 use glam::{DVec2, DVec3};
 use std::collections::HashMap;
 use std::fmt::Write as _;

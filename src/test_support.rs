@@ -22,7 +22,6 @@ impl TestJob {
                 flip_axis: FlipAxis::Vertical,
                 tile: None,
                 thickness_mm: 0.5,
-                caption: None,
                 layers: Vec::new(),
             },
         }

@@ -92,6 +92,6 @@ pub(crate) fn pdf(
         crate::guide::GuideInfo::of(&design.name, model, paper, material, sheet, flip_axis);
     info.pieces = pieces;
     let pages = crate::guide::pages(&model.pattern, &info).map_err(in_file(&design.file))?;
-    let refs: Vec<&crate::job::Job> = pages.iter().collect();
+    let refs: Vec<&crate::write::page::Page> = pages.iter().collect();
     crate::write::pdf::write(&refs, &format!("{} fold guide", design.name)).map_err(input)
 }

@@ -3,12 +3,13 @@
 use super::views::view_box;
 use super::{GuideInfo, PAGE_MARGIN_MM, kind_layers, margin_text, page, reference, text};
 use crate::crease::CreasePattern;
-use crate::job::{Job, Layer, Path, Role, Side, Tool};
+use crate::job::{Path, Role, Side};
 use crate::render::View;
+use crate::write::page::{Page, PageLayer};
 use glam::DVec2;
 
-fn legend(at: DVec2) -> Vec<Layer> {
-    let mut layers = kind_layers();
+fn legend(at: DVec2) -> Vec<PageLayer> {
+    let mut layers: Vec<PageLayer> = kind_layers().iter().map(PageLayer::of).collect();
     let names = [
         "almost flat (F): little or no fold",
         "valley (V): scored on the back",
@@ -33,7 +34,7 @@ const MIN_COVER_CELL_MM: f64 = 8.0;
 
 /// The page map (a cell per tile page, labelled as the pages are) in the box `lo..lo + size`,
 /// with cells of at most 12 mm, right-aligned at the bottom of the box.
-fn page_map(lo: DVec2, size: DVec2, (cols, rows): (usize, usize)) -> Layer {
+fn page_map(lo: DVec2, size: DVec2, (cols, rows): (usize, usize)) -> PageLayer {
     let mut map = reference("PageMap");
     let cell = 12f64
         .min(size.x / cols as f64)
@@ -127,7 +128,7 @@ pub(super) fn cover(
     pattern: &CreasePattern,
     info: &GuideInfo,
     (cols, rows): (usize, usize),
-) -> Vec<Job> {
+) -> Vec<Page> {
     let paper = info.paper_mm;
     let (_, top) = cover_views_top(paper);
     let mut layers = cover_views(pattern, info);
@@ -141,10 +142,7 @@ pub(super) fn cover(
     }
     layers.push(scale_bar());
     let mut cover = page(info, Side::Front, layers);
-    cover.caption = Some(format!(
-        "{} fold guide - print at 100 % / actual size",
-        info.name
-    ));
+    cover.caption = format!("{} fold guide - print at 100 % / actual size", info.name);
     let mut out = vec![cover];
     if !on_cover {
         out.push(page_map_page(info, (cols, rows)));
@@ -153,7 +151,7 @@ pub(super) fn cover(
 }
 
 /// The top, side and oblique views of the folded shape in a row.
-fn cover_views(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Layer> {
+fn cover_views(pattern: &CreasePattern, info: &GuideInfo) -> Vec<PageLayer> {
     let (w, top) = cover_views_top(info.paper_mm);
     let views = [
         ("top", View::TOP),
@@ -172,7 +170,7 @@ fn cover_views(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Layer> {
 }
 
 /// The cover's title and notes, the notes from [`notes_top`] down.
-fn cover_notes(info: &GuideInfo, grid: (usize, usize), on_cover: bool) -> Layer {
+fn cover_notes(info: &GuideInfo, grid: (usize, usize), on_cover: bool) -> PageLayer {
     let paper = info.paper_mm;
     let mut notes = reference("Cover");
     // As large as 7 mm, as small as the page's width needs.
@@ -250,9 +248,8 @@ fn notes_lines(info: &GuideInfo, (cols, rows): (usize, usize), on_cover: bool) -
 const KNOWN: [&str; 3] = ["tuck", "flap", "on_surface"];
 
 /// A 100 mm scale bar with 10 mm ticks, and a 40 mm test square.
-fn scale_bar() -> Layer {
-    let mut scale = Layer::new(Role::Cut, Tool::none());
-    scale.label = Some("ScaleBar");
+fn scale_bar() -> PageLayer {
+    let mut scale = PageLayer::new(Role::Cut, "ScaleBar");
     let bar = DVec2::new(PAGE_MARGIN_MM, 25.0);
     scale
         .paths
@@ -281,7 +278,7 @@ fn scale_bar() -> Layer {
 }
 
 /// The page map on a page of its own, under a title that fits the page's width.
-fn page_map_page(info: &GuideInfo, (cols, rows): (usize, usize)) -> Job {
+fn page_map_page(info: &GuideInfo, (cols, rows): (usize, usize)) -> Page {
     let paper = info.paper_mm;
     let mut title = reference("PageMapTitle");
     let words = format!("{} - page map ({rows} x {cols} pages per side)", info.name);

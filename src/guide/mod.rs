@@ -3,7 +3,8 @@
 //! notes), the crease pattern at 1:1 tiled over the paper (front, then the back mirrored about
 //! the flip axis), and a reduced overview marked "NOT TO SCALE".
 //!
-//! Pages are plain [`Job`]s (paper-sized sheets with layers), written by the PDF writer.
+//! Pages are [`Page`]s (the PDF writer's page model: layers of lines, pictures and text, and a
+//! footer); the crease pattern's pages are tiled as a [`Job`] by the tiling stage first.
 
 mod cover;
 mod fins;
@@ -16,6 +17,7 @@ use views::overview;
 use crate::crease::{CreaseKind, CreasePattern};
 use crate::job::{FlipAxis, Job, Label, Layer, Path, Role, Side, Step, Tool};
 use crate::stage;
+use crate::write::page::{Page, PageLayer};
 use glam::DVec2;
 
 /// What the guide needs to know besides the crease pattern.
@@ -143,12 +145,9 @@ fn kind_layers() -> Vec<Layer> {
     v
 }
 
-/// An empty reference layer (not for the cutter) of a page, labelled `label`.
-fn reference(label: &'static str) -> Layer {
-    Layer {
-        label: Some(label),
-        ..Layer::new(Role::Reference, Tool::none())
-    }
+/// An empty reference layer of a page, called `label`.
+fn reference(label: &'static str) -> PageLayer {
+    PageLayer::new(Role::Reference, label)
 }
 
 fn text(at: DVec2, height: f64, s: impl Into<String>) -> Label {
@@ -219,7 +218,16 @@ fn step_of(side: Side) -> Step {
     }
 }
 
-fn page(info: &GuideInfo, side: Side, layers: Vec<Layer>) -> Job {
+/// A page of the guide with these layers, its footer what it is and how to print it.
+fn page(info: &GuideInfo, side: Side, layers: Vec<PageLayer>) -> Page {
+    Page {
+        layers,
+        ..Page::of_job(&sheet(info, side, Vec::new()))
+    }
+}
+
+/// The paper of the guide as a job of these layers (for the stages that tile and move them).
+fn sheet(info: &GuideInfo, side: Side, layers: Vec<Layer>) -> Job {
     Job {
         name: info.name.clone(),
         sheet_mm: info.paper_mm,
@@ -227,7 +235,6 @@ fn page(info: &GuideInfo, side: Side, layers: Vec<Layer>) -> Job {
         flip_axis: info.flip_axis,
         tile: None,
         thickness_mm: 0.0,
-        caption: None,
         layers,
     }
 }
@@ -255,7 +262,7 @@ fn cp_job(pattern: &CreasePattern, info: &GuideInfo, mirror_x: Option<f64>, labe
         fin_layers.iter_mut().for_each(|l| l.labels.clear());
     }
     layers.extend(fin_layers);
-    page(
+    sheet(
         info,
         if mirror_x.is_some() {
             Side::Back
@@ -305,7 +312,7 @@ pub const PRINTABLE_INSET_MM: f64 = 3.0;
 
 /// Move every label of a page inward so all of it is printed (a fin's label by a tile's edge
 /// would run off the page).
-fn keep_labels_on(page: &mut Job, paper: DVec2) {
+fn keep_labels_on(page: &mut Page, paper: DVec2) {
     let (lo, hi) = (DVec2::splat(PRINTABLE_INSET_MM), paper - PRINTABLE_INSET_MM);
     for label in page.layers.iter_mut().flat_map(|l| l.labels.iter_mut()) {
         let (a, b) = text_box(label);
@@ -329,7 +336,7 @@ pub fn page_count(pattern: &CreasePattern, info: &GuideInfo) -> usize {
 
 /// The pages of the guide: the cover (and the page map on a page of its own when it does not
 /// fit the cover), the front's tiles, the back's, the overview, and a tiled plot's pieces.
-pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Result<Vec<Job>, GuideError> {
+pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Result<Vec<Page>, GuideError> {
     let paper = info.paper_mm;
     let too_small = |need_h: f64| GuideError::PaperTooSmall {
         need_w: cover::MIN_COVER_WIDTH_MM,
@@ -378,8 +385,9 @@ pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Result<Vec<Job>, Guid
                 DVec2::new(2.0 * cx - lo.x, hi.y),
             ),
         };
-        for mut tile in stage::tile(&cp, blo, bhi, PAGE_MARGIN_MM, PAGE_OVERLAP_MM) {
-            tile.step = step_of(side);
+        for mut tiled in stage::tile(&cp, blo, bhi, PAGE_MARGIN_MM, PAGE_OVERLAP_MM) {
+            tiled.step = step_of(side);
+            let mut tile = Page::of_job(&tiled);
             let t = tile.tile.unwrap();
             let mut notes = reference("PageNotes");
             let what = match side {
@@ -405,12 +413,12 @@ pub fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Result<Vec<Job>, Guid
                 neighbours(t, (cols, rows)),
             ));
             // One footer: the PDF writer's caption, placed clear of what is drawn.
-            tile.caption = Some(format!(
+            tile.caption = format!(
                 "{} - page {} ({}) - 1:1, print at 100 % / actual size; glue the overlap bands, matching the ticks",
                 info.name,
                 page_name(t, cols),
                 side.as_str()
-            ));
+            );
             keep_labels_on(&mut tile, paper);
             // The orientation glyph next to the pattern's lower-left corner; on the back it is
             // at the mirrored corner and reads right only when the sheet was turned correctly.

@@ -9,8 +9,9 @@
 
 use super::{GuideInfo, PAGE_MARGIN_MM, fins::what_to_do, margin_text, page, reference, text};
 use crate::crease::{CreaseKind, CreasePattern, FaceOrigin};
-use crate::job::{Job, Path, Shape, Side};
+use crate::job::{Path, Side};
 use crate::render::View;
+use crate::write::page::{Page, Shape};
 use glam::{DMat3, DVec2, DVec3};
 use std::collections::VecDeque;
 
@@ -205,7 +206,7 @@ fn onto_folded(pattern: &CreasePattern, f: usize) -> (DMat3, DVec3) {
 }
 
 /// The pages of the sequence, the first with a note on how the states are made.
-pub(super) fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Job> {
+pub(super) fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Page> {
     let paper = info.paper_mm;
     let classes: Vec<&str> = info.fins.iter().map(|(_, c)| c.as_str()).collect();
     let view = View::oblique(35f64.to_radians(), 30f64.to_radians());
@@ -286,11 +287,11 @@ pub(super) fn pages(pattern: &CreasePattern, info: &GuideInfo) -> Vec<Job> {
             layers.push(views);
         }
         let mut job = page(info, Side::Front, layers);
-        job.caption = Some(format!(
+        job.caption = format!(
             "{} fold sequence - page {} - not to scale",
             info.name,
             p + 1
-        ));
+        );
         out.push(job);
     }
     out

@@ -36,9 +36,9 @@ fn every_crease_appears_whole_on_the_pages_it_crosses() {
     let (cols, rows, step) = stage::tile::grid(lo, hi, usable, PAGE_OVERLAP_MM);
     assert!(cols * rows > 1, "the stool does not fit one A4 page");
     // Front tile pages back in the CP frame: page (r, c) shows [t_lo, t_lo + usable].
-    let front: Vec<&Job> = pages
+    let front: Vec<&Page> = pages
         .iter()
-        .filter(|p| p.tile.is_some() && p.side() == Side::Front)
+        .filter(|p| p.tile.is_some() && p.side == Side::Front)
         .collect();
     assert_eq!(front.len(), cols * rows);
     let mut covered = 0.0;
@@ -56,7 +56,7 @@ fn every_crease_appears_whole_on_the_pages_it_crosses() {
             let shown: f64 = page
                 .layers
                 .iter()
-                .filter(|l| l.role == role && l.label != Some("PageNotes"))
+                .filter(|l| l.role == role && l.name != "PageNotes")
                 .flat_map(|l| l.paths.iter())
                 .filter(|p| {
                     // Pieces of this crease: both ends on the segment a-b.
@@ -85,24 +85,20 @@ fn every_crease_appears_whole_on_the_pages_it_crosses() {
 fn the_cover_has_a_100_mm_bar_and_the_overview_says_not_to_scale() {
     let pages = pages(&stool(), &info()).unwrap();
     let cover = &pages[0];
-    let bar = cover
-        .layers
-        .iter()
-        .find(|l| l.label == Some("ScaleBar"))
-        .unwrap();
+    let bar = cover.layers.iter().find(|l| l.name == "ScaleBar").unwrap();
     assert!((bar.paths[0].length() - 100.0).abs() < 1e-12);
     let last = pages.last().unwrap();
-    assert!(last.caption.as_deref().unwrap().contains("NOT TO SCALE"));
-    let back = pages.iter().filter(|p| p.side() == Side::Back).count();
+    assert!(last.caption.as_str().contains("NOT TO SCALE"));
+    let back = pages.iter().filter(|p| p.side == Side::Back).count();
     let front = pages
         .iter()
-        .filter(|p| p.side() == Side::Front && p.tile.is_some())
+        .filter(|p| p.side == Side::Front && p.tile.is_some())
         .count();
     assert_eq!(back, front, "the back is tiled like the front");
 }
 
 /// Every point of a layer's paths, and every label's anchor.
-fn points(l: &Layer) -> Vec<DVec2> {
+fn points(l: &PageLayer) -> Vec<DVec2> {
     l.paths
         .iter()
         .flat_map(|p| p.points.iter().copied())
@@ -117,11 +113,7 @@ fn the_page_map_stays_clear_of_the_notes_or_gets_its_own_page() {
     // A small grid: on the cover, between the scale bar and the lowest line of the notes.
     let small = cover::cover(&pattern, &info, (3, 2));
     assert_eq!(small.len(), 1);
-    let notes = small[0]
-        .layers
-        .iter()
-        .find(|l| l.label == Some("Cover"))
-        .unwrap();
+    let notes = small[0].layers.iter().find(|l| l.name == "Cover").unwrap();
     let lowest_note = notes
         .labels
         .iter()
@@ -130,7 +122,7 @@ fn the_page_map_stays_clear_of_the_notes_or_gets_its_own_page() {
     let map = small[0]
         .layers
         .iter()
-        .find(|l| l.label == Some("PageMap"))
+        .find(|l| l.name == "PageMap")
         .unwrap();
     let top = points(map)
         .iter()
@@ -144,7 +136,7 @@ fn the_page_map_stays_clear_of_the_notes_or_gets_its_own_page() {
     let bar = small[0]
         .layers
         .iter()
-        .find(|l| l.label == Some("ScaleBar"))
+        .find(|l| l.name == "ScaleBar")
         .unwrap();
     let bar_top = points(bar)
         .iter()
@@ -158,12 +150,8 @@ fn the_page_map_stays_clear_of_the_notes_or_gets_its_own_page() {
     for grid in [(12, 9), (24, 6), (3, 30)] {
         let big = cover::cover(&pattern, &info, grid);
         assert_eq!(big.len(), 2, "{grid:?}");
-        assert!(big[0].layers.iter().all(|l| l.label != Some("PageMap")));
-        let map = big[1]
-            .layers
-            .iter()
-            .find(|l| l.label == Some("PageMap"))
-            .unwrap();
+        assert!(big[0].layers.iter().all(|l| l.name != "PageMap"));
+        let map = big[1].layers.iter().find(|l| l.name == "PageMap").unwrap();
         let paper = info.paper_mm;
         for p in points(map) {
             assert!(
@@ -212,7 +200,7 @@ fn the_page_count_checked_is_the_page_count_made() {
 }
 
 /// A sample's name, its fins (region, class) and its guide's pages.
-type SampleGuide = (String, Vec<(String, String)>, Vec<Job>);
+type SampleGuide = (String, Vec<(String, String)>, Vec<Page>);
 
 /// The samples that plot.
 const PLOTTING_SAMPLES: [&str; 6] = [
@@ -262,7 +250,7 @@ fn every_fin_is_labelled_on_the_pattern_pages_of_both_sides() {
             for step in [Step::Front, Step::Back] {
                 let found = pages
                     .iter()
-                    .filter(|p| p.tile.is_some() && p.step == step)
+                    .filter(|p| p.tile.is_some() && p.side == step.side())
                     .any(|p| {
                         p.layers
                             .iter()
@@ -357,11 +345,11 @@ fn the_blocks_of_a_cover_do_not_overlap() {
                 points.iter().copied().reduce(DVec2::min),
                 points.iter().copied().reduce(DVec2::max),
             ) {
-                blocks.push((lo, hi, k, l.label));
+                blocks.push((lo, hi, k, Some(l.name.as_str())));
             }
             for t in &l.labels {
                 let (lo, hi) = text_box(t);
-                blocks.push((lo, hi, k, l.label));
+                blocks.push((lo, hi, k, Some(l.name.as_str())));
             }
         }
         let within = |p: &Block, q: &Block| {
@@ -484,10 +472,10 @@ fn no_drawing_overlaps_a_text_or_another_drawing() {
     let mut checked = 0;
     for (name, _, pages) in sample_guides() {
         for (k, page) in pages.iter().enumerate().skip(1) {
-            let notes = |l: &&Layer| {
+            let notes = |l: &&PageLayer| {
                 matches!(
-                    l.label,
-                    Some("PageNotes" | "Overview" | "Sequence" | "PageMap" | "PageMapTitle")
+                    l.name.as_str(),
+                    "PageNotes" | "Overview" | "Sequence" | "PageMap" | "PageMapTitle"
                 )
             };
             let mut texts: Vec<(Box2, String)> = page
@@ -503,8 +491,8 @@ fn no_drawing_overlaps_a_text_or_another_drawing() {
             let width = caption.chars().count() as f64 * CAPTION_ADVANCE * size;
             texts.push(((lo, lo + DVec2::new(width, 0.72 * size)), caption));
             // The drawings: each step of a sequence page, else the whole pattern.
-            let drawn: Vec<&Layer> = page.layers.iter().filter(|l| !notes(l)).collect();
-            let groups: Vec<Vec<&Layer>> = if drawn.iter().all(|l| l.label == Some("Step")) {
+            let drawn: Vec<&PageLayer> = page.layers.iter().filter(|l| !notes(l)).collect();
+            let groups: Vec<Vec<&PageLayer>> = if drawn.iter().all(|l| l.name == "Step") {
                 drawn.iter().map(|l| vec![*l]).collect()
             } else {
                 vec![drawn]
@@ -538,7 +526,7 @@ fn no_drawing_overlaps_a_text_or_another_drawing() {
                 boxes.push(b);
             }
             // The orientation glyph: no crease of the pattern runs through it.
-            for glyph in page.layers.iter().filter(|l| l.label == Some("PageNotes")) {
+            for glyph in page.layers.iter().filter(|l| l.name == "PageNotes") {
                 let points = glyph.paths.iter().flat_map(|p| p.points.iter().copied());
                 let Some((lo, hi)) = bounds(points) else {
                     continue;
@@ -550,7 +538,7 @@ fn no_drawing_overlaps_a_text_or_another_drawing() {
                                 !meets(w[0], w[1], lo, hi),
                                 "{name} page {}: a line of {:?} runs through the glyph",
                                 k + 1,
-                                l.label.map_or(format!("{:?}", l.role), String::from)
+                                l.name
                             );
                         }
                     }
@@ -584,7 +572,7 @@ fn every_text_is_on_its_page() {
                 let (lo, hi) = text_box(l);
                 let edge = DVec2::splat(PRINTABLE_INSET_MM);
                 assert!(
-                    lo.cmpge(edge - 1e-9).all() && hi.cmple(page.sheet_mm - edge + 1e-9).all(),
+                    lo.cmpge(edge - 1e-9).all() && hi.cmple(page.size_mm - edge + 1e-9).all(),
                     "{name} page {}: {:?} runs off ({lo} .. {hi})",
                     k + 1,
                     l.text
@@ -625,7 +613,7 @@ fn a_tiled_plots_guide_shows_its_pieces_and_its_pages_are_named_apart_from_them(
     assert_eq!(pages.len(), untiled + 1);
     assert_eq!(page_count(&model.pattern, &info), pages.len());
     let page = pages.last().unwrap();
-    let layer = |label| page.layers.iter().find(|l| l.label == Some(label)).unwrap();
+    let layer = |label| page.layers.iter().find(|l| l.name == label).unwrap();
     let ids: Vec<&str> = layer("Pieces")
         .labels
         .iter()
@@ -648,10 +636,10 @@ fn a_tiled_plots_guide_shows_its_pieces_and_its_pages_are_named_apart_from_them(
         }
     }
     // Page names: the notes of every pattern page say "page P<n>", and no page is called A1.
-    let tiled: Vec<&Job> = pages.iter().filter(|p| p.tile.is_some()).collect();
+    let tiled: Vec<&Page> = pages.iter().filter(|p| p.tile.is_some()).collect();
     assert!(!tiled.is_empty());
     for p in tiled {
-        let caption = p.caption.as_deref().unwrap();
+        let caption = p.caption.as_str();
         let name = caption
             .split(" - page ")
             .nth(1)

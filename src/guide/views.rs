@@ -2,8 +2,9 @@
 
 use super::{GuideInfo, PAGE_MARGIN_MM, cp_job, margin_line, margin_text, reference, text};
 use crate::crease::{CreasePattern, FaceOrigin};
-use crate::job::{Job, Layer, Path};
+use crate::job::Path;
 use crate::render::View;
+use crate::write::page::{Page, PageLayer};
 use glam::DVec2;
 
 /// The folded shape seen from `view`, shaded (opaque faces far to near, fins in their class
@@ -16,7 +17,7 @@ pub(super) fn view_box(
     lo: DVec2,
     size: DVec2,
     title: &str,
-) -> Vec<Layer> {
+) -> Vec<PageLayer> {
     let classes: Vec<&str> = info.fins.iter().map(|(_, c)| c.as_str()).collect();
     let picture = crate::render::picture(pattern, &classes, view);
     let (a, b) = (picture.lo, picture.hi);
@@ -65,14 +66,15 @@ pub(super) fn view_box(
     vec![shaded, frame]
 }
 
-pub(super) fn overview(pattern: &CreasePattern, info: &GuideInfo) -> Job {
+pub(super) fn overview(pattern: &CreasePattern, info: &GuideInfo) -> Page {
     let paper = info.paper_mm;
     let (lo, hi) = pattern.bbox_cp();
     let box_size = paper - DVec2::new(2.0 * PAGE_MARGIN_MM, 2.0 * PAGE_MARGIN_MM + 20.0);
     let scale = (box_size.x / (hi.x - lo.x)).min(box_size.y / (hi.y - lo.y));
     let centre = (lo + hi) / 2.0;
-    let mut job =
-        cp_job(pattern, info, None, false).map_points(|p| paper / 2.0 + (p - centre) * scale);
+    let mut job = Page::of_job(
+        &cp_job(pattern, info, None, false).map_points(|p| paper / 2.0 + (p - centre) * scale),
+    );
     let mut notes = reference("Overview");
     notes.labels.push(margin_line(
         paper.y - 12.0,
@@ -85,13 +87,13 @@ pub(super) fn overview(pattern: &CreasePattern, info: &GuideInfo) -> Job {
         ),
     ));
     job.layers.push(notes);
-    job.caption = Some(format!("{} overview - NOT TO SCALE", info.name));
+    job.caption = format!("{} overview - NOT TO SCALE", info.name);
     job
 }
 
 /// A tiled plot's pieces over a reduced crease pattern: each piece's share outlined with its id,
 /// its glue laps hatched and named with the piece they go under; `None` when not tiled.
-pub(super) fn pieces_page(pattern: &CreasePattern, info: &GuideInfo) -> Option<Job> {
+pub(super) fn pieces_page(pattern: &CreasePattern, info: &GuideInfo) -> Option<Page> {
     if info.pieces.is_empty() {
         return None;
     }
@@ -101,7 +103,7 @@ pub(super) fn pieces_page(pattern: &CreasePattern, info: &GuideInfo) -> Option<J
     let scale = (box_size.x / (hi.x - lo.x)).min(box_size.y / (hi.y - lo.y));
     let centre = (lo + hi) / 2.0;
     let place = |p: DVec2| paper / 2.0 - DVec2::Y * 10.0 + (p - centre) * scale;
-    let mut job = cp_job(pattern, info, None, false).map_points(place);
+    let mut job = Page::of_job(&cp_job(pattern, info, None, false).map_points(place));
     let rectangle = |a: DVec2, b: DVec2| {
         let (a, b) = (place(a), place(b));
         Path::closed(vec![a, DVec2::new(b.x, a.y), b, DVec2::new(a.x, b.y)])
@@ -150,6 +152,6 @@ pub(super) fn pieces_page(pattern: &CreasePattern, info: &GuideInfo) -> Option<J
     }
     job.layers.push(pieces);
     job.layers.push(notes);
-    job.caption = Some(format!("{} pieces - NOT TO SCALE", info.name));
+    job.caption = format!("{} pieces - NOT TO SCALE", info.name);
     Some(job)
 }

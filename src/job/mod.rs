@@ -302,22 +302,8 @@ pub struct Layer {
     pub dash_mm: Option<[f64; 2]>,
     /// The geometry.
     pub paths: Vec<Path>,
-    /// Pictures for display only (a shaded view): drawn after `paths`, in order, each with its
-    /// own colours. The cutter writers leave them out.
-    pub shapes: Vec<Shape>,
     /// Texts.
     pub labels: Vec<Label>,
-}
-
-/// A filled polygon or a coloured line of a picture, in sheet millimetres.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Shape {
-    /// Its outline (sheet mm).
-    pub path: Path,
-    /// Fill colour (RGB 0-255) of a closed path.
-    pub fill: Option<[u8; 3]>,
-    /// Line colour and width (mm).
-    pub stroke: Option<([u8; 3], f64)>,
 }
 
 impl Layer {
@@ -331,7 +317,6 @@ impl Layer {
             tool,
             dash_mm: None,
             paths: Vec::new(),
-            shapes: Vec::new(),
             labels: Vec::new(),
         }
     }
@@ -489,9 +474,6 @@ pub struct Job {
     pub tile: Option<TileId>,
     /// Material thickness, mm (for notes).
     pub thickness_mm: f64,
-    /// The one-line caption displays print on the page (PDF); `None`: name, side, tile, "1:1,
-    /// print at 100 %" and the sheet size; `Some("")`: none.
-    pub caption: Option<String>,
     /// Layers in run order.
     pub layers: Vec<Layer>,
 }

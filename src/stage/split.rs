@@ -87,7 +87,6 @@ pub fn split(
         flip_axis,
         tile: None,
         thickness_mm: material.thickness_mm,
-        caption: None,
         layers,
     };
     let front = job(Step::Front, vec![front_scores, flat]);

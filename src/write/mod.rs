@@ -1,11 +1,14 @@
-//! Writers: a [`Job`](crate::job::Job) to DXF, HPGL or PDF bytes. They import `job` (and the
-//! device profile for HPGL) and nothing above it; output is deterministic (no clock, fixed
-//! number formats).
+//! Writers: a [`Job`](crate::job::Job) to DXF, HPGL, PDF or SVG bytes, one [`Writer`] each
+//! (`format.rs`: the seam and the registry [`Format`]); the PDF writer draws [`page::Page`]s,
+//! a job as the page of itself, the fold guide's pages as they are. They import `job` (and the
+//! device profile) and nothing above it; output is deterministic (no clock, fixed number
+//! formats).
 
 pub mod dxf;
 mod format;
 pub mod hpgl;
 pub mod knife;
+pub mod page;
 pub mod pdf;
 pub mod svg;
 
@@ -79,7 +82,9 @@ mod tests {
             let not_finite = |e: WriteError| matches!(e, WriteError::NotFinite { .. });
             assert!(not_finite(dxf::write_cutting(&j).unwrap_err()));
             assert!(not_finite(hpgl::write(&j, &device).unwrap_err()));
-            assert!(not_finite(pdf::write(&[&j], "t").unwrap_err()));
+            assert!(not_finite(
+                pdf::write(&[&page::Page::of_job(&j)], "t").unwrap_err()
+            ));
             assert!(not_finite(svg::cutter(&j).unwrap_err()));
             let lines = [Segment {
                 a: DVec2::new(bad, 0.0),
@@ -92,7 +97,7 @@ mod tests {
         let j = job_with(DVec2::new(20.0, 20.0));
         assert!(dxf::write_cutting(&j).is_ok());
         assert!(hpgl::write(&j, &device).is_ok());
-        assert!(pdf::write(&[&j], "t").is_ok());
+        assert!(pdf::write(&[&page::Page::of_job(&j)], "t").is_ok());
         assert!(svg::cutter(&j).is_ok());
     }
 }

@@ -5,8 +5,9 @@
 //! printpdf numbers its layers and the file ID from a process-wide counter; the layer ids are
 //! set here and the ID is replaced by a hash of the content, so the bytes are deterministic.
 
+use super::page::{Page, PageLayer, Shape};
 use super::{WriteError, check_finite};
-use crate::job::{Job, Layer, Role};
+use crate::job::{Job, Role};
 use glam::DVec2;
 use printpdf::{
     BuiltinFont, Color, Layer as PdfLayer, LayerInternalId, Line, LineDashPattern, LinePoint, Mm,
@@ -37,9 +38,9 @@ pub(crate) const CAPTION_ADVANCE: f64 = 0.56;
 /// Where the caption goes in the bottom band: the widest stretch of it that no drawn layer
 /// (pin holes, check marks, the orientation glyph) reaches, with the font shrunk to fit it.
 /// Returns (x of the start, font size), mm.
-pub(crate) fn caption_place(job: &Job, caption: &str) -> (f64, f64) {
+pub(crate) fn caption_place(page: &Page, caption: &str) -> (f64, f64) {
     let band = CAPTION_Y_MM + CAPTION_MM + 1.0;
-    let mut taken: Vec<(f64, f64)> = job
+    let mut taken: Vec<(f64, f64)> = page
         .layers
         .iter()
         .flat_map(|l| l.paths.iter())
@@ -57,7 +58,7 @@ pub(crate) fn caption_place(job: &Job, caption: &str) -> (f64, f64) {
     let (mut best, mut from) = ((1.0, 1.0), 1.0);
     for (a, b) in taken
         .into_iter()
-        .chain([(job.sheet_mm.x - 1.0, f64::INFINITY)])
+        .chain([(page.size_mm.x - 1.0, f64::INFINITY)])
     {
         if a - from > best.1 - best.0 {
             best = (from, a);
@@ -93,29 +94,31 @@ pub fn printable(text: &str) -> std::borrow::Cow<'_, str> {
         .into()
 }
 
-/// Write jobs as a PDF, one page per job.
-pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
+/// Write pages as a PDF.
+pub fn write(pages_in: &[&Page], title: &str) -> Result<Vec<u8>, WriteError> {
     let mut doc = PdfDocument::new(title);
     let mut pages = Vec::new();
-    for (page_index, job) in jobs.iter().enumerate() {
-        check_finite(job)?;
+    for (page_index, page) in pages_in.iter().enumerate() {
+        if !(page.points().all(|p| p.is_finite()) && page.size_mm.is_finite()) {
+            return Err(WriteError::NotFinite {
+                job: page.name.clone(),
+            });
+        }
         let mut ops = Vec::new();
-        for (k, layer) in job.layers.iter().enumerate() {
+        for (k, layer) in page.layers.iter().enumerate() {
             let id = LayerInternalId(format!("L{page_index}x{k}"));
-            let style = layer.style();
-            let name = layer.label.unwrap_or(&style.name);
             doc.resources.layers.map.insert(
                 id.clone(),
-                PdfLayer::new(&format!("{} {}", job.stem(), name)),
+                PdfLayer::new(&format!("{} {}", page.name, layer.name)),
             );
             ops.push(Op::BeginLayer { layer_id: id });
             layer_ops(layer, &mut ops);
             ops.push(Op::EndLayer);
         }
-        caption_ops(job, &mut ops);
+        caption_ops(page, &mut ops);
         pages.push(PdfPage::new(
-            Mm(job.sheet_mm.x as f32),
-            Mm(job.sheet_mm.y as f32),
+            Mm(page.size_mm.x as f32),
+            Mm(page.size_mm.y as f32),
             ops,
         ));
     }
@@ -125,8 +128,8 @@ pub fn write(jobs: &[&Job], title: &str) -> Result<Vec<u8>, WriteError> {
 
 /// What a layer draws: its paths and labels in its role's colour, thickness and dash, and its
 /// shapes (the guide's pictures) in their own colours.
-fn layer_ops(layer: &Layer, ops: &mut Vec<Op>) {
-    let col = colour(layer.style().rgb);
+fn layer_ops(layer: &PageLayer, ops: &mut Vec<Op>) {
+    let col = colour(layer.rgb);
     ops.push(Op::SetOutlineColor { col: col.clone() });
     ops.push(Op::SetOutlineThickness {
         pt: Pt(if layer.role == Role::Cut { 0.6 } else { 0.4 }),
@@ -172,21 +175,9 @@ fn layer_ops(layer: &Layer, ops: &mut Vec<Op>) {
     }
 }
 
-/// A page's caption as printed: the job's own, or what the page is and how to print it.
-pub(crate) fn caption_text(job: &Job) -> String {
-    let caption = job.caption.clone().unwrap_or_else(|| {
-        format!(
-            "{} - {} side{} - 1:1, print at 100 % / actual size - sheet {} x {} mm",
-            job.name,
-            job.step.as_str(),
-            job.tile
-                .map(|t| format!(", tile {}", t.name()))
-                .unwrap_or_default(),
-            job.sheet_mm.x,
-            job.sheet_mm.y
-        )
-    });
-    printable(&caption).into_owned()
+/// A page's caption as printed (in the font's characters).
+pub(crate) fn caption_text(page: &Page) -> String {
+    printable(&page.caption).into_owned()
 }
 
 /// A colour (RGB 0-255) as the PDF takes it.
@@ -214,7 +205,7 @@ fn line_points(path: &crate::job::Path) -> Vec<LinePoint> {
 }
 
 /// A picture's polygon or line with its own colours (solid lines).
-fn shape_ops(shape: &crate::job::Shape, stroke: &mut Option<([u8; 3], f64)>, ops: &mut Vec<Op>) {
+fn shape_ops(shape: &Shape, stroke: &mut Option<([u8; 3], f64)>, ops: &mut Vec<Op>) {
     let points = line_points(&shape.path);
     // Colour and width are set where they change: a picture of many faces is most of a guide.
     if let Some((rgb, width)) = shape.stroke {
@@ -251,14 +242,14 @@ fn shape_ops(shape: &crate::job::Shape, stroke: &mut Option<([u8; 3], f64)>, ops
 }
 
 /// A caption in the corner: what the page is and how to print it.
-fn caption_ops(job: &Job, ops: &mut Vec<Op>) {
-    let caption = caption_text(job);
+fn caption_ops(page: &Page, ops: &mut Vec<Op>) {
+    let caption = caption_text(page);
     if !caption.is_empty() {
         ops.push(Op::StartTextSection);
         ops.push(Op::SetFillColor {
             col: colour([0, 0, 0]),
         });
-        let (x, size_mm) = caption_place(job, &caption);
+        let (x, size_mm) = caption_place(page, &caption);
         ops.push(Op::SetFont {
             font: PdfFontHandle::Builtin(BuiltinFont::Helvetica),
             size: pt(size_mm),
@@ -384,9 +375,11 @@ impl super::Writer for Pdf {
         job: &Job,
         _device: &crate::profile::Device,
     ) -> Result<Vec<super::JobFile>, WriteError> {
+        check_finite(job)?;
+        let page = Page::of_job(job);
         Ok(vec![super::JobFile::whole(
             job,
-            write(&[job], &job.stem())?,
+            write(&[&page], &job.stem())?,
         )])
     }
     /// printpdf keeps a process-wide id counter: the bytes depend on the order of writing.
@@ -420,7 +413,7 @@ mod tests {
             .thickness(0.0)
             .with(notes)
             .build();
-        let bytes = write(&[&job], "テスト").unwrap();
+        let bytes = write(&[&Page::of_job(&job)], "テスト").unwrap();
         let doc = lopdf::Document::load_mem(&bytes).unwrap();
         let text = doc.extract_text(&[1]).unwrap();
         assert!(text.contains("<U+03A9>mega stool"), "{text}");
