@@ -1,8 +1,22 @@
 //! `tuckplot export`: the crease pattern or the folded shape in an interchange format.
 
-use super::args::*;
 use super::common::*;
+use std::path::PathBuf;
 use tuckplot::command::export::ExportRequest;
+use tuckplot::interchange::ExportFormat;
+
+/// The arguments of `tuckplot export`.
+#[derive(clap::Args)]
+pub struct ExportArgs {
+    /// The design file.
+    pub design: PathBuf,
+    /// What to write.
+    #[arg(long, value_enum)]
+    pub format: ExportFormat,
+    /// Output file (default out/<name>/<name>.<ext>; `-` for standard output).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
 
 /// Run `tuckplot export`.
 pub fn run(args: ExportArgs) -> anyhow::Result<()> {

@@ -1,10 +1,47 @@
 //! `tuckplot fit`: search a family for a design that folds to a target size from a sheet;
 //! print the best candidates and write the best as a design file.
 
-use super::args::FitArgs;
 use super::common::*;
+use std::path::PathBuf;
 use tuckplot::command::fit::{FitCommand, FitRunError};
 use tuckplot::fit::FitRequest;
+
+/// The arguments of `tuckplot fit`.
+#[derive(clap::Args)]
+pub struct FitArgs {
+    /// The shape family.
+    #[arg(long, value_enum)]
+    pub family: tuckplot::fit::Family,
+    /// Order of symmetry N.
+    #[arg(long)]
+    pub order: usize,
+    /// Stock sheet: WxH in mm, in inches (12x12in) or a4, a3, a2 (default 500x500, as plot's).
+    #[arg(long, value_name = "WxH")]
+    pub sheet: Option<String>,
+    /// The device the design will be plotted on (as `plot --device`): the usable sheet is the
+    /// smaller of the sheet and the device's range.
+    #[arg(long, value_name = "NAME|FILE", default_value = tuckplot::plot::DEFAULT_DEVICE)]
+    pub device: String,
+    /// Folded size WIDTHxHEIGHT in mm: the footprint's width (its larger extent) and the height.
+    #[arg(long)]
+    pub size: String,
+    /// Kept clear on every side of the sheet, mm (as `plot` keeps it).
+    #[arg(long, default_value_t = tuckplot::plot::DEFAULT_MARGIN_MM)]
+    pub margin_mm: f64,
+    /// Which class every fin must be: tucked inside, a flap outside, or any that does not pass
+    /// through the surface.
+    #[arg(long, value_enum, default_value = "inside")]
+    pub tucks: tuckplot::fit::TuckWish,
+    /// The design file written (default out/<name>/<name>.toml).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Candidates shown.
+    #[arg(long, default_value_t = tuckplot::fit::DEFAULT_TOP)]
+    pub top: usize,
+    /// Seed of the search's sampled start (the same seed gives the same result).
+    #[arg(long, default_value_t = tuckplot::fit::DEFAULT_SEED)]
+    pub seed: u64,
+}
 
 /// Run `tuckplot fit`.
 pub fn run(args: FitArgs) -> anyhow::Result<()> {
@@ -38,29 +75,4 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
     print_remarks(&done.remarks);
     write_stdout(&done.table())?;
     print_written(&done.written)
-}
-
-/// `WIDTHxHEIGHT` in mm (or inches, `8.5x6in`).
-fn parse_size(s: &str) -> anyhow::Result<(f64, f64)> {
-    match parse_pair_mm(s) {
-        Some((w, h)) if w > 0.0 && h > 0.0 && w.is_finite() && h.is_finite() => Ok((w, h)),
-        _ => Err(user(format!(
-            "--size {s}: expected WIDTHxHEIGHT in mm (220x150) or inches (8.5x6in)"
-        ))),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::parse_size;
-
-    #[test]
-    fn a_size_is_mm_or_inches_and_positive() {
-        assert_eq!(parse_size("220x150").unwrap(), (220.0, 150.0));
-        assert_eq!(parse_size(" 220 x 150mm ").unwrap(), (220.0, 150.0));
-        assert_eq!(parse_size("8.5x6in").unwrap(), (215.9, 152.4));
-        for bad in ["220", "0x150", "-1x2", "axb", "infx1", "1x2x3"] {
-            assert!(parse_size(bad).is_err(), "{bad}");
-        }
-    }
 }

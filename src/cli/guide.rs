@@ -1,8 +1,21 @@
 //! `tuckplot guide`: the printable fold guide of a design.
 
-use super::args::GuideArgs;
 use super::common::*;
+use std::path::PathBuf;
 use tuckplot::command::guide::GuideRequest;
+
+/// The arguments of `tuckplot guide`.
+#[derive(clap::Args)]
+pub struct GuideArgs {
+    /// The design file.
+    pub design: PathBuf,
+    /// Paper: a4, letter, a3 or WxH in mm.
+    #[arg(long, default_value = "a4")]
+    pub paper: String,
+    /// Output file (default out/<name>/<name>-guide.pdf; `-` for standard output).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
 
 /// Run `tuckplot guide`.
 pub fn run(args: GuideArgs) -> anyhow::Result<()> {

@@ -1,10 +1,40 @@
 //! `tuckplot inspect`: the report of a design (table or JSON), the search, the OBJ.
 
-use super::args::InspectArgs;
 use super::common::*;
+use std::path::PathBuf;
 use tuckplot::Tolerances;
 use tuckplot::command::inspect::{InspectRequest, SearchRequest};
 use tuckplot::tuck::Prefer;
+
+/// The arguments of `tuckplot inspect`.
+#[derive(clap::Args)]
+pub struct InspectArgs {
+    /// The design file (TOML, format = 1).
+    pub design: PathBuf,
+    /// Print the JSON report instead of the table.
+    #[arg(long)]
+    pub json: bool,
+    /// With --json: add every edge of the full crease pattern as
+    /// [x1, y1, x2, y2, kind, fold_deg] under "segments".
+    #[arg(long, requires = "json")]
+    pub segments: bool,
+    /// Run the automatic search (S12) on this region and print its table (with --json: the
+    /// search as JSON) instead of the report.
+    #[arg(long, value_name = "REGION")]
+    pub search: Option<String>,
+    /// With --search: rank this class first ("tuck" or "flap").
+    #[arg(long, value_name = "CLASS", requires = "search", value_parser = ["tuck", "flap"])]
+    pub prefer: Option<String>,
+    /// With --search: place the t-points by `extend` (only the roots vary).
+    #[arg(long, requires = "search")]
+    pub extend: bool,
+    /// Write the folded mesh (surface and fins; creases grouped by kind) as Wavefront OBJ.
+    #[arg(long, value_name = "FILE")]
+    pub obj: Option<PathBuf>,
+    /// Creases with |fold angle| below this many degrees count as almost flat (F).
+    #[arg(long, default_value_t = 1.0, value_name = "DEG")]
+    pub flat_deg: f64,
+}
 
 /// Run `tuckplot inspect`.
 pub fn run(args: InspectArgs) -> anyhow::Result<()> {

@@ -1,8 +1,8 @@
-//! The commands of the `tuckplot` binary: their arguments (`args`), one module per subcommand
-//! with its `run`, and what they share (`common`: printing what a command did; `error`: the
-//! exit-2 error; `values`: what clap does not parse; `stdout`: the standard streams). Each `run` turns its
-//! arguments into a request, makes the one library call (`tuckplot::command`), and prints the
-//! outcome.
+//! The commands of the `tuckplot` binary: the subcommands (`args`), one module per subcommand
+//! with its arguments and its `run`, and what they share (`common`: printing what a command
+//! did; `error`: the exit-2 error; `values`: what clap does not parse; `stdout`: the standard
+//! streams). Each `run` turns its arguments into a request, makes the one library call
+//! (`tuckplot::command`), and prints the outcome.
 
 pub mod args;
 pub mod common;

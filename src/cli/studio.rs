@@ -1,10 +1,23 @@
 //! `tuckplot studio`: serve the design editor to a browser on this machine; its buttons run
 //! the library's `plot`, `guide` and `export` on the saved design.
 
-use super::args::StudioArgs;
 use super::common::*;
 use std::io::Write;
+use std::path::PathBuf;
 use tuckplot::studio::Studio;
+
+/// The arguments of `tuckplot studio`.
+#[derive(clap::Args)]
+pub struct StudioArgs {
+    /// The design file to edit (saved in place).
+    pub design: PathBuf,
+    /// Port on 127.0.0.1 (0: any free one).
+    #[arg(long, default_value_t = 0)]
+    pub port: u16,
+    /// Print the address but do not open a browser.
+    #[arg(long)]
+    pub no_open: bool,
+}
 
 /// Run `tuckplot studio`.
 pub fn run(args: StudioArgs) -> anyhow::Result<()> {

@@ -1,8 +1,29 @@
 //! `tuckplot testcut`: the calibration pattern for tuning a profile.
 
-use super::args::*;
 use super::common::*;
+use std::path::PathBuf;
 use tuckplot::command::testcut::TestcutRequest;
+use tuckplot::plot::Format;
+
+/// The arguments of `tuckplot testcut`.
+#[derive(clap::Args)]
+pub struct TestcutArgs {
+    /// Material profile to tune.
+    #[arg(long, default_value = tuckplot::plot::DEFAULT_PROFILE)]
+    pub profile: String,
+    /// Device profile.
+    #[arg(long, default_value = tuckplot::plot::DEFAULT_DEVICE)]
+    pub device: String,
+    /// Formats to write.
+    #[arg(long, value_delimiter = ',', default_value = "dxf,hpgl,pdf,svg")]
+    pub format: Vec<Format>,
+    /// Output folder (default out/testcut-<profile>-<device>).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Send the nearest force the device has where the profile's is out of its range.
+    #[arg(long)]
+    pub clamp_forces: bool,
+}
 
 /// Run `tuckplot testcut`.
 pub fn run(args: TestcutArgs) -> anyhow::Result<()> {

@@ -73,3 +73,28 @@ pub fn not_stdout(out: Option<&std::path::Path>, what: &str) -> anyhow::Result<(
     }
     Ok(())
 }
+
+/// `WIDTHxHEIGHT` in mm (or inches, `8.5x6in`).
+pub fn parse_size(s: &str) -> anyhow::Result<(f64, f64)> {
+    match parse_pair_mm(s) {
+        Some((w, h)) if w > 0.0 && h > 0.0 && w.is_finite() && h.is_finite() => Ok((w, h)),
+        _ => Err(user(format!(
+            "--size {s}: expected WIDTHxHEIGHT in mm (220x150) or inches (8.5x6in)"
+        ))),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse_size;
+
+    #[test]
+    fn a_size_is_mm_or_inches_and_positive() {
+        assert_eq!(parse_size("220x150").unwrap(), (220.0, 150.0));
+        assert_eq!(parse_size(" 220 x 150mm ").unwrap(), (220.0, 150.0));
+        assert_eq!(parse_size("8.5x6in").unwrap(), (215.9, 152.4));
+        for bad in ["220", "0x150", "-1x2", "axb", "infx1", "1x2x3"] {
+            assert!(parse_size(bad).is_err(), "{bad}");
+        }
+    }
+}
