@@ -3,6 +3,9 @@
 //! Lengths are relative to the model scale `L` (see [`crate::geometry::Strip::scale`]); angles are in
 //! degrees here because the specification states them that way, and are converted where used.
 
+/// Creases folded less than this many degrees are almost flat (kind F) by default.
+pub const DEFAULT_FLAT_DEG: f64 = 1.0;
+
 /// The numeric tolerances of geometry S1. All relative values are multiplied by the model
 /// scale `L` (or `L^2` for areas) by the caller.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,7 +36,7 @@ impl Default for Tolerances {
             merge_rel: 1e-9,
             on_line_rel: 1e-9,
             dev_deg: 1e-7,
-            flat_deg: 1.0,
+            flat_deg: DEFAULT_FLAT_DEG,
             fold180_deg: 1e-6,
             tri_rel: 1e-9,
             area_rel: 1e-12,

@@ -32,7 +32,7 @@ pub struct InspectArgs {
     #[arg(long, value_name = "FILE")]
     pub obj: Option<PathBuf>,
     /// Creases with |fold angle| below this many degrees count as almost flat (F).
-    #[arg(long, default_value_t = 1.0, value_name = "DEG")]
+    #[arg(long, default_value_t = tuckplot::tolerance::DEFAULT_FLAT_DEG, value_name = "DEG")]
     pub flat_deg: f64,
 }
 

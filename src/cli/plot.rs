@@ -25,7 +25,7 @@ pub struct PlotArgs {
     #[arg(long, value_enum, default_value_t = FlipAxis::Vertical)]
     pub flip_axis: FlipAxis,
     /// Formats to write, comma-separated.
-    #[arg(long, value_delimiter = ',', default_value = "dxf,hpgl,pdf,svg")]
+    #[arg(long, value_delimiter = ',', default_values_t = Format::ALL)]
     pub format: Vec<Format>,
     /// Output folder (default out/<name>).
     #[arg(long)]

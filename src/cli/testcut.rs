@@ -15,7 +15,7 @@ pub struct TestcutArgs {
     #[arg(long, default_value = tuckplot::plot::DEFAULT_DEVICE)]
     pub device: String,
     /// Formats to write.
-    #[arg(long, value_delimiter = ',', default_value = "dxf,hpgl,pdf,svg")]
+    #[arg(long, value_delimiter = ',', default_values_t = Format::ALL)]
     pub format: Vec<Format>,
     /// Output folder (default out/testcut-<profile>-<device>).
     #[arg(long)]

@@ -97,6 +97,12 @@ pub enum Format {
     Svg,
 }
 
+impl std::fmt::Display for Format {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.name())
+    }
+}
+
 impl Format {
     /// Every format, in the order a plot writes them by default.
     pub const ALL: [Format; 4] = [Format::Dxf, Format::Hpgl, Format::Pdf, Format::Svg];
