@@ -39,18 +39,22 @@ const PROBE: f64 = 1e-6;
 /// A crossing this close to an end point is at it, mm.
 const SNAP: f64 = 1e-9;
 
+/// Whether `q` is inside the part the closed `outlines` bound (even-odd: a hole's outline
+/// inside another takes its area out).
+pub fn in_outlines(q: DVec2, outlines: &[Path]) -> bool {
+    outlines
+        .iter()
+        .filter(|p| super::outline::inside(q, &p.points))
+        .count()
+        % 2
+        == 1
+}
+
 /// The closed loops bounding `outlines ∩ (r1 ∪ r2 ∪ ..)`, each starting at the middle of its
 /// longest edge, counter-clockwise.
 pub fn cut_loops(outlines: &[Path], rects: &[Rect]) -> Vec<Path> {
     let in_region = |q: DVec2| rects.iter().any(|r| r.contains(q));
-    let in_part = |q: DVec2| {
-        outlines
-            .iter()
-            .filter(|p| super::outline::inside(q, &p.points))
-            .count()
-            % 2
-            == 1
-    };
+    let in_part = |q: DVec2| in_outlines(q, outlines);
     let boundary = region_boundary(rects);
     let edges: Vec<(DVec2, DVec2)> = outlines
         .iter()
@@ -242,14 +246,7 @@ pub fn inside_runs(a: DVec2, b: DVec2, outlines: &[Path]) -> Vec<Path> {
     }
     ts.sort_by(f64::total_cmp);
     ts.dedup_by(|x, y| (*x - *y).abs() < 1e-12);
-    let inside = |q: DVec2| {
-        outlines
-            .iter()
-            .filter(|p| super::outline::inside(q, &p.points))
-            .count()
-            % 2
-            == 1
-    };
+    let inside = |q: DVec2| in_outlines(q, outlines);
     ts.windows(2)
         .filter(|w| (w[1] - w[0]) * d.length() > 1e-6 && inside(a + d * (0.5 * (w[0] + w[1]))))
         .map(|w| Path::open(vec![a + d * w[0], a + d * w[1]]))

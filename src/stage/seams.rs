@@ -300,12 +300,7 @@ impl Frame<'_> {
             .filter(|(a, b)| b - a >= MIN_LAP_MM)
             .filter(|(a, b)| {
                 let q = self.cp(DVec2::new(mid_x, 0.5 * (a + b)));
-                self.outlines
-                    .iter()
-                    .filter(|p| super::outline::inside(q, &p.points))
-                    .count()
-                    % 2
-                    == 1
+                super::region::in_outlines(q, self.outlines)
             })
             .collect()
     }

@@ -1,7 +1,7 @@
 //! `plot` and `profiles`: every sample's jobs, the manifest, run order, sheets, forces and
 //! options, and the testcut.
 
-use super::util::{inspect, manifest_of, path, temp_dir, tuckplot};
+use super::util::{inspect, listed_files, manifest_of, path, run_steps, temp_dir, tuckplot};
 use serde_json::Value;
 
 #[test]
@@ -38,12 +38,7 @@ fn every_tucked_sample_plots_with_a_manifest() {
             let bytes = std::fs::metadata(out.join(name)).unwrap().len();
             assert_eq!(bytes, f["bytes"].as_u64().unwrap(), "{name}");
         }
-        let steps: Vec<&str> = manifest["run_order"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|r| r["step"].as_str().unwrap())
-            .collect();
+        let steps = run_steps(&manifest);
         assert_eq!(steps, ["front", "back", "cut"], "{sample}");
         assert_run_order(&out, &manifest, sample);
         let entry = |file: String| {
@@ -318,12 +313,7 @@ fn the_tiled_stool_and_the_testcut_run_in_order() {
     ])
     .ok();
     let manifest = manifest_of(&testcut);
-    let steps: Vec<&str> = manifest["run_order"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|r| r["step"].as_str().unwrap())
-        .collect();
+    let steps = run_steps(&manifest);
     assert_eq!(steps, ["front", "back", "cut"]);
     assert_run_order(&testcut, &manifest, "testcut");
 }
@@ -384,12 +374,7 @@ fn a_format_asked_twice_is_written_once() {
     ])
     .ok();
     let manifest = manifest_of(&out);
-    let files: Vec<&str> = manifest["files"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|f| f["file"].as_str().unwrap())
-        .collect();
+    let files = listed_files(&manifest);
     let unique: std::collections::BTreeSet<&&str> = files.iter().collect();
     assert_eq!(unique.len(), files.len(), "{files:?}");
     assert_eq!(

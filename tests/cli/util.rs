@@ -169,3 +169,23 @@ pub fn temp_dir(tag: &str) -> PathBuf {
     std::fs::create_dir_all(&d).unwrap();
     d
 }
+
+/// The steps of a manifest's run order (`front`, `back`, `cut`, ...), in order.
+pub fn run_steps(manifest: &serde_json::Value) -> Vec<&str> {
+    manifest["run_order"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["step"].as_str().unwrap())
+        .collect()
+}
+
+/// The file names a manifest lists, in order.
+pub fn listed_files(manifest: &serde_json::Value) -> Vec<&str> {
+    manifest["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["file"].as_str().unwrap())
+        .collect()
+}
