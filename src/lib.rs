@@ -55,6 +55,7 @@ pub mod guide;
 pub mod input;
 pub mod interchange;
 pub mod job;
+pub mod mechanics;
 pub mod model;
 pub mod name;
 pub mod output;

@@ -23,6 +23,7 @@ const LAYERS: &[&[&str]] = &[
     &["design"],
     &["model"],
     &["job", "profile"],
+    &["mechanics"],
     &["stage"],
     &["write"],
     &["interchange", "report"],

@@ -148,6 +148,16 @@ pub struct Material {
     pub description: String,
     /// Sheet thickness, mm.
     pub thickness_mm: f64,
+    /// Young's modulus of the sheet, MPa (N/mm^2); polypropylene's when absent.
+    #[serde(default = "polypropylene_modulus")]
+    pub youngs_modulus_mpa: f64,
+    /// Poisson's ratio of the sheet; polypropylene's when absent.
+    #[serde(default = "polypropylene_poisson")]
+    pub poisson_ratio: f64,
+    /// Fold stiffness of a scored crease per mm of its length, N mm / rad / mm;
+    /// polypropylene's when absent.
+    #[serde(default = "polypropylene_crease")]
+    pub crease_stiffness: f64,
     /// Where creases are scored from.
     pub scoring_side: ScoringSide,
     /// Almost flat creases.
@@ -184,6 +194,18 @@ impl Material {
             ("cut", &self.cut),
         ]
     }
+}
+
+fn polypropylene_modulus() -> f64 {
+    1300.0
+}
+
+fn polypropylene_poisson() -> f64 {
+    0.42
+}
+
+fn polypropylene_crease() -> f64 {
+    0.55
 }
 
 fn tab_width() -> f64 {
@@ -393,6 +415,34 @@ pub fn material(name_or_path: &str) -> Result<Material, ProfileError> {
                 crate::shown::number(m.double_score_above_deg)
             ),
         ));
+    }
+    let positive = |v: f64, hi: f64| v.is_finite() && v > 0.0 && v <= hi;
+    for (key, value, ok, range) in [
+        (
+            "youngs_modulus_mpa",
+            m.youngs_modulus_mpa,
+            positive(m.youngs_modulus_mpa, 1e6),
+            "(0, 1e6]",
+        ),
+        (
+            "poisson_ratio",
+            m.poisson_ratio,
+            m.poisson_ratio.is_finite() && (0.0..0.5).contains(&m.poisson_ratio),
+            "[0, 0.5)",
+        ),
+        (
+            "crease_stiffness",
+            m.crease_stiffness,
+            positive(m.crease_stiffness, 1e4),
+            "(0, 1e4]",
+        ),
+    ] {
+        if !ok {
+            return Err(src.bad(
+                key,
+                format!("{key} = {} must be in {range}", crate::shown::number(value)),
+            ));
+        }
     }
     for (label, op) in m.operations() {
         check_operation(&src, label, op)?;
