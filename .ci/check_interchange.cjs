@@ -29,6 +29,32 @@ for (const dir of process.argv.slice(2)) {
   check(fold.edges_foldAngle.length === fold.edges_vertices.length, `${name}: a fold angle per edge`);
   const frame = fold.file_frames[0];
   check(frame.frame_classes.includes('foldedForm') && frame.vertices_coords.length === fold.vertices_coords.length && frame.vertices_coords[0].length === 3, `${name}: folded 3D frame`);
+  // The fold path's frames, read back here: each a foldedForm with every vertex, the percents
+  // rising from 0 to 100, every edge within the strain inspect reports of its flat length, and
+  // (where inspect says the path gets there) the last frame within 0.1 mm of the folded form.
+  const frames = fold.file_frames.slice(1);
+  if (report.fold_path) {
+    check(frames.length === report.fold_path.states, `${name}: ${frames.length} fold path frames`);
+    const percents = frames.map((f) => f['tuckplot:fold_percent']);
+    check(percents[0] === 0 && percents[percents.length - 1] === 100 && percents.every((p, k) => k === 0 || p > percents[k - 1]), `${name}: fold percents ${percents.join(' ')}`);
+    const dist = (a, b) => Math.hypot(...a.map((x, i) => x - (b[i] ?? 0)));
+    let strain = 0;
+    for (const f of frames) {
+      check(f.frame_classes.includes('foldedForm') && f.vertices_coords.length === fold.vertices_coords.length, `${name}: frame ${f.frame_title}`);
+      for (const [a, b] of fold.edges_vertices) {
+        const flat = dist(fold.vertices_coords[a], fold.vertices_coords[b]);
+        strain = Math.max(strain, Math.abs(dist(f.vertices_coords[a], f.vertices_coords[b]) / flat - 1));
+      }
+    }
+    check(Math.abs(strain * 100 - report.fold_path.max_strain_percent) < 1e-3, `${name}: largest edge strain ${(strain * 100).toFixed(4)} % (inspect: ${report.fold_path.max_strain_percent})`);
+    if (report.fold_path.reaches_folded_form) {
+      const last = frames[frames.length - 1].vertices_coords;
+      const off = Math.max(...last.map((p, v) => dist(p, frame.vertices_coords[v])));
+      check(off <= 0.1, `${name}: the last frame is ${off.toExponential(2)} mm from the folded form`);
+    }
+  } else {
+    check(frames.length === 0, `${name}: no fold path frames without a fold path`);
+  }
   // Interior vertex sums, with Rabbit Ear.
   const g = structuredClone(fold);
   delete g.file_frames;

@@ -118,6 +118,28 @@ try {
   assert.ok(searched.ok, 'the searched fin leaves a valid, penetration-free design');
   step(`search applied: s = ${searched.tuck.s}, roots = ${searched.tuck.roots}, ${searched.site.class}`);
 
+  // The fold slider: states of the simulated path, asked of the server once, then drawn from
+  // the stored states.
+  const slide = (v) => page.evaluate((x) => {
+    const f = document.getElementById('fold');
+    f.value = x;
+    return window.studioApi.showFold();
+  }, v);
+  await slide(40);
+  const folded = await page.evaluate(() => ({
+    error: window.studio.fold?.error, report: window.studio.fold?.report,
+    note: document.getElementById('fold-note').textContent,
+  }));
+  assert.ok(!folded.error, folded.error);
+  assert.ok(folded.report.states >= 11, JSON.stringify(folded.report));
+  for (const v of [0, 20, 60, 80, 95, 10, 50]) await slide(v);
+  const foldMs = await page.evaluate(() => window.studio.foldMs.slice().sort((a, b) => a - b));
+  assert.equal(foldMs.length, 8);
+  step(`fold slider: ${folded.note}; a state drawn in median ${foldMs[4].toFixed(1)} ms, at most ${foldMs[7].toFixed(1)} ms`);
+  await slide(60);
+  await page.locator('#view3d-box').screenshot({ path: join(shots, 'studio-fold.png') });
+  await slide(100);
+
   await page.locator('#view3d-box').screenshot({ path: join(shots, 'studio-3d.png') });
   await page.locator('#cp-box').screenshot({ path: join(shots, 'studio-cp.png') });
   await page.screenshot({ path: join(shots, 'studio.png') });
@@ -127,6 +149,9 @@ try {
   await page.waitForFunction(() => !document.getElementById('status').textContent.includes('unsaved'));
   const shown = await page.evaluate(() => window.studio.view.report);
   const report = JSON.parse(execFileSync(bin, ['inspect', '--json', design], { encoding: 'utf8' }));
+  // The fold path is the slider's (the view itself does not wait for the simulation).
+  assert.deepEqual(report.fold_path, folded.report, 'the slider folds the path inspect reports');
+  delete report.fold_path;
   assert.deepEqual(report, shown, 'inspect --json of the saved file is what the page showed');
   const text = readFileSync(design, 'utf8');
   assert.ok(text.includes('[[edit]]') && text.includes('[[tuck]]'), text);

@@ -16,6 +16,9 @@ pub struct ExportArgs {
     /// Output file (default out/<name>/<name>.<ext>; `-` for standard output).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Increments of the simulated fold path a FOLD file carries as frames (0: none).
+    #[arg(long, default_value_t = tuckplot::mechanics::DEFAULT_STATES)]
+    pub fold_states: usize,
 }
 
 /// Run `tuckplot export`.
@@ -23,8 +26,10 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     let design = tuckplot::design::load(&args.design).map_err(user)?;
     let request = ExportRequest {
         out: destination(args.out),
+        fold_states: args.fold_states,
         ..ExportRequest::new(args.format)
     };
-    let written = tuckplot::command::export::run(&design, &request).map_err(failed)?;
-    print_written(&written)
+    let done = tuckplot::command::export::run(&design, &request).map_err(failed)?;
+    print_remarks(&done.remarks);
+    print_written(&done.written)
 }

@@ -91,6 +91,8 @@ pub(crate) fn pdf(
     let mut info =
         crate::guide::GuideInfo::of(&design.name, model, paper, material, sheet, flip_axis);
     info.pieces = pieces;
+    // The sequence shows the simulated path; a sheet that does not settle shows the folded form.
+    info.path = super::folding::path_of(design, model, crate::mechanics::DEFAULT_STATES)?.ok();
     let pages = crate::guide::pages(&model.pattern, &info).map_err(in_file(&design.file))?;
     let refs: Vec<&crate::write::page::Page> = pages.iter().collect();
     crate::write::pdf::write(&refs, &format!("{} fold guide", design.name)).map_err(input)

@@ -103,12 +103,19 @@ pub fn run(design: &Design, request: &InspectRequest) -> Result<InspectOutcome, 
         report = report.with_segments(&model);
     }
     let (text, remarks) = if request.json {
-        let text = pretty(&report, "serialising the report")?;
-        let remarks = report
+        let mut remarks: Vec<Remark> = report
             .warnings
             .iter()
             .map(|w| Remark::Warning(w.message.clone()))
             .collect();
+        // The fold path of a design a plot would cut (an invalid one has no sheet to fold).
+        if crate::plot::check_plottable(&model).is_ok() {
+            match super::folding::path_of(design, &model, crate::mechanics::DEFAULT_STATES)? {
+                Ok(path) => report.fold_path = Some(crate::report::FoldPathReport::of(&path)),
+                Err(e) => remarks.push(Remark::Warning(format!("no fold path: {e}"))),
+            }
+        }
+        let text = pretty(&report, "serialising the report")?;
         (text, remarks)
     } else {
         (report.to_table(&model), Vec::new())

@@ -6,12 +6,13 @@
 //! * `plot.rs`, `testcut.rs`: jobs for the cutter, a folder per run;
 //! * `guide.rs`, `export.rs`: one file (or standard output);
 //! * `fit.rs`: a design from a target size; `inspect.rs`: the report of a design;
-//! * `profiles.rs`: the built-in profiles;
+//! * `profiles.rs`: the built-in profiles; `folding.rs`: a design's fold path;
 //! * `deliver.rs`: where the files go, and the checks that keep them there.
 
 pub mod deliver;
 pub mod export;
 pub mod fit;
+pub mod folding;
 pub mod guide;
 pub mod inspect;
 pub mod plot;

@@ -84,7 +84,7 @@ fn standard_output_gets_the_bytes_and_no_file_is_written() {
         out: Destination::Stdout,
         ..ExportRequest::new(ExportFormat::Cp)
     };
-    let written = export::run(&design, &request).unwrap();
+    let written = export::run(&design, &request).unwrap().written;
     assert!(written.paths.is_empty());
     let text = String::from_utf8(written.stdout.unwrap()).unwrap();
     // ORIPA lines: a kind and four coordinates, one per crease of the pattern.

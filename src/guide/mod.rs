@@ -39,6 +39,8 @@ pub struct GuideInfo {
     pub outside: String,
     /// The pieces a tiled plot cuts (CP frame), drawn on a page of their own; empty otherwise.
     pub pieces: Vec<crate::stage::seams::Piece>,
+    /// The simulated fold path the sequence shows; without one it shows the folded form.
+    pub path: Option<crate::mechanics::FoldPath>,
 }
 
 /// A4 portrait, mm: the guide's default paper.
@@ -67,6 +69,7 @@ impl GuideInfo {
                 .collect(),
             outside: model.outside.as_str().to_string(),
             pieces: Vec::new(),
+            path: None,
         }
     }
 }

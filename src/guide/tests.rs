@@ -23,6 +23,7 @@ fn info() -> GuideInfo {
         fins: vec![("R:2-8".into(), "tuck".into())],
         outside: "front".into(),
         pieces: Vec::new(),
+        path: None,
     }
 }
 

@@ -97,6 +97,11 @@ fn check_finite(sheet: &Sheet) -> Result<(), NotFinite> {
     {
         return bad(format!("the folded position of vertex {k}"));
     }
+    for (percent, coords) in &sheet.path {
+        if let Some(k) = coords.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
+            return bad(format!("vertex {k} of the fold path at {percent} %"));
+        }
+    }
     if let Some(k) = sheet.fold_deg.iter().position(|x| !x.is_finite()) {
         return bad(format!("the fold angle of edge {k}"));
     }
@@ -122,6 +127,9 @@ pub struct Sheet {
     pub faces: Vec<[usize; 3]>,
     /// 0 for surface faces, `k + 1` for fin `k`.
     pub face_group: Vec<usize>,
+    /// The simulated fold path, flat to folded: (percent folded, every vertex); empty when
+    /// none was asked for.
+    pub path: Vec<(f64, Vec<[f64; 3]>)>,
 }
 
 impl Sheet {
@@ -143,7 +151,23 @@ impl Sheet {
                     FaceOrigin::Fin { fin, .. } => fin + 1,
                 })
                 .collect(),
+            path: Vec::new(),
         }
+    }
+
+    /// With the states of a fold path.
+    pub fn with_path(mut self, path: &crate::mechanics::FoldPath) -> Sheet {
+        self.path = path
+            .states
+            .iter()
+            .map(|s| {
+                (
+                    s.percent,
+                    s.positions.iter().map(|p| p.to_array()).collect(),
+                )
+            })
+            .collect();
+        self
     }
 
     /// `[min, max]` of the CP.
@@ -178,8 +202,8 @@ fn assignment(kind: CreaseKind) -> &'static str {
     }
 }
 
-/// FOLD 1.2: the crease pattern frame (mm, M/V/F/B, fold angles, faces) and a second frame with
-/// the folded 3D coordinates.
+/// FOLD 1.2: the crease pattern frame (mm, M/V/F/B, fold angles, faces), a frame with the folded
+/// 3D coordinates, then a frame per state of the fold path (with `tuckplot:fold_percent`).
 pub fn fold(sheet: &Sheet) -> Result<String, NotFinite> {
     check_finite(sheet)?;
     let cp: Vec<[f64; 2]> = sheet.cp.iter().map(|p| [num(p[0]), num(p[1])]).collect();
@@ -190,6 +214,32 @@ pub fn fold(sheet: &Sheet) -> Result<String, NotFinite> {
         .collect();
     let assignment: Vec<&str> = sheet.kind.iter().map(|&k| assignment(k)).collect();
     let angles: Vec<f64> = sheet.fold_deg.iter().map(|&a| num(a)).collect();
+    let rounded = |v: &[[f64; 3]]| -> Vec<[f64; 3]> {
+        v.iter()
+            .map(|p| [num(p[0]), num(p[1]), num(p[2])])
+            .collect()
+    };
+    let mut frames = vec![json!({
+        "frame_title": "folded form",
+        "frame_classes": ["foldedForm"],
+        "frame_attributes": ["3D"],
+        "frame_unit": "mm",
+        "frame_parent": 0,
+        "frame_inherit": true,
+        "vertices_coords": folded,
+    })];
+    for (percent, coords) in &sheet.path {
+        frames.push(json!({
+            "frame_title": format!("fold path {} %", num(*percent)),
+            "frame_classes": ["foldedForm"],
+            "frame_attributes": ["3D"],
+            "frame_unit": "mm",
+            "frame_parent": 0,
+            "frame_inherit": true,
+            "vertices_coords": rounded(coords),
+            "tuckplot:fold_percent": num(*percent),
+        }));
+    }
     let v = json!({
         "file_spec": 1.2,
         "file_creator": "tuckplot",
@@ -205,15 +255,7 @@ pub fn fold(sheet: &Sheet) -> Result<String, NotFinite> {
         "edges_foldAngle": angles,
         "faces_vertices": sheet.faces,
         "tuckplot:faces_group": sheet.face_group,
-        "file_frames": [{
-            "frame_title": "folded form",
-            "frame_classes": ["foldedForm"],
-            "frame_attributes": ["3D"],
-            "frame_unit": "mm",
-            "frame_parent": 0,
-            "frame_inherit": true,
-            "vertices_coords": folded,
-        }],
+        "file_frames": frames,
     });
     let mut s = serde_json::to_string_pretty(&v).expect("JSON of plain data");
     s.push('\n');
@@ -337,6 +379,7 @@ mod tests {
             fold_deg: vec![0.0, 0.0, 0.0],
             faces: vec![[0, 1, 2]],
             face_group: vec![0],
+            path: Vec::new(),
         }
     }
 

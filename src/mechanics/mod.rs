@@ -9,6 +9,7 @@
 pub mod contact;
 pub mod dihedral;
 pub mod energy;
+pub mod order;
 pub mod path;
 pub mod solve;
 pub mod structure;
@@ -17,8 +18,8 @@ mod tests;
 mod walk;
 
 pub use path::{
-    DEFAULT_STATES, FOLDED_FORM_TOL_MM, FoldOrder, FoldPath, FoldState, MAX_STATES, fold_path,
-    fold_path_in,
+    DEFAULT_STATES, FOLDED_FORM_TOL_MM, FoldOrder, FoldPath, FoldState, MAX_STATES, STRAIN_GOAL,
+    fold_path, fold_path_in,
 };
 pub use structure::{SheetStiffness, Structure};
 use thiserror::Error;

@@ -3,8 +3,9 @@
 
 use super::MechanicsError;
 use super::contact::watched_pairs;
+pub use super::order::FoldOrder;
 use super::solve::Supports;
-use super::structure::{Hinge, SheetStiffness, Structure};
+use super::structure::{SheetStiffness, Structure};
 use super::walk::Walker;
 use crate::crease::{CreaseKind, CreasePattern};
 use crate::spatial::BoxIndex;
@@ -89,59 +90,37 @@ fn frame(t: [DVec3; 3]) -> DMat3 {
     DMat3::from_cols(e1, e3.cross(e1), e3)
 }
 
-/// The order the creases fold in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum FoldOrder {
-    /// Every crease at the same fraction of its fold angle.
-    Together,
-    /// The surface first: a fin's creases are at the square of the surface's fraction (a
-    /// quarter of their angle at half way), so the fins fold in last.
-    FinsLast,
-}
+/// The largest edge strain a path should need.
+pub const STRAIN_GOAL: f64 = 0.01;
 
-impl FoldOrder {
-    /// The orders the path tries, the plainest first.
-    pub const ALL: [FoldOrder; 2] = [FoldOrder::Together, FoldOrder::FinsLast];
-
-    /// The fraction of its fold angle a hinge rests at when the path is `percent` done.
-    pub fn fraction(self, hinge: &Hinge, percent: f64) -> f64 {
-        let f = (percent / 100.0).clamp(0.0, 1.0);
-        match self {
-            FoldOrder::FinsLast if hinge.fin => f * f,
-            _ => f,
-        }
-    }
-
-    /// What the guide and the report call it.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            FoldOrder::Together => "together",
-            FoldOrder::FinsLast => "fins last",
-        }
-    }
-}
-
-/// The fold path of a pattern: the path of each [`FoldOrder`], the best one kept (it ends in
-/// the folded form with no faces crossing, then the least strain).
+/// The fold path of a pattern: fins last first (as a person folds), then all together when
+/// that falls short; the first that ends in the folded form with no faces crossing and under
+/// [`STRAIN_GOAL`] is kept, else the best found (ending there first, then the least strain).
 pub fn fold_path(
     pattern: &CreasePattern,
     sheet: &SheetStiffness,
     increments: usize,
 ) -> Result<FoldPath, MechanicsError> {
-    let tries = crate::parallel::parallel_map(FoldOrder::ALL.to_vec(), |order| {
-        fold_path_in(pattern, sheet, increments, order)
-    });
+    let has_fins = pattern
+        .faces
+        .iter()
+        .any(|f| matches!(f.origin, crate::crease::FaceOrigin::Fin { .. }));
+    let orders: &[FoldOrder] = if has_fins {
+        &[FoldOrder::FinsLast, FoldOrder::Together]
+    } else {
+        &[FoldOrder::Together]
+    };
     let mut best: Option<FoldPath> = None;
     let mut failure = None;
-    for path in tries {
-        match path {
+    for &order in orders {
+        match fold_path_in(pattern, sheet, increments, order) {
             Ok(p) => {
-                let better = match &best {
-                    None => true,
-                    Some(b) => p.rank() < b.rank(),
-                };
-                if better {
+                let done = p.reaches_folded_form() && p.max_strain <= STRAIN_GOAL;
+                if best.as_ref().is_none_or(|b| p.rank() < b.rank()) {
                     best = Some(p);
+                }
+                if done {
+                    break;
                 }
             }
             Err(e) => failure = failure.or(Some(e)),

@@ -11,7 +11,7 @@ use faer::sparse::{SparseColMat, Triplet};
 use glam::DVec3;
 
 /// Newton steps allowed for one solve.
-const MAX_STEPS: usize = 80;
+const MAX_STEPS: usize = 50;
 /// Converged when the largest free force is below this, N.
 const FORCE_TOL_N: f64 = 1e-9;
 /// ... or the step moves no vertex further than this fraction of the sheet's size.

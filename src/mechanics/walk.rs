@@ -3,14 +3,14 @@
 
 use super::contact::watched_pairs;
 use super::energy::Load;
-use super::path::FoldOrder;
+use super::order::FoldOrder;
 use super::solve::{Supports, solve};
 use super::structure::Structure;
 use super::{MechanicsError, dihedral};
 use glam::DVec3;
 
 /// An increment that does not converge is halved at most this often.
-const MAX_HALVINGS: u32 = 6;
+const MAX_HALVINGS: u32 = 4;
 
 /// What walks the structure along its rest angles.
 pub(super) struct Walker<'a> {

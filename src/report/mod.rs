@@ -114,6 +114,46 @@ pub struct Report {
     /// `[x1, y1, x2, y2, kind, fold_deg]` (S9), mm and degrees.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub segments: Option<Vec<SegmentRow>>,
+    /// With `inspect --json`: the simulated fold path in the design's material.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fold_path: Option<FoldPathReport>,
+}
+
+/// What the fold path came to (`inspect --json`).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FoldPathReport {
+    /// The order its creases fold in (`fins last`, `together`).
+    pub order: &'static str,
+    /// States, flat and folded included.
+    pub states: usize,
+    /// The largest edge strain over the path, percent.
+    pub max_strain_percent: f64,
+    /// The largest facet bending, degrees.
+    pub max_bending_deg: f64,
+    /// The largest step back of a mountain or valley crease, degrees.
+    pub max_reversal_deg: f64,
+    /// How far the last state is from the designed folded form, mm.
+    pub final_distance_mm: f64,
+    /// Face pairs that cross, over all states.
+    pub crossings: usize,
+    /// Whether it ends in the folded form with no faces crossing.
+    pub reaches_folded_form: bool,
+}
+
+impl FoldPathReport {
+    /// The report of a path.
+    pub fn of(path: &crate::mechanics::FoldPath) -> FoldPathReport {
+        FoldPathReport {
+            order: path.order.as_str(),
+            states: path.states.len(),
+            max_strain_percent: round(100.0 * path.max_strain),
+            max_bending_deg: round(path.max_bending.to_degrees()),
+            max_reversal_deg: round(path.max_reversal.to_degrees()),
+            final_distance_mm: round(path.final_distance_mm),
+            crossings: path.states.iter().map(|s| s.crossings).sum(),
+            reaches_folded_form: path.reaches_folded_form(),
+        }
+    }
 }
 
 /// One edge of the full crease pattern: `[x1, y1, x2, y2, kind, fold_deg]`.
@@ -335,6 +375,7 @@ impl Report {
             size_cp_mm: (hi2 - lo2).to_array().map(round),
             warnings,
             flat_deg: model.tol.flat_deg,
+            fold_path: None,
             mesh: MeshSize {
                 vertices: model.pattern.cp.len(),
                 faces: model.pattern.faces.len(),

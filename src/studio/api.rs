@@ -108,6 +108,37 @@ pub fn build(state: &State, body: &[u8]) -> Reply {
     }
 }
 
+/// The simulated fold path of the page's document (for the fold slider): what `inspect --json`
+/// reports of it and every state's vertices, mm.
+pub fn fold(state: &State, body: &[u8]) -> Reply {
+    let request: BuildRequest = match parse(body) {
+        Ok(r) => r,
+        Err(r) => return r,
+    };
+    let (design, model, _) = match build_view(&state.design, &request.doc.to_toml()) {
+        Ok(built) => built,
+        Err(p) => return problem(&p),
+    };
+    let path =
+        match crate::command::folding::path_of(&design, &model, crate::mechanics::DEFAULT_STATES) {
+            Ok(Ok(path)) => path,
+            Ok(Err(e)) => return Reply::refused(422, &format!("no fold path: {e}")),
+            Err(e) => return Reply::refused(422, &e.to_string()),
+        };
+    let states: Vec<Value> = path
+        .states
+        .iter()
+        .map(|s| {
+            let coords: Vec<[f64; 3]> = s.positions.iter().map(|p| p.to_array()).collect();
+            json!({ "percent": s.percent, "positions": coords })
+        })
+        .collect();
+    Reply::json(
+        200,
+        &json!({ "report": crate::report::FoldPathReport::of(&path), "states": states }),
+    )
+}
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SearchRequest {

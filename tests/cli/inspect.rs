@@ -683,3 +683,86 @@ fn a_barely_open_blank_space_warns_of_thin_fin_faces() {
         assert!(report(s)["warnings"].as_array().unwrap().is_empty(), "{s}");
     }
 }
+
+#[test]
+fn the_stool_folds_along_a_simulated_path_in_its_report_and_its_fold_export() {
+    let stool = path("samples/stool.toml");
+    let report: Value = serde_json::from_str(inspect(&stool, &["--json"]).ok()).unwrap();
+    let p = &report["fold_path"];
+    assert_eq!(p["order"], "fins last");
+    assert_eq!(p["states"], 21);
+    assert_eq!(p["reaches_folded_form"], true);
+    assert_eq!(p["crossings"], 0);
+    let strain = p["max_strain_percent"].as_f64().unwrap();
+    assert!(strain > 0.0 && strain < 1.0, "{strain}");
+    assert!(p["final_distance_mm"].as_f64().unwrap() < 0.1);
+    // The FOLD file: the folded form, then a frame a state, 0 to 100 % by 5.
+    let out = temp_dir("fold-path");
+    let file = out.join("stool.fold");
+    let export = |extra: &[&str]| {
+        let mut args = vec!["export", stool.to_str().unwrap(), "--format", "fold"];
+        args.extend(["--out", file.to_str().unwrap()]);
+        args.extend(extra);
+        tuckplot(args)
+    };
+    export(&[]).ok();
+    let fold: Value = serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+    let frames = fold["file_frames"].as_array().unwrap();
+    assert_eq!(frames.len(), 22);
+    for (k, f) in frames[1..].iter().enumerate() {
+        assert_eq!(f["tuckplot:fold_percent"], 5.0 * k as f64);
+        assert_eq!(f["frame_classes"][0], "foldedForm");
+    }
+    // The flat frame is the crease pattern (z = 0 there, the sheet moved as a whole), the last
+    // the folded form.
+    let coords = |f: &Value| -> Vec<[f64; 3]> {
+        f["vertices_coords"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| [0, 1, 2].map(|k| p[k].as_f64().unwrap()))
+            .collect()
+    };
+    let (folded, last) = (coords(&frames[0]), coords(&frames[21]));
+    let off = folded
+        .iter()
+        .zip(&last)
+        .map(|(a, b)| (0..3).map(|k| (a[k] - b[k]).powi(2)).sum::<f64>().sqrt())
+        .fold(0.0, f64::max);
+    assert!(off < 1e-5, "{off}");
+    // No path asked for: the folded form alone; too many states: a user error.
+    export(&["--fold-states", "0"]).ok();
+    let fold: Value = serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+    assert_eq!(fold["file_frames"].as_array().unwrap().len(), 1);
+    let run = export(&["--fold-states", "500"]);
+    assert_eq!(run.code, Some(2), "{}", run.stderr);
+    assert!(
+        run.stderr.contains("at most 200 increments"),
+        "{}",
+        run.stderr
+    );
+}
+
+#[test]
+fn a_path_that_falls_short_of_the_folded_form_says_so() {
+    // on-surface's path ends 44 mm from its folded form with faces crossing (measured): the
+    // report says it does not get there and the export warns.
+    let design = path("samples/on-surface.toml");
+    let report: Value = serde_json::from_str(inspect(&design, &["--json"]).ok()).unwrap();
+    assert_eq!(report["fold_path"]["reaches_folded_form"], false);
+    let file = temp_dir("fold-short").join("on-surface.fold");
+    let run = tuckplot([
+        "export",
+        design.to_str().unwrap(),
+        "--format",
+        "fold",
+        "--out",
+        file.to_str().unwrap(),
+    ]);
+    run.ok();
+    assert!(
+        run.stderr.contains("does not reach the folded form"),
+        "{}",
+        run.stderr
+    );
+}

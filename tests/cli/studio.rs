@@ -165,9 +165,13 @@ fn unchunked(mut body: &[u8]) -> Vec<u8> {
     out
 }
 
+/// `inspect --json` of a file, its fold path taken out (the studio's view leaves the simulation
+/// to the fold slider, which asks for it).
 fn inspect_json(file: &std::path::Path) -> Value {
     let run = tuckplot(["inspect".as_ref(), "--json".as_ref(), file.as_os_str()]);
-    serde_json::from_str(run.ok()).unwrap()
+    let mut report: Value = serde_json::from_str(run.ok()).unwrap();
+    report.as_object_mut().unwrap().remove("fold_path");
+    report
 }
 
 #[test]
@@ -301,6 +305,25 @@ fn saving_keeps_the_text_and_the_saved_file_plots() {
     assert!(changed[0].1.starts_with("s = [0.35, 0.7]") && changed[0].1.contains('#'));
     let (_, built) = studio.post("api/build", &json!({ "doc": doc }));
     assert_eq!(inspect_json(&studio.design), built["view"]["report"]);
+    // The fold slider's path is the one inspect reports, every state a vertex list of the mesh.
+    let (status, fold) = studio.post("api/fold", &json!({ "doc": doc }));
+    assert_eq!(status, 200, "{fold}");
+    let run = tuckplot([
+        "inspect".as_ref(),
+        "--json".as_ref(),
+        studio.design.as_os_str(),
+    ]);
+    let report: Value = serde_json::from_str(run.ok()).unwrap();
+    assert_eq!(fold["report"], report["fold_path"]);
+    let states = fold["states"].as_array().unwrap();
+    assert_eq!(states.len(), 21);
+    assert_eq!(states[20]["percent"], 100.0);
+    let vertices = report["mesh"]["vertices"].as_u64().unwrap() as usize;
+    assert!(
+        states
+            .iter()
+            .all(|s| s["positions"].as_array().unwrap().len() == vertices)
+    );
     let out = studio.design.with_file_name("out");
     tuckplot([
         "plot".as_ref(),

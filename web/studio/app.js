@@ -18,6 +18,8 @@ const state = {
   drag: null,       // { vertex, base } while a handle is dragged
   builds: 0,        // views received (for tests)
   renderMs: [],     // how long each view took to draw, ms (the benchmark figure)
+  fold: null,       // { key, states, report } or { key, error }: the fold path of a document
+  foldMs: [],       // how long each fold-slider state took to draw, ms
 };
 window.studio = state;
 
@@ -115,6 +117,10 @@ function render() {
   if (state.view) {
     const t0 = performance.now();
     cp.show(state.view);
+    // A new view shows the designed form: the slider goes back to 100 %.
+    $('fold').value = 100;
+    $('fold-value').textContent = '100 %';
+    $('fold-note').textContent = '';
     if (view3d) view3d.show(state.view);
     state.renderMs.push(performance.now() - t0);
   }
@@ -445,6 +451,42 @@ async function watch() {
   }
 }
 
+// The fold slider: a state of the simulated fold path of the document shown, the path asked
+// of the server once per document and drawn from the stored states after that.
+async function foldPath() {
+  const key = JSON.stringify(state.doc);
+  if (state.fold && state.fold.key === key) return state.fold;
+  $('fold-note').textContent = 'simulating the fold...';
+  const { status, json } = await api('api/fold', { doc: clone(state.doc) });
+  state.fold = status === 200
+    ? { key, states: json.states, report: json.report }
+    : { key, error: json.error ?? json.problem?.message ?? 'no fold path' };
+  return state.fold;
+}
+
+async function showFold() {
+  const percent = Number($('fold').value);
+  $('fold-value').textContent = `${percent} %`;
+  if (!view3d || !state.view) return;
+  if (percent >= 100) {
+    $('fold-note').textContent = '';
+    view3d.show(state.view);
+    return;
+  }
+  const fold = await foldPath();
+  if (fold.error) { $('fold-note').textContent = fold.error; return; }
+  if (Number($('fold').value) !== percent) return; // the slider moved on meanwhile
+  const t0 = performance.now();
+  const near = (s) => Math.abs(s.percent - percent);
+  const at = fold.states.reduce((a, b) => (near(b) < near(a) ? b : a));
+  view3d.show(state.view, at.positions);
+  state.foldMs.push(performance.now() - t0);
+  const r = fold.report;
+  $('fold-note').textContent = `simulated, ${r.order}: edges stretch ${r.max_strain_percent.toFixed(2)} % at most`
+    + (r.reaches_folded_form ? '' : '; it falls short of the folded form');
+}
+
+$('fold').addEventListener('input', showFold);
 $('undo').addEventListener('click', undo);
 $('redo').addEventListener('click', redo);
 $('save').addEventListener('click', save);
@@ -460,4 +502,4 @@ document.addEventListener('keydown', (e) => {
 setInterval(watch, 1500);
 
 state.ready = load().then(start3d);
-window.studioApi = { save, runCommand, runSearch, undo, redo, view3d: () => view3d };
+window.studioApi = { save, runCommand, runSearch, undo, redo, showFold, view3d: () => view3d };

@@ -57,9 +57,11 @@ export class View3D {
 
   render() { this.renderer.render(this.scene, this.camera); }
 
-  // Draw a view (`folded`, `faces`, `creases`, `handles` of the server's view). The buffers
-  // and materials are kept and written in place while the mesh keeps its size (a drag).
-  show(view) {
+  // Draw a view (`folded`, `faces`, `creases`, `handles` of the server's view), or its mesh at
+  // `positions` (a state of the fold path, without handles). The buffers and materials are
+  // kept and written in place while the mesh keeps its size (a drag, the fold slider).
+  show(view, positions = null) {
+    const at = positions ?? view.folded;
     const c = new THREE.Color();
     const faces = this.buffers('mesh', view.faces.length * 9, () => new THREE.Mesh(
       new THREE.BufferGeometry(),
@@ -71,7 +73,7 @@ export class View3D {
     view.faces.forEach((f, k) => {
       c.setHex(FACE_COLOURS[f.class] ?? 0x999999);
       f.v.forEach((v, j) => {
-        faces.pos.set(view.folded[v], k * 9 + j * 3);
+        faces.pos.set(at[v], k * 9 + j * 3);
         faces.col.set([c.r, c.g, c.b], k * 9 + j * 3);
       });
     });
@@ -79,8 +81,8 @@ export class View3D {
       new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ vertexColors: true }),
     ));
     view.creases.forEach(([a, b, kind], k) => {
-      lines.pos.set(view.folded[a], k * 6);
-      lines.pos.set(view.folded[b], k * 6 + 3);
+      lines.pos.set(at[a], k * 6);
+      lines.pos.set(at[b], k * 6 + 3);
       c.setHex(CREASE_COLOURS[kind] ?? 0x777777);
       lines.col.set([c.r, c.g, c.b, c.r, c.g, c.b], k * 6);
     });
@@ -91,7 +93,7 @@ export class View3D {
     }
     const sphere = faces.geometry.boundingSphere;
     this.handleSize = (sphere.radius || 100) * 0.025;
-    if (!this.drag) this.showHandles(view.handles);
+    if (!this.drag) this.showHandles(positions ? [] : view.handles);
     if (!this.framed) this.frame(sphere);
     this.render();
   }
