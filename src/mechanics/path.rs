@@ -12,9 +12,9 @@ use crate::spatial::BoxIndex;
 use crate::tuck::contact::{Contact, triangle_contact};
 use glam::{DMat3, DVec3};
 
-/// States of a path unless asked otherwise (every 5 %).
+/// Increments of a path unless asked otherwise (a state every 5 %, 21 with the flat sheet).
 pub const DEFAULT_STATES: usize = 20;
-/// The most states a path may have (work is bounded before it starts).
+/// The most increments a path may have (work is bounded before it starts).
 pub const MAX_STATES: usize = 200;
 
 /// One state of the path.

@@ -138,6 +138,23 @@ pub struct FoldPathReport {
     pub crossings: usize,
     /// Whether it ends in the folded form with no faces crossing.
     pub reaches_folded_form: bool,
+    /// Each state's measures, flat to folded.
+    pub by_state: Vec<FoldStateReport>,
+}
+
+/// One state of the fold path, measured.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FoldStateReport {
+    /// How far folded, percent.
+    pub percent: f64,
+    /// The largest edge strain, percent.
+    pub max_strain_percent: f64,
+    /// The largest facet bending, degrees.
+    pub max_bending_deg: f64,
+    /// Vertex-face pairs nearer than the sheet's thickness (faces touch when above 0).
+    pub touching: usize,
+    /// Face pairs that cross.
+    pub crossings: usize,
 }
 
 impl FoldPathReport {
@@ -152,6 +169,17 @@ impl FoldPathReport {
             final_distance_mm: round(path.final_distance_mm),
             crossings: path.states.iter().map(|s| s.crossings).sum(),
             reaches_folded_form: path.reaches_folded_form(),
+            by_state: path
+                .states
+                .iter()
+                .map(|s| FoldStateReport {
+                    percent: round(s.percent),
+                    max_strain_percent: round(100.0 * s.max_strain),
+                    max_bending_deg: round(s.max_bending.to_degrees()),
+                    touching: s.touching,
+                    crossings: s.crossings,
+                })
+                .collect(),
         }
     }
 }

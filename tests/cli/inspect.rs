@@ -696,6 +696,15 @@ fn the_stool_folds_along_a_simulated_path_in_its_report_and_its_fold_export() {
     let strain = p["max_strain_percent"].as_f64().unwrap();
     assert!(strain > 0.0 && strain < 1.0, "{strain}");
     assert!(p["final_distance_mm"].as_f64().unwrap() < 0.1);
+    let by_state = p["by_state"].as_array().unwrap();
+    assert_eq!(by_state.len(), 21);
+    assert_eq!(by_state[0]["max_strain_percent"], 0.0);
+    let worst = by_state
+        .iter()
+        .map(|s| s["max_strain_percent"].as_f64().unwrap())
+        .fold(0.0, f64::max);
+    assert_eq!(worst, strain);
+    assert!(by_state.iter().all(|s| s["crossings"] == 0));
     // The FOLD file: the folded form, then a frame a state, 0 to 100 % by 5.
     let out = temp_dir("fold-path");
     let file = out.join("stool.fold");
