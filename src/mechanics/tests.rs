@@ -281,3 +281,68 @@ fn the_folded_design_at_rest_is_an_equilibrium() {
         );
     }
 }
+
+#[test]
+fn the_contact_penalty_gradient_is_its_central_difference() {
+    // A vertex 0.3 mm through a face it keeps the front of: energy 1/2 k gap^2. The gradient is
+    // exact over all four vertices; the Hessian is Gauss-Newton, exact in the vertex's own
+    // block (the gap is linear in the vertex).
+    use super::contact::ContactPair;
+    let structure = Structure {
+        flat: vec![],
+        bars: vec![],
+        hinges: vec![],
+        faces: vec![[0, 1, 2]],
+    };
+    let x = vec![
+        DVec3::new(0.0, 0.0, 0.1),
+        DVec3::new(40.0, 2.0, -0.3),
+        DVec3::new(5.0, 30.0, 0.4),
+        DVec3::new(12.0, 9.0, -0.2),
+    ];
+    let pairs = [ContactPair {
+        vertex: 3,
+        face: [0, 1, 2],
+        side: 1.0,
+    }];
+    let l = Load {
+        rest: &[],
+        near: &[],
+        contacts: &pairs,
+        contact_stiffness: 50.0,
+        forces: &[],
+    };
+    let eval = evaluate(&structure, &l, &x, true);
+    assert!(eval.energy > 0.0);
+    let h = 1e-6;
+    for k in 0..12 {
+        let (mut plus, mut minus) = (x.clone(), x.clone());
+        plus[k / 3][k % 3] += h;
+        minus[k / 3][k % 3] -= h;
+        let (ep, em) = (
+            evaluate(&structure, &l, &plus, false),
+            evaluate(&structure, &l, &minus, false),
+        );
+        let fd = (ep.energy - em.energy) / (2.0 * h);
+        assert!(
+            (eval.gradient[k] - fd).abs() < 1e-6 * (1.0 + fd.abs()),
+            "g{k}: {} {fd}",
+            eval.gradient[k]
+        );
+        if k >= 9 {
+            for j in 9..12 {
+                let fd = (ep.gradient[j] - em.gradient[j]) / (2.0 * h);
+                let exact: f64 = eval
+                    .hessian
+                    .iter()
+                    .filter(|(r, c, _)| (*r, *c) == (j.max(k), j.min(k)))
+                    .map(|t| t.2)
+                    .sum();
+                assert!(
+                    (exact - fd).abs() < 1e-5 * (1.0 + fd.abs()),
+                    "h{j},{k}: {exact} {fd}"
+                );
+            }
+        }
+    }
+}
