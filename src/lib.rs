@@ -46,6 +46,7 @@
 
 #![warn(missing_docs)]
 
+pub mod chart;
 pub mod command;
 pub mod crease;
 pub mod design;

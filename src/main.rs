@@ -17,6 +17,7 @@ fn main() -> ExitCode {
         Command::Inspect(args) => cli::inspect::run(args),
         Command::Studio(args) => cli::studio::run(args),
         Command::Fit(args) => cli::fit::run(args),
+        Command::Load(args) => cli::load::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

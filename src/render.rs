@@ -92,6 +92,20 @@ pub const DENSE_FACES: usize = 4000;
 /// The shaded picture of a crease pattern's folded form; `fin_class` names each fin's class
 /// (with the creases drawn on the faces, up to [`DENSE_FACES`] faces).
 pub fn picture(pattern: &CreasePattern, fin_class: &[&str], view: View) -> Picture {
+    picture_coloured(pattern, view, &|f| {
+        base(match pattern.faces[f].origin {
+            FaceOrigin::Fin { fin, .. } => fin_class.get(fin).copied().or(Some("mixed")),
+            FaceOrigin::Surface { .. } => None,
+        })
+    })
+}
+
+/// The shaded picture of a crease pattern's folded form, each face lit from `colour(face)`.
+pub fn picture_coloured(
+    pattern: &CreasePattern,
+    view: View,
+    colour: &dyn Fn(usize) -> [u8; 3],
+) -> Picture {
     let kinds: HashMap<(usize, usize), CreaseKind> = pattern
         .creases
         .iter()
@@ -114,11 +128,7 @@ pub fn picture(pattern: &CreasePattern, fin_class: &[&str], view: View) -> Pictu
         let [a, b, c] = pattern.face3(f);
         let n = (b - a).cross(c - a).normalize_or_zero();
         let lit = 0.5 + 0.5 * n.dot(light).abs();
-        let class = match face.origin {
-            FaceOrigin::Fin { fin, .. } => fin_class.get(fin).copied().or(Some("mixed")),
-            FaceOrigin::Surface { .. } => None,
-        };
-        let fill = base(class).map(|x| (f64::from(x) * lit).round().min(255.0) as u8);
+        let fill = colour(f).map(|x| (f64::from(x) * lit).round().min(255.0) as u8);
         let pts = [a, b, c].map(|p| view.project(p));
         shapes.push(Shape {
             path: Path::closed(pts.to_vec()),

@@ -29,7 +29,7 @@ const LAYERS: &[&[&str]] = &[
     &["interchange", "report"],
     &["preview"],
     &["plot"],
-    &["render"],
+    &["render", "chart"],
     &["testcut", "guide", "fit"],
     &["command"],
     &["studio"],

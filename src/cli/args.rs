@@ -4,6 +4,7 @@ use super::export::ExportArgs;
 use super::fit::FitArgs;
 use super::guide::GuideArgs;
 use super::inspect::InspectArgs;
+use super::load::LoadArgs;
 use super::plot::PlotArgs;
 use super::profiles::ProfilesArgs;
 use super::studio::StudioArgs;
@@ -41,4 +42,7 @@ pub enum Command {
     /// Find a design of a family that folds to a target size from a sheet, tucks working: the
     /// best candidates as a table and the best as a commented design file.
     Fit(FitArgs),
+    /// Will it hold? The folded part under a load on its top faces, standing on the floor: the
+    /// deflection, the collapse load, the load-deflection curve and the most strained creases.
+    Load(LoadArgs),
 }

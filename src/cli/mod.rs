@@ -11,6 +11,7 @@ pub mod export;
 pub mod fit;
 pub mod guide;
 pub mod inspect;
+pub mod load;
 pub mod plot;
 pub mod profiles;
 pub mod stdout;

@@ -7,6 +7,7 @@
 //! * `guide.rs`, `export.rs`: one file (or standard output);
 //! * `fit.rs`: a design from a target size; `inspect.rs`: the report of a design;
 //! * `profiles.rs`: the built-in profiles; `folding.rs`: a design's fold path;
+//! * `load.rs`: the folded part under a load;
 //! * `deliver.rs`: where the files go, and the checks that keep them there.
 
 pub mod deliver;
@@ -15,6 +16,7 @@ pub mod fit;
 pub mod folding;
 pub mod guide;
 pub mod inspect;
+pub mod load;
 pub mod plot;
 pub mod profiles;
 pub mod testcut;

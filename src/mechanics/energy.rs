@@ -3,7 +3,7 @@
 
 use super::contact::ContactPair;
 use super::dihedral::{self, outer};
-use super::structure::Structure;
+use super::structure::{Bar, BarStrain, Structure};
 use glam::{DMat3, DVec3};
 
 /// What the solver asks of a state.
@@ -58,6 +58,37 @@ fn add(gradient: &mut [f64], v: usize, g: DVec3) {
     gradient[3 * v + 2] += g.z;
 }
 
+/// A bar's energy, its gradient at its second end and (when asked) the Hessian block, for the
+/// vector `d` from its first end to its second. With `k = E A / L0`:
+/// engineering `1/2 k (L - L0)^2`, Green `1/2 k L0^2 e^2` with `e = (L^2 - L0^2) / 2 L0^2`.
+fn bar_terms(strain: BarStrain, bar: &Bar, d: DVec3, hessian: bool) -> (f64, DVec3, DMat3) {
+    let k = bar.stiffness;
+    match strain {
+        BarStrain::Engineering => {
+            let len = d.length();
+            let unit = d / len;
+            let stretch = len - bar.rest;
+            let h = if hessian {
+                let along = outer(unit, unit);
+                (along + (DMat3::IDENTITY - along) * (stretch / len)) * k
+            } else {
+                DMat3::ZERO
+            };
+            (0.5 * k * stretch * stretch, unit * (k * stretch), h)
+        }
+        BarStrain::Green => {
+            let l0 = bar.rest;
+            let e = (d.length_squared() - l0 * l0) / (2.0 * l0 * l0);
+            let h = if hessian {
+                (outer(d, d) / (l0 * l0) + DMat3::IDENTITY * e) * k
+            } else {
+                DMat3::ZERO
+            };
+            (0.5 * k * l0 * l0 * e * e, d * (k * e), h)
+        }
+    }
+}
+
 /// The energy alone (the line search's question).
 pub fn energy(structure: &Structure, load: &Load, x: &[DVec3]) -> f64 {
     evaluate(structure, load, x, false).energy
@@ -72,17 +103,11 @@ pub fn evaluate(structure: &Structure, load: &Load, x: &[DVec3], hessian: bool) 
     };
     for bar in &structure.bars {
         let [a, b] = bar.v;
-        let d = x[b] - x[a];
-        let len = d.length();
-        let unit = d / len;
-        let stretch = len - bar.rest;
-        out.energy += 0.5 * bar.stiffness * stretch * stretch;
-        let g = unit * (bar.stiffness * stretch);
+        let (energy, g, k) = bar_terms(structure.strain, bar, x[b] - x[a], hessian);
+        out.energy += energy;
         add(&mut out.gradient, a, -g);
         add(&mut out.gradient, b, g);
         if hessian {
-            let along = outer(unit, unit);
-            let k = (along + (DMat3::IDENTITY - along) * (stretch / len)) * bar.stiffness;
             push_blocks(&mut out.hessian, [a, b], &[[k, -k], [-k, k]]);
         }
     }

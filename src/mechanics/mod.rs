@@ -1,6 +1,7 @@
 //! The sheet as a structure: the bar-and-hinge model of a crease pattern (Filipov, Liu, Tachi,
 //! Schenk and Paulino 2017; Liu and Paulino 2017), solved by Newton's method, and the fold path
-//! it gives: the states a person passes through folding the flat sheet into the design.
+//! it gives: the states a person passes through folding the flat sheet into the design; and the
+//! folded part under a load (`part`, `follow`, `load`), its path followed through limit points.
 //!
 //! Bars keep the edges' lengths, hinges on the scored creases hold their rest angles and hinges
 //! on the almost flat creases stand for the facets' bending; a vertex-face penalty keeps faces
@@ -9,7 +10,10 @@
 pub mod contact;
 pub mod dihedral;
 pub mod energy;
+pub mod follow;
+pub mod load;
 pub mod order;
+pub mod part;
 pub mod path;
 pub mod solve;
 pub mod structure;

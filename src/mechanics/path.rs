@@ -146,10 +146,10 @@ pub fn fold_path_in(
     let root = centre_face(pattern);
     let face = structure.faces[root];
     // Work in a frame with the centre face's first edge along x from the origin.
-    let to_work = frame(face.map(|v| structure.flat[v])).transpose();
-    let origin = structure.flat[face[0]];
+    let to_work = frame(face.map(|v| structure.rest[v])).transpose();
+    let origin = structure.rest[face[0]];
     let flat: Vec<DVec3> = structure
-        .flat
+        .rest
         .iter()
         .map(|p| to_work * (*p - origin))
         .collect();

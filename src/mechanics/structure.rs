@@ -74,17 +74,30 @@ pub struct Hinge {
     pub fin: bool,
 }
 
-/// The structure: the flat sheet's vertices, its bars and its hinges.
+/// How a bar measures its stretch (its energy is `1/2 E A L0 e^2`, so both agree to first order).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BarStrain {
+    /// `e = (L - L0) / L0`: the fold path's.
+    Engineering,
+    /// Green-Lagrange `e = (L^2 - L0^2) / (2 L0^2)`: MERLIN2's linear elastic bar (Liu and
+    /// Paulino 2017), so a load analysis can be compared with it.
+    Green,
+}
+
+/// The structure: its unstrained vertices, its bars and its hinges.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Structure {
-    /// The flat sheet: the crease pattern at `z = 0`, mm.
-    pub flat: Vec<DVec3>,
+    /// Where nothing is strained, mm: the flat sheet for the fold path, the folded form for a
+    /// load analysis.
+    pub rest: Vec<DVec3>,
     /// One bar per edge, in crease order.
     pub bars: Vec<Bar>,
     /// One hinge per edge between two faces, in crease order.
     pub hinges: Vec<Hinge>,
     /// The faces (vertex ids, counter-clockwise in the crease pattern).
     pub faces: Vec<[usize; 3]>,
+    /// How the bars measure stretch.
+    pub strain: BarStrain,
 }
 
 impl Structure {
@@ -144,10 +157,11 @@ impl Structure {
             }
         }
         Structure {
-            flat,
+            rest: flat,
             bars,
             hinges,
             faces: pattern.faces.iter().map(|f| f.v).collect(),
+            strain: BarStrain::Engineering,
         }
     }
 

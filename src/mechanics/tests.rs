@@ -2,7 +2,7 @@
 
 use super::energy::{Load, evaluate};
 use super::solve::{Supports, solve};
-use super::structure::{Bar, Hinge, Structure};
+use super::structure::{Bar, BarStrain, Hinge, Structure};
 use super::{SheetStiffness, dihedral};
 use glam::DVec3;
 
@@ -28,7 +28,7 @@ fn free_except(count: usize, fixed: &[usize]) -> Supports {
 fn a_bar_under_a_load_stretches_by_f_l_over_e_a() {
     // E A / L0 = 1300 * 2 / 50 = 52 N/mm; 13 N along the bar stretches it by 0.25 mm.
     let structure = Structure {
-        flat: vec![DVec3::ZERO, DVec3::new(50.0, 0.0, 0.0)],
+        rest: vec![DVec3::ZERO, DVec3::new(50.0, 0.0, 0.0)],
         bars: vec![Bar {
             v: [0, 1],
             rest: 50.0,
@@ -36,8 +36,9 @@ fn a_bar_under_a_load_stretches_by_f_l_over_e_a() {
         }],
         hinges: vec![],
         faces: vec![],
+        strain: BarStrain::Engineering,
     };
-    let mut x = structure.flat.clone();
+    let mut x = structure.rest.clone();
     let forces = [(1, DVec3::new(13.0, 0.0, 0.0))];
     let supports = free_except(2, &[0, 1, 2, 4, 5]);
     solve(
@@ -75,7 +76,8 @@ fn one_hinge(stiffness: f64) -> Structure {
             fin: false,
         }],
         faces: vec![[0, 1, 2], [1, 0, 3]],
-        flat,
+        rest: flat,
+        strain: BarStrain::Engineering,
     }
 }
 
@@ -86,7 +88,7 @@ fn a_hinge_under_a_moment_turns_by_m_over_k() {
     let k = 40.0;
     let structure = one_hinge(k);
     let (f, r) = (0.8, 25.0);
-    let mut x = structure.flat.clone();
+    let mut x = structure.rest.clone();
     // The face 0 1 2 is held; vertex 3 is free. Load control: the force in 100 increments.
     let supports = free_except(4, &[0, 1, 2, 3, 4, 5, 6, 7, 8]);
     for step in 1..=100 {
@@ -112,7 +114,7 @@ fn a_hinge_under_a_moment_turns_by_m_over_k() {
     }
     assert!((rho - lo).abs() < 1e-6, "{rho} vs {lo}");
     // A small moment: rotation M / K.
-    let mut x = structure.flat.clone();
+    let mut x = structure.rest.clone();
     let small = [(3, DVec3::new(0.0, 0.0, 1e-4))];
     solve(
         &structure,
@@ -128,8 +130,15 @@ fn a_hinge_under_a_moment_turns_by_m_over_k() {
 
 #[test]
 fn energy_gradients_and_hessians_are_their_central_differences() {
-    let structure = one_hinge(40.0);
-    let mut x = structure.flat.clone();
+    for strain in [BarStrain::Engineering, BarStrain::Green] {
+        central_differences(strain);
+    }
+}
+
+fn central_differences(strain: BarStrain) {
+    let mut structure = one_hinge(40.0);
+    structure.strain = strain;
+    let mut x = structure.rest.clone();
     x[3] = DVec3::new(15.3, -20.0, 14.0);
     x[2].z += 0.7;
     x[1].x += 0.2;
@@ -157,14 +166,14 @@ fn energy_gradients_and_hessians_are_their_central_differences() {
         let fd = (ep.energy - em.energy) / (2.0 * h);
         assert!(
             (eval.gradient[k] - fd).abs() < 1e-4 * (1.0 + fd.abs()),
-            "g{k}"
+            "{strain:?} g{k}"
         );
         for j in 0..12 {
             let fd = (ep.gradient[j] - em.gradient[j]) / (2.0 * h);
             let exact = dense[j * 12 + k];
             assert!(
                 (exact - fd).abs() < 1e-4 * (1.0 + fd.abs()),
-                "h{j},{k}: {exact} {fd}"
+                "{strain:?} h{j},{k}: {exact} {fd}"
             );
         }
     }
@@ -208,10 +217,11 @@ fn miura_vertex(alpha: f64) -> Structure {
     }
     let faces = (0..4).map(|i| [0, 1 + i, 1 + (i + 1) % 4]).collect();
     Structure {
-        flat,
+        rest: flat,
         bars,
         hinges,
         faces,
+        strain: BarStrain::Engineering,
     }
 }
 
@@ -222,7 +232,7 @@ fn a_miura_vertex_folds_rigidly_with_tan_half_angles_in_ratio_cos_alpha() {
     // Drive the zigzag crease 1 (at alpha) hard; the straight line 0 / 2 follows.
     structure.hinges[1].stiffness = 1e4;
     let supports = Supports::statically_determinate(5, [0, 1, 2]);
-    let mut x = structure.flat.clone();
+    let mut x = structure.rest.clone();
     x[3].z += 1e-3;
     let mut near = vec![0.0; 4];
     for step in 1..=12 {
@@ -289,10 +299,11 @@ fn the_contact_penalty_gradient_is_its_central_difference() {
     // block (the gap is linear in the vertex).
     use super::contact::ContactPair;
     let structure = Structure {
-        flat: vec![],
+        rest: vec![],
         bars: vec![],
         hinges: vec![],
         faces: vec![[0, 1, 2]],
+        strain: BarStrain::Engineering,
     };
     let x = vec![
         DVec3::new(0.0, 0.0, 0.1),

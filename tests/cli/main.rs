@@ -7,6 +7,7 @@ mod fit;
 mod guide_export;
 mod hostile;
 mod inspect;
+mod load;
 mod names;
 mod output;
 mod plot;
