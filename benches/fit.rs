@@ -30,6 +30,7 @@ fn main() {
             tucks: TuckWish::Inside,
             top: 5,
             seed: 1,
+            rank: tuckplot::fit::Rank::Size,
         };
         let mut times: Vec<Duration> = Vec::new();
         let mut last = None;

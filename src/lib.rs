@@ -70,6 +70,7 @@ pub mod seeded;
 pub mod shown;
 pub mod spatial;
 pub mod stage;
+pub mod strength;
 pub mod studio;
 pub mod testcut;
 pub mod tolerance;

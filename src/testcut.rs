@@ -15,9 +15,39 @@ const _: () = assert!(LADDER.len() <= crate::job::MAX_RUNGS, "a colour per rung"
 /// The testcut's sheet, mm: room for the 110 mm square and the pins.
 pub const TESTCUT_SHEET_MM: f64 = 160.0;
 
+/// The hinge test's strip, mm: cut free inside the square, scored across near one end; a weight
+/// hung at a lettered distance from the score turns it (the README's way to measure k).
+pub const HINGE_STRIP: HingeStrip = HingeStrip {
+    x: [-50.0, 50.0],
+    y: [-39.0, -28.0],
+    score_x: -35.0,
+    marks_mm: [20.0, 40.0, 60.0, 80.0],
+};
+
+/// The hinge test's strip: where it is cut, where it is scored and where its lever arm is
+/// lettered.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HingeStrip {
+    /// Its ends, CP frame x, mm.
+    pub x: [f64; 2],
+    /// Its sides, CP frame y, mm (its width is their difference).
+    pub y: [f64; 2],
+    /// The score across it, x, mm (the clamped end is to its left).
+    pub score_x: f64,
+    /// The lever arm's marks, mm from the score.
+    pub marks_mm: [f64; 4],
+}
+
+impl HingeStrip {
+    /// Its width, mm: the hinge length of the test.
+    pub fn width(&self) -> f64 {
+        self.y[1] - self.y[0]
+    }
+}
+
 /// The fixed part of the calibration pattern of `tuckplot testcut`, CP frame (mm, centred on
-/// 0): a 110 mm square cut out and a crease folded to 180 deg (a double score). The ladders of
-/// [`testcut_plan`] go inside the square.
+/// 0): a 110 mm square cut out, a crease folded to 180 deg (a double score) and the hinge
+/// test's strip (cut free, scored across). The ladders of [`testcut_plan`] go inside the square.
 pub fn testcut_segments() -> Vec<Segment> {
     let v = |x: f64, y: f64| DVec2::new(x, y);
     let s = |a: DVec2, b: DVec2, kind: CreaseKind, fold_deg: f64| Segment {
@@ -40,6 +70,20 @@ pub fn testcut_segments() -> Vec<Segment> {
         v(30.0, -45.0),
         CreaseKind::Mountain,
         -180.0,
+    ));
+    let h = HINGE_STRIP;
+    let corner = [
+        v(h.x[0], h.y[0]),
+        v(h.x[1], h.y[0]),
+        v(h.x[1], h.y[1]),
+        v(h.x[0], h.y[1]),
+    ];
+    out.extend((0..4).map(|k| s(corner[k], corner[(k + 1) % 4], CreaseKind::Boundary, 0.0)));
+    out.push(s(
+        v(h.score_x, h.y[0]),
+        v(h.score_x, h.y[1]),
+        CreaseKind::Mountain,
+        -90.0,
     ));
     out
 }
@@ -102,6 +146,22 @@ pub fn testcut_plan(name: &str, options: &PlotOptions) -> Result<Plan, PlotError
                 front.layers.push(l);
             }
         }
+        // The hinge strip's lever arm: a tick and its distance from the score at each mark.
+        let h = HINGE_STRIP;
+        for a in h.marks_mm {
+            let x = h.score_x + a;
+            lettering.paths.push(crate::job::Path::open(vec![
+                DVec2::new(x, h.y[1] - 3.0),
+                DVec2::new(x, h.y[1] - 0.5),
+            ]));
+            lettering.paths.extend(letters(
+                &crate::shown::number(a),
+                DVec2::new(x - 2.0, h.y[0] + 1.5),
+            ));
+        }
+        lettering
+            .paths
+            .extend(letters("K", DVec2::new(h.x[0] + 3.0, h.y[0] + 4.5)));
         front.layers.insert(0, lettering);
         let mut labels = Layer::new(Role::Reference, crate::job::Tool::none());
         labels.labels.push(crate::job::Label {

@@ -24,6 +24,7 @@ const LAYERS: &[&[&str]] = &[
     &["model"],
     &["job", "profile"],
     &["mechanics"],
+    &["strength"],
     &["stage"],
     &["write"],
     &["interchange", "report"],

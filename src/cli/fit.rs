@@ -41,6 +41,10 @@ pub struct FitArgs {
     /// Seed of the search's sampled start (the same seed gives the same result).
     #[arg(long, default_value_t = tuckplot::fit::DEFAULT_SEED)]
     pub seed: u64,
+    /// Order the candidates by their size error, or by their strength under the default load
+    /// (13 kg on sliding feet, as `tuckplot load`; each candidate takes seconds).
+    #[arg(long, value_enum, default_value = "size")]
+    pub rank: tuckplot::fit::Rank,
 }
 
 /// Run `tuckplot fit`.
@@ -55,6 +59,7 @@ pub fn run(args: FitArgs) -> anyhow::Result<()> {
         tucks: args.tucks,
         top: args.top,
         seed: args.seed,
+        rank: args.rank,
         ..FitRequest::new(args.family, args.order, size)
     };
     if let Some(sheet) = &args.sheet {

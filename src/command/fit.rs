@@ -90,6 +90,11 @@ pub fn run(command: &FitCommand) -> Result<FitOutcome, FitRunError> {
     crate::output::check_writable(&path)
         .map_err(|e| input(format!("output file {}: {e}", path.display())))?;
     let result = crate::fit::fit(&request).map_err(fit_error)?;
+    if let Some(gain) = &result.stronger_than_nearest {
+        remarks.push(Remark::Note(format!(
+            "ranked by strength, the first: {gain}"
+        )));
+    }
     let bytes = result.candidates[0].design.clone().into_bytes();
     let written = single(&Destination::Default, || path, bytes, &[])?;
     Ok(FitOutcome {
@@ -117,8 +122,9 @@ impl FitOutcome {
             request.margin_mm,
             result.evaluated
         );
+        let by_strength = request.rank == crate::fit::Rank::Strength;
         out.push_str(&format!(
-            "{:>2}  {:>23}  {:>6}  {:>15}  {:>5}  {:<16}  {:>8}  {:>9}  {}\n",
+            "{:>2}  {:>23}  {:>6}  {:>15}  {:>5}  {:<16}  {:>8}  {:>9}  {}{}\n",
             "#",
             "folded x y z (mm)",
             "error",
@@ -127,6 +133,11 @@ impl FitOutcome {
             "fins",
             "fin deg",
             "clear mm",
+            if by_strength {
+                format!("{:<26}  ", "strength")
+            } else {
+                String::new()
+            },
             "parameters"
         ));
         for (k, c) in result.candidates.iter().enumerate() {
@@ -148,8 +159,13 @@ impl FitOutcome {
                 .zip(&c.values)
                 .map(|(p, v)| format!("{}={v:.3}", p.name))
                 .collect();
+            let strength = match (by_strength, &c.strength) {
+                (false, _) => String::new(),
+                (true, Some(s)) => format!("{:<26}  ", s.describe()),
+                (true, None) => format!("{:<26}  ", "not analysed"),
+            };
             out.push_str(&format!(
-                "{:>2}  {:>7.1} {:>7.1} {:>7.1}  {:>5.1}%  {:>7.1} {:>7.1}  {:>4.0}%  {:<16}  {:>8}  {:>9}  {}\n",
+                "{:>2}  {:>7.1} {:>7.1} {:>7.1}  {:>5.1}%  {:>7.1} {:>7.1}  {:>4.0}%  {:<16}  {:>8}  {:>9}  {strength}{}\n",
                 k + 1,
                 m.folded.x,
                 m.folded.y,

@@ -7,9 +7,7 @@ use super::{CommandError, Remark, in_file, input, internal};
 use crate::Design;
 use crate::crease::CreasePattern;
 use crate::mechanics::SheetStiffness;
-use crate::mechanics::load::{
-    DEFAULT_KG, Feet, LoadAnalysis, LoadCase, MOST_STRAINED, STANDARD_GRAVITY, analyse, case,
-};
+use crate::mechanics::load::{Feet, LoadAnalysis, LoadCase, MOST_STRAINED, analyse, case};
 use crate::mechanics::part::{PANEL_BENDING_CONSTANT, PanelBending};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -37,11 +35,11 @@ impl LoadRequest {
     /// The paper's load (a 13 kg child) on sliding feet, faces in contact.
     pub fn new() -> LoadRequest {
         LoadRequest {
-            newton: DEFAULT_KG * STANDARD_GRAVITY,
-            feet: Feet::Sliding,
-            panel: PanelBending::Filipov2017,
+            newton: crate::strength::LOAD_N,
+            feet: crate::strength::FEET,
+            panel: crate::strength::PANEL,
             crease_stiffness: None,
-            contact: true,
+            contact: crate::strength::CONTACT,
             out: None,
             case: None,
         }

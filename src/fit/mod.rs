@@ -40,6 +40,18 @@ const NEARER_WEIGHT: f64 = 1e-3;
 /// Candidates are distinct when some parameter differs by this part of its range.
 const DISTINCT: f64 = 0.05;
 
+/// Candidates weighed under the default load when ranking by strength (at least).
+pub const STRENGTH_POOL: usize = 6;
+
+/// What orders the candidates that meet the target.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Rank {
+    /// The nearest the target size first (sturdier fins first among equals).
+    Size,
+    /// The strongest under the default load first (`tuckplot load` with no options).
+    Strength,
+}
+
 /// The search's work: samples, refined starts, step and evaluations per start.
 const BUDGET: Budget = Budget {
     samples: 320,
@@ -67,6 +79,8 @@ pub struct FitRequest {
     pub top: usize,
     /// Seed of the search's sampling: the same seed, the same candidates.
     pub seed: u64,
+    /// What orders the candidates.
+    pub rank: Rank,
 }
 
 /// A field of a [`FitRequest`], as errors name it.
@@ -115,6 +129,7 @@ impl FitRequest {
             tucks: TuckWish::Inside,
             top: DEFAULT_TOP,
             seed: DEFAULT_SEED,
+            rank: Rank::Size,
         }
     }
 }
@@ -130,6 +145,9 @@ pub enum FitError {
         /// Its value and the rule it breaks (`2 must be between 3 and 48`).
         problem: String,
     },
+    /// Ranking by strength needs the default material, which did not load.
+    #[error("strength: {0}")]
+    Strength(String),
     /// The family reaches no member within the tolerance: `constraint` says what stops it,
     /// `closest` what came nearest.
     #[error("unreachable: {constraint}; {closest}")]
@@ -154,6 +172,9 @@ pub struct Candidate {
     pub size_error: f64,
     /// The design file, commented.
     pub design: String,
+    /// How it carries the default load (ranking by strength only; `None` if it could not be
+    /// analysed).
+    pub strength: Option<crate::strength::Strength>,
 }
 
 impl Candidate {
@@ -172,6 +193,9 @@ pub struct FitResult {
     pub candidates: Vec<Candidate>,
     /// How many members were built and measured.
     pub evaluated: usize,
+    /// Ranking by strength: how the first compares with the candidate nearest the target size
+    /// (`None` when that is the first, or either could not be analysed).
+    pub stronger_than_nearest: Option<String>,
 }
 
 /// The scale and the size error of a member measured at scale 1, on the request's sheet:
@@ -406,8 +430,12 @@ pub fn fit(request: &FitRequest) -> Result<FitResult, FitError> {
     // Sorted by the objective, which is about the size error: past the first few that miss,
     // the rest miss too.
     let mut examined = 0;
+    let pool = match request.rank {
+        Rank::Size => request.top,
+        Rank::Strength => request.top.max(STRENGTH_POOL),
+    };
     for s in all.iter().filter(|s| s.value.is_finite()) {
-        if candidates.len() >= request.top || examined >= 4 * request.top + 8 {
+        if candidates.len() >= pool || examined >= 4 * pool + 8 {
             break;
         }
         let values = values_at(request.family, &s.x);
@@ -435,10 +463,67 @@ pub fn fit(request: &FitRequest) -> Result<FitResult, FitError> {
     if candidates.is_empty() {
         return Err(unreachable(request, closest, &all));
     }
+    let stronger_than_nearest = match request.rank {
+        Rank::Size => None,
+        Rank::Strength => rank_by_strength(&mut candidates)?,
+    };
+    candidates.truncate(request.top);
     Ok(FitResult {
         candidates,
         evaluated,
+        stronger_than_nearest,
     })
+}
+
+/// Weigh every candidate under the default load on the default material and put the strongest
+/// first (a candidate that could not be analysed last; ties keep the size order). Says how the
+/// first compares with the one nearest the target.
+fn rank_by_strength(candidates: &mut Vec<Candidate>) -> Result<Option<String>, FitError> {
+    let material = crate::profile::material(crate::plot::DEFAULT_PROFILE)
+        .map_err(|e| FitError::Strength(e.to_string()))?;
+    let sheet = crate::mechanics::SheetStiffness::of(&material);
+    let weighed = parallel_map(std::mem::take(candidates), |mut c| {
+        c.strength = built(&c.design)
+            .ok()
+            .and_then(|m| crate::strength::Strength::of(&m.pattern, &sheet).ok());
+        c
+    });
+    let nearest = weighed[0].clone();
+    let mut order: Vec<(usize, Candidate)> = weighed.into_iter().enumerate().collect();
+    order.sort_by(|(a, ca), (b, cb)| match (&ca.strength, &cb.strength) {
+        (Some(x), Some(y)) => x.stronger(y).then(a.cmp(b)),
+        (Some(_), None) => std::cmp::Ordering::Less,
+        (None, Some(_)) => std::cmp::Ordering::Greater,
+        (None, None) => a.cmp(b),
+    });
+    let first_was = order[0].0;
+    *candidates = order.into_iter().map(|(_, c)| c).collect();
+    for c in candidates.iter_mut() {
+        let line = match &c.strength {
+            Some(s) => format!(
+                "# Under the default load ({:.1} N on sliding feet, {}): it {}.\n",
+                s.load_n,
+                material.name,
+                s.describe()
+            ),
+            None => "# Under the default load: it could not be analysed.\n".into(),
+        };
+        if let Some(at) = c.design.find("#\n# Family parameters:") {
+            c.design.insert_str(at, &line);
+        }
+    }
+    Ok(
+        match (first_was, &candidates[0].strength, &nearest.strength) {
+            (0, _, _) => None,
+            (_, Some(a), Some(b)) => Some(format!(
+                "it {}; the candidate nearest the target size {}: {}",
+                a.describe(),
+                b.describe(),
+                a.versus(b)
+            )),
+            _ => None,
+        },
+    )
 }
 
 /// A member written at its scale with its tucks as found, rebuilt and measured; and whether
@@ -464,6 +549,7 @@ fn finished(request: &FitRequest, values: &[f64]) -> Option<(Candidate, bool)> {
             measure,
             size_error,
             design,
+            strength: None,
         },
         capped,
     ))

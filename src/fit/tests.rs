@@ -12,6 +12,7 @@ fn request(family: Family, order: usize, sheet: f64, size: (f64, f64)) -> FitReq
         tucks: TuckWish::Inside,
         top: 3,
         seed: 1,
+        rank: Rank::Size,
     }
 }
 

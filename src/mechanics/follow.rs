@@ -26,8 +26,8 @@ const MAX_HALVINGS: usize = 10;
 const STEP_TOL_REL: f64 = 1e-11;
 /// An increment that converges in this many iterations lets the next one be longer.
 const EASY_ITERATIONS: usize = 4;
-/// Refinements of the limit point (each with increments an eighth as long).
-const LIMIT_REFINEMENTS: usize = 3;
+/// Refinements of the limit point by default (each with increments an eighth as long).
+pub const LIMIT_REFINEMENTS: usize = 3;
 
 /// What is followed: a structure on its supports, a reference load `F` (3 entries a vertex).
 #[derive(Debug, Clone, Copy)]
@@ -62,6 +62,9 @@ pub struct Stepping {
     /// The largest change of the load factor in one increment (an increment that changes it
     /// more is retried shorter, so the curve has points where the part stiffens fast).
     pub max_step: f64,
+    /// Refinements of a limit point, each with increments an eighth as long (0: the highest
+    /// point of the path as followed).
+    pub limit_refinements: usize,
 }
 
 /// A point of the path: a load factor and the structure's state in equilibrium with it.
@@ -356,8 +359,46 @@ fn at_load(
     })
 }
 
+/// Newton at a fixed load may cycle where a contact switches on and off between its iterations;
+/// then the point within this part of the target is found on the path instead.
+const TARGET_REL: f64 = 1e-6;
+/// The most shortenings of the increment that passed the target.
+const TARGET_BISECTIONS: usize = 48;
+
+/// The point of the path within [`TARGET_REL`] of the load factor `target`: the increment from
+/// `from` (of length `passed`, which went past it) shortened by bisection.
+fn near_target(
+    system: &mut System,
+    problem: &Problem,
+    from: &Equilibrium,
+    control: &Option<Control>,
+    passed: f64,
+    target: f64,
+) -> Result<(Equilibrium, usize), MechanicsError> {
+    let (mut lo, mut hi) = (0.0, passed);
+    let mut iterations = 0;
+    for _ in 0..TARGET_BISECTIONS {
+        let b = 0.5 * (lo + hi);
+        let mut trial = control.clone();
+        let (eq, its) = increment(system, problem, from, &mut trial, b)?;
+        iterations += its;
+        if (eq.lambda - target).abs() <= TARGET_REL * target.abs() {
+            return Ok((eq, iterations));
+        }
+        if eq.lambda < target {
+            lo = b;
+        } else {
+            hi = b;
+        }
+    }
+    Err(MechanicsError::NotConverged {
+        steps: TARGET_BISECTIONS,
+    })
+}
+
 /// One increment, retried shorter (halving `b`) while it fails or changes the load factor by
-/// more than `max_step`; an easy one lets the next be longer, up to `longest`.
+/// more than `max_step`; an easy one lets the next be longer, up to `longest`. Also returns the
+/// length it took.
 fn increment_or_shorter(
     system: &mut System,
     problem: &Problem,
@@ -365,7 +406,7 @@ fn increment_or_shorter(
     control: &mut Option<Control>,
     b: &mut f64,
     (max_step, longest): (f64, f64),
-) -> Result<(Equilibrium, usize), MechanicsError> {
+) -> Result<(Equilibrium, usize, f64), MechanicsError> {
     let mut last = None;
     let mut tried = 0;
     for _ in 0..=MAX_HALVINGS {
@@ -373,10 +414,11 @@ fn increment_or_shorter(
         match increment(system, problem, from, &mut trial, *b) {
             Ok((eq, its)) if (eq.lambda - from.lambda).abs() <= max_step => {
                 *control = trial;
+                let used = *b;
                 if its <= EASY_ITERATIONS && (eq.lambda - from.lambda).abs() < 0.5 * max_step {
                     *b = (*b * 1.5).min(longest);
                 }
-                return Ok((eq, its + tried));
+                return Ok((eq, its + tried, used));
             }
             Ok((_, its)) => {
                 tried += its;
@@ -408,7 +450,8 @@ pub fn follow(
     let mut at_target = None;
     while points.len() <= stepping.max_increments {
         let from = points.last().expect("a path has its start");
-        let (next, its) = increment_or_shorter(
+        let before = control.clone();
+        let (next, its, used) = increment_or_shorter(
             &mut system,
             problem,
             from,
@@ -426,7 +469,14 @@ pub fn follow(
                 .zip(&next.x)
                 .map(|(a, c)| *a + (*c - *a) * t)
                 .collect();
-            let (eq, its) = at_load(&mut system, problem, stepping.target, guess, &from.near)?;
+            let (eq, its) = match at_load(&mut system, problem, stepping.target, guess, &from.near)
+            {
+                Ok(found) => found,
+                Err(MechanicsError::NotConverged { .. }) => {
+                    near_target(&mut system, problem, from, &before, used, stepping.target)?
+                }
+                Err(e) => return Err(e),
+            };
             iterations += its;
             points.push(eq.clone());
             at_target = Some(eq);
@@ -461,7 +511,7 @@ pub fn follow(
 }
 
 /// The highest point near `points[peak]`, followed again from the point before it with
-/// shorter increments, [`LIMIT_REFINEMENTS`] times.
+/// shorter increments, `stepping.limit_refinements` times.
 fn refine_limit(
     problem: &Problem,
     points: &[Equilibrium],
@@ -480,7 +530,7 @@ fn refine_limit(
     let (_, y) = system.solve(problem, &points[0].x, &points[0].near, &|_| vec![f.clone()])?;
     let first_norm = dot(&y[0], &y[0]);
     let mut longest = stepping.first;
-    for _ in 0..LIMIT_REFINEMENTS {
+    for _ in 0..stepping.limit_refinements {
         longest /= 8.0;
         let mut b = longest;
         let mut control = Some(Control {
@@ -490,7 +540,7 @@ fn refine_limit(
         let mut here = from.clone();
         let mut before = from.clone();
         for _ in 0..64 {
-            let (next, its) = increment_or_shorter(
+            let (next, its, _) = increment_or_shorter(
                 &mut system,
                 problem,
                 &here,
@@ -574,6 +624,7 @@ mod tests {
             target: 2.0 * p_max,
             past_limit: 30,
             max_step: 0.1 * p_max,
+            limit_refinements: LIMIT_REFINEMENTS,
         };
         let start = Equilibrium::start(structure.rest.clone(), vec![]);
         let path = follow(&problem, start, &stepping).unwrap();
@@ -594,6 +645,41 @@ mod tests {
             fell |= p.lambda < 0.9 * p_max && z < h / 3f64.sqrt();
         }
         assert!(fell, "the path goes on past the limit point");
+    }
+
+    #[test]
+    fn the_point_near_the_target_is_found_on_the_path_by_shortening_the_increment() {
+        // The fallback of Newton at the load: from the unloaded truss, an increment past the
+        // target shortened until its load is within TARGET_REL of it, on the closed-form path.
+        let (c, h, k) = (100.0, 20.0, 50.0);
+        let structure = von_mises(c, h, k);
+        let l0sq = c * c + h * h;
+        let p_max = 2.0 * k * h.powi(3) / (3.0 * 3f64.sqrt() * l0sq);
+        let supports = fixed_but(3, &[6, 8]);
+        let mut reference = vec![0.0; 9];
+        reference[8] = -1.0;
+        let problem = Problem {
+            structure: &structure,
+            rest: &[],
+            contacts: &[],
+            contact_stiffness: 0.0,
+            supports: &supports,
+            reference: &reference,
+            scale: 200.0,
+        };
+        let mut system = System::new(&supports);
+        let start = Equilibrium::start(structure.rest.clone(), vec![]);
+        let target = 0.3 * p_max;
+        let (eq, _) =
+            near_target(&mut system, &problem, &start, &None, 0.5 * p_max, target).unwrap();
+        assert!(
+            (eq.lambda - target).abs() <= TARGET_REL * target,
+            "{}",
+            eq.lambda
+        );
+        assert_ne!(eq.lambda, target, "found on the path, not by load control");
+        let z = eq.x[2].z;
+        assert!((eq.lambda - k * z * (h * h - z * z) / l0sq).abs() < 1e-9 * p_max);
     }
 
     #[test]
@@ -650,6 +736,7 @@ mod tests {
             target: 1.0,
             past_limit: 0,
             max_step: 0.1,
+            limit_refinements: LIMIT_REFINEMENTS,
         };
         let path = follow(&problem, Equilibrium::start(rest, vec![0.0]), &stepping).unwrap();
         let end = path.at_target.unwrap();

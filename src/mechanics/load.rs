@@ -337,6 +337,7 @@ pub fn analyse(case: &LoadCase, feet: Feet) -> Result<LoadAnalysis, LoadError> {
         target: 1.0,
         past_limit: PAST_LIMIT,
         max_step: MAX_LOAD_STEP,
+        limit_refinements: super::follow::LIMIT_REFINEMENTS,
     };
     let start = Equilibrium::start(case.structure.rest.clone(), rest.clone());
     let supports = match feet {

@@ -258,14 +258,22 @@ fn testcut_rungs_that_a_clamped_device_sends_alike_are_said() {
         "V 200 FS29",
         "V 230 FS31",
         "V 260 FS31",
+        // The hinge strip's lever arm: its marks and its letter.
+        "20",
+        "40",
+        "60",
+        "80",
+        "K",
     ];
-    let expected: f64 = texts
-        .iter()
-        .flat_map(|t| {
-            tuckplot::stage::lettering::text_paths(t, glam::DVec2::ZERO, glam::DVec2::X, 2.0)
-        })
-        .map(|p| p.length())
-        .sum();
+    let ticks = 4.0 * 2.5;
+    let expected: f64 = ticks
+        + texts
+            .iter()
+            .flat_map(|t| {
+                tuckplot::stage::lettering::text_paths(t, glam::DVec2::ZERO, glam::DVec2::X, 2.0)
+            })
+            .map(|p| p.length())
+            .sum::<f64>();
     assert!(
         (drawn - expected).abs() < 1e-3,
         "lettered {drawn} mm, the forces {expected} mm"

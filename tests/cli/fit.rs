@@ -111,3 +111,59 @@ fn a_target_out_of_reach_is_exit_2_with_the_constraint_and_no_file() {
         assert!(!file.exists());
     }
 }
+
+#[test]
+fn ranked_by_strength_the_candidates_come_strongest_first_as_load_measures_them() {
+    let dir = temp_dir("fit-strength");
+    let file = dir.join("stool.toml");
+    let run = tuckplot([
+        "fit",
+        "--family",
+        "stool",
+        "--order",
+        "8",
+        "--size",
+        "220x150",
+        "--rank",
+        "strength",
+        "--out",
+        file.to_str().unwrap(),
+    ]);
+    let table = run.ok().to_string();
+    // "holds 127.5 N at 4.75 mm" per row: every fitted stool holds, the stiffest first.
+    let deflections: Vec<f64> = table
+        .lines()
+        .filter_map(|l| l.split(" holds 127.5 N at ").nth(1))
+        .map(|rest| rest.split(" mm").next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(deflections.len(), 5, "{table}");
+    assert!(
+        deflections.windows(2).all(|w| w[0] <= w[1]),
+        "{deflections:?}"
+    );
+    // The design written is the first, and `load` measures what the table says of it.
+    let text = std::fs::read_to_string(&file).unwrap();
+    assert!(
+        text.contains(&format!("it holds 127.5 N at {:.2} mm.", deflections[0])),
+        "{text}"
+    );
+    let out = dir.join("load");
+    let load = tuckplot([
+        "load",
+        file.to_str().unwrap(),
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let report: Value = serde_json::from_str(load.ok()).unwrap();
+    let measured = report["deflection_mm"].as_f64().unwrap();
+    assert!((measured - deflections[0]).abs() <= 0.005, "{measured}");
+    // Ranked by size, the first is another: the note says how much stiffer this one is.
+    assert!(
+        run.stderr
+            .contains("ranked by strength, the first: it holds 127.5 N at")
+            && run.stderr.contains("times as stiff at the load"),
+        "{}",
+        run.stderr
+    );
+}

@@ -167,6 +167,9 @@ pub(super) fn order_layers(
             }
             ordered.push(p);
         }
+        if layer.role == crate::job::Role::Cut {
+            ordered = super::inside_first(ordered);
+        }
         at = ordered.last().map_or(at, |p| p.ends().1);
         layer.paths = ordered;
     }

@@ -20,6 +20,7 @@ use crate::job::Job;
 use glam::DVec2;
 
 mod greedy_edge;
+mod inside_first;
 mod join;
 mod layers;
 mod lin_kernighan;
@@ -30,6 +31,7 @@ mod patching;
 mod stroke;
 mod tour;
 
+pub use inside_first::inside_first;
 pub use join::join;
 pub use layers::{finish_costs, order_strokes, order_with};
 pub use nearest::{Grid, NearestEnds};
