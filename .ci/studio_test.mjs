@@ -158,6 +158,26 @@ try {
   execFileSync(bin, ['plot', design, '--out', join(dir, 'out')], { stdio: 'ignore' });
   step('saved; inspect --json equals the page; plot accepts the file');
 
+  // Will it hold? The page's analysis under the default load is `tuckplot load`'s, and both
+  // pictures are drawn.
+  await page.click('#load');
+  await page.waitForFunction(() => window.studio.load, null, { timeout: 120000 });
+  const loaded = await page.evaluate(async () => {
+    const img = (id) => document.getElementById(id);
+    await Promise.all(['load-curve', 'load-energy'].map((id) => img(id).decode()));
+    return {
+      error: window.studio.load.error, report: window.studio.load.report,
+      note: img('load-note').textContent,
+      sizes: ['load-curve', 'load-energy'].map((id) => [img(id).naturalWidth, img(id).naturalHeight]),
+    };
+  });
+  assert.ok(!loaded.error, loaded.error);
+  const cli = JSON.parse(execFileSync(bin, ['load', design, '--json', '--out', join(dir, 'load')], { encoding: 'utf8' }));
+  assert.deepEqual(loaded.report, cli, 'the page analyses the part as tuckplot load does');
+  for (const [w, h] of loaded.sizes) assert.ok(w > 100 && h > 100, JSON.stringify(loaded.sizes));
+  await page.locator('#load-box').screenshot({ path: join(shots, 'studio-load.png') });
+  step(`load: ${loaded.note}; the same report as tuckplot load`);
+
   // Plot from the page: the manifest's run order and the files, each one a link that serves it.
   await page.click('#plot');
   await page.waitForFunction(() => window.studio.lastRun, null, { timeout: 60000 });

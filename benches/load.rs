@@ -29,7 +29,7 @@ fn model(sample: &str) -> tuckplot::Model {
 
 fn main() {
     let pp = SheetStiffness::of(&tuckplot::profile::material("polypropylene-0.75mm").unwrap());
-    let load_n = tuckplot::strength::LOAD_N;
+    let load_n = tuckplot::mechanics::strength::LOAD_N;
     println!(
         "{:<14} {:<30} {:>8} {:>10} {:>10} {:>10} {:>7}",
         "sample", "case", "s", "linear mm", "at load", "collapse N", "solves"

@@ -118,6 +118,13 @@ pub enum Warning {
         /// Region id.
         region: String,
     },
+    /// `prefer = "strong"`: the choices were not weighed, so the search's first is kept.
+    StrengthUnknown {
+        /// Region id.
+        region: String,
+        /// Why.
+        why: String,
+    },
 }
 
 impl Warning {
@@ -129,6 +136,7 @@ impl Warning {
             Warning::InconsistentTip { .. } => "inconsistent_tip",
             Warning::TuckReplaced { .. } => "tuck_replaced_by_search",
             Warning::ThinFinFace { .. } => "thin_fin_face",
+            Warning::StrengthUnknown { .. } => "strength_unknown",
         }
     }
 
@@ -156,6 +164,10 @@ impl std::fmt::Display for Warning {
             Warning::InconsistentTip { region } => write!(
                 f,
                 "inconsistent_tip: the stacking rule disagrees between the seams of the fin of {region}: its two layers would cross, so it counts as penetrating"
+            ),
+            Warning::StrengthUnknown { region, why } => write!(
+                f,
+                "strength_unknown for {region}: prefer = \"strong\" kept the search's first choice, because {why}"
             ),
         }
     }
@@ -268,6 +280,27 @@ fn shaped_strip(
     Ok((strip, warnings))
 }
 
+/// The crease pattern and folded mesh of the strip with `fins` (the last step of [`build`];
+/// the strength stage folds other choices of a fin with it).
+pub fn assemble(
+    strip: &Strip,
+    regions: &[Region],
+    fins: &[&Fin],
+    outside: Side,
+    tol: &Tolerances,
+) -> Result<CreasePattern, GeometryError> {
+    let mut builder = crease::surface_builder(strip, tol)?;
+    for (k, fin) in fins.iter().enumerate() {
+        crease::add_fin(&mut builder, strip, k, fin)?;
+    }
+    let mut pattern = builder.finish(
+        &crease::edge_context(strip, regions),
+        tol.flat_deg.to_radians(),
+    )?;
+    crease::apply_fin_folds(&mut pattern, fins, outside, tol.flat_deg.to_radians());
+    Ok(pattern)
+}
+
 /// Build the model of a design (S3-S12).
 pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildError> {
     let tol = options.tol;
@@ -334,18 +367,8 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
     }
     let fin_refs: Vec<&Fin> = fins.iter().map(|f| &f.fin).collect();
     // The full crease pattern.
-    let mesh_fail = |e: GeometryError| fail(design.shape_line, BuildPlace::CreasePattern, e.into());
-    let mut builder = crease::surface_builder(&strip, &tol).map_err(mesh_fail)?;
-    for (k, fin) in fin_refs.iter().enumerate() {
-        crease::add_fin(&mut builder, &strip, k, fin).map_err(mesh_fail)?;
-    }
-    let mut pattern = builder
-        .finish(
-            &crease::edge_context(&strip, &regions),
-            tol.flat_deg.to_radians(),
-        )
-        .map_err(mesh_fail)?;
-    crease::apply_fin_folds(&mut pattern, &fin_refs, outside, tol.flat_deg.to_radians());
+    let pattern = assemble(&strip, &regions, &fin_refs, outside, &tol)
+        .map_err(|e| fail(design.shape_line, BuildPlace::CreasePattern, e.into()))?;
     let probes = crease::wedge0_faces(&pattern);
     let overlaps = crease::face_overlaps(&pattern, &probes, tol.tri_rel * strip.scale());
     let fin_hits = tuck::fin_hits(&strip, &surface, &fin_refs);

@@ -331,9 +331,22 @@ pub fn folded_svg(name: &str, model: &crate::Model) -> Result<String, TooManySeg
 
 /// The picture as an SVG document `width_mm` wide.
 pub fn svg(picture: &Picture, width_mm: f64, title: &str) -> String {
+    svg_above(picture, width_mm, title, 0.0, &|_| String::new())
+}
+
+/// [`svg`] with `below_mm` more at the bottom, filled by `below` (SVG elements, given the
+/// height where that strip starts, in the picture's mm): a key or a caption.
+pub fn svg_above(
+    picture: &Picture,
+    width_mm: f64,
+    title: &str,
+    below_mm: f64,
+    below: &dyn Fn(f64) -> String,
+) -> String {
     let size = (picture.hi - picture.lo).max(DVec2::splat(1e-9));
     let scale = width_mm / size.x;
     let height = size.y * scale;
+    let total = height + below_mm;
     let at = |p: DVec2| {
         let q = (p - picture.lo) * scale;
         format!("{:.3},{:.3}", q.x, height - q.y)
@@ -342,7 +355,7 @@ pub fn svg(picture: &Picture, width_mm: f64, title: &str) -> String {
     let mut o = String::new();
     let _ = writeln!(
         o,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width_mm:.1}mm\" height=\"{height:.1}mm\" viewBox=\"0 0 {width_mm:.3} {height:.3}\">"
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width_mm:.1}mm\" height=\"{total:.1}mm\" viewBox=\"0 0 {width_mm:.3} {total:.3}\">"
     );
     let _ = writeln!(o, "<title>{}</title>", crate::write::svg::xml_escape(title));
     for s in &picture.shapes {
@@ -366,6 +379,9 @@ pub fn svg(picture: &Picture, width_mm: f64, title: &str) -> String {
                 );
             }
         }
+    }
+    if below_mm > 0.0 {
+        o.push_str(&below(height));
     }
     o.push_str("</svg>\n");
     o

@@ -1,7 +1,7 @@
 //! `export`: the crease pattern or the folded form in an interchange format, one file.
 
 use super::deliver::{Destination, Written, default_folder, single};
-use super::{CommandError, Remark, in_file, input, internal};
+use super::{CommandError, Remark, in_file, internal};
 use crate::Design;
 use crate::interchange::ExportFormat;
 
@@ -49,12 +49,12 @@ pub fn run(design: &Design, request: &ExportRequest) -> Result<ExportOutcome, Co
             request.fold_states
         )));
     }
-    let model = crate::build(design, &crate::ModelOptions::default()).map_err(input)?;
+    let (model, chosen) = super::built(design, &crate::ModelOptions::default())?;
     let segs = crate::plot::segments(&model);
     crate::plot::check_resolution(&segs, EXPORT_STEP_MM, "the exported numbers")
         .map_err(in_file(&design.file))?;
     let mut sheet = crate::interchange::Sheet::new(&design.name, &model.pattern);
-    let mut remarks = Vec::new();
+    let mut remarks = chosen;
     // The fold path of a design a plot would cut (an untucked or invalid one is no sheet to fold).
     let foldable = crate::plot::check_plottable(&model).is_ok();
     if request.format == ExportFormat::Fold && request.fold_states > 0 && foldable {

@@ -44,7 +44,7 @@ pub struct GuideOutcome {
 
 /// Print the fold guide of `design`.
 pub fn run(design: &Design, request: &GuideRequest) -> Result<GuideOutcome, CommandError> {
-    let model = crate::build(design, &crate::ModelOptions::default()).map_err(input)?;
+    let (model, chosen) = super::built(design, &crate::ModelOptions::default())?;
     // A guide folds what a plot would cut: an invalid, untucked or penetrating design has no
     // guide either.
     crate::plot::check_plottable(&model).map_err(in_file(&design.file))?;
@@ -58,7 +58,8 @@ pub fn run(design: &Design, request: &GuideRequest) -> Result<GuideOutcome, Comm
         .and_then(|f| f.profile.clone())
         .unwrap_or_else(|| crate::plot::DEFAULT_PROFILE.into());
     let sheet = design.sheet_mm().unwrap_or(crate::plot::DEFAULT_SHEET_MM);
-    let remarks = pdf_text_warning(&design.name).into_iter().collect();
+    let mut remarks = chosen;
+    remarks.extend(pdf_text_warning(&design.name));
     let bytes = pdf(
         design,
         &model,

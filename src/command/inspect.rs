@@ -66,7 +66,8 @@ pub struct InspectOutcome {
 /// Inspect `design` as `request` says.
 pub fn run(design: &Design, request: &InspectRequest) -> Result<InspectOutcome, CommandError> {
     let options = ModelOptions { tol: request.tol };
-    let model = crate::build(design, &options).map_err(input)?;
+    let built = crate::strong::build(design, &options).map_err(input)?;
+    let model = built.model;
     if let Some(search) = &request.search {
         let result =
             crate::model::search_region(&model, &search.region, search.extend, search.prefer)
@@ -98,7 +99,7 @@ pub fn run(design: &Design, request: &InspectRequest) -> Result<InspectOutcome, 
         }
         None => None,
     };
-    let mut report = Report::new(design, &model);
+    let mut report = Report::new(design, &model).with_strength(&built.strong);
     if request.segments {
         report = report.with_segments(&model);
     }

@@ -10,6 +10,7 @@ use crate::mechanics::SheetStiffness;
 use crate::mechanics::load::{Feet, LoadAnalysis, LoadCase, MOST_STRAINED, analyse, case};
 use crate::mechanics::part::{PANEL_BENDING_CONSTANT, PanelBending};
 use serde::Serialize;
+use std::fmt::Write;
 use std::path::PathBuf;
 
 /// What to analyse.
@@ -35,11 +36,11 @@ impl LoadRequest {
     /// The paper's load (a 13 kg child) on sliding feet, faces in contact.
     pub fn new() -> LoadRequest {
         LoadRequest {
-            newton: crate::strength::LOAD_N,
-            feet: crate::strength::FEET,
-            panel: crate::strength::PANEL,
+            newton: crate::mechanics::strength::LOAD_N,
+            feet: crate::mechanics::strength::FEET,
+            panel: crate::mechanics::strength::PANEL,
             crease_stiffness: None,
-            contact: crate::strength::CONTACT,
+            contact: crate::mechanics::strength::CONTACT,
             out: None,
             case: None,
         }
@@ -214,10 +215,30 @@ fn kb_value(panel: PanelBending) -> serde_json::Value {
     }
 }
 
-/// Analyse `design` under the load `request` asks for.
-pub fn run(design: &Design, request: &LoadRequest) -> Result<LoadOutcome, CommandError> {
+/// The analysis of a design and its pictures, before anything is written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Analysed {
+    /// The report.
+    pub report: LoadReport,
+    /// The analysis itself.
+    pub analysis: LoadAnalysis,
+    /// What the user should know.
+    pub remarks: Vec<Remark>,
+    /// The load-deflection curve, SVG.
+    pub curve_svg: String,
+    /// The folded part shaded by strain energy, SVG.
+    pub energy_svg: String,
+    /// The case analysed.
+    pub case: LoadCase,
+    /// The sheet's stiffness.
+    pub sheet: SheetStiffness,
+}
+
+/// Analyse `design` under the load `request` asks for and draw it (its `out` and `case` are
+/// not used: nothing is written).
+pub fn analysed(design: &Design, request: &LoadRequest) -> Result<Analysed, CommandError> {
     let (profile, sheet) = sheet_of(design, request)?;
-    let model = crate::build(design, &crate::ModelOptions::default()).map_err(input)?;
+    let (model, chosen) = super::built(design, &crate::ModelOptions::default())?;
     crate::plot::check_plottable(&model).map_err(in_file(&design.file))?;
     let pattern = &model.pattern;
     let load_case = case(
@@ -232,15 +253,14 @@ pub fn run(design: &Design, request: &LoadRequest) -> Result<LoadOutcome, Comman
     let report = report_of(
         design, &profile, &sheet, request, &load_case, &analysis, pattern,
     );
-    let mut remarks = Vec::new();
+    let mut remarks = chosen;
     if let Some(n) = report.collapse_load_n {
         remarks.push(Remark::Warning(format!(
             "the part collapses at {n:.1} N, under the {:.1} N asked for",
             request.newton
         )));
     }
-    let json = serde_json::to_string_pretty(&report).map_err(|e| internal("the report", e))?;
-    let curve = crate::chart::svg(&crate::chart::Curve {
+    let curve_svg = crate::chart::svg(&crate::chart::Curve {
         title: &format!(
             "{}: load and deflection ({} feet{})",
             design.name,
@@ -258,23 +278,50 @@ pub fn run(design: &Design, request: &LoadRequest) -> Result<LoadOutcome, Comman
             [n, d]
         }),
     });
-    let shaded = energy_svg(design, &model, &analysis);
+    let energy_svg = energy_svg(design, &model, &analysis);
+    Ok(Analysed {
+        report,
+        analysis,
+        remarks,
+        curve_svg,
+        energy_svg,
+        case: load_case,
+        sheet,
+    })
+}
+
+/// Analyse `design` under the load `request` asks for; write the report and the pictures (and
+/// the case file, if asked).
+pub fn run(design: &Design, request: &LoadRequest) -> Result<LoadOutcome, CommandError> {
+    let done = analysed(design, request)?;
+    let json = serde_json::to_string_pretty(&done.report).map_err(|e| internal("the report", e))?;
     let out = request
         .out
         .clone()
         .unwrap_or_else(|| default_folder(&design.name));
+    let png = |svg: &str| {
+        crate::png::of_svg(svg, crate::png::WIDTH_PX).map_err(|e| internal("a picture", e))
+    };
     let files: Vec<(String, Vec<u8>)> = vec![
         (
             format!("{}.load.json", design.name),
             (json + "\n").into_bytes(),
         ),
         (
+            format!("{}.load-curve.png", design.name),
+            png(&done.curve_svg)?,
+        ),
+        (
             format!("{}.load-curve.svg", design.name),
-            curve.into_bytes(),
+            done.curve_svg.into_bytes(),
+        ),
+        (
+            format!("{}.load-energy.png", design.name),
+            png(&done.energy_svg)?,
         ),
         (
             format!("{}.load-energy.svg", design.name),
-            shaded.into_bytes(),
+            done.energy_svg.into_bytes(),
         ),
     ];
     let borrowed: Vec<(String, &[u8])> = files
@@ -283,7 +330,7 @@ pub fn run(design: &Design, request: &LoadRequest) -> Result<LoadOutcome, Comman
         .collect();
     let mut written = vec![folder(&out, &borrowed, "load", &[&design.file])?];
     if let Some(destination) = &request.case {
-        let case_file = case_file(&load_case, &sheet, request);
+        let case_file = case_file(&done.case, &done.sheet, request);
         let text = serde_json::to_string_pretty(&case_file).map_err(|e| internal("the case", e))?;
         written.push(single(
             destination,
@@ -293,9 +340,9 @@ pub fn run(design: &Design, request: &LoadRequest) -> Result<LoadOutcome, Comman
         )?);
     }
     Ok(LoadOutcome {
-        report,
-        analysis,
-        remarks,
+        report: done.report,
+        analysis: done.analysis,
+        remarks: done.remarks,
         written,
     })
 }
@@ -463,12 +510,51 @@ fn energy_svg(design: &Design, model: &crate::Model, analysis: &LoadAnalysis) ->
     let view = crate::render::View::oblique(35f64.to_radians(), 30f64.to_radians());
     let picture =
         crate::render::picture_coloured(pattern, view, &|f| ramp((density[f] / top).powf(0.4)));
-    crate::render::svg(
+    // Where the energy is shown: at the load, or at the collapse when that came first.
+    let at = analysis.collapse_load_n.map_or_else(
+        || format!("at {:.1} N", analysis.load_n),
+        |n| format!("at the collapse, {n:.1} N"),
+    );
+    // The key: the ramp from none to the darkest, and what it measures.
+    let key = |top_y: f64| {
+        let mut o = String::new();
+        let (x0, width, y) = (10.0, 90.0, top_y + 4.0);
+        for k in 0..30 {
+            let t = k as f64 / 29.0;
+            let [r, g, b] = ramp(t);
+            let _ = writeln!(
+                o,
+                "<rect x=\"{:.3}\" y=\"{y:.3}\" width=\"{:.3}\" height=\"4\" fill=\"#{r:02x}{g:02x}{b:02x}\"/>",
+                x0 + width * k as f64 / 30.0,
+                width / 30.0 + 0.05
+            );
+        }
+        let _ = writeln!(
+            o,
+            "<g font-family=\"sans-serif\" font-size=\"3.2\" fill=\"#222\">\
+             <text x=\"{x0}\" y=\"{:.3}\">0</text>\
+             <text x=\"{:.3}\" y=\"{:.3}\" text-anchor=\"end\">{} N mm/mm\u{b2} and up</text>\
+             <text x=\"{x0}\" y=\"{:.3}\">strain energy per area {at}</text></g>",
+            y + 8.5,
+            x0 + width,
+            y + 8.5,
+            {
+                // Three significant figures.
+                let digits = (2 - top.log10().floor() as i32).clamp(0, 12) as usize;
+                format!("{top:.digits$}")
+            },
+            y - 1.0,
+        );
+        o
+    };
+    crate::render::svg_above(
         &picture,
         160.0,
         &format!(
-            "{}: strain energy per area at {:.1} N (darkest from {:.3e} N mm/mm^2)",
-            design.name, analysis.load_n, top
+            "{}: strain energy per area {at} (darkest from {:.3e} N mm/mm^2)",
+            design.name, top
         ),
+        16.0,
+        &key,
     )
 }

@@ -46,6 +46,28 @@ pub enum Remark {
     Note(String),
 }
 
+/// Build `design` as the commands do, its `prefer = "strong"` tucks chosen for strength, with a
+/// note per such tuck saying what was chosen and how it compares.
+pub(crate) fn built(
+    design: &crate::Design,
+    options: &crate::ModelOptions,
+) -> Result<(crate::Model, Vec<Remark>), CommandError> {
+    let built = crate::strong::build(design, options).map_err(input)?;
+    let notes = built
+        .strong
+        .iter()
+        .map(|t| {
+            Remark::Note(format!(
+                "tuck {} chosen for strength under {:.1} N: {}",
+                t.region,
+                crate::mechanics::strength::LOAD_N,
+                t.summary()
+            ))
+        })
+        .collect();
+    Ok((built.model, notes))
+}
+
 /// A mistake in the input, as its own message.
 pub(crate) fn input(e: impl Display) -> CommandError {
     CommandError::Input(e.to_string())

@@ -76,7 +76,7 @@ pub struct PlotOutcome {
 
 /// Plot `design` as `request` says, into its folder.
 pub fn run(design: &Design, request: &PlotRequest) -> Result<PlotOutcome, CommandError> {
-    let model = crate::build(design, &crate::ModelOptions::default()).map_err(input)?;
+    let (model, chosen) = super::built(design, &crate::ModelOptions::default())?;
     crate::plot::check_plottable(&model).map_err(in_file(&design.file))?;
     // The request's profile is the user's own (relative to where they are); the design's is
     // found beside the design.
@@ -121,7 +121,7 @@ pub fn run(design: &Design, request: &PlotRequest) -> Result<PlotOutcome, Comman
     if formats.iter().any(|f| f.writer().sent_to_device()) {
         crate::plot::check_sheet_fits(options.sheet_mm, &options.device).map_err(input)?;
     }
-    let mut remarks = Vec::new();
+    let mut remarks = chosen;
     if request.guide || formats.contains(&Format::Pdf) {
         remarks.extend(pdf_text_warning(&design.name));
     }

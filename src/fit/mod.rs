@@ -174,7 +174,7 @@ pub struct Candidate {
     pub design: String,
     /// How it carries the default load (ranking by strength only; `None` if it could not be
     /// analysed).
-    pub strength: Option<crate::strength::Strength>,
+    pub strength: Option<crate::mechanics::strength::Strength>,
 }
 
 impl Candidate {
@@ -485,7 +485,7 @@ fn rank_by_strength(candidates: &mut Vec<Candidate>) -> Result<Option<String>, F
     let weighed = parallel_map(std::mem::take(candidates), |mut c| {
         c.strength = built(&c.design)
             .ok()
-            .and_then(|m| crate::strength::Strength::of(&m.pattern, &sheet).ok());
+            .and_then(|m| crate::mechanics::strength::Strength::of(&m.pattern, &sheet).ok());
         c
     });
     let nearest = weighed[0].clone();

@@ -598,26 +598,57 @@ mod tests {
         Supports { free: s }
     }
 
+    /// The truss of the closed-form tests: c = 100, h = 20, k = 50, its apex loaded downward
+    /// (reference load 1 N), free to move in x and z only.
+    struct Truss {
+        h: f64,
+        k: f64,
+        l0sq: f64,
+        p_max: f64,
+        structure: Structure,
+        supports: Supports,
+        reference: Vec<f64>,
+    }
+
+    impl Truss {
+        fn new() -> Truss {
+            let (c, h, k) = (100.0, 20.0, 50.0);
+            let l0sq = c * c + h * h;
+            let mut reference = vec![0.0; 9];
+            reference[8] = -1.0;
+            Truss {
+                h,
+                k,
+                l0sq,
+                // P_max = 2 k h^3 / (3 sqrt(3) L0^2).
+                p_max: 2.0 * k * h.powi(3) / (3.0 * 3f64.sqrt() * l0sq),
+                structure: von_mises(c, h, k),
+                supports: fixed_but(3, &[6, 8]),
+                reference,
+            }
+        }
+
+        fn problem(&self) -> Problem<'_> {
+            Problem {
+                structure: &self.structure,
+                rest: &[],
+                contacts: &[],
+                contact_stiffness: 0.0,
+                supports: &self.supports,
+                reference: &self.reference,
+                scale: 200.0,
+            }
+        }
+    }
+
     #[test]
     fn a_two_bar_truss_snaps_through_at_its_closed_form_limit_load() {
         // P(z) = k z (h^2 - z^2) / L0^2, highest at z = h / sqrt 3:
         // P_max = 2 k h^3 / (3 sqrt(3) L0^2).
-        let (c, h, k) = (100.0, 20.0, 50.0);
-        let structure = von_mises(c, h, k);
-        let l0sq = c * c + h * h;
-        let p_max = 2.0 * k * h.powi(3) / (3.0 * 3f64.sqrt() * l0sq);
-        let supports = fixed_but(3, &[6, 8]);
-        let mut reference = vec![0.0; 9];
-        reference[8] = -1.0;
-        let problem = Problem {
-            structure: &structure,
-            rest: &[],
-            contacts: &[],
-            contact_stiffness: 0.0,
-            supports: &supports,
-            reference: &reference,
-            scale: 200.0,
-        };
+        let truss = Truss::new();
+        let (h, k, l0sq, p_max) = (truss.h, truss.k, truss.l0sq, truss.p_max);
+        let structure = &truss.structure;
+        let problem = truss.problem();
         let stepping = Stepping {
             first: 0.1 * p_max,
             max_increments: 400,
@@ -651,23 +682,11 @@ mod tests {
     fn the_point_near_the_target_is_found_on_the_path_by_shortening_the_increment() {
         // The fallback of Newton at the load: from the unloaded truss, an increment past the
         // target shortened until its load is within TARGET_REL of it, on the closed-form path.
-        let (c, h, k) = (100.0, 20.0, 50.0);
-        let structure = von_mises(c, h, k);
-        let l0sq = c * c + h * h;
-        let p_max = 2.0 * k * h.powi(3) / (3.0 * 3f64.sqrt() * l0sq);
-        let supports = fixed_but(3, &[6, 8]);
-        let mut reference = vec![0.0; 9];
-        reference[8] = -1.0;
-        let problem = Problem {
-            structure: &structure,
-            rest: &[],
-            contacts: &[],
-            contact_stiffness: 0.0,
-            supports: &supports,
-            reference: &reference,
-            scale: 200.0,
-        };
-        let mut system = System::new(&supports);
+        let truss = Truss::new();
+        let (h, k, l0sq, p_max) = (truss.h, truss.k, truss.l0sq, truss.p_max);
+        let (structure, supports) = (&truss.structure, &truss.supports);
+        let problem = truss.problem();
+        let mut system = System::new(supports);
         let start = Equilibrium::start(structure.rest.clone(), vec![]);
         let target = 0.3 * p_max;
         let (eq, _) =

@@ -322,8 +322,26 @@ impl LoadCase {
     }
 }
 
+/// How closely a path is followed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Precision {
+    /// A limit point refined and the curve followed past it.
+    Full,
+    /// The path up to the load or its highest point only (to compare designs).
+    Coarse,
+}
+
 /// The analysis of a load case on a floor.
 pub fn analyse(case: &LoadCase, feet: Feet) -> Result<LoadAnalysis, LoadError> {
+    analyse_to(case, feet, Precision::Full)
+}
+
+/// The analysis of a load case on a floor, followed as closely as `precision` says.
+pub fn analyse_to(
+    case: &LoadCase,
+    feet: Feet,
+    precision: Precision,
+) -> Result<LoadAnalysis, LoadError> {
     if let Feet::Friction(mu) = feet
         && !(mu.is_finite() && mu >= 0.0)
     {
@@ -335,9 +353,15 @@ pub fn analyse(case: &LoadCase, feet: Feet) -> Result<LoadAnalysis, LoadError> {
         first: FIRST_INCREMENT,
         max_increments: MAX_INCREMENTS,
         target: 1.0,
-        past_limit: PAST_LIMIT,
+        past_limit: match precision {
+            Precision::Full => PAST_LIMIT,
+            Precision::Coarse => 0,
+        },
         max_step: MAX_LOAD_STEP,
-        limit_refinements: super::follow::LIMIT_REFINEMENTS,
+        limit_refinements: match precision {
+            Precision::Full => super::follow::LIMIT_REFINEMENTS,
+            Precision::Coarse => 0,
+        },
     };
     let start = Equilibrium::start(case.structure.rest.clone(), rest.clone());
     let supports = match feet {
@@ -448,6 +472,20 @@ pub fn analyse(case: &LoadCase, feet: Feet) -> Result<LoadAnalysis, LoadError> {
         end: end.x.clone(),
         iterations: followed.iterations,
     })
+}
+
+/// The deflection of the linear response alone (one solve; friction feet stick at first).
+pub fn linear_deflection(case: &LoadCase, feet: Feet) -> Result<f64, LoadError> {
+    let rest = case.rest_angles();
+    let reference = case.reference();
+    let start = Equilibrium::start(case.structure.rest.clone(), rest.clone());
+    let supports = match feet {
+        Feet::Sliding => &case.sliding,
+        _ => &case.pinned,
+    };
+    let problem = case.problem(&rest, supports, &reference);
+    let linear = linear_response(&problem, &start.x, &start.near)?;
+    Ok(-mean_z(case, &linear))
 }
 
 fn mean_z(case: &LoadCase, u: &[DVec3]) -> f64 {

@@ -16,6 +16,7 @@ pub mod order;
 pub mod part;
 pub mod path;
 pub mod solve;
+pub mod strength;
 pub mod structure;
 #[cfg(test)]
 mod tests;

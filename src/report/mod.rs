@@ -257,6 +257,36 @@ pub struct FinReport {
     pub alternatives: Vec<AlternativeReport>,
     /// With `search = true`: how the choice was made.
     pub search: Option<SearchSummary>,
+    /// With `prefer = "strong"`: the choice and the search's first under the default load.
+    pub strength: Option<StrengthReport>,
+}
+
+/// A choice weighed under the default load.
+#[derive(Debug, Clone, Serialize)]
+pub struct WeighedChoice {
+    /// Parameters of the t-points.
+    pub s: Vec<f64>,
+    /// The roots.
+    pub roots: Vec<crate::tuck::Root>,
+    /// Its class.
+    pub class: FinClass,
+    /// Its analysis under the default load (null when it could not be made).
+    pub strength: Option<crate::mechanics::strength::Strength>,
+}
+
+/// How `prefer = "strong"` chose (the default load: `tuckplot load` with no options).
+#[derive(Debug, Clone, Serialize)]
+pub struct StrengthReport {
+    /// Distinct penetration-free fins the search found.
+    pub choices: usize,
+    /// Weighed (followed to the load or their highest point).
+    pub weighed: usize,
+    /// The strongest, the fin.
+    pub chosen: WeighedChoice,
+    /// The search's first choice.
+    pub default: WeighedChoice,
+    /// How they compare, in words.
+    pub summary: String,
 }
 
 /// Size of the full mesh.
@@ -310,6 +340,16 @@ fn fin_report(tf: &crate::tuck::TuckedFin) -> FinReport {
             on_surface: r.on_surface,
             mixed: r.mixed,
         }),
+        strength: None,
+    }
+}
+
+fn weighed(c: &crate::mechanics::strength::TuckStrength) -> WeighedChoice {
+    WeighedChoice {
+        s: c.s.iter().map(|&x| round(x)).collect(),
+        roots: c.roots.clone(),
+        class: c.class,
+        strength: c.strength,
     }
 }
 
@@ -321,6 +361,23 @@ fn round(x: f64) -> f64 {
 }
 
 impl Report {
+    /// The report with how its `prefer = "strong"` tucks were chosen.
+    pub fn with_strength(mut self, strong: &[crate::mechanics::strength::StrongTuck]) -> Report {
+        for fin in &mut self.fins {
+            fin.strength = strong
+                .iter()
+                .find(|t| t.region == fin.region)
+                .map(|t| StrengthReport {
+                    choices: t.choices,
+                    weighed: t.weighed,
+                    chosen: weighed(&t.chosen),
+                    default: weighed(&t.default),
+                    summary: t.summary(),
+                });
+        }
+        self
+    }
+
     /// Build the report of a model.
     pub fn new(design: &Design, model: &Model) -> Report {
         let n = model.strip.last();

@@ -172,6 +172,9 @@ impl Report {
                         sr.tried, sr.penetration_free, sr.flap, sr.tuck, sr.on_surface, sr.mixed
                     );
                 }
+                if let Some(st) = &f.strength {
+                    let _ = writeln!(o, "             strength: {}", st.summary);
+                }
             }
             let _ = writeln!(
                 o,

@@ -139,6 +139,34 @@ pub fn fold(state: &State, body: &[u8]) -> Reply {
     )
 }
 
+/// The folded part under the default load (as `tuckplot load` with no options): its report and
+/// its two pictures (the load-deflection curve, the part shaded by strain energy).
+pub fn load(state: &State, body: &[u8]) -> Reply {
+    let request: BuildRequest = match parse(body) {
+        Ok(r) => r,
+        Err(r) => return r,
+    };
+    let (design, _, _) = match build_view(&state.design, &request.doc.to_toml()) {
+        Ok(built) => built,
+        Err(p) => return problem(&p),
+    };
+    match crate::command::load::analysed(&design, &crate::command::load::LoadRequest::new()) {
+        Ok(done) => Reply::json(
+            200,
+            &json!({
+                "report": done.report,
+                "curve_svg": done.curve_svg,
+                "energy_svg": done.energy_svg,
+                "remarks": done.remarks.iter().map(|r| match r {
+                    crate::command::Remark::Warning(w) => format!("warning: {w}"),
+                    crate::command::Remark::Note(n) => format!("note: {n}"),
+                }).collect::<Vec<_>>(),
+            }),
+        ),
+        Err(e) => Reply::refused(422, &e.to_string()),
+    }
+}
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SearchRequest {

@@ -120,6 +120,7 @@ impl Studio {
                     "api/build" => api::build(state, &body),
                     "api/search" => api::search(state, &body),
                     "api/fold" => api::fold(state, &body),
+                    "api/load" => api::load(state, &body),
                     "api/save" => api::save(state, &body),
                     "api/run" => api::run(state, &body, run),
                     _ => Reply::refused(404, "no such request"),

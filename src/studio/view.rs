@@ -133,11 +133,14 @@ impl Problem {
 /// Validate and build design text (as the command line does) and the view of it.
 pub fn build_view(file: &Path, text: &str) -> Result<(Design, Model, View), Problem> {
     let design = crate::design::parse(file, text).map_err(|e| Problem::of_design(&e))?;
-    let model = crate::build(&design, &crate::ModelOptions::default()).map_err(|e| Problem {
-        kind: e.source.kind().to_string(),
-        message: e.to_string(),
-        field: e.place.to_string(),
-    })?;
+    let mut model =
+        crate::build(&design, &crate::ModelOptions::default()).map_err(|e| Problem {
+            kind: e.source.kind().to_string(),
+            message: e.to_string(),
+            field: e.place.to_string(),
+        })?;
+    // Weighing a strong tuck's choices takes seconds: not on every edit.
+    crate::strong::unweighed(&design, &mut model);
     let view = view(&design, &model);
     Ok((design, model, view))
 }

@@ -19,6 +19,9 @@ pub enum Prefer {
     Tuck,
     /// Flaps outside first.
     Flap,
+    /// The strongest part under the default load, among the choices the search ranks first
+    /// (any class that is not mixed); the model's strength stage picks it.
+    Strong,
 }
 
 /// One entry of the search table.
@@ -127,6 +130,12 @@ pub fn root_combos(m: usize) -> Vec<Vec<Root>> {
 /// counts as `ok`, and ranks last anyway), then the smallest `sum |s_j - j/(m+1)|`, then roots
 /// with more `+1` first (lexicographic on `-roots`), then `s`.
 pub fn best_entry(entries: &[SearchEntry], m: usize, prefer: Option<Prefer>) -> Option<usize> {
+    ranked(entries, m, prefer).first().copied()
+}
+
+/// Every `ok` entry, in the order of the S12 ranking (best first); `Strong` ranks no class
+/// first.
+pub fn ranked(entries: &[SearchEntry], m: usize, prefer: Option<Prefer>) -> Vec<usize> {
     let centre = |s: &[f64]| {
         s.iter()
             .enumerate()
@@ -138,23 +147,26 @@ pub fn best_entry(entries: &[SearchEntry], m: usize, prefer: Option<Prefer>) -> 
         (Some(Prefer::Tuck), Some(FinClass::Tuck)) | (Some(Prefer::Flap), Some(FinClass::Flap)) => {
             0
         }
+        (Some(Prefer::Strong) | None, _) => 0,
         (Some(_), _) => 1,
-        (None, _) => 0,
     };
-    (0..entries.len())
+    let mut ok: Vec<usize> = (0..entries.len())
         .filter(|&k| entries[k].status == "ok")
-        .min_by(|&a, &b| {
-            let (ea, eb) = (&entries[a], &entries[b]);
-            class_rank(ea.class)
-                .cmp(&class_rank(eb.class))
-                .then(
-                    centre(&ea.s)
-                        .partial_cmp(&centre(&eb.s))
-                        .unwrap_or(Ordering::Equal),
-                )
-                .then_with(|| ea.roots.cmp(&eb.roots))
-                .then(ea.s.partial_cmp(&eb.s).unwrap_or(Ordering::Equal))
-        })
+        .collect();
+    ok.sort_by(|&a, &b| {
+        let (ea, eb) = (&entries[a], &entries[b]);
+        class_rank(ea.class)
+            .cmp(&class_rank(eb.class))
+            .then(
+                centre(&ea.s)
+                    .partial_cmp(&centre(&eb.s))
+                    .unwrap_or(Ordering::Equal),
+            )
+            .then_with(|| ea.roots.cmp(&eb.roots))
+            .then(ea.s.partial_cmp(&eb.s).unwrap_or(Ordering::Equal))
+            .then(a.cmp(&b))
+    });
+    ok
 }
 
 /// Run the S12 search on one region; with `extend`, only the roots vary. Refused before any

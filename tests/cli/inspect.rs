@@ -775,3 +775,52 @@ fn a_path_that_falls_short_of_the_folded_form_says_so() {
         run.stderr
     );
 }
+
+#[test]
+fn a_strong_tuck_reports_its_choice_and_the_search_s_first_under_the_load() {
+    let dir = super::util::temp_dir("inspect-strong");
+    let file = dir.join("flap-quad-strong.toml");
+    let text = std::fs::read_to_string(super::util::path("samples/flap-quad.toml"))
+        .unwrap()
+        .replace(
+            "s = [0.3]\nroots = [1]",
+            "search = true\nprefer = \"strong\"",
+        );
+    std::fs::write(&file, text).unwrap();
+    let report: serde_json::Value =
+        serde_json::from_str(super::util::inspect(&file, &["--json"]).ok()).unwrap();
+    let fin = &report["fins"][0];
+    let strength = &fin["strength"];
+    assert_eq!(strength["chosen"]["s"], fin["s"]);
+    assert_eq!(strength["chosen"]["roots"], fin["roots"]);
+    let deflection = |w: &serde_json::Value| w["strength"]["deflection_mm"].as_f64().unwrap();
+    let (chosen, default) = (
+        deflection(&strength["chosen"]),
+        deflection(&strength["default"]),
+    );
+    assert!(chosen <= default, "{chosen} vs {default}");
+    let load_n = strength["chosen"]["strength"]["load_n"].as_f64().unwrap();
+    assert!((load_n - 13.0 * 9.80665).abs() < 1e-9, "{load_n}");
+    let summary = strength["summary"].as_str().unwrap();
+    assert!(
+        summary.contains(&format!("holds 127.5 N at {chosen:.2} mm"))
+            && summary.contains(&format!("holds 127.5 N at {default:.2} mm")),
+        "{summary}"
+    );
+    // Every command builds it so, and says so: plot notes the choice.
+    let out = dir.join("plot");
+    let plot = super::util::tuckplot([
+        "plot",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    plot.ok();
+    assert!(
+        plot.stderr.contains(&format!(
+            "tuck R:2-6 chosen for strength under 127.5 N: {summary}"
+        )),
+        "{}",
+        plot.stderr
+    );
+}

@@ -53,6 +53,25 @@ fn the_stool_on_sliding_feet_collapses_and_says_where() {
     ] {
         assert!(dir.join("out").join(name).is_file(), "{name}");
     }
+    // Each picture also as PNG, 1200 px wide, in the SVG's proportion (its width and height in mm).
+    for name in ["stool.load-curve", "stool.load-energy"] {
+        let png = std::fs::read(dir.join("out").join(format!("{name}.png"))).unwrap();
+        let picture = resvg::tiny_skia::Pixmap::decode_png(&png).unwrap();
+        let svg = std::fs::read_to_string(dir.join("out").join(format!("{name}.svg"))).unwrap();
+        let mm = |attr: &str| -> f64 {
+            let at = svg.find(&format!("{attr}=\"")).unwrap() + attr.len() + 2;
+            svg[at..].split("mm").next().unwrap().parse().unwrap()
+        };
+        assert_eq!(picture.width(), 1200, "{name}");
+        let height = (1200.0 * mm("height") / mm("width")).ceil() as u32;
+        assert!(
+            picture.height().abs_diff(height) <= 1,
+            "{name}: {}",
+            picture.height()
+        );
+        let drawn = picture.pixels().iter().filter(|c| c.red() < 200).count();
+        assert!(drawn > 1000, "{name}: {drawn} pixels drawn");
+    }
     let written: Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("out/stool.load.json")).unwrap())
             .unwrap();

@@ -486,6 +486,32 @@ async function showFold() {
     + (r.reaches_folded_form ? '' : '; it falls short of the folded form');
 }
 
+// Will it hold? The folded part of the document shown under the default load (api/load, as
+// `tuckplot load`): the curve and the part shaded by strain energy, and the verdict.
+async function showLoad() {
+  if (!state.doc) return;
+  $('load-box').hidden = false;
+  $('load-note').textContent = 'analysing the folded part under 13 kg...';
+  const { status, json } = await api('api/load', { doc: clone(state.doc) });
+  if (status !== 200) {
+    state.load = { error: json.error ?? json.problem?.message ?? 'no analysis' };
+    $('load-note').textContent = state.load.error;
+    $('load-curve').removeAttribute('src');
+    $('load-energy').removeAttribute('src');
+    return;
+  }
+  const svg = (text) => `data:image/svg+xml;charset=utf-8,${encodeURIComponent(text)}`;
+  $('load-curve').src = svg(json.curve_svg);
+  $('load-energy').src = svg(json.energy_svg);
+  const r = json.report;
+  state.load = { report: r };
+  $('load-note').textContent = (r.holds
+    ? `holds ${r.load_n.toFixed(1)} N: it sinks ${r.deflection_mm.toFixed(2)} mm`
+    : `collapses at ${r.collapse_load_n?.toFixed(1) ?? '?'} N, under the ${r.load_n.toFixed(1)} N asked for`)
+    + ` (${r.feet} feet, ${r.profile}; linear ${r.linear_deflection_mm.toFixed(2)} mm)`;
+}
+
+$('load').addEventListener('click', showLoad);
 $('fold').addEventListener('input', showFold);
 $('undo').addEventListener('click', undo);
 $('redo').addEventListener('click', redo);
@@ -502,4 +528,4 @@ document.addEventListener('keydown', (e) => {
 setInterval(watch, 1500);
 
 state.ready = load().then(start3d);
-window.studioApi = { save, runCommand, runSearch, undo, redo, showFold, view3d: () => view3d };
+window.studioApi = { save, runCommand, runSearch, undo, redo, showFold, showLoad, view3d: () => view3d };
