@@ -24,7 +24,10 @@ pub const FEET: Feet = Feet::Sliding;
 pub const PANEL: PanelBending = PanelBending::Filipov2017;
 /// Faces in contact push on each other by default.
 pub const CONTACT: bool = true;
-/// Choices weighed at most, spread evenly over their ranking.
+/// Choices whose linear deflection is taken (to set mirror images aside) at most, spread evenly
+/// over their ranking: the S12 grid's m = 2 regions have up to 144 choices.
+pub const SCREENED: usize = 64;
+/// Choices weighed at most, spread evenly over the distinct ones.
 pub const WEIGHED: usize = 24;
 
 /// How a folded part carries the default load.
@@ -128,7 +131,7 @@ pub struct Strongest {
     pub weighed: Vec<Weighed>,
     /// Index into `weighed` of the strongest (the default when none could be analysed).
     pub chosen: usize,
-    /// Choices left when mirror images are set aside.
+    /// Screened choices left when mirror images are set aside.
     pub distinct: usize,
 }
 
@@ -180,7 +183,8 @@ pub struct TuckStrength {
 pub struct StrongTuck {
     /// Region id.
     pub region: String,
-    /// Distinct penetration-free fins the search found (a mirror image of another counts once).
+    /// Distinct penetration-free fins among those screened (a mirror image of another counts
+    /// once).
     pub choices: usize,
     /// Distinct choices weighed (followed to the load or their highest point).
     pub weighed: usize,
@@ -228,7 +232,8 @@ impl StrongTuck {
 const MIRROR_REL: f64 = 1e-9;
 
 /// Weigh `choices` (ranked best first; `pattern_of` builds each one's folded part, or says why
-/// it cannot): mirror images set aside by their linear deflection, up to [`WEIGHED`] of the rest
+/// it cannot): up to [`SCREENED`] of them, mirror images set aside by their linear deflection, up
+/// to [`WEIGHED`] of the rest
 /// followed coarsely, the strongest (ties: the earlier ranked) and the first analysed fully; the
 /// stronger of those two by the full analysis is chosen. `None` without choices.
 pub fn strongest<C: Sync>(
@@ -239,16 +244,22 @@ pub fn strongest<C: Sync>(
     if choices.is_empty() {
         return None;
     }
-    let linear: Vec<Result<f64, String>> = parallel_map((0..choices.len()).collect(), |k| {
+    // The linear deflection of up to SCREENED choices, to set mirror images aside.
+    let mut linear: Vec<Option<Result<f64, String>>> = vec![None; choices.len()];
+    let screened = spread(choices.len(), SCREENED);
+    let found = parallel_map(screened.clone(), |k| {
         let pattern = pattern_of(&choices[k])?;
         let case =
             load::case(&pattern, sheet, PANEL, LOAD_N, CONTACT).map_err(|e| e.to_string())?;
         load::linear_deflection(&case, FEET).map_err(|e| e.to_string())
     });
+    for (&k, d) in screened.iter().zip(found) {
+        linear[k] = Some(d);
+    }
     let mut distinct: Vec<usize> = Vec::new();
-    for (k, d) in linear.iter().enumerate() {
-        let mirrored = |j: &usize| match (&linear[*j], d) {
-            (Ok(a), Ok(b)) => (a - b).abs() <= MIRROR_REL * a.abs().max(b.abs()),
+    for &k in &screened {
+        let mirrored = |j: &usize| match (&linear[*j], &linear[k]) {
+            (Some(Ok(a)), Some(Ok(b))) => (a - b).abs() <= MIRROR_REL * a.abs().max(b.abs()),
             _ => false,
         };
         if k == 0 || !distinct.iter().any(mirrored) {
@@ -266,8 +277,8 @@ pub fn strongest<C: Sync>(
     let mut weighed: Vec<Weighed> = parallel_map(picked, |index| Weighed {
         index,
         coarse: match &linear[index] {
-            Err(why) => Err(why.clone()),
-            Ok(_) => analysed(index, Precision::Coarse),
+            Some(Err(why)) => Err(why.clone()),
+            _ => analysed(index, Precision::Coarse),
         },
         full: None,
     });
