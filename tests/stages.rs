@@ -9,8 +9,11 @@ use tuckplot::profile::{self, Material};
 use tuckplot::stage;
 
 fn plain_material() -> Material {
-    // No stop-short, no double scores, no perforation: lengths must be kept exactly.
+    // No stop-short, no double scores, no perforation, and a sheet of no thickness (its hinges
+    // close on the crease lines, so the thickness stage moves nothing): lengths must be kept
+    // exactly.
     let mut m = profile::material("polypropylene-0.75mm").unwrap();
+    m.thickness_mm = 0.0;
     m.double_score_above_deg = 180.0;
     m.mountain.stop_short_mm = 0.0;
     m.valley.stop_short_mm = 0.0;
@@ -309,17 +312,34 @@ fn stop_short_at_busy_vertices_only() {
 fn many_score_ends_at_a_vertex_are_spread_a_millimetre_apart() {
     // On-surface's centre: 24 scores meet there. At the 1 mm stop-short their ends were 0.26 mm
     // apart (a tear point); now they stop where the nearest two are 1 mm apart, and no further.
-    let m = profile::material("polypropylene-0.75mm").unwrap();
+    // A sheet of no thickness, scored once per crease, keeps every score on its crease: the ends
+    // on one circle. The 0.75 mm sheet's scores move (the thickness stage), and their ends stay
+    // as far apart.
+    let mut thin = profile::material("polypropylene-0.75mm").unwrap();
+    thin.thickness_mm = 0.0;
+    thin.double_score_above_deg = 180.0;
     let segs = sample_segments("on-surface");
-    let (front, back, _) =
-        stage::scored_split(&segs, &m, "t", DVec2::splat(500.0), FlipAxis::Vertical);
-    let ends: Vec<DVec2> = [&front, &back]
-        .iter()
-        .flat_map(|j| j.layers.iter().filter(|l| l.cut_by_device))
-        .flat_map(|l| &l.paths)
-        .flat_map(|p| [p.points[0], *p.points.last().unwrap()])
-        .filter(|q| q.length() < 6.0)
-        .collect();
+    let thick = profile::material("polypropylene-0.75mm").unwrap();
+    // The score ends within `radius` of the centre, both sides.
+    let centre_ends = |m: &Material, radius: f64| -> Vec<DVec2> {
+        let (front, back, _) =
+            stage::scored_split(&segs, m, "t", DVec2::splat(500.0), FlipAxis::Vertical);
+        [&front, &back]
+            .iter()
+            .flat_map(|j| j.layers.iter().filter(|l| l.cut_by_device))
+            .flat_map(|l| l.paths.clone())
+            .flat_map(|p| [p.points[0], *p.points.last().unwrap()])
+            .filter(|q| q.length() < radius)
+            .collect()
+    };
+    let ends = centre_ends(&thick, 8.0);
+    assert_eq!(ends.len(), 24, "24 ends at the centre");
+    for (i, a) in ends.iter().enumerate() {
+        for b in &ends[i + 1..] {
+            assert!(a.distance(*b) >= tuckplot::stage::stop_short::MIN_END_GAP_MM - 1e-6);
+        }
+    }
+    let ends = centre_ends(&thin, 6.0);
     assert_eq!(ends.len(), 24, "24 ends at the centre");
     let mut nearest = f64::INFINITY;
     for (i, a) in ends.iter().enumerate() {

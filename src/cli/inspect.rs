@@ -31,6 +31,10 @@ pub struct InspectArgs {
     /// Write the folded mesh (surface and fins; creases grouped by kind) as Wavefront OBJ.
     #[arg(long, value_name = "FILE")]
     pub obj: Option<PathBuf>,
+    /// The material profile (a built-in's name or a TOML file) whose thickness the report's
+    /// closure is for; default: the design's profile, else polypropylene-0.75mm.
+    #[arg(long, value_name = "NAME|FILE")]
+    pub profile: Option<String>,
     /// Creases with |fold angle| below this many degrees count as almost flat (F).
     #[arg(long, default_value_t = tuckplot::tolerance::DEFAULT_FLAT_DEG, value_name = "DEG")]
     pub flat_deg: f64,
@@ -61,6 +65,7 @@ pub fn run(args: InspectArgs) -> anyhow::Result<()> {
             flat_deg: args.flat_deg,
             ..Tolerances::default()
         },
+        profile: args.profile,
     };
     let done = tuckplot::command::inspect::run(&design, &request).map_err(failed)?;
     if let Some(obj) = &done.obj {

@@ -51,12 +51,7 @@ pub fn run(design: &Design, request: &GuideRequest) -> Result<GuideOutcome, Comm
     let segs = crate::plot::segments(&model);
     crate::plot::check_resolution(&segs, GUIDE_STEP_MM, "the printed guide")
         .map_err(in_file(&design.file))?;
-    // The cover names the profile as the design writes it.
-    let material = design
-        .fabrication
-        .as_ref()
-        .and_then(|f| f.profile.clone())
-        .unwrap_or_else(|| crate::plot::DEFAULT_PROFILE.into());
+    let material = super::folding::material_of(design)?;
     let sheet = design.sheet_mm().unwrap_or(crate::plot::DEFAULT_SHEET_MM);
     let mut remarks = chosen;
     remarks.extend(pdf_text_warning(&design.name));
@@ -84,7 +79,7 @@ pub(crate) fn pdf(
     design: &Design,
     model: &Model,
     paper: (f64, f64),
-    material: &str,
+    material: &crate::profile::Material,
     sheet: (f64, f64),
     flip_axis: FlipAxis,
     pieces: Vec<crate::stage::seams::Piece>,

@@ -18,6 +18,9 @@ pub struct InspectRequest {
     pub obj: Option<std::path::PathBuf>,
     /// The tolerances of the build (what counts as flat).
     pub tol: Tolerances,
+    /// The material profile whose thickness the report closes (a built-in's name or a file);
+    /// `None`: the design's, else the default.
+    pub profile: Option<String>,
 }
 
 /// One region's search: which region, whether to go beyond the design's own choices, and the
@@ -41,6 +44,7 @@ impl InspectRequest {
             search: None,
             obj: None,
             tol: Tolerances::default(),
+            profile: None,
         }
     }
 }
@@ -99,7 +103,13 @@ pub fn run(design: &Design, request: &InspectRequest) -> Result<InspectOutcome, 
         }
         None => None,
     };
-    let mut report = Report::new(design, &model).with_strength(&built.strong);
+    let material = match &request.profile {
+        Some(name) => crate::profile::material(name).map_err(input)?,
+        None => super::folding::material_of(design)?,
+    };
+    let mut report = Report::new(design, &model)
+        .with_strength(&built.strong)
+        .with_thickness(&model, &material);
     if request.segments {
         report = report.with_segments(&model);
     }

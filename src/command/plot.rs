@@ -148,7 +148,7 @@ pub fn run(design: &Design, request: &PlotRequest) -> Result<PlotOutcome, Comman
             design,
             &model,
             crate::guide::A4_MM,
-            &options.material.name,
+            &options.material,
             sheet,
             options.flip_axis,
             pieces,

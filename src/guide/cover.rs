@@ -205,11 +205,28 @@ fn notes_lines(info: &GuideInfo, (cols, rows): (usize, usize), on_cover: bool) -
         ),
         "PRINT AT 100 % / ACTUAL SIZE - check the 100 mm bar and the 40 mm test square below"
             .into(),
+    ];
+    if let Some(t) = &info.thickness {
+        let bends = t.bends().len();
+        lines.push(format!(
+            "the scores are drawn where the plot scores them, moved for a {} mm sheet; {}",
+            t.thickness(),
+            if bends == 0 {
+                "the faces close round every vertex".to_string()
+            } else {
+                format!(
+                    "circled on the pattern pages: {bends} vertices where the sheet must bend (it misses by {:.1} mm at most)",
+                    t.bends()[0].after.mm()
+                )
+            }
+        ));
+    }
+    lines.extend([
         String::new(),
         "folding: 1. score mountains on the front and valleys on the back (tuckplot plot);".into(),
         "2. pre-fold every crease, mountains first; 3. collapse the shape from the centre out;"
             .into(),
-    ];
+    ]);
     if info.fins.is_empty() {
         lines.push("4. no fins to tuck.".into());
     } else {

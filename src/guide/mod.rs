@@ -41,6 +41,9 @@ pub struct GuideInfo {
     pub pieces: Vec<crate::stage::seams::Piece>,
     /// The simulated fold path the sequence shows; without one it shows the folded form.
     pub path: Option<crate::mechanics::FoldPath>,
+    /// Where the material's scores lie (the thickness stage's shifts; the pattern pages draw
+    /// them there and circle the vertices where the sheet bends); `None`: on the crease lines.
+    pub thickness: Option<crate::stage::thickness::Thickness>,
 }
 
 /// A4 portrait, mm: the guide's default paper.
@@ -52,14 +55,15 @@ impl GuideInfo {
         name: &str,
         model: &crate::model::Model,
         paper_mm: (f64, f64),
-        material: &str,
+        material: &crate::profile::Material,
         sheet_mm: (f64, f64),
         flip_axis: FlipAxis,
     ) -> GuideInfo {
+        let segments = crate::job::Segment::all(&model.pattern);
         GuideInfo {
             name: name.to_string(),
             paper_mm: DVec2::new(paper_mm.0, paper_mm.1),
-            material: material.to_string(),
+            material: material.name.clone(),
             sheet_mm: DVec2::new(sheet_mm.0, sheet_mm.1),
             flip_axis,
             fins: model
@@ -70,6 +74,7 @@ impl GuideInfo {
             outside: model.outside.as_str().to_string(),
             pieces: Vec::new(),
             path: None,
+            thickness: Some(crate::stage::thickness::Thickness::new(&segments, material)),
         }
     }
 }
@@ -124,6 +129,9 @@ pub enum GuideError {
         limit: usize,
     },
 }
+
+/// Radius of the circle that marks a vertex where the sheet bends, mm.
+pub const BEND_MARK_MM: f64 = 2.5;
 
 /// Margin of guide pages, mm.
 pub const PAGE_MARGIN_MM: f64 = 10.0;
@@ -246,19 +254,47 @@ fn sheet(info: &GuideInfo, side: Side, layers: Vec<Layer>) -> Job {
 /// labels only at 1:1 (`labelled`), where they cannot crowd each other.
 fn cp_job(pattern: &CreasePattern, info: &GuideInfo, mirror_x: Option<f64>, labelled: bool) -> Job {
     let mut layers = kind_layers();
-    for c in &pattern.creases {
-        let (mut a, mut b) = (pattern.cp[c.v[0]], pattern.cp[c.v[1]]);
+    let place = |mut p: DVec2| {
         if let Some(cx) = mirror_x {
-            a.x = 2.0 * cx - a.x;
-            b.x = 2.0 * cx - b.x;
+            p.x = 2.0 * cx - p.x;
         }
+        p
+    };
+    for (i, c) in pattern.creases.iter().enumerate() {
+        let (a, b) = (pattern.cp[c.v[0]], pattern.cp[c.v[1]]);
+        // A score is drawn where the plot scores it: each line at its offset from the crease.
+        let offsets: Vec<f64> = match &info.thickness {
+            Some(t) if t.placed().get(i).is_some_and(|h| !h.lines.is_empty()) => {
+                t.placed()[i].lines.iter().map(|l| l.0).collect()
+            }
+            _ => vec![0.0],
+        };
+        let n = (b - a).perp().normalize_or_zero();
         let role = role_of(c.kind);
-        layers
-            .iter_mut()
-            .find(|l| l.role == role)
-            .unwrap()
-            .paths
-            .push(Path::open(vec![a, b]));
+        let layer = layers.iter_mut().find(|l| l.role == role).unwrap();
+        for o in offsets {
+            layer
+                .paths
+                .push(Path::open(vec![place(a + n * o), place(b + n * o)]));
+        }
+    }
+    if labelled && let Some(t) = &info.thickness {
+        let mut bends = Layer {
+            label: Some("Bends"),
+            ..Layer::new(Role::Reference, Tool::none())
+        };
+        for v in t.bends() {
+            let at = place(v.at);
+            bends.paths.push(Path::closed(
+                (0..16)
+                    .map(|k| {
+                        at + DVec2::from_angle(std::f64::consts::TAU * k as f64 / 16.0)
+                            * BEND_MARK_MM
+                    })
+                    .collect(),
+            ));
+        }
+        layers.push(bends);
     }
     let mut fin_layers = fins::fin_layers(pattern, &info.fins, mirror_x);
     if !labelled {

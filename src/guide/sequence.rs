@@ -246,7 +246,7 @@ mod tests {
             "stool",
             &model,
             crate::guide::A4_MM,
-            "pp",
+            &crate::profile::material("polypropylene-0.75mm").unwrap(),
             (500.0, 500.0),
             crate::job::FlipAxis::Vertical,
         );

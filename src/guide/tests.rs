@@ -24,6 +24,7 @@ fn info() -> GuideInfo {
         outside: "front".into(),
         pieces: Vec::new(),
         path: None,
+        thickness: None,
     }
 }
 
@@ -222,7 +223,7 @@ fn sample(name: &str) -> (CreasePattern, GuideInfo) {
         name,
         &model,
         A4_MM,
-        "polypropylene-0.75mm",
+        &crate::profile::material("polypropylene-0.75mm").unwrap(),
         (500.0, 500.0),
         FlipAxis::Vertical,
     );
@@ -604,7 +605,7 @@ fn a_tiled_plots_guide_shows_its_pieces_and_its_pages_are_named_apart_from_them(
         "stool",
         &model,
         A4_MM,
-        "polypropylene-0.75mm",
+        &crate::profile::material("polypropylene-0.75mm").unwrap(),
         (300.0, 300.0),
         FlipAxis::Vertical,
     );

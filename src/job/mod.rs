@@ -22,6 +22,22 @@ pub struct Segment {
     pub fold: f64,
 }
 
+impl Segment {
+    /// Every edge of a crease pattern, in its order (segment `i` is crease `i`).
+    pub fn all(pattern: &crate::crease::CreasePattern) -> Vec<Segment> {
+        pattern
+            .creases
+            .iter()
+            .map(|c| Segment {
+                a: pattern.cp[c.v[0]],
+                b: pattern.cp[c.v[1]],
+                kind: c.kind,
+                fold: c.fold,
+            })
+            .collect()
+    }
+}
+
 /// The runs of one sheet, in the order a person runs them: the front's scores, the back's
 /// scores after the flip, then the through-cuts with the sheet still face down, so nothing is
 /// freed from the sheet before its last score.
@@ -189,10 +205,12 @@ impl Tool {
     }
 }
 
-/// What a score is of: the crease's kind and signed fold angle (radians, S9). The side that
-/// scores it is its job's ([`Job::side`]).
+/// What a score is of: the crease (its index among the segments the split was given), its kind
+/// and signed fold angle (radians, S9). The side that scores it is its job's ([`Job::side`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Fold {
+    /// Index of the crease among the split's segments.
+    pub crease: usize,
     /// Mountain, valley or flat.
     pub kind: CreaseKind,
     /// The signed fold angle, radians.

@@ -254,16 +254,7 @@ pub struct Plan {
 
 /// The segments of the full crease pattern.
 pub fn segments(model: &Model) -> Vec<Segment> {
-    let p = &model.pattern;
-    p.creases
-        .iter()
-        .map(|c| Segment {
-            a: p.cp[c.v[0]],
-            b: p.cp[c.v[1]],
-            kind: c.kind,
-            fold: c.fold,
-        })
-        .collect()
+    Segment::all(&model.pattern)
 }
 
 /// Plan the jobs of a set of crease segments.

@@ -164,6 +164,10 @@ pub struct Material {
     pub flat_creases: FlatCreases,
     /// Creases folded beyond this (degrees) get two parallel scores one thickness apart.
     pub double_score_above_deg: f64,
+    /// Cut a relief hole at every interior vertex where the thick sheet still misses closing
+    /// by more than the thickness stage's `BEND_ABOVE_MM` (off by default).
+    #[serde(default)]
+    pub relief_holes: bool,
     /// Vertices where at least this many creases meet get `stop_short_mm`.
     #[serde(default = "six")]
     pub stop_short_min_creases: usize,

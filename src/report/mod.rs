@@ -114,9 +114,70 @@ pub struct Report {
     /// `[x1, y1, x2, y2, kind, fold_deg]` (S9), mm and degrees.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub segments: Option<Vec<SegmentRow>>,
+    /// How the thick sheet of the profile's material closes round every interior vertex, and
+    /// the thick part's shape.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub thickness: Option<ThicknessReport>,
     /// With `inspect --json`: the simulated fold path in the design's material.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fold_path: Option<FoldPathReport>,
+}
+
+/// The closure of a sheet of the profile's thickness (the thickness stage, S14 of
+/// `docs/thickness.md`), mm.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ThicknessReport {
+    /// The material profile.
+    pub profile: String,
+    /// Its thickness, mm.
+    pub thickness_mm: f64,
+    /// With the scores on the crease lines (double scores as two hinges).
+    pub before: ClosureSummary,
+    /// With the scores where the stage plots them.
+    pub after: ClosureSummary,
+    /// The farthest a score moves, mm.
+    pub max_shift_mm: f64,
+    /// The smallest share of its area a face keeps between its scores: on the crease lines,
+    /// and as plotted.
+    pub face_share: [f64; 2],
+    /// Where the misfit stays above this, the sheet bends (the guide circles it).
+    pub bend_above_mm: f64,
+    /// Every interior vertex: CP point and misfit before and after.
+    pub vertices: Vec<VertexClosureReport>,
+    /// The thick part folded from the centre face, hinges as plotted.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shape: Option<ShapeReport>,
+}
+
+/// Worst, median and the vertices over the bending threshold.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ClosureSummary {
+    /// Largest misfit, mm.
+    pub worst_mm: f64,
+    /// Median misfit, mm.
+    pub median_mm: f64,
+    /// Vertices whose misfit is above `bend_above_mm`.
+    pub bending: usize,
+}
+
+/// One interior vertex's closure.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct VertexClosureReport {
+    /// Its CP point, mm.
+    pub at_mm: [f64; 2],
+    /// Misfit with the scores on the crease lines, mm.
+    pub before_mm: f64,
+    /// Misfit with the scores as plotted, mm.
+    pub after_mm: f64,
+}
+
+/// The thick part's outer surface.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ShapeReport {
+    /// Width, depth and height, mm.
+    pub size_mm: [f64; 3],
+    /// The farthest a corner of it lies from the design's folded form, mm.
+    pub off_mm: f64,
 }
 
 /// What the fold path came to (`inspect --json`).
@@ -360,7 +421,52 @@ fn round(x: f64) -> f64 {
     if r == 0.0 { 0.0 } else { r }
 }
 
+fn closure_summary(misfits: impl Iterator<Item = f64>) -> ClosureSummary {
+    let mut v: Vec<f64> = misfits.collect();
+    v.sort_by(f64::total_cmp);
+    let bend = crate::stage::thickness::BEND_ABOVE_MM;
+    ClosureSummary {
+        worst_mm: round(v.last().copied().unwrap_or(0.0)),
+        median_mm: round(v.get(v.len() / 2).copied().unwrap_or(0.0)),
+        bending: v.iter().filter(|&&m| m > bend).count(),
+    }
+}
+
 impl Report {
+    /// The report with the thickness stage's closure for `material`.
+    pub fn with_thickness(mut self, model: &Model, material: &crate::profile::Material) -> Report {
+        use crate::stage::thickness::{BEND_ABOVE_MM, Thickness, shape::shape};
+        let segments = crate::job::Segment::all(&model.pattern);
+        let th = Thickness::new(&segments, material);
+        let max_shift = (0..segments.len())
+            .flat_map(|i| th.shifts(i))
+            .fold(0.0, |m: f64, d| m.max(d.abs()));
+        let (plotted, placed) = th.face_share();
+        self.thickness = Some(ThicknessReport {
+            profile: material.name.clone(),
+            thickness_mm: material.thickness_mm,
+            before: closure_summary(th.vertices().iter().map(|v| v.before.mm())),
+            after: closure_summary(th.vertices().iter().map(|v| v.after.mm())),
+            max_shift_mm: round(max_shift),
+            face_share: [round(plotted), round(placed)],
+            bend_above_mm: BEND_ABOVE_MM,
+            vertices: th
+                .vertices()
+                .iter()
+                .map(|v| VertexClosureReport {
+                    at_mm: v.at.to_array().map(round),
+                    before_mm: round(v.before.mm()),
+                    after_mm: round(v.after.mm()),
+                })
+                .collect(),
+            shape: shape(&th, &model.pattern, model.outside).map(|s| ShapeReport {
+                size_mm: s.size_mm.to_array().map(round),
+                off_mm: round(s.off_mm),
+            }),
+        });
+        self
+    }
+
     /// The report with how its `prefer = "strong"` tucks were chosen.
     pub fn with_strength(mut self, strong: &[crate::mechanics::strength::StrongTuck]) -> Report {
         for fin in &mut self.fins {
@@ -460,6 +566,7 @@ impl Report {
             size_cp_mm: (hi2 - lo2).to_array().map(round),
             warnings,
             flat_deg: model.tol.flat_deg,
+            thickness: None,
             fold_path: None,
             mesh: MeshSize {
                 vertices: model.pattern.cp.len(),

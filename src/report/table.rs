@@ -227,6 +227,29 @@ impl Report {
             "folded shape: {:.1} x {:.1} mm, {:.1} mm high",
             size[0], size[1], size[2]
         );
+        if let Some(t) = &self.thickness {
+            let _ = writeln!(
+                o,
+                "thickness ({}, {} mm): misfit worst {:.2} -> {:.2} mm, median {:.2} -> {:.2} mm with the scores moved up to {:.2} mm; {} of {} interior vertices bend (> {} mm)",
+                t.profile,
+                t.thickness_mm,
+                t.before.worst_mm,
+                t.after.worst_mm,
+                t.before.median_mm,
+                t.after.median_mm,
+                t.max_shift_mm,
+                t.after.bending,
+                t.vertices.len(),
+                t.bend_above_mm
+            );
+            if let Some(s) = &t.shape {
+                let _ = writeln!(
+                    o,
+                    "thick part: {:.1} x {:.1} mm, {:.1} mm high ({:.1} mm off the folded shape at most)",
+                    s.size_mm[0], s.size_mm[1], s.size_mm[2], s.off_mm
+                );
+            }
+        }
         let _ = writeln!(
             o,
             "outside: {} ({})",

@@ -10,25 +10,34 @@ use crate::profile::Material;
 /// runs in it, scoring one groove twice (which tears paper).
 pub const DOUBLE_SCORE_MIN_MM: f64 = 0.5;
 
-/// `job` with every mountain or valley score folded beyond the profile's angle replaced by two,
-/// each half the spacing (the thickness, at least [`DOUBLE_SCORE_MIN_MM`]) to one side.
-pub fn double_score(mut job: Job, material: &Material) -> Job {
+/// How far each of a crease's two scores lies from it, mm, where it is scored twice: a mountain
+/// or valley folded beyond the profile's angle, its scores the thickness (at least
+/// [`DOUBLE_SCORE_MIN_MM`]) apart.
+pub fn half_spacing(kind: CreaseKind, angle: f64, material: &Material) -> Option<f64> {
     let above = material.double_score_above_deg.to_radians();
-    let spacing = material.thickness_mm.max(DOUBLE_SCORE_MIN_MM);
+    (angle.abs() > above && matches!(kind, CreaseKind::Mountain | CreaseKind::Valley))
+        .then(|| 0.5 * material.thickness_mm.max(DOUBLE_SCORE_MIN_MM))
+}
+
+/// `job` with every score [`half_spacing`] names replaced by two, one to each side.
+pub fn double_score(mut job: Job, material: &Material) -> Job {
     for layer in &mut job.layers {
         layer.paths = std::mem::take(&mut layer.paths)
             .into_iter()
-            .flat_map(|p| match p.fold {
-                Some(fold) if fold.angle.abs() > above && fold.kind != CreaseKind::Flat => {
-                    let (a, b) = p.ends();
-                    let n = (b - a).perp().normalize() * (0.5 * spacing);
-                    vec![
-                        Path::score(a + n, b + n, fold),
-                        Path::score(a - n, b - n, fold),
-                    ]
-                }
-                _ => vec![p],
-            })
+            .flat_map(
+                |p| match p.fold.and_then(|f| half_spacing(f.kind, f.angle, material)) {
+                    Some(half) => {
+                        let fold = p.fold.expect("a score");
+                        let (a, b) = p.ends();
+                        let n = (b - a).perp().normalize() * half;
+                        vec![
+                            Path::score(a + n, b + n, fold),
+                            Path::score(a - n, b - n, fold),
+                        ]
+                    }
+                    _ => vec![p],
+                },
+            )
             .collect();
     }
     job
@@ -46,7 +55,11 @@ mod tests {
         let m = crate::profile::material("polypropylene-0.75mm").unwrap();
         let above = m.double_score_above_deg.to_radians();
         let (a, b) = (DVec2::ZERO, DVec2::new(40.0, 0.0));
-        let fold = |kind, angle| Fold { kind, angle };
+        let fold = |kind, angle| Fold {
+            crease: 0,
+            kind,
+            angle,
+        };
         let job = TestJob::new("t", DVec2::splat(100.0))
             .layer(
                 Role::Mountain,

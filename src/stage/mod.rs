@@ -4,7 +4,8 @@
 //!
 //! ```text
 //! segments --split--> front, back, cut (CP frame, whole scores that know their crease)
-//!   --stop_short, double_score (front, back)--> --place or tile--> sheet frame(s)
+//!   --stop_short, double_score, thickness (front, back; relief holes in the cut)-->
+//!   --place or tile--> sheet frame(s)
 //!   --mirror(back, cut)--> --register(front, back)--> --perforate--> --order--> jobs
 //! ```
 //!
@@ -27,6 +28,7 @@ pub mod seams;
 pub mod split;
 pub mod stop_short;
 pub mod summary;
+pub mod thickness;
 pub mod tile;
 
 pub use double_score::double_score;
@@ -39,8 +41,9 @@ pub use stop_short::StopShort;
 pub use summary::{JobSummary, summarize};
 pub use tile::tile;
 
-/// The split of a crease pattern with its scores finished: [`split()`], then [`StopShort`] and
-/// [`double_score()`] on the front and the back (the cut is the outline, as split makes it).
+/// The split of a crease pattern with its scores finished: [`split()`], then [`StopShort`],
+/// [`double_score()`] and the [`thickness`] shifts on the front and the back; the cut is the
+/// outline as split makes it, with the profile's relief holes.
 pub fn scored_split(
     segments: &[crate::job::Segment],
     material: &crate::profile::Material,
@@ -50,6 +53,9 @@ pub fn scored_split(
 ) -> (crate::job::Job, crate::job::Job, crate::job::Job) {
     let (front, back, cut) = split(segments, material, name, sheet_mm, flip_axis);
     let stop = StopShort::new(segments, material);
+    let thick = thickness::Thickness::new(segments, material);
     let finish = |job| double_score(stop.apply(job, material), material);
-    (finish(front), finish(back), cut)
+    let mut sides = thick.apply(vec![finish(front), finish(back)]).into_iter();
+    let (front, back) = (sides.next().expect("front"), sides.next().expect("back"));
+    (front, back, thick.relieve(cut, material))
 }

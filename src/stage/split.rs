@@ -55,7 +55,7 @@ pub fn split(
     valley.dash_mm = material.valley.perforation.map(|p| [p.on_mm, p.off_mm]);
     let mut cut = Layer::new(Role::Cut, tool_of(&material.cut));
     let mut through: Vec<(DVec2, DVec2)> = Vec::new();
-    for s in segments {
+    for (crease, s) in segments.iter().enumerate() {
         if matches!(s.kind, CreaseKind::Boundary | CreaseKind::BlankEdge) {
             through.push((s.a, s.b));
             continue;
@@ -69,6 +69,7 @@ pub fn split(
             _ => &mut flat,
         };
         let fold = Fold {
+            crease,
             kind: s.kind,
             angle: s.fold,
         };

@@ -129,6 +129,7 @@ mod tests {
             .collect();
         let stop = StopShort::new(&segments, &m);
         let fold = Fold {
+            crease: 0,
             kind: CreaseKind::Mountain,
             angle: -1.0,
         };

@@ -177,8 +177,14 @@ pub fn view(design: &Design, model: &Model) -> View {
                 .collect(),
         })
         .collect();
+    // The closure of the design's material, as inspect reports it (a profile that cannot be
+    // read is the plot's error to give; the view goes without it).
+    let report = match crate::command::folding::material_of(design) {
+        Ok(material) => Report::new(design, model).with_thickness(model, &material),
+        Err(_) => Report::new(design, model),
+    };
     View {
-        report: Report::new(design, model),
+        report,
         cp: p.cp.iter().map(|v| v.to_array()).collect(),
         folded: p.folded.iter().map(|v| v.to_array()).collect(),
         faces: p
@@ -292,7 +298,11 @@ mod tests {
         let json = serde_json::to_value(&view.report).unwrap();
         assert_eq!(
             json,
-            serde_json::to_value(Report::new(&design, &model)).unwrap()
+            serde_json::to_value(Report::new(&design, &model).with_thickness(
+                &model,
+                &crate::profile::material("polypropylene-0.75mm").unwrap()
+            ))
+            .unwrap()
         );
     }
 

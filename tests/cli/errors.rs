@@ -389,7 +389,7 @@ const BAD_PROFILES: &[(&str, &str, &[&str])] = &[
         &[
             "samples/stool.toml",
             "too_many_strokes",
-            "88673 strokes",
+            "86777 strokes",
             "1 sheet(s)",
             "limit of 20000",
         ],

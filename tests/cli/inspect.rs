@@ -824,3 +824,51 @@ fn a_strong_tuck_reports_its_choice_and_the_search_s_first_under_the_load() {
         plot.stderr
     );
 }
+
+#[test]
+fn inspect_reports_the_thick_sheet_s_closure_for_the_profile() {
+    // The stool in its own profile (0.75 mm polypropylene) and in paper: every interior
+    // vertex's misfit with the scores on the crease lines and as plotted, the table's line.
+    let pp = report("samples/stool.toml");
+    let t = &pp["thickness"];
+    assert_eq!(t["profile"], "polypropylene-0.75mm");
+    assert_eq!(t["vertices"].as_array().unwrap().len(), 105);
+    let f = |v: &Value| v.as_f64().unwrap();
+    assert!((f(&t["before"]["worst_mm"]) - 5.172).abs() < 1e-3, "{t}");
+    assert!((f(&t["before"]["median_mm"]) - 0.807).abs() < 1e-3);
+    assert!(f(&t["after"]["worst_mm"]) <= 0.5 && f(&t["after"]["median_mm"]) <= 0.2);
+    assert!(f(&t["max_shift_mm"]) <= 2.0 + 1e-9);
+    assert!(f(&t["face_share"][1]) >= 0.5 - 1e-9);
+    let worst = t["vertices"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| f(&v["after_mm"]))
+        .fold(0.0, f64::max);
+    assert_eq!(worst, f(&t["after"]["worst_mm"]));
+    let bending = t["vertices"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|v| f(&v["after_mm"]) > 0.2)
+        .count();
+    assert_eq!(bending as f64, f(&t["after"]["bending"]));
+    // The thick part is larger than the design's folded shape, and says so.
+    let size = &t["shape"]["size_mm"];
+    assert!(f(&size[2]) > f(&pp["size_3d_mm"][2]));
+    let paper = inspect(
+        &path("samples/stool.toml"),
+        &["--json", "--profile", "paper-160gsm"],
+    );
+    let paper: Value = serde_json::from_str(paper.ok()).unwrap();
+    assert_eq!(paper["thickness"]["thickness_mm"], 0.2);
+    assert!((f(&paper["thickness"]["before"]["worst_mm"]) - 2.315).abs() < 1e-3);
+    let table = inspect(&path("samples/stool.toml"), &[]);
+    assert!(
+        table
+            .ok()
+            .contains("thickness (polypropylene-0.75mm, 0.75 mm): misfit worst 5.17 -> 0.41 mm"),
+        "{}",
+        table.ok()
+    );
+}

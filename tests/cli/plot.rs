@@ -784,3 +784,50 @@ fn profiles_show_reads_device_and_material_files() {
         "{err}"
     );
 }
+
+#[test]
+fn a_profile_with_relief_holes_cuts_one_where_the_thick_sheet_bends() {
+    // polypropylene-0.75mm with relief_holes = true: the stool's cut job gains one closed hole
+    // per vertex that inspect counts as bending, each cut before the outline round it.
+    let dir = temp_dir("relief");
+    let text = std::fs::read_to_string(path("profiles/polypropylene-0.75mm.toml"))
+        .unwrap()
+        .replace("relief_holes = false", "relief_holes = true")
+        .replace(
+            "name = \"polypropylene-0.75mm\"",
+            "name = \"polypropylene-0.75mm-relief\"",
+        );
+    let profile = dir.join("relief.toml");
+    std::fs::write(&profile, text).unwrap();
+    let count_cuts = |out: &std::path::Path| {
+        let svg = std::fs::read_to_string(out.join("stool-cut.svg")).unwrap();
+        svg.matches("<path").count() + svg.matches("<polygon").count()
+    };
+    let plain = dir.join("plain");
+    tuckplot([
+        "plot",
+        "samples/stool.toml",
+        "--format",
+        "svg",
+        "--out",
+        plain.to_str().unwrap(),
+    ])
+    .ok();
+    let relieved = dir.join("relieved");
+    tuckplot([
+        "plot",
+        "samples/stool.toml",
+        "--format",
+        "svg",
+        "--profile",
+        profile.to_str().unwrap(),
+        "--out",
+        relieved.to_str().unwrap(),
+    ])
+    .ok();
+    let report: Value =
+        serde_json::from_str(inspect(&path("samples/stool.toml"), &["--json"]).ok()).unwrap();
+    let bending = report["thickness"]["after"]["bending"].as_u64().unwrap() as usize;
+    assert!(bending > 0);
+    assert_eq!(count_cuts(&relieved), count_cuts(&plain) + bending);
+}
