@@ -1,14 +1,14 @@
-//! Thickness (`Job -> Job`): the scores of a sheet of the material's thickness placed where its
-//! hinges close best round every interior vertex.
+//! Thickness (`Vec<Job> -> Vec<Job>`, a sheet's front and back): the scores of a sheet of the
+//! material's thickness placed where its hinges close best round every interior vertex.
 //!
-//! The model is in [`closure`]. With every hinge on its crease line as plotted, the faces of a
-//! thick sheet miss closing round a vertex that mixes mountains and valleys (their hinges lie
-//! on different surfaces). Each scored crease gets one shift of its score line(s), parallel to
-//! the crease, solved over the whole pattern at once: three translation conditions per interior
-//! vertex, least squares, damped, each shift bounded by [`MAX_SHIFT_MM`] and by what keeps its
-//! faces at least half their area. Parallel shifts leave every hinge axis's direction as
-//! designed, so the loops' rotations still close and the gaps are linear in the shifts: one
-//! linear solve, no iteration (`docs/thickness.md` has the per-end variant measured).
+//! The model is in [`closure`]. With every hinge on its crease line, the faces of a thick sheet
+//! miss closing round a vertex that mixes mountains and valleys (their hinges lie on different
+//! surfaces). Each scored crease gets a shift of its score line(s), parallel to the crease (a
+//! double score also the change of its spacing), solved over the whole pattern at once: three
+//! translation conditions per interior vertex, damped least squares ([`solve`]), each line
+//! within [`MAX_SHIFT_MM`], every face keeping [`MIN_AREA_SHARE`] of its area. Parallel shifts
+//! leave every hinge axis's direction as designed, so the loops' rotations still close and the
+//! gaps are linear in the shifts (`docs/thickness.md` has the per-end variant measured).
 
 pub mod closure;
 pub mod shape;
@@ -31,8 +31,9 @@ use sheet::{Face, Sheet};
 
 /// No score moves further than this from where it was plotted, mm.
 pub const MAX_SHIFT_MM: f64 = 2.0;
-/// The weight of the shifts against the gaps (mm of gap per mm of shift): small, so a shift
-/// that closes nothing is not made.
+/// The weight of the shifts against the gaps (mm of gap per mm of shift), towards the last
+/// proximal round's shifts: it keeps each round well conditioned, and a shift no gap asks for
+/// is not made.
 pub const DAMPING: f64 = 0.05;
 /// Where the misfit stays above this, mm, the sheet bends: the guide marks the vertex, and a
 /// profile with `relief_holes` cuts a hole there.

@@ -150,6 +150,14 @@ impl Problem {
     pub fn solve(&self) -> Solution {
         let e = self.elastic();
         let total = e.hessian.len();
+        if total == 0 {
+            return Solution {
+                x: Vec::new(),
+                steps: 0,
+                optimal: true,
+                unmet: Vec::new(),
+            };
+        }
         let mut x = vec![0.0; total];
         let give_up = |x: Vec<f64>, steps| Solution {
             x: x[..self.unknowns].to_vec(),
@@ -189,16 +197,14 @@ impl Problem {
             for (l, c) in linear.iter_mut().zip(&centre) {
                 *l -= damping2 * c;
             }
-            let Some((taken, done)) = active_set(
+            let (taken, done) = active_set(
                 &e,
                 &h,
                 &linear,
                 &mut x,
                 &mut working,
                 limit - steps.min(limit),
-            ) else {
-                return give_up(x, steps);
-            };
+            );
             steps += taken;
             optimal = done;
             let moved = centre
@@ -348,8 +354,7 @@ impl Factor {
 }
 
 /// Active-set steps from `x` (feasible, `working` its active rows) to the minimiser of
-/// `x^T H x / 2 + linear^T x`: the steps taken and whether it got there within `limit`; `None`
-/// when a blocking row depends on the working ones (degenerate).
+/// `x^T H x / 2 + linear^T x`: the steps taken and whether it got there within `limit`.
 fn active_set(
     e: &Elastic,
     h: &Factor,
@@ -357,9 +362,12 @@ fn active_set(
     x: &mut [f64],
     working: &mut Working,
     limit: usize,
-) -> Option<(usize, bool)> {
+) -> (usize, bool) {
     let total = x.len();
     let mut steps = 0;
+    // Rows found to depend on the working ones (a double score's third bound where two hold):
+    // they cannot block a step in the working rows' null space, whatever rounding says.
+    let mut implied: Vec<usize> = Vec::new();
     while steps < limit {
         steps += 1;
         let gradient: Vec<f64> = (0..total)
@@ -380,8 +388,9 @@ fn active_set(
             match worst {
                 Some((k, mu)) if mu < -1e-10 * (1.0 + gradient_norm(&gradient)) => {
                     working.remove(k);
+                    implied.clear();
                 }
-                _ => return Some((steps, true)),
+                _ => return (steps, true),
             }
             continue;
         }
@@ -389,7 +398,7 @@ fn active_set(
         let mut alpha = 1.0;
         let mut blocking = None;
         for (i, row) in e.rows.iter().enumerate() {
-            if working.rows.iter().any(|w| w.0 == i) {
+            if working.rows.iter().any(|w| w.0 == i) || implied.contains(&i) {
                 continue;
             }
             let ap = dot(&row.a, &p);
@@ -412,10 +421,10 @@ fn active_set(
         if let Some((i, side)) = blocking
             && !working.add(i, side, &e.rows, h, total)
         {
-            return None;
+            implied.push(i);
         }
     }
-    Some((steps, false))
+    (steps, false)
 }
 
 fn dot(a: &[(usize, f64)], x: &[f64]) -> f64 {

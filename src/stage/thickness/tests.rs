@@ -329,3 +329,38 @@ fn relief_holes_where_the_sheet_bends_when_the_profile_asks() {
         assert!(d >= RELIEF_MIN_DIAMETER_MM && v.after.mm() > BEND_ABOVE_MM);
     }
 }
+
+#[test]
+fn every_profile_gets_the_same_treatment() {
+    // Paper, cardstock and both polypropylenes: the solve reaches its optimum on every sample,
+    // within the bounds, and ends no worse than 0.8 of the worst vertex on the crease lines.
+    for profile in [
+        "paper-160gsm",
+        "cardstock-300gsm",
+        "polypropylene-0.5mm",
+        "polypropylene-0.75mm",
+    ] {
+        let m = crate::profile::material(profile).unwrap();
+        for name in [
+            "stool",
+            "hexagon-tuck",
+            "on-surface",
+            "flap-quad",
+            "dome",
+            "search-rescue",
+        ] {
+            let th = Thickness::new(&crate::plot::segments(&sample(name)), &m);
+            assert!(th.optimal(), "{profile} {name}");
+            let worst =
+                |f: fn(&VertexClosure) -> f64| th.vertices().iter().map(f).fold(0.0, f64::max);
+            assert!(
+                worst(|v| v.after.mm()) <= 0.8 * worst(|v| v.before.mm()),
+                "{profile} {name}"
+            );
+            assert!(
+                th.face_share().1 >= MIN_AREA_SHARE - 1e-9,
+                "{profile} {name}"
+            );
+        }
+    }
+}
