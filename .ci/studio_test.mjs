@@ -197,6 +197,22 @@ try {
   writeFileSync(design, text.replace('phi_deg = 125.0', 'phi_deg = 124.0'));
   await page.waitForFunction(() => window.studio.doc.shape.phi_deg === 124, null, { timeout: 10000 });
   step('the file changed on disk: the page reloaded it');
+
+  // Fig. 7b, whose flap passes through the surface: the crossing pair red in both views, the
+  // crossing segments drawn in the 3D view, every copy of each.
+  writeFileSync(design, readFileSync('samples/gallery/fig7b-penetrating.toml', 'utf8'));
+  await page.waitForFunction(() => window.studio.view?.report.penetrations?.length === 1, null, { timeout: 10000 });
+  await page.waitForFunction(() => !window.studio.inflight && !window.studio.pending);
+  const marked = await page.evaluate(() => ({
+    faces: window.studio.view.faces.filter((f) => f.penetrates).length,
+    crossings: window.studio.view.crossings.length,
+    cp: document.querySelectorAll('#cp polygon.penetrating').length,
+    message: window.studio.view.report.penetrations[0].message,
+  }));
+  assert.deepEqual([marked.faces, marked.crossings, marked.cp], [24, 8, 24], JSON.stringify(marked));
+  await page.locator('#view3d-box').screenshot({ path: join(shots, 'studio-penetrating-3d.png') });
+  await page.locator('#cp-box').screenshot({ path: join(shots, 'studio-penetrating-cp.png') });
+  step(`penetration marked: ${marked.message}`);
   assert.deepEqual(errors, [], 'no script errors');
 } finally {
   await browser.close();

@@ -25,7 +25,7 @@ pub fn pipeline(text: &str) -> bool {
         tuckplot::interchange::svg(&sheet).expect("finite"),
         tuckplot::interchange::cp(&sheet).expect("finite"),
         tuckplot::interchange::stl(&sheet).expect("finite"),
-        tuckplot::preview::obj(&model.pattern, &design.name).expect("finite"),
+        tuckplot::preview::folded_obj(&model, &design.name).expect("finite"),
     ] {
         assert!(!text.contains("NaN") && !text.contains("inf"));
     }

@@ -118,6 +118,13 @@ pub enum Warning {
         /// Region id.
         region: String,
     },
+    /// The folded shape is almost flat: its height is under [`FLAT_SHAPE_SHARE`] of its width.
+    FlatShape {
+        /// Folded height, mm.
+        height_mm: f64,
+        /// Folded width (the larger horizontal extent), mm.
+        width_mm: f64,
+    },
     /// `prefer = "strong"`: the choices were not weighed, so the search's first is kept.
     StrengthUnknown {
         /// Region id.
@@ -137,6 +144,7 @@ impl Warning {
             Warning::TuckReplaced { .. } => "tuck_replaced_by_search",
             Warning::ThinFinFace { .. } => "thin_fin_face",
             Warning::StrengthUnknown { .. } => "strength_unknown",
+            Warning::FlatShape { .. } => "flat_shape",
         }
     }
 
@@ -165,6 +173,14 @@ impl std::fmt::Display for Warning {
                 f,
                 "inconsistent_tip: the stacking rule disagrees between the seams of the fin of {region}: its two layers would cross, so it counts as penetrating"
             ),
+            Warning::FlatShape {
+                height_mm,
+                width_mm,
+            } => write!(
+                f,
+                "flat_shape: the design folds to {height_mm:.1} mm high over {width_mm:.1} mm, under {:.0} % of its width: it is (almost) flat",
+                FLAT_SHAPE_SHARE * 100.0
+            ),
             Warning::StrengthUnknown { region, why } => write!(
                 f,
                 "strength_unknown for {region}: prefer = \"strong\" kept the search's first choice, because {why}"
@@ -172,6 +188,10 @@ impl std::fmt::Display for Warning {
         }
     }
 }
+
+/// A folded height under this share of the width is warned about (`flat_shape`): a design
+/// never collapses to flat silently.
+pub const FLAT_SHAPE_SHARE: f64 = 0.01;
 
 /// Options of the geometry pipeline.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -203,6 +223,8 @@ pub struct Model {
     pub fin_hits: Vec<Hit>,
     /// Contacts among surface faces (S11 `surface_self`).
     pub surface_hits: Vec<Hit>,
+    /// The crossing pairs of `fin_hits`, located in the mesh.
+    pub penetrations: Vec<crease::Crossing>,
     /// Largest `|360 - sum|` (degrees, CP and 3D) over the interior vertices of the final mesh.
     pub max_defect_deg: f64,
     /// Warnings.
@@ -369,10 +391,19 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
     // The full crease pattern.
     let pattern = assemble(&strip, &regions, &fin_refs, outside, &tol)
         .map_err(|e| fail(design.shape_line, BuildPlace::CreasePattern, e.into()))?;
+    let (lo, hi) = pattern.bbox_3d();
+    let (height_mm, width_mm) = (hi.z - lo.z, (hi.x - lo.x).max(hi.y - lo.y));
+    if height_mm < FLAT_SHAPE_SHARE * width_mm {
+        warnings.push(Warning::FlatShape {
+            height_mm,
+            width_mm,
+        });
+    }
     let probes = crease::wedge0_faces(&pattern);
     let overlaps = crease::face_overlaps(&pattern, &probes, tol.tri_rel * strip.scale());
     let fin_hits = tuck::fin_hits(&strip, &surface, &fin_refs);
     let surface_hits = surface.self_hits();
+    let penetrations = crease::crossings::located(&pattern, &fin_refs, &fin_hits);
     let max_defect_deg = crease::interior_vertex_sums(&pattern)
         .iter()
         .map(|&(_, a, b)| {
@@ -392,6 +423,7 @@ pub fn build(design: &Design, options: &ModelOptions) -> Result<Model, BuildErro
         overlaps,
         fin_hits,
         surface_hits,
+        penetrations,
         max_defect_deg,
         warnings,
         outside,

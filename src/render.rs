@@ -323,10 +323,50 @@ pub fn folded_svg(name: &str, model: &crate::Model) -> Result<String, TooManySeg
             limit,
         });
     }
-    let classes: Vec<&str> = model.fins.iter().map(|f| f.fin.class.as_str()).collect();
     let view = View::oblique(35f64.to_radians(), 30f64.to_radians());
-    let picture = picture(&model.pattern, &classes, view);
+    let picture = marked_picture(model, view);
     Ok(svg(&picture, 160.0, &format!("{name}, folded")))
+}
+
+/// The colour of a penetration: the faces of a crossing pair and where they cross.
+pub const PENETRATION: [u8; 3] = [230, 57, 70];
+
+/// [`picture`] of a model with its penetrations marked: the faces of every crossing pair red,
+/// and every crossing segment drawn over the picture in red with a ring at its middle, so a
+/// crossing inside the form shows too.
+pub fn marked_picture(model: &crate::Model, view: View) -> Picture {
+    let classes: Vec<&str> = model.fins.iter().map(|f| f.fin.class.as_str()).collect();
+    let order = model.strip.frame().order();
+    let marks = crate::crease::crossings::marks(&model.pattern, &model.penetrations, order);
+    let pattern = &model.pattern;
+    let mut picture = picture_coloured(pattern, view, &|f| {
+        if marks.faces[f] {
+            return PENETRATION;
+        }
+        base(match pattern.faces[f].origin {
+            FaceOrigin::Fin { fin, .. } => classes.get(fin).copied().or(Some("mixed")),
+            FaceOrigin::Surface { .. } => None,
+        })
+    });
+    let ring = 0.012 * (picture.hi - picture.lo).max_element();
+    for [a, b] in marks.segments {
+        let (p, q) = (view.project(a), view.project(b));
+        picture.shapes.push(Shape {
+            path: Path::open(vec![p, q]),
+            fill: None,
+            stroke: Some((PENETRATION, 0.8)),
+        });
+        let centre = (p + q) / 2.0;
+        let circle = (0..=24)
+            .map(|k| centre + DVec2::from_angle(std::f64::consts::TAU * k as f64 / 24.0) * ring)
+            .collect();
+        picture.shapes.push(Shape {
+            path: Path::open(circle),
+            fill: None,
+            stroke: Some((PENETRATION, 0.4)),
+        });
+    }
+    picture
 }
 
 /// The picture as an SVG document `width_mm` wide.
@@ -407,6 +447,41 @@ mod tests {
         );
         let design = crate::design::parse(std::path::Path::new("r.toml"), &text).unwrap();
         crate::build(&design, &crate::ModelOptions::default()).unwrap()
+    }
+
+    fn sample(text: &str) -> crate::Model {
+        let design = crate::design::parse(std::path::Path::new("s.toml"), text).unwrap();
+        crate::build(&design, &crate::ModelOptions::default()).unwrap()
+    }
+
+    #[test]
+    fn the_folded_picture_marks_penetrations_in_red() {
+        let red_lines = |svg: &str| {
+            svg.lines()
+                .filter(|l| l.starts_with("<polyline") && l.contains("stroke=\"#e63946\""))
+                .count()
+        };
+        let red_faces = |svg: &str| {
+            svg.lines()
+                .filter(|l| l.starts_with("<polygon") && l.contains("fill=\"#"))
+                .filter(|l| {
+                    // Lit red: the green and blue channels stay in the paint's proportion.
+                    let hex = &l[l.find("fill=\"#").unwrap() + 7..][..6];
+                    let [r, g, b] =
+                        [0, 2, 4].map(|k| u8::from_str_radix(&hex[k..k + 2], 16).unwrap());
+                    r > 100 && u16::from(g) * 3 < u16::from(r) && u16::from(b) * 3 < u16::from(r)
+                })
+                .count()
+        };
+        let bad = sample(include_str!("../samples/gallery/fig7b-penetrating.toml"));
+        let svg = folded_svg("fig7b", &bad).unwrap();
+        // The segment and its ring in each of the 8 copies.
+        assert_eq!(red_lines(&svg), 16);
+        // The mixed fin's faces (2 x 2 x 8) and the 8 copies of the surface face it crosses.
+        assert_eq!(red_faces(&svg), 2 * 2 * 8 + 8);
+        let good = sample(include_str!("../samples/flap-quad.toml"));
+        let svg = folded_svg("flap-quad", &good).unwrap();
+        assert_eq!((red_lines(&svg), red_faces(&svg)), (0, 0));
     }
 
     #[test]

@@ -78,7 +78,7 @@ pub fn run(design: &Design, request: &ExportRequest) -> Result<ExportOutcome, Co
         ExportFormat::Fold => crate::interchange::fold(&sheet),
         ExportFormat::Svg => crate::interchange::svg(&sheet),
         ExportFormat::Cp => crate::interchange::cp(&sheet),
-        ExportFormat::Obj => crate::preview::obj(&model.pattern, &design.name),
+        ExportFormat::Obj => crate::preview::folded_obj(&model, &design.name),
         ExportFormat::Stl => crate::interchange::stl(&sheet),
         ExportFormat::Svg3d => {
             Ok(crate::render::folded_svg(&design.name, &model).map_err(in_file(&design.file))?)

@@ -91,7 +91,7 @@ pub fn run(design: &Design, request: &InspectRequest) -> Result<InspectOutcome, 
     let obj = match &request.obj {
         Some(path) => {
             not_an_input(path, &[&design.file])?;
-            let text = crate::preview::obj(&model.pattern, &design.name)
+            let text = crate::preview::folded_obj(&model, &design.name)
                 .map_err(|e| internal("internal error", e))?;
             let committed = crate::output::write_atomic(path, text.as_bytes())
                 .map_err(|e| input(format!("cannot write {}: {e}", path.display())))?;

@@ -4,10 +4,12 @@
 //!
 //! The tucking stage adds its fin faces to the same [`MeshBuilder`] before `finish`.
 
+pub mod crossings;
 pub mod mesh;
 pub mod overlap;
 
 pub use crate::geometry::orientation::Side;
+pub use crossings::{Crossing, CrossingFace};
 pub use mesh::{
     Crease, CreaseKind, CreasePattern, EdgeContext, Face, FaceOrigin, MeshBuilder, T_POINT,
 };

@@ -9,7 +9,7 @@ use crate::model::Model;
 /// Check a model can be fabricated.
 pub fn check_plottable(model: &Model) -> Result<(), PlotError> {
     if !model.cp_valid() {
-        return Err(PlotError::InvalidPattern);
+        return Err(PlotError::InvalidPattern(why_invalid(model)));
     }
     let tucked: Vec<&str> = model.fins.iter().map(|f| f.fin.region.as_str()).collect();
     if let Some(r) = model.regions.iter().find(|r| {
@@ -36,13 +36,49 @@ pub fn check_plottable(model: &Model) -> Result<(), PlotError> {
             .count();
         if crossings > 0 {
             let plural = if crossings == 1 { "" } else { "s" };
+            let first = match model.penetrations.first() {
+                Some(c) => format!("; the first: {c}"),
+                None => String::new(),
+            };
             why.push(format!(
-                "fin faces cross the surface or another fin ({crossings} crossing{plural})"
+                "fin faces cross the surface or another fin ({crossings} crossing{plural}{first})"
             ));
         }
         return Err(PlotError::Penetrates(why.join("; ")));
     }
     Ok(())
+}
+
+/// What makes the pattern invalid, first found first: a region that overlaps or crosses its
+/// line, a CP triangle turned over, or faces that overlap in the sheet.
+fn why_invalid(model: &Model) -> String {
+    if let Some(r) = model.regions.iter().find(|r| r.kind.is_invalid()) {
+        let sums: Vec<String> = [Some(r.a), r.b]
+            .into_iter()
+            .flatten()
+            .filter(|&j| j < model.sums.len())
+            .map(|j| format!("S{j} = {:.2} deg", model.sums[j].to_degrees()))
+            .collect();
+        let kind = r.kind.as_str();
+        let article = if kind.starts_with('o') { "an" } else { "a" };
+        return format!(
+            "region {} is {article} {kind} (crease lines intersect; {})",
+            r.id(),
+            sums.join(", ")
+        );
+    }
+    if let Some(w) = model.warnings.iter().find(|w| w.invalidates_cp()) {
+        return w.to_string();
+    }
+    match model.overlaps.first() {
+        Some(o) => format!(
+            "faces {} and {} of the mesh overlap in the sheet ({} overlapping pairs)",
+            o.probe,
+            o.other,
+            model.overlaps.len()
+        ),
+        None => "the crease pattern does not lie flat".into(),
+    }
 }
 
 /// Check every operation's force against the device's force levels: a force the device cannot

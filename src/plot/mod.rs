@@ -84,9 +84,9 @@ impl PlotOptions {
 pub enum PlotError {
     /// The crease pattern is invalid (overlaps, crossings, flipped triangles).
     #[error(
-        "invalid_crease_pattern: the crease pattern is INVALID (see `tuckplot inspect`); nothing to plot"
+        "invalid_crease_pattern: the crease pattern is INVALID: {0} (see `tuckplot inspect`); nothing to plot"
     )]
-    InvalidPattern,
+    InvalidPattern(String),
     /// Blank regions are not tucked.
     #[error(
         "untucked_blank: region {0} is a blank space without a [[tuck]]; tuck it before plotting"

@@ -1,7 +1,7 @@
 //! The design report: the JSON object of `inspect --json` (design-file.md) and the readable
 //! table of `inspect`. Angles in degrees, lengths in mm: this is an edge of the program.
 
-use crate::crease::CreaseKind;
+use crate::crease::{CreaseKind, FaceOrigin};
 use crate::design::Design;
 use crate::geometry::{RegionKind, VertexClass};
 use crate::model::Model;
@@ -85,6 +85,8 @@ pub struct Report {
     pub surface_ok: bool,
     /// Crossings of fin faces (penetrations) and coplanar contacts (allowed), S11.
     pub contacts: ContactCounts,
+    /// Every crossing pair located: the two faces and where they meet.
+    pub penetrations: Vec<PenetrationReport>,
     /// Largest `|360 - angle sum|` in degrees over the interior vertices of the final mesh
     /// (t-points included; CP and 3D).
     pub max_interior_defect_deg: f64,
@@ -241,6 +243,74 @@ impl FoldPathReport {
                     crossings: s.crossings,
                 })
                 .collect(),
+        }
+    }
+}
+
+/// One crossing pair of the penetration test (S11), located.
+#[derive(Debug, Clone, Serialize)]
+pub struct PenetrationReport {
+    /// The probe (a wedge-0 face), then the face it passes through.
+    pub faces: [PenetrationFace; 2],
+    /// A point of the crossing: the middle of `segment_mm`.
+    pub point_mm: [f64; 3],
+    /// The ends of the segment where the two faces meet.
+    pub segment_mm: [[f64; 3]; 2],
+    /// Its length.
+    pub length_mm: f64,
+    /// The pair in words, as the table and `plot`'s refusal print it.
+    pub message: String,
+}
+
+/// One face of a crossing pair.
+#[derive(Debug, Clone, Serialize)]
+pub struct PenetrationFace {
+    /// `fin` or `surface`.
+    pub kind: &'static str,
+    /// The fin's region (`R:2-6`), or `surface`.
+    pub region: String,
+    /// The face: `i` of the strip triangle `T_i`, or the face's index within its fin.
+    pub face: usize,
+    /// The rotation copy `k`.
+    pub copy: usize,
+    /// The mirrored copy (a fin's probed layer is `false`).
+    pub mirrored: bool,
+    /// Its index in the mesh (the OBJ's face order, 0-based).
+    pub mesh_face: usize,
+}
+
+impl PenetrationReport {
+    fn of(c: &crate::crease::Crossing) -> PenetrationReport {
+        let face = |f: &crate::crease::CrossingFace| {
+            let (kind, face, copy, mirrored) = match f.origin {
+                FaceOrigin::Fin {
+                    face,
+                    copy,
+                    mirrored,
+                    ..
+                } => ("fin", face, copy, mirrored),
+                FaceOrigin::Surface {
+                    triangle,
+                    copy,
+                    mirrored,
+                } => ("surface", triangle, copy, mirrored),
+            };
+            PenetrationFace {
+                kind,
+                region: f.region.clone().unwrap_or_else(|| "surface".into()),
+                face,
+                copy,
+                mirrored,
+                mesh_face: f.mesh_face,
+            }
+        };
+        let at = |p: glam::DVec3| p.to_array().map(round);
+        PenetrationReport {
+            faces: [face(&c.faces[0]), face(&c.faces[1])],
+            point_mm: at(c.point()),
+            segment_mm: c.segment.map(at),
+            length_mm: round((c.segment[1] - c.segment[0]).length()),
+            message: c.to_string(),
         }
     }
 }
@@ -555,6 +625,11 @@ impl Report {
                     .filter(|h| h.contact == Contact::Cross)
                     .count(),
             },
+            penetrations: model
+                .penetrations
+                .iter()
+                .map(PenetrationReport::of)
+                .collect(),
             max_interior_defect_deg: model.max_defect_deg,
             outside: model.outside.as_str(),
             outside_detected: model.outside_detected,

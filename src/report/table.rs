@@ -7,6 +7,9 @@ use crate::tuck::Root;
 use crate::tuck::{SeamSide, Tip};
 use std::fmt::Write as _;
 
+/// The table names this many crossing pairs (the JSON lists every one).
+const SHOWN_PENETRATIONS: usize = 8;
+
 impl Report {
     /// The readable table of `inspect`.
     pub fn to_table(&self, model: &Model) -> String {
@@ -188,6 +191,21 @@ impl Report {
                 self.contacts.fin_coplanar,
                 self.contacts.surface_cross
             );
+            for p in self.penetrations.iter().take(SHOWN_PENETRATIONS) {
+                let [a, b] = &p.faces;
+                let _ = writeln!(
+                    o,
+                    "  {} [mesh faces {}, {}; segment {:.1} mm]",
+                    p.message, a.mesh_face, b.mesh_face, p.length_mm
+                );
+            }
+            if self.penetrations.len() > SHOWN_PENETRATIONS {
+                let _ = writeln!(
+                    o,
+                    "  ... and {} more (inspect --json lists every pair)",
+                    self.penetrations.len() - SHOWN_PENETRATIONS
+                );
+            }
             let _ = writeln!(
                 o,
                 "interior vertices after tucking: max |360 - sum| = {:.3e} deg",

@@ -23,6 +23,9 @@ pub struct View {
     pub folded: Vec<[f64; 3]>,
     /// Faces: three vertices and what the face is (`surface`, or the fin's class).
     pub faces: Vec<Face>,
+    /// Where fin faces cross the surface or another fin: every crossing segment (all N copies),
+    /// folded coordinates, mm.
+    pub crossings: Vec<[[f64; 3]; 2]>,
     /// Creases: two vertices and the kind (`M`, `V`, `F`, `boundary`, `blank_edge`).
     pub creases: Vec<(usize, usize, &'static str)>,
     /// The editable vertices `P_2..P_n` of wedge 0 and the planes they move in.
@@ -42,6 +45,8 @@ pub struct Face {
     pub v: [usize; 3],
     /// `surface`, or the class of its fin (`flap`, `tuck`, `on_surface`, `mixed`).
     pub class: &'static str,
+    /// Whether it is one of a crossing pair (the report's `penetrations`, every copy).
+    pub penetrates: bool,
 }
 
 /// A vertex the user may drag: `P_vertex` moves in the plane through the z axis and its ray,
@@ -183,6 +188,7 @@ pub fn view(design: &Design, model: &Model) -> View {
         Ok(material) => Report::new(design, model).with_thickness(model, &material),
         Err(_) => Report::new(design, model),
     };
+    let marks = crate::crease::crossings::marks(p, &model.penetrations, frame.order());
     View {
         report,
         cp: p.cp.iter().map(|v| v.to_array()).collect(),
@@ -190,10 +196,17 @@ pub fn view(design: &Design, model: &Model) -> View {
         faces: p
             .faces
             .iter()
-            .map(|f| Face {
+            .zip(&marks.faces)
+            .map(|(f, &penetrates)| Face {
                 v: f.v,
                 class: class_of(&f.origin),
+                penetrates,
             })
+            .collect(),
+        crossings: marks
+            .segments
+            .iter()
+            .map(|s| s.map(|q| q.to_array()))
             .collect(),
         creases: p
             .creases

@@ -116,6 +116,51 @@ pub fn triangle_contact(a: &[DVec3; 3], b: &[DVec3; 3], tol: f64) -> Contact {
     }
 }
 
+/// Where two crossing triangles meet: the ends of their intersection segment (the farthest apart
+/// of the points where an edge of one passes through the other), or `None` if no edge does.
+pub fn crossing_segment(a: &[DVec3; 3], b: &[DVec3; 3], tol: f64) -> Option<[DVec3; 2]> {
+    let mut points = Vec::new();
+    for (s, t) in [(a, b), (b, a)] {
+        let n = unit_normal(t);
+        let dist = s.map(|p| n.dot(p - t[0]));
+        for e in 0..3 {
+            let (i, j) = (e, (e + 1) % 3);
+            if dist[i].signum() == dist[j].signum() || (dist[i] - dist[j]).abs() <= tol {
+                continue;
+            }
+            let x = s[i] + (s[j] - s[i]) * (dist[i] / (dist[i] - dist[j]));
+            if inside_or_on(t, x, 1e-9) {
+                points.push(x);
+            }
+        }
+    }
+    let mut best: Option<(f64, [DVec3; 2])> = None;
+    for (k, &p) in points.iter().enumerate() {
+        for &q in &points[k..] {
+            let d = (p - q).length_squared();
+            if best.is_none_or(|(e, _)| d > e) {
+                best = Some((d, [p, q]));
+            }
+        }
+    }
+    best.map(|(_, ends)| ends)
+}
+
+/// Inside the triangle or on its boundary (barycentric coordinates at least `-eps`), for a
+/// point in its plane.
+fn inside_or_on(t: &[DVec3; 3], x: DVec3, eps: f64) -> bool {
+    let (v0, v1, v2) = (t[1] - t[0], t[2] - t[0], x - t[0]);
+    let (d00, d01, d11) = (v0.dot(v0), v0.dot(v1), v1.dot(v1));
+    let (d20, d21) = (v2.dot(v0), v2.dot(v1));
+    let denom = d00 * d11 - d01 * d01;
+    if denom <= 0.0 {
+        return false;
+    }
+    let v = (d11 * d20 - d01 * d21) / denom;
+    let w = (d00 * d21 - d01 * d20) / denom;
+    v >= -eps && w >= -eps && 1.0 - v - w >= -eps
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -136,6 +181,21 @@ mod tests {
         let b = t([0.5, 0.5, -1.0], [0.5, 0.5, 1.0], [1.5, -1.0, 0.3]);
         assert_eq!(triangle_contact(&a, &b, TOL), Contact::Cross);
         assert_eq!(triangle_contact(&b, &a, TOL), Contact::Cross);
+    }
+
+    #[test]
+    fn the_crossing_segment_is_where_the_triangles_meet() {
+        // b stands across a: it meets the plane z = 0 along x = 0.5 for y in [-0.25, 0.5]
+        // (a clips it at y >= 0 and at x + y <= 2).
+        let a = t([0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 2.0, 0.0]);
+        let b = t([0.5, 0.5, -1.0], [0.5, 0.5, 1.0], [0.5, -1.0, 0.0]);
+        let [p, q] = crossing_segment(&a, &b, TOL).unwrap();
+        let (lo, hi) = if p.y < q.y { (p, q) } else { (q, p) };
+        assert!((lo - DVec3::new(0.5, 0.0, 0.0)).length() < 1e-12, "{lo}");
+        assert!((hi - DVec3::new(0.5, 0.5, 0.0)).length() < 1e-12, "{hi}");
+        // Apart: no segment.
+        let c = t([5.0, 5.0, -1.0], [5.0, 5.0, 1.0], [6.0, 5.0, 0.0]);
+        assert_eq!(crossing_segment(&a, &c, TOL), None);
     }
 
     #[test]

@@ -5,7 +5,7 @@ use serde::Serialize;
 /// Where a face comes from: a copy of a strip triangle or of a fin face. The crease pattern's
 /// mesh holds every copy; the penetration test (S11) probes one layer of each fin
 /// (`mirrored: false`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum FaceOrigin {
     /// Copy `(copy, mirrored)` of strip triangle `T_triangle`.

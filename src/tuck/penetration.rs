@@ -1,6 +1,6 @@
 //! The penetration test of geometry S11: fin faces against the surface and against fins.
 
-use super::contact::{Contact, triangle_contact};
+use super::contact::{Contact, crossing_segment, triangle_contact};
 use super::fin::{Fin, FinClass};
 use super::origin::FaceOrigin;
 use crate::geometry::Strip;
@@ -41,6 +41,8 @@ pub struct Hit {
     pub other: FaceOrigin,
     /// `cross` (penetration) or `coplanar` (contact).
     pub contact: Contact,
+    /// For a crossing: the ends of the segment where the two triangles meet (mm).
+    pub segment: Option<[DVec3; 2]>,
 }
 
 /// The surface triangles (all 2N copies), prepared once for many fin tests.
@@ -129,6 +131,10 @@ fn contacts<'a>(
                 probe,
                 other: *other,
                 contact: c,
+                segment: match c {
+                    Contact::Cross => crossing_segment(&pb.tri, &ob.tri, tol),
+                    _ => None,
+                },
             });
         }
     }

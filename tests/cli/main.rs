@@ -4,6 +4,7 @@
 mod cutter;
 mod errors;
 mod fit;
+mod gallery;
 mod guide_export;
 mod hostile;
 mod inspect;

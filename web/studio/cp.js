@@ -65,6 +65,12 @@ export class CpView {
         el('title', {}, p).textContent = `${r.id}: ${r.kind.replace('_', ' ')}${fin ? `, tucked as a ${fin.class}` : ''}`;
       }
     }
+    // The faces of a crossing pair (inspect's penetrations, every copy), red under the creases.
+    for (const f of view.faces.filter((x) => x.penetrates)) {
+      const p = el('polygon', { points: f.v.map((v) => view.cp[v].join(',')).join(' '),
+        fill: '#e6394688', stroke: 'none', class: 'penetrating' }, g);
+      el('title', {}, p).textContent = 'this face crosses another in the folded form';
+    }
     for (const [a, b, kind] of view.creases) {
       const [p, q] = [view.cp[a], view.cp[b]];
       el('line', { x1: p[0], y1: p[1], x2: q[0], y2: q[1], stroke: CREASE[kind] ?? '#777',

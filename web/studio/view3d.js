@@ -8,6 +8,8 @@ import { OrbitControls } from './OrbitControls.js';
 export const FACE_COLOURS = {
   surface: 0xd9d3c3, flap: 0xf4a261, tuck: 0x2a9d8f, on_surface: 0xe9c46a, mixed: 0xe63946,
 };
+// A face of a crossing pair, and the segments where fins cross (drawn through the surface).
+export const PENETRATION = 0xe63946;
 // The crease kinds' colours: the server's table, set by the page before the first view.
 export const CREASE_COLOURS = {};
 
@@ -71,7 +73,7 @@ export class View3D {
       }),
     ));
     view.faces.forEach((f, k) => {
-      c.setHex(FACE_COLOURS[f.class] ?? 0x999999);
+      c.setHex(f.penetrates ? PENETRATION : (FACE_COLOURS[f.class] ?? 0x999999));
       f.v.forEach((v, j) => {
         faces.pos.set(at[v], k * 9 + j * 3);
         faces.col.set([c.r, c.g, c.b], k * 9 + j * 3);
@@ -86,7 +88,19 @@ export class View3D {
       c.setHex(CREASE_COLOURS[kind] ?? 0x777777);
       lines.col.set([c.r, c.g, c.b, c.r, c.g, c.b], k * 6);
     });
-    for (const g of [faces.geometry, lines.geometry]) {
+    // The crossings belong to the folded form: none on a state of the fold path.
+    const crossings = positions ? [] : (view.crossings ?? []);
+    const marks = this.buffers('crossings', crossings.length * 6, () => {
+      const m = new THREE.LineSegments(new THREE.BufferGeometry(),
+        new THREE.LineBasicMaterial({ color: PENETRATION, depthTest: false }));
+      m.renderOrder = 5;
+      return m;
+    });
+    crossings.forEach(([a, b], k) => {
+      marks.pos.set(a, k * 6);
+      marks.pos.set(b, k * 6 + 3);
+    });
+    for (const g of [faces.geometry, lines.geometry, marks.geometry]) {
       g.attributes.position.needsUpdate = true;
       g.attributes.color.needsUpdate = true;
       g.computeBoundingSphere();
