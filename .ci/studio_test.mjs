@@ -53,6 +53,49 @@ try {
   assert.equal(before.blank, 0, 'the dome starts without a blank space');
   step(`loaded: ${before.lines} creases in the CP view, no blank region`);
 
+  // Every handle lands where it is aimed: each P_k dragged by (du, dv) = (+2, -1.5) mm on the
+  // screen, with the default camera and orbited 40 deg, the edit within 0.3 mm (then undone).
+  const aimAt = async (k, du, dv) => page.evaluate(([k, du, dv]) => {
+    const v = window.studioApi.view3d();
+    const h = window.studio.view.handles.find((x) => x.vertex === k);
+    const target = h.at.map((c, i) => c + du * h.h[i] + (i === 2 ? dv : 0));
+    return { from: v.handleScreen(k), to: v.screenOf(target) };
+  }, [k, du, dv]);
+  const worst = { du: 0, dv: 0 };
+  for (const orbit of [0, 40]) {
+    if (orbit) {
+      await page.evaluate((deg) => {
+        const v = window.studioApi.view3d();
+        const c = v.controls.target, p = v.camera.position.clone().sub(c);
+        p.applyAxisAngle({ x: 0, y: 0, z: 1, isVector3: true }, (deg * Math.PI) / 180);
+        v.camera.position.copy(c).add(p);
+        v.controls.update();
+        v.render();
+      }, orbit);
+    }
+    const ks = await page.evaluate(() => window.studio.view.handles.map((h) => h.vertex));
+    for (const k of ks) {
+      const { from, to } = await aimAt(k, 2, -1.5);
+      await page.mouse.move(from.x, from.y);
+      await page.mouse.down();
+      for (let j = 1; j <= 10; j++) {
+        await page.mouse.move(from.x + ((to.x - from.x) * j) / 10, from.y + ((to.y - from.y) * j) / 10);
+      }
+      await page.mouse.up();
+      await page.waitForFunction(() => !window.studio.inflight && !window.studio.pending);
+      const e = await page.evaluate(() => window.studio.doc.edit?.[window.studio.doc.edit.length - 1]);
+      assert.equal(e?.vertex, k, `the drag of P${k} took its handle (${JSON.stringify(e)})`);
+      worst.du = Math.max(worst.du, Math.abs(e.du_mm - 2));
+      worst.dv = Math.max(worst.dv, Math.abs(e.dv_mm + 1.5));
+      assert.ok(Math.abs(e.du_mm - 2) <= 0.3 && Math.abs(e.dv_mm + 1.5) <= 0.3,
+        `P${k} (orbit ${orbit}): aimed (2, -1.5), got (${e.du_mm}, ${e.dv_mm})`);
+      await page.evaluate(() => window.studioApi.undo());
+      await page.waitForFunction(() => !window.studio.inflight && !window.studio.pending && !(window.studio.doc.edit ?? []).length);
+    }
+  }
+  await page.evaluate(() => { const v = window.studioApi.view3d(); v.framed = false; v.show(window.studio.view); });
+  step(`every handle of the dome lands where aimed, default camera and orbited 40 deg: off by ${worst.du.toFixed(3)} mm in u, ${worst.dv.toFixed(3)} mm in v at most`);
+
   // Drag P4 6 mm towards the z axis in its plane (u = -6), in 20 small moves.
   const { from, to } = await page.evaluate(() => {
     const v = window.studioApi.view3d();
@@ -117,6 +160,16 @@ try {
   assert.ok(searched.site.class && !searched.site.penetrates, JSON.stringify(searched.site));
   assert.ok(searched.ok, 'the searched fin leaves a valid, penetration-free design');
   step(`search applied: s = ${searched.tuck.s}, roots = ${searched.tuck.roots}, ${searched.site.class}`);
+  // prefer needs search = true (the design file's rule): the select sets both, and the build
+  // takes it.
+  await tuck.locator('select').selectOption('flap');
+  await page.waitForFunction(() => window.studio.doc.tuck[0].prefer === 'flap' && !window.studio.inflight && !window.studio.pending);
+  const preferred = await page.evaluate(() => ({ tuck: window.studio.doc.tuck[0], problem: window.studio.problem }));
+  assert.equal(preferred.tuck.search, true, JSON.stringify(preferred.tuck));
+  assert.equal(preferred.problem, null, JSON.stringify(preferred.problem));
+  step('prefer flap sets search = true and the build searches');
+  await page.evaluate(() => window.studioApi.undo());
+  await page.waitForFunction(() => !window.studio.doc.tuck[0].prefer && !window.studio.inflight && !window.studio.pending);
 
   // The fold slider: states of the simulated path, asked of the server once, then drawn from
   // the stored states.
@@ -191,6 +244,8 @@ try {
   assert.ok(run.links.length >= 13, run.links.join(' '));
   assert.equal(run.status, 200);
   assert.equal(run.body, 'IN;');
+  const order = await page.evaluate(() => [...document.querySelectorAll('#result li')].map((l) => l.textContent));
+  assert.ok(order[1].includes('turn the sheet over'), order.join(' | '));
   step(`plotted from the page: ${run.links.length} files, each served`);
 
   // The file edited elsewhere: the page loads it.
@@ -213,6 +268,13 @@ try {
   await page.locator('#view3d-box').screenshot({ path: join(shots, 'studio-penetrating-3d.png') });
   await page.locator('#cp-box').screenshot({ path: join(shots, 'studio-penetrating-cp.png') });
   step(`penetration marked: ${marked.message}`);
+  // The server dies: the page says so, Save and the buttons are off, the edits stay.
+  server.kill();
+  await page.evaluate(() => window.studioApi.undo());
+  await page.waitForFunction(() => document.getElementById('status').textContent === 'server not answering', null, { timeout: 10000 });
+  assert.ok(await page.evaluate(() => document.getElementById('save').disabled), 'Save is disabled');
+  assert.ok(await page.evaluate(() => !window.studio.inflight), 'no rebuild stays in flight');
+  step('the server stopped: the page says so and disables Save');
   assert.deepEqual(errors, [], 'no script errors');
 } finally {
   await browser.close();

@@ -5,11 +5,12 @@
 use super::action::{Action, Outcome, Runner};
 use super::doc::{DesignDoc, updated_text};
 use super::reply::Reply;
-use super::view::{Problem, build_view};
+use super::view::{Problem, build_view, built, view};
 use crate::interchange::ExportFormat;
 use serde::Deserialize;
 use serde_json::{Value, json};
 use std::path::PathBuf;
+use std::sync::Mutex;
 use std::time::UNIX_EPOCH;
 
 /// The page's answer to a design it cannot show.
@@ -17,18 +18,27 @@ fn problem(p: &Problem) -> Reply {
     Reply::json(422, &json!({ "problem": p }))
 }
 
-/// What the server remembers between requests.
+/// What the server remembers between requests. Requests are answered at once on their
+/// connections' threads: rebuilds only read it, and what writes holds `writing`.
 pub struct State {
     design: PathBuf,
     /// The last command a button ran, whose files may be fetched.
-    last_run: Option<Outcome>,
+    last_run: Mutex<Option<Outcome>>,
+    /// Held by a save and by a button's command, so two never write at once.
+    writing: Mutex<()>,
+}
+
+/// A lock whose holder panicked is still good: the data it guards is replaced whole.
+fn locked<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
 }
 
 impl State {
     pub fn new(design: PathBuf) -> State {
         State {
             design,
-            last_run: None,
+            last_run: Mutex::new(None),
+            writing: Mutex::new(()),
         }
     }
 
@@ -62,12 +72,29 @@ pub fn design(state: &State) -> Reply {
         "doc": DesignDoc::of_text(&text),
         "exports": crate::interchange::ExportFormat::ALL.map(|f| f.name()),
         "crease_colours": crease_colours(),
+        "save_problem": save_problem(&state.design),
     });
     match build_view(&state.design, &text) {
         Ok((_, _, view)) => out["view"] = json!(view),
         Err(p) => out["problem"] = json!(p),
     }
     Reply::json(200, &out)
+}
+
+/// Why Save cannot write the design file, said when the page opens it (not at the first Save):
+/// a link (saving never follows one) or a read-only file.
+fn save_problem(design: &std::path::Path) -> Option<String> {
+    let meta = std::fs::symlink_metadata(design).ok()?;
+    if meta.file_type().is_symlink() {
+        return Some(format!(
+            "{} is a symbolic link: Save never writes through a link; open the file it points to",
+            design.display()
+        ));
+    }
+    if meta.permissions().readonly() {
+        return Some(format!("{} is read-only: Save is off", design.display()));
+    }
+    None
 }
 
 /// Each crease kind's colour as the page draws it (`#d62728`), by the label the view uses.
@@ -90,6 +117,10 @@ pub fn changed(state: &State) -> Reply {
 #[serde(deny_unknown_fields)]
 struct BuildRequest {
     doc: DesignDoc,
+    /// A handle is being dragged: answer fast (no thickness solve); the drag's last request
+    /// leaves it out.
+    #[serde(default)]
+    dragging: bool,
 }
 
 fn parse<'a, T: Deserialize<'a>>(body: &'a [u8]) -> Result<T, Reply> {
@@ -102,8 +133,11 @@ pub fn build(state: &State, body: &[u8]) -> Reply {
         Ok(r) => r,
         Err(r) => return r,
     };
-    match build_view(&state.design, &request.doc.to_toml()) {
-        Ok((_, _, view)) => Reply::json(200, &json!({ "view": view })),
+    match built(&state.design, &request.doc.to_toml()) {
+        Ok((design, model)) => {
+            let view = view(&design, &model, !request.dragging);
+            Reply::json(200, &json!({ "view": view }))
+        }
         Err(p) => problem(&p),
     }
 }
@@ -115,7 +149,7 @@ pub fn fold(state: &State, body: &[u8]) -> Reply {
         Ok(r) => r,
         Err(r) => return r,
     };
-    let (design, model, _) = match build_view(&state.design, &request.doc.to_toml()) {
+    let (design, model) = match built(&state.design, &request.doc.to_toml()) {
         Ok(built) => built,
         Err(p) => return problem(&p),
     };
@@ -146,7 +180,7 @@ pub fn load(state: &State, body: &[u8]) -> Reply {
         Ok(r) => r,
         Err(r) => return r,
     };
-    let (design, _, _) = match build_view(&state.design, &request.doc.to_toml()) {
+    let (design, _) = match built(&state.design, &request.doc.to_toml()) {
         Ok(built) => built,
         Err(p) => return problem(&p),
     };
@@ -184,7 +218,7 @@ pub fn search(state: &State, body: &[u8]) -> Reply {
         Ok(r) => r,
         Err(r) => return r,
     };
-    let (_, model, _) = match build_view(&state.design, &request.doc.to_toml()) {
+    let (_, model) = match built(&state.design, &request.doc.to_toml()) {
         Ok(built) => built,
         Err(p) => return problem(&p),
     };
@@ -208,6 +242,7 @@ pub fn save(state: &State, body: &[u8]) -> Reply {
         Ok(r) => r,
         Err(r) => return r,
     };
+    let _writing = locked(&state.writing);
     let original = match state.text() {
         Ok(t) => t,
         Err(r) => return r,
@@ -235,7 +270,7 @@ struct RunRequest {
 }
 
 /// Run a button's command on the saved design; its manifest, when it wrote one.
-pub fn run(state: &mut State, body: &[u8], runner: &Runner) -> Reply {
+pub fn run(state: &State, body: &[u8], runner: &Runner) -> Reply {
     let request: RunRequest = match parse(body) {
         Ok(r) => r,
         Err(r) => return r,
@@ -249,7 +284,9 @@ pub fn run(state: &mut State, body: &[u8], runner: &Runner) -> Reply {
         },
         _ => return Reply::refused(400, "action is plot, guide or export (with a format)"),
     };
+    let writing = locked(&state.writing);
     let outcome = runner(&state.design, action);
+    drop(writing);
     let manifest = std::fs::read_to_string(outcome.folder.join("manifest.json"))
         .ok()
         .filter(|_| outcome.files.iter().any(|f| f == "manifest.json"))
@@ -261,13 +298,14 @@ pub fn run(state: &mut State, body: &[u8], runner: &Runner) -> Reply {
         "files": outcome.files,
         "manifest": manifest,
     });
-    state.last_run = Some(outcome);
+    *locked(&state.last_run) = Some(outcome);
     Reply::json(200, &reply)
 }
 
 /// A file the last command wrote (only those, by plain name).
 pub fn output_file(state: &State, name: &str) -> Reply {
-    let Some(run) = &state.last_run else {
+    let last = locked(&state.last_run);
+    let Some(run) = last.as_ref() else {
         return Reply::refused(404, "no command has run");
     };
     if crate::name::check(name).is_err() || !run.files.iter().any(|f| f == name) {

@@ -137,6 +137,13 @@ impl Problem {
 
 /// Validate and build design text (as the command line does) and the view of it.
 pub fn build_view(file: &Path, text: &str) -> Result<(Design, Model, View), Problem> {
+    let (design, model) = built(file, text)?;
+    let view = view(&design, &model, true);
+    Ok((design, model, view))
+}
+
+/// A design parsed and built as the command line builds it (strong tucks left unweighed).
+pub fn built(file: &Path, text: &str) -> Result<(Design, Model), Problem> {
     let design = crate::design::parse(file, text).map_err(|e| Problem::of_design(&e))?;
     let mut model =
         crate::build(&design, &crate::ModelOptions::default()).map_err(|e| Problem {
@@ -146,12 +153,12 @@ pub fn build_view(file: &Path, text: &str) -> Result<(Design, Model, View), Prob
         })?;
     // Weighing a strong tuck's choices takes seconds: not on every edit.
     crate::strong::unweighed(&design, &mut model);
-    let view = view(&design, &model);
-    Ok((design, model, view))
+    Ok((design, model))
 }
 
-/// The view of a built design.
-pub fn view(design: &Design, model: &Model) -> View {
+/// The view of a built design; `closure`: with the thick sheet's closure in the report (the
+/// thickness solve, left out while a handle is dragged).
+pub fn view(design: &Design, model: &Model, closure: bool) -> View {
     let p = &model.pattern;
     let frame = model.strip.frame();
     let class_of = |f: &FaceOrigin| match f {
@@ -185,8 +192,8 @@ pub fn view(design: &Design, model: &Model) -> View {
     // The closure of the design's material, as inspect reports it (a profile that cannot be
     // read is the plot's error to give; the view goes without it).
     let report = match crate::command::folding::material_of(design) {
-        Ok(material) => Report::new(design, model).with_thickness(model, &material),
-        Err(_) => Report::new(design, model),
+        Ok(material) if closure => Report::new(design, model).with_thickness(model, &material),
+        _ => Report::new(design, model),
     };
     let marks = crate::crease::crossings::marks(p, &model.penetrations, frame.order());
     View {

@@ -286,6 +286,115 @@ fn foreign_and_oversized_requests_are_refused() {
     );
 }
 
+/// Read one answer (head and `Content-Length` body) from a kept-alive connection.
+fn answer(s: &mut TcpStream) -> (u16, String) {
+    let mut out = Vec::new();
+    let mut byte = [0u8; 1];
+    while !out.ends_with(b"\r\n\r\n") {
+        s.read_exact(&mut byte).unwrap();
+        out.push(byte[0]);
+    }
+    let head = String::from_utf8_lossy(&out).to_ascii_lowercase();
+    let status = head.split(' ').nth(1).unwrap().parse().unwrap();
+    let length: usize = head
+        .lines()
+        .find_map(|l| l.strip_prefix("content-length: "))
+        .unwrap()
+        .trim()
+        .parse()
+        .unwrap();
+    let mut body = vec![0u8; length];
+    s.read_exact(&mut body).unwrap();
+    (status, String::from_utf8_lossy(&body).into_owned())
+}
+
+#[test]
+fn a_kept_alive_connection_answers_request_after_request() {
+    let studio = start("dome", &[]);
+    let mut s = TcpStream::connect(("127.0.0.1", studio.port)).unwrap();
+    let get = format!(
+        "GET /{}/api/changed HTTP/1.1\r\nHost: 127.0.0.1:{}\r\n\r\n",
+        studio.token, studio.port
+    );
+    // Three in turn, then three pipelined: every one answered on the same connection.
+    for _ in 0..3 {
+        s.write_all(get.as_bytes()).unwrap();
+        let (status, body) = answer(&mut s);
+        assert_eq!(status, 200, "{body}");
+        assert!(body.contains("mtime"), "{body}");
+    }
+    s.write_all(get.repeat(3).as_bytes()).unwrap();
+    for _ in 0..3 {
+        assert_eq!(answer(&mut s).0, 200);
+    }
+}
+
+#[test]
+fn stuck_clients_do_not_freeze_the_page() {
+    // One client sends a head whose body never comes (token and Origin right); another, without
+    // the token, pipelines 20 000 requests and never reads an answer. The page's requests are
+    // still answered, each within a second.
+    let studio = start("dome", &[]);
+    let host = format!("127.0.0.1:{}", studio.port);
+    let mut stuck = TcpStream::connect(("127.0.0.1", studio.port)).unwrap();
+    let head = format!(
+        "POST /{}/api/build HTTP/1.1\r\nHost: {host}\r\nOrigin: http://{host}\r\nContent-Length: 1000\r\n\r\n{{",
+        studio.token
+    );
+    stuck.write_all(head.as_bytes()).unwrap();
+    let pipeliner = TcpStream::connect(("127.0.0.1", studio.port)).unwrap();
+    let flood = format!("GET /nope/api/design HTTP/1.1\r\nHost: {host}\r\n\r\n");
+    let writer = std::thread::spawn(move || {
+        let mut p = pipeliner;
+        p.set_write_timeout(Some(std::time::Duration::from_secs(20)))
+            .unwrap();
+        for _ in 0..20_000 {
+            if p.write_all(flood.as_bytes()).is_err() {
+                break;
+            }
+        }
+        p
+    });
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    for k in 0..10 {
+        let t = std::time::Instant::now();
+        let (status, body) = studio.get("api/changed");
+        let took = t.elapsed();
+        assert_eq!(status, 200, "{body}");
+        assert!(
+            took < std::time::Duration::from_secs(1),
+            "request {k} took {took:?}"
+        );
+    }
+    let (status, view) = studio.get("api/design");
+    assert_eq!(status, 200);
+    assert!(view["view"]["report"]["cp_valid"].as_bool().unwrap());
+    drop(stuck);
+    let _ = writer.join();
+}
+
+#[test]
+fn a_linked_or_read_only_design_is_reported_when_opened() {
+    let studio = start("dome", &[]);
+    let (_, view) = studio.get("api/design");
+    assert_eq!(view["save_problem"], Value::Null);
+    let real = studio.design.with_file_name("real.toml");
+    std::fs::rename(&studio.design, &real).unwrap();
+    std::os::unix::fs::symlink(&real, &studio.design).unwrap();
+    let (status, view) = studio.get("api/design");
+    assert_eq!(status, 200);
+    let why = view["save_problem"].as_str().unwrap();
+    assert!(why.contains("is a symbolic link"), "{why}");
+    std::fs::remove_file(&studio.design).unwrap();
+    std::fs::rename(&real, &studio.design).unwrap();
+    let mut perms = std::fs::metadata(&studio.design).unwrap().permissions();
+    perms.set_readonly(true);
+    std::fs::set_permissions(&studio.design, perms).unwrap();
+    let (_, view) = studio.get("api/design");
+    let why = view["save_problem"].as_str().unwrap();
+    assert!(why.contains("is read-only"), "{why}");
+}
+
 #[test]
 fn saving_keeps_the_text_and_the_saved_file_plots() {
     let studio = start("stool", &[]);

@@ -19,16 +19,26 @@ const state = {
   builds: 0,        // views received (for tests)
   renderMs: [],     // how long each view took to draw, ms (the benchmark figure)
   fold: null,       // { key, states, report } or { key, error }: the fold path of a document
+  offline: false,   // the server stopped answering
+  diskProblem: null, // the file on disk could not be read as a design (then Save asks first)
   foldMs: [],       // how long each fold-slider state took to draw, ms
 };
 window.studio = state;
 
+// One request to the server. A server that does not answer (stopped, crashed) gives status 0:
+// the page says so, disables Save and the buttons, and the watch keeps trying.
 async function api(path, body) {
-  const r = await fetch(path, body === undefined ? {} : {
-    method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body),
-  });
-  const json = await r.json();
-  return { status: r.status, json };
+  try {
+    const r = await fetch(path, body === undefined ? {} : {
+      method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body),
+    });
+    const json = await r.json();
+    if (state.offline) { state.offline = false; render(); }
+    return { status: r.status, json };
+  } catch (e) {
+    if (!state.offline) { state.offline = true; render(); }
+    return { status: 0, json: { error: `the studio server does not answer (${e.message}); is tuckplot studio still running?` } };
+  }
 }
 
 let view3d = null;
@@ -56,11 +66,15 @@ async function load() {
     for (const name of json.exports ?? []) formats.append(new Option(name, name));
   }
   state.mtime = json.mtime;
+  state.saveProblem = json.save_problem ?? null;
   if (!json.doc) {
-    state.problem = json.problem ?? { kind: 'invalid_field', message: 'this file is not a design file the studio can edit' };
+    state.diskProblem = json.problem ?? { kind: 'invalid_field', message: 'this file is not a design file the studio can edit' };
+    // The page keeps what it was editing (if anything); Save asks before replacing the file.
+    if (!state.doc) state.problem = state.diskProblem;
     render();
     return;
   }
+  state.diskProblem = null;
   state.doc = json.doc;
   state.saved = clone(json.doc);
   state.view = json.view ?? null;
@@ -80,17 +94,23 @@ function change(doc, record = true) {
   renderPanel();
 }
 
-// One rebuild in flight at a time; the latest document goes next.
+// One rebuild in flight at a time; the latest document goes next, so a drag's view is never
+// more than one answer behind. While a handle is dragged the server leaves out the thickness
+// solve; the drag's last rebuild includes it.
 async function rebuild() {
   if (state.inflight) { state.pending = true; return; }
   state.inflight = true;
   const doc = clone(state.doc);
-  const { status, json } = await api('api/build', { doc });
-  state.inflight = false;
+  let status, json;
+  try {
+    ({ status, json } = await api('api/build', { doc, dragging: !!(state.drag || state.tdrag) }));
+  } finally {
+    state.inflight = false;
+  }
   if (status === 200) {
     state.view = json.view;
     state.problem = null;
-  } else {
+  } else if (status !== 0) {
     state.problem = json.problem ?? { kind: 'error', message: json.error };
   }
   state.builds += 1;
@@ -98,22 +118,43 @@ async function rebuild() {
   if (state.pending) { state.pending = false; rebuild(); }
 }
 
+// Valid means what plot takes: a valid pattern, no penetration, every blank space tucked.
+function verdict(r) {
+  const untucked = r.regions.filter((g) => g.kind === 'blank' && !r.fins.some((f) => f.region === g.id));
+  return r.cp_valid && r.penetration_free && untucked.length === 0;
+}
+
 function render() {
   const s = $('status');
   const dirty = state.doc && JSON.stringify(state.doc) !== JSON.stringify(state.saved);
-  if (state.problem) {
+  const note = state.note ? ` (${state.note})` : '';
+  if (state.offline) {
+    s.textContent = 'server not answering';
+    s.className = 'status bad';
+    $('message').textContent = 'the studio server does not answer: is tuckplot studio still running? The page retries every 1.5 s; your edits are kept.';
+    $('message').className = 'bad';
+  } else if (state.problem) {
     s.textContent = `invalid: ${state.problem.kind}`;
     s.className = 'status bad';
-    $('message').textContent = state.problem.message;
+    $('message').textContent = state.problem.message + note;
     $('message').className = 'bad';
   } else if (state.view) {
     const r = state.view.report;
-    const ok = r.cp_valid && r.penetration_free;
-    s.textContent = `${ok ? 'valid' : 'INVALID'}${dirty ? ' (unsaved)' : ''}`;
+    const ok = verdict(r);
+    const size = r.size_3d_mm.map((x) => x.toFixed(1)).join(' x ');
+    s.textContent = `${ok ? 'valid' : 'not plottable'}${dirty ? ' (unsaved)' : ''}`;
     s.className = `status ${ok ? 'ok' : 'bad'}`;
-    $('message').textContent = ok ? '' : explain(r);
+    $('message').textContent = (ok ? `folded ${size} mm` : explain(r)) + note;
     $('message').className = ok ? '' : 'bad';
   }
+  if (state.saveProblem) $('message').textContent += ` ${state.saveProblem}.`;
+  if (state.diskProblem && state.doc) {
+    $('message').textContent += ` The file on disk cannot be read (${state.diskProblem.message}): Save asks before replacing it.`;
+  }
+  // A failed build keeps the last drawing, greyed: it is not what the document gives.
+  $('views').classList.toggle('stale', !!(state.problem || state.offline));
+  for (const id of ['save', 'plot', 'guide', 'export', 'load']) $(id).disabled = state.offline;
+  if (state.saveProblem) $('save').disabled = true;
   if (state.view) {
     const t0 = performance.now();
     cp.show(state.view);
@@ -136,7 +177,10 @@ function explain(r) {
   if (bad.length) parts.push(`crease lines intersect at ${bad.join(', ')}`);
   const untucked = open.filter((id) => !r.fins.some((f) => f.region === id));
   if (untucked.length) parts.push(`blank space ${untucked.join(', ')} is not tucked`);
-  if (!r.penetration_free) parts.push('a fin penetrates');
+  if (!r.penetration_free) {
+    const first = r.penetrations?.[0];
+    parts.push(first ? `a fin penetrates: ${first.message}` : 'a fin penetrates');
+  }
   return parts.join('; ');
 }
 
@@ -176,8 +220,19 @@ function withDoc(edit) {
   change(doc);
 }
 
+// The panel is drawn anew on every change; the control that had the focus gets it back (the
+// same place in the panel), so arrow keys and Tab keep working.
 function renderPanel() {
   if (!state.doc) return;
+  const controls = () => [...$('panel').querySelectorAll('input, select, button')];
+  const before = controls();
+  const focused = before.indexOf(document.activeElement);
+  drawPanel();
+  const after = controls();
+  if (focused >= 0 && after.length === before.length) after[focused].focus();
+}
+
+function drawPanel() {
   const d = state.doc, sh = d.shape;
   const shape = $('shape');
   shape.replaceChildren(
@@ -299,10 +354,20 @@ function renderTucks() {
         row.append(`t${j + 1}: s`, numberInput(v, (nv) => withDoc((x) => { x.tuck[k].s = (x.tuck[k].s ?? s).slice(); x.tuck[k].s[j] = nv; }), { step: 0.01, min: 0, max: 1 }), root);
         div.append(row);
       });
+      // search = true: the build itself searches (prefer needs it, as the design file does).
+      const searching = document.createElement('input');
+      searching.type = 'checkbox';
+      searching.checked = !!spec.search;
+      searching.addEventListener('change', () => withDoc((x) => {
+        if (searching.checked) x.tuck[k].search = true; else { delete x.tuck[k].search; delete x.tuck[k].prefer; }
+      }));
+      div.append(labelled('search = true', searching));
       const prefer = document.createElement('select');
-      prefer.innerHTML = '<option value="">prefer: any</option><option value="tuck">prefer tuck</option><option value="flap">prefer flap</option>';
+      prefer.innerHTML = '<option value="">prefer: any</option><option value="tuck">prefer tuck</option><option value="flap">prefer flap</option><option value="strong">prefer strong</option>';
       prefer.value = spec.prefer ?? '';
-      prefer.addEventListener('change', () => withDoc((x) => { if (prefer.value) x.tuck[k].prefer = prefer.value; else delete x.tuck[k].prefer; }));
+      prefer.addEventListener('change', () => withDoc((x) => {
+        if (prefer.value) { x.tuck[k].prefer = prefer.value; x.tuck[k].search = true; } else delete x.tuck[k].prefer;
+      }));
       const search = button('search', () => runSearch(site.region, prefer.value || null, k), 'try the t-point and root grid (inspect --search) and apply the best');
       search.className = 'search';
       div.append(prefer, search, button('remove', () => withDoc((x) => { x.tuck.splice(k, 1); })));
@@ -327,7 +392,8 @@ function onDrag(vertex, du, dv, done) {
     state.undo.push(clone(state.doc));
     state.redo = [];
   }
-  if (done) { state.drag = null; render(); return; }
+  // The drag's last view includes the thickness solve the drag left out.
+  if (done) { state.drag = null; rebuild(); return; }
   const d = state.drag;
   const doc = clone(d.base);
   doc.edit = doc.edit ?? [];
@@ -338,7 +404,7 @@ function onDrag(vertex, du, dv, done) {
 }
 
 function onTPoint(region, j, s, done) {
-  if (done) { state.tdrag = null; return; }
+  if (done) { state.tdrag = null; rebuild(); return; }
   if (!state.tdrag) { state.undo.push(clone(state.doc)); state.redo = []; state.tdrag = true; }
   const doc = clone(state.doc);
   const t = doc.tuck.find((x) => x.region === region);
@@ -371,6 +437,11 @@ async function runSearch(region, prefer, k) {
 }
 
 async function save() {
+  if (state.offline || state.saveProblem) return false;
+  if (state.diskProblem && !window.confirm(`The design file on disk cannot be read as a design (${state.diskProblem.message}). Replace it with the page's version?`)) {
+    $('message').textContent = 'not saved: the file on disk was left as it is';
+    return false;
+  }
   const { status, json } = await api('api/save', { doc: state.doc });
   if (status !== 200) {
     $('message').textContent = `not saved: ${json.problem?.message ?? json.error}`;
@@ -379,6 +450,7 @@ async function save() {
   }
   state.saved = clone(state.doc);
   state.mtime = json.mtime;
+  state.diskProblem = null;
   render();
   return true;
 }
@@ -393,12 +465,19 @@ async function runCommand(action, format) {
   head.className = json.ok ? '' : 'bad';
   head.textContent = `${action}: ${json.ok ? `wrote ${json.files.length} files into ${json.folder}` : json.message}`;
   box.append(head);
+  // What the command line would have printed (its notes and warnings).
+  if (json.ok && json.message) {
+    const notes = document.createElement('pre');
+    notes.className = 'notes';
+    notes.textContent = json.message;
+    box.append(notes);
+  }
   const m = json.manifest;
   if (m) {
     const steps = document.createElement('ol');
     for (const r of m.run_order) {
       const li = document.createElement('li');
-      li.textContent = `${r.job}: ${r.instruction ?? r.step}`;
+      li.textContent = `${r.job}: ${r.what ?? r.step}`;
       steps.append(li);
     }
     box.append(steps);
@@ -444,10 +523,13 @@ function redo() {
 // A file changed on disk by someone else: load it (the page's document stays one undo away).
 async function watch() {
   const { json } = await api('api/changed');
-  if (state.mtime && json.mtime !== state.mtime && !state.inflight) {
+  if (json.mtime && state.mtime && json.mtime !== state.mtime && !state.inflight) {
     if (state.doc) { state.undo.push(clone(state.doc)); state.redo = []; }
     await load();
-    $('message').textContent = 'the file changed on disk: reloaded (Undo brings your version back)';
+    // Said beside whatever the reloaded design gives (its own error stays on screen).
+    state.note = state.diskProblem ? null : 'the file changed on disk: reloaded; Undo brings your version back';
+    render();
+    state.note = null;
   }
 }
 
