@@ -108,6 +108,9 @@ try {
   for (let k = 1; k <= 20; k++) {
     await page.mouse.move(from.x + ((to.x - from.x) * k) / 20, from.y + ((to.y - from.y) * k) / 20);
   }
+  const readout = await page.evaluate(() => document.getElementById('readout').textContent);
+  assert.ok(/^P4: du -[56]\.\d\d, dv -?0\.\d\d mm$/.test(readout), readout);
+  await page.locator('#view3d-box').screenshot({ path: join(shots, 'studio-drag.png') });
   await page.mouse.up();
   await page.waitForFunction(() => !window.studio.inflight && !window.studio.pending);
   const dragged = await page.evaluate(() => ({
@@ -127,6 +130,28 @@ try {
   const times = await page.evaluate(() => window.studio.renderMs.slice().sort((a, b) => a - b));
   step(`drawing a view (CP and 3D): median ${times[times.length >> 1].toFixed(1)} ms over ${times.length} views`);
   step(`dragged P4 by du = ${dragged.edit[0].du_mm} mm: blank region ${region} opened`);
+
+  // The crease pattern zooms about the cursor and pans; a double click shows the sheet again.
+  const box = await page.locator('#cp svg').boundingBox();
+  const vb = () => page.evaluate(() => document.querySelector('#cp svg').getAttribute('viewBox').split(' ').map(Number));
+  const whole = await vb();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  for (let k = 0; k < 3; k++) await page.mouse.wheel(0, -100);
+  await page.waitForFunction((w) => Number(document.querySelector('#cp svg').getAttribute('viewBox').split(' ')[2]) < w / 1.9, whole[2]);
+  const zoomed = await vb();
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 100, box.y + box.height / 2);
+  await page.mouse.up();
+  const panned = await vb();
+  assert.ok(panned[0] < zoomed[0] - 1, `pan: ${zoomed} -> ${panned}`);
+  await page.mouse.dblclick(box.x + box.width / 2, box.y + box.height / 2);
+  assert.deepEqual(await vb(), whole, 'a double click resets the zoom');
+  step(`crease pattern zoomed ${(whole[2] / zoomed[2]).toFixed(2)}x, panned, reset`);
+  await page.check('#xray');
+  assert.equal(await page.evaluate(() => window.studioApi.view3d().mesh.material.opacity), 0.35);
+  await page.locator('#view3d-box').screenshot({ path: join(shots, 'studio-xray.png') });
+  await page.uncheck('#xray');
+  step('x-ray on and off');
 
   // Add a tuck, toggle its first root, run the search.
   const tuck = page.locator(`.tuck[data-region="${region}"]`);
@@ -148,7 +173,11 @@ try {
   assert.equal(await roots(), roots1[0], 'redo');
   step('undo and redo of the toggle');
   await tuck.locator('button.search').click();
-  await page.waitForSelector('#search-table:not([hidden])');
+  await page.waitForSelector('#search-table:not([hidden]) table');
+  // Nothing is applied until a row is picked: the chosen (best) row's button applies it.
+  assert.equal(await page.evaluate(() => window.studio.doc.tuck[0].roots[0]), roots1[0], 'the search applied nothing by itself');
+  const rows = await page.locator('#search-table tr').count();
+  await page.locator('#search-table tr.best button').click();
   await page.waitForFunction(() => !window.studio.inflight && !window.studio.pending);
   const searched = await page.evaluate(() => ({
     table: document.getElementById('search-table').textContent,
@@ -159,7 +188,7 @@ try {
   assert.ok(searched.table.includes(`search of region ${region}`), searched.table);
   assert.ok(searched.site.class && !searched.site.penetrates, JSON.stringify(searched.site));
   assert.ok(searched.ok, 'the searched fin leaves a valid, penetration-free design');
-  step(`search applied: s = ${searched.tuck.s}, roots = ${searched.tuck.roots}, ${searched.site.class}`);
+  step(`search: ${rows - 1} rows, the best picked: s = ${searched.tuck.s}, roots = ${searched.tuck.roots}, ${searched.site.class}`);
   // prefer needs search = true (the design file's rule): the select sets both, and the build
   // takes it.
   await tuck.locator('select').selectOption('flap');

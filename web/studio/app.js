@@ -393,11 +393,12 @@ function onDrag(vertex, du, dv, done) {
     state.redo = [];
   }
   // The drag's last view includes the thickness solve the drag left out.
-  if (done) { state.drag = null; rebuild(); return; }
+  if (done) { state.drag = null; if ($('readout')) $('readout').textContent = ''; rebuild(); return; }
   const d = state.drag;
   const doc = clone(d.base);
   doc.edit = doc.edit ?? [];
   const e = { vertex, du_mm: round(d.du0 + du), dv_mm: round(d.dv0 + dv) };
+  if ($('readout')) $('readout').textContent = `P${vertex}: du ${e.du_mm.toFixed(2)}, dv ${e.dv_mm.toFixed(2)} mm`;
   if (mode !== 'propagate') e.mode = mode;
   if (d.reuse) doc.edit[doc.edit.length - 1] = e; else doc.edit.push(e);
   change(doc, false);
@@ -419,21 +420,45 @@ const round = (x, digits = 3) => Number(x.toFixed(digits));
 
 // ---- search, save, commands ------------------------------------------------------------
 
+// The search's entries as a table: the chosen one marked, each row applied by its button (one
+// undo step); nothing is applied until a row is picked.
 async function runSearch(region, prefer, k) {
   const { status, json } = await api('api/search', { doc: state.doc, region, prefer });
-  const pre = $('search-table');
-  pre.hidden = false;
-  if (status !== 200) { pre.textContent = json.problem?.message ?? json.error; return; }
-  pre.textContent = json.table;
-  const best = json.result.best;
-  if (best === null || best === undefined) return;
-  const entry = json.result.entries[best];
-  withDoc((x) => {
-    const t = x.tuck[k];
-    t.s = entry.s.length ? entry.s : t.s;
-    t.roots = entry.roots;
-    delete t.search;
+  const box = $('search-table');
+  box.hidden = false;
+  box.replaceChildren();
+  if (status !== 200) { box.textContent = json.problem?.message ?? json.error; return; }
+  const head = document.createElement('div');
+  head.textContent = json.table.split('\n')[0];
+  box.append(head);
+  const table = document.createElement('table');
+  table.className = 'search';
+  table.innerHTML = '<tr><th></th><th>s</th><th>roots</th><th>status</th><th>class</th><th>crossings</th><th></th></tr>';
+  json.result.entries.forEach((entry, i) => {
+    const tr = document.createElement('tr');
+    tr.className = entry.status === 'ok' ? 'ok' : 'no';
+    if (i === json.result.best) tr.classList.add('best');
+    for (const c of [i === json.result.best ? '*' : '', entry.s.map((x) => x.toFixed(2)).join(', '),
+      entry.roots.join(', '), entry.status, entry.class ?? '-', entry.hits]) {
+      const td = document.createElement('td');
+      td.textContent = c;
+      tr.append(td);
+    }
+    const td = document.createElement('td');
+    if (entry.status === 'ok') {
+      td.append(button('apply', () => withDoc((x) => {
+        const t = x.tuck[k];
+        t.s = entry.s.length ? entry.s : t.s;
+        t.roots = entry.roots;
+        delete t.search;
+        delete t.prefer;
+      }), 'use this entry: its s and roots go into the tuck'));
+    }
+    tr.append(td);
+    table.append(tr);
   });
+  box.append(table);
+  state.search = json.result;
 }
 
 async function save() {
@@ -594,6 +619,7 @@ async function showLoad() {
 }
 
 $('load').addEventListener('click', showLoad);
+$('xray').addEventListener('change', () => view3d?.setXray($('xray').checked));
 $('fold').addEventListener('input', showFold);
 $('undo').addEventListener('click', undo);
 $('redo').addEventListener('click', redo);

@@ -29,8 +29,52 @@ export class CpView {
     this.onTPoint = onTPoint;
     this.svg = el('svg', { xmlns: NS }, box);
     this.drag = null;
+    // Zoom (the wheel, about the cursor) and pan (drag the background); a double click resets.
+    this.zoom = { k: 1, dx: 0, dy: 0 };
+    this.pan = null;
     this.svg.addEventListener('pointermove', (e) => this.move(e));
     this.svg.addEventListener('pointerup', () => this.up());
+    this.svg.addEventListener('wheel', (e) => this.wheel(e), { passive: false });
+    this.svg.addEventListener('pointerdown', (e) => {
+      if (this.drag || e.target.classList.contains('tpoint')) return;
+      this.pan = { x: e.clientX, y: e.clientY, dx: this.zoom.dx, dy: this.zoom.dy };
+      this.svg.setPointerCapture(e.pointerId);
+    });
+    this.svg.addEventListener('dblclick', () => { this.zoom = { k: 1, dx: 0, dy: 0 }; this.applyZoom(); });
+  }
+
+  // The viewBox: the whole sheet at zoom 1, else a window k times smaller moved by (dx, dy).
+  applyZoom() {
+    const b = this.base;
+    if (!b) return;
+    const { k, dx, dy } = this.zoom;
+    const w = b.w / k, h = b.h / k;
+    const cx = b.x + b.w / 2 + dx, cy = b.y + b.h / 2 + dy;
+    this.svg.setAttribute('viewBox', `${cx - w / 2} ${cy - h / 2} ${w} ${h}`);
+  }
+
+  // Model units per screen pixel at the current zoom.
+  perPixel() {
+    const r = this.svg.getBoundingClientRect();
+    const b = this.base;
+    return Math.max(b.w / this.zoom.k / r.width, b.h / this.zoom.k / r.height);
+  }
+
+  wheel(e) {
+    if (!this.base) return;
+    e.preventDefault();
+    const r = this.svg.getBoundingClientRect();
+    const per = this.perPixel();
+    // The point under the cursor, relative to the window's centre, stays under it.
+    const px = (e.clientX - (r.left + r.width / 2)) * per;
+    const py = (e.clientY - (r.top + r.height / 2)) * per;
+    const k = Math.min(64, Math.max(1, this.zoom.k * (e.deltaY < 0 ? 1.25 : 0.8)));
+    const f = this.zoom.k / k;
+    this.zoom.dx += px * (1 - f);
+    this.zoom.dy += py * (1 - f);
+    this.zoom.k = k;
+    if (k === 1) { this.zoom.dx = 0; this.zoom.dy = 0; }
+    this.applyZoom();
   }
 
   show(view) {
@@ -43,7 +87,8 @@ export class CpView {
     const cx = lo[0] + w / 2, cy = lo[1] + h / 2;
     const sw = Math.max(sheet.w, w), sh = Math.max(sheet.h, h);
     const pad = 0.04 * Math.max(sw, sh);
-    svg.setAttribute('viewBox', `${cx - sw / 2 - pad} ${-(cy + sh / 2) - pad} ${sw + 2 * pad} ${sh + 2 * pad}`);
+    this.base = { x: cx - sw / 2 - pad, y: -(cy + sh / 2) - pad, w: sw + 2 * pad, h: sh + 2 * pad };
+    this.applyZoom();
     this.scale = Math.max(sw, sh) / 600;
     const g = el('g', { transform: 'scale(1,-1)' }, svg);
     this.g = g;
@@ -118,6 +163,13 @@ export class CpView {
   }
 
   move(e) {
+    if (this.pan) {
+      const per = this.perPixel();
+      this.zoom.dx = this.pan.dx - (e.clientX - this.pan.x) * per;
+      this.zoom.dy = this.pan.dy - (e.clientY - this.pan.y) * per;
+      this.applyZoom();
+      return;
+    }
     if (!this.drag) return;
     const pt = this.svg.createSVGPoint();
     pt.x = e.clientX; pt.y = e.clientY;
@@ -129,6 +181,7 @@ export class CpView {
   }
 
   up() {
+    this.pan = null;
     if (!this.drag) return;
     const { site, j } = this.drag;
     this.drag = null;

@@ -49,6 +49,19 @@ export class View3D {
     this.resize();
   }
 
+  // X-ray: the faces see-through, so tucks inside the form show.
+  setXray(on) {
+    this.xray = on;
+    if (this.mesh) {
+      const m = this.mesh.material;
+      m.transparent = on;
+      m.opacity = on ? 0.35 : 1;
+      m.depthWrite = !on;
+      m.needsUpdate = true;
+    }
+    this.render();
+  }
+
   resize() {
     const w = this.box.clientWidth || 400, h = this.box.clientHeight || 300;
     this.renderer.setSize(w, h);
@@ -88,6 +101,7 @@ export class View3D {
       c.setHex(CREASE_COLOURS[kind] ?? 0x777777);
       lines.col.set([c.r, c.g, c.b, c.r, c.g, c.b], k * 6);
     });
+    if (this.xray !== undefined) this.setXray(this.xray);
     // The crossings belong to the folded form: none on a state of the fold path.
     const crossings = positions ? [] : (view.crossings ?? []);
     const marks = this.buffers('crossings', crossings.length * 6, () => {
