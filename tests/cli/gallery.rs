@@ -135,6 +135,9 @@ fn every_sample_is_in_the_gallery_with_its_row_and_picture() {
 fn the_gallery_folds_or_is_refused_as_the_paper_shows() {
     for (name, _, outcome) in GALLERY {
         match outcome {
+            // The bundled samples' reports are checked in `inspect.rs` (its EXPECTED table):
+            // here only the gallery's own, so CI inspects each once.
+            Folds(_) if !name.starts_with("gallery/") => {}
             Folds(fins) => {
                 let r = report(name);
                 assert_eq!(r["cp_valid"], true, "{name}");
