@@ -214,16 +214,19 @@ fn cross(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> bool {
     d1 * d2 < -1e-12 && d3 * d4 < -1e-12
 }
 
+/// The bundled samples with scores, as the regression table lists them.
+const SAMPLES: [&str; 6] = [
+    "stool",
+    "hexagon-tuck",
+    "on-surface",
+    "flap-quad",
+    "dome",
+    "search-rescue",
+];
+
 #[test]
 fn shifted_scores_never_cross_on_one_side() {
-    for name in [
-        "stool",
-        "hexagon-tuck",
-        "on-surface",
-        "flap-quad",
-        "dome",
-        "search-rescue",
-    ] {
+    for name in SAMPLES {
         for profile in ["polypropylene-0.75mm", "paper-160gsm"] {
             let m = crate::profile::material(profile).unwrap();
             let segments = crate::plot::segments(&sample(name));
@@ -341,14 +344,7 @@ fn every_profile_gets_the_same_treatment() {
         "polypropylene-0.75mm",
     ] {
         let m = crate::profile::material(profile).unwrap();
-        for name in [
-            "stool",
-            "hexagon-tuck",
-            "on-surface",
-            "flap-quad",
-            "dome",
-            "search-rescue",
-        ] {
+        for name in SAMPLES {
             let th = Thickness::new(&crate::plot::segments(&sample(name)), &m);
             assert!(th.optimal(), "{profile} {name}");
             let worst =
