@@ -106,11 +106,13 @@ fn main() {
         let e = doc
             .edit
             .iter_mut()
-            .find(|e| e.vertex == 6)
+            .find(|e| e.vertex == tuckplot::studio::doc::Whole::Int(6))
             .expect("the stool edits P6");
         e.du_mm = Some(15.29 + 0.001 * f64::from(k % 100));
+        // The text a save would write: the user's file with the edit rewritten.
+        let text = tuckplot::studio::doc::updated_text(&stool_text, &doc);
         let (_, _, view) =
-            tuckplot::studio::view::build_view(&stool.file, black_box(&doc.to_toml())).unwrap();
+            tuckplot::studio::view::build_view(&stool.file, black_box(&text)).unwrap();
         black_box(serde_json::to_vec(&view).unwrap());
     });
     println!(

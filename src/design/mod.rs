@@ -174,7 +174,7 @@ pub fn parse(file: &Path, source: &str) -> Result<Design, DesignError> {
             Some(s) if !e.message().starts_with("missing field") => key_at(source, s.start),
             _ => String::new(),
         };
-        ck.error(e.span(), field, kind, e.message().trim().to_string())
+        ck.error(e.span(), field, kind, plain_message(e.message().trim()))
     };
     // The format comes first: a future format must not be judged by this one's rules.
     let probe: FormatProbe = toml::from_str(source).map_err(|e| toml_error(e, "toml_syntax"))?;
@@ -212,6 +212,39 @@ pub fn parse(file: &Path, source: &str) -> Result<Design, DesignError> {
         tucks,
         fabrication,
     })
+}
+
+/// serde's type errors in the file's words: "invalid type: floating point `2.5`, expected
+/// i64" is "must be a whole number, not 2.5". Other messages are kept as they are.
+fn plain_message(message: &str) -> String {
+    let Some((got, want)) = message
+        .strip_prefix("invalid type: ")
+        .and_then(|rest| rest.split_once(", expected "))
+    else {
+        return message.to_string();
+    };
+    let want = match want.trim() {
+        "i8" | "i16" | "i32" | "i64" | "u8" | "u16" | "u32" | "u64" | "usize" => "a whole number",
+        "f32" | "f64" => "a number",
+        "a boolean" => "true or false",
+        "a sequence" => "an array",
+        other => other,
+    };
+    let value = |prefix: &str| got.strip_prefix(prefix).map(|v| v.trim_matches('`'));
+    let got = if let Some(v) = value("floating point ").or_else(|| value("integer ")) {
+        v.to_string()
+    } else if let Some(v) = value("boolean ") {
+        v.to_string()
+    } else if let Some(v) = got.strip_prefix("string ") {
+        format!("the string {v}")
+    } else {
+        match got {
+            "sequence" => "an array".to_string(),
+            "map" => "a table".to_string(),
+            other => other.to_string(),
+        }
+    };
+    format!("must be {want}, not {got}")
 }
 
 /// `format = 1`, first of all.
@@ -361,5 +394,43 @@ mod tests {
         assert!(e.to_string().contains("radii"), "{e}");
         let e = parse_str("format = 2\n").unwrap_err();
         assert_eq!(e.kind, "unsupported_format");
+    }
+
+    /// A value of the wrong type is named in the file's words, at its line and field.
+    #[test]
+    fn type_errors_say_what_the_field_takes() {
+        for (from, to, message) in [
+            (
+                "order = 8",
+                "order = 2.5",
+                "must be a whole number, not 2.5",
+            ),
+            (
+                "order = 8",
+                "order = \"8\"",
+                "must be a whole number, not the string \"8\"",
+            ),
+            (
+                "phi_deg = 125.0",
+                "phi_deg = true",
+                "must be a number, not true",
+            ),
+            (
+                "phi_deg = 125.0",
+                "phi_deg = [1]",
+                "must be a number, not an array",
+            ),
+        ] {
+            let e = parse_str(&GOOD.replace(from, to)).unwrap_err();
+            assert_eq!(e.kind, "invalid_field", "{e}");
+            assert!(e.message.ends_with(message), "{to}: {e}");
+            assert!(!e.to_string().contains("expected"), "{e}");
+            let line = GOOD.lines().position(|l| l == from).unwrap() + 1;
+            assert_eq!(e.line, Some(line), "{e}");
+        }
+        assert_eq!(
+            plain_message("missing field `order`"),
+            "missing field `order`"
+        );
     }
 }

@@ -48,6 +48,15 @@ impl State {
         })
     }
 
+    /// The text Save would write for `doc`: the user's file with what changed rewritten, so an
+    /// error's line is the line in their file (the document's own text if the file is unreadable).
+    fn text_of(&self, doc: &DesignDoc) -> String {
+        match self.text() {
+            Ok(original) => updated_text(&original, doc),
+            Err(_) => doc.to_toml(),
+        }
+    }
+
     /// When the file last changed (ns since the epoch; 0 if unknown).
     fn mtime(&self) -> u128 {
         std::fs::metadata(&self.design)
@@ -133,7 +142,7 @@ pub fn build(state: &State, body: &[u8]) -> Reply {
         Ok(r) => r,
         Err(r) => return r,
     };
-    match built(&state.design, &request.doc.to_toml()) {
+    match built(&state.design, &state.text_of(&request.doc)) {
         Ok((design, model)) => {
             let view = view(&design, &model, !request.dragging);
             Reply::json(200, &json!({ "view": view }))
@@ -149,7 +158,7 @@ pub fn fold(state: &State, body: &[u8]) -> Reply {
         Ok(r) => r,
         Err(r) => return r,
     };
-    let (design, model) = match built(&state.design, &request.doc.to_toml()) {
+    let (design, model) = match built(&state.design, &state.text_of(&request.doc)) {
         Ok(built) => built,
         Err(p) => return problem(&p),
     };
@@ -180,7 +189,7 @@ pub fn load(state: &State, body: &[u8]) -> Reply {
         Ok(r) => r,
         Err(r) => return r,
     };
-    let (design, _) = match built(&state.design, &request.doc.to_toml()) {
+    let (design, _) = match built(&state.design, &state.text_of(&request.doc)) {
         Ok(built) => built,
         Err(p) => return problem(&p),
     };
@@ -218,7 +227,7 @@ pub fn search(state: &State, body: &[u8]) -> Reply {
         Ok(r) => r,
         Err(r) => return r,
     };
-    let (_, model) = match built(&state.design, &request.doc.to_toml()) {
+    let (_, model) = match built(&state.design, &state.text_of(&request.doc)) {
         Ok(built) => built,
         Err(p) => return problem(&p),
     };

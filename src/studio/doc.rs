@@ -30,19 +30,30 @@ pub struct DesignDoc {
     pub fabrication: Option<FabricationDoc>,
 }
 
+/// A field the file takes as a whole number, as the page sent it: a fraction is kept, so the
+/// design parser refuses it in its own words, at its line.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Whole {
+    /// A whole number.
+    Int(i64),
+    /// Anything else the page sent.
+    Float(f64),
+}
+
 /// `[shape]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShapeDoc {
     /// `order`: N.
-    pub order: i64,
+    pub order: Whole,
     /// `phi_deg`.
     pub phi_deg: f64,
     /// `radii_mm`.
     pub radii_mm: Vec<f64>,
     /// `branch`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub branch: Option<Vec<i64>>,
+    pub branch: Option<Vec<Whole>>,
     /// `free_angles_deg`, by vertex.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub free_angles_deg: Option<BTreeMap<String, f64>>,
@@ -59,7 +70,7 @@ pub struct ShapeDoc {
 #[serde(deny_unknown_fields)]
 pub struct EditDoc {
     /// `vertex`: i of `P_i`.
-    pub vertex: i64,
+    pub vertex: Whole,
     /// `du_mm`: radial move.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub du_mm: Option<f64>,
@@ -85,7 +96,7 @@ pub struct TuckDoc {
     pub s: Option<Vec<f64>>,
     /// `roots`: +1 or -1 per t-point.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub roots: Option<Vec<i64>>,
+    pub roots: Option<Vec<Whole>>,
     /// `t_mode`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub t_mode: Option<String>,
@@ -123,8 +134,9 @@ impl DesignDoc {
 }
 
 /// `original` (a design file's text) with the content of `doc`: every key whose value changed
-/// is written anew, keys and tables the document no longer has are removed, new ones appended;
-/// everything else, comments and layout included, is kept as it was.
+/// is written anew, keys and tables the document no longer has are removed, new ones added
+/// where they belong (a new `[[edit]]` after the other edits, or where the edits go); everything
+/// else, comments and layout included, is kept as it was.
 pub fn updated_text(original: &str, doc: &DesignDoc) -> String {
     let new: DocumentMut = doc.to_toml().parse().expect("our own TOML parses");
     let Ok(mut old) = original.parse::<DocumentMut>() else {
@@ -144,7 +156,7 @@ fn merge_table(old: &mut Table, new: &Table) {
     for k in gone {
         old.remove(&k);
     }
-    for (key, item) in new.iter() {
+    for (i, (key, item)) in new.iter().enumerate() {
         match (old.get_mut(key), item) {
             (Some(Item::Table(o)), Item::Table(n)) => merge_table(o, n),
             (Some(Item::ArrayOfTables(o)), Item::ArrayOfTables(n)) => {
@@ -154,7 +166,12 @@ fn merge_table(old: &mut Table, new: &Table) {
                 for (i, t) in n.iter().enumerate() {
                     match o.get_mut(i) {
                         Some(ot) => merge_table(ot, t),
-                        None => o.push(t.clone()),
+                        // Unplaced, it is written after the table before it: the last of o.
+                        None => {
+                            let mut t = t.clone();
+                            unplace(&mut t);
+                            o.push(t);
+                        }
                     }
                 }
             }
@@ -165,18 +182,120 @@ fn merge_table(old: &mut Table, new: &Table) {
                 toml_edit::Value::InlineTable(n.clone().into_inline_table()),
             ),
             (_, item) => {
-                old.insert(key, item.clone());
+                // A new table goes after the tables of the keys before it in the document.
+                let after = new
+                    .iter()
+                    .take(i)
+                    .filter_map(|(k, _)| old.get(k))
+                    .filter_map(last_position)
+                    .max();
+                let mut item = item.clone();
+                let tables: Vec<&mut Table> = match &mut item {
+                    Item::Table(t) => vec![t],
+                    Item::ArrayOfTables(a) => a.iter_mut().collect(),
+                    _ => Vec::new(),
+                };
+                for (j, t) in tables.into_iter().enumerate() {
+                    unplace(t);
+                    if j == 0 {
+                        t.set_position(after);
+                    }
+                }
+                old.insert(key, item);
             }
         }
     }
 }
 
-/// `new` in place of `old` when their content differs, with `old`'s comments and spacing.
+/// `t` and the tables in it unplaced: each is then written after the table visited before it.
+fn unplace(t: &mut Table) {
+    t.set_position(None);
+    for (_, item) in t.iter_mut() {
+        match item {
+            Item::Table(t) => unplace(t),
+            Item::ArrayOfTables(a) => a.iter_mut().for_each(unplace),
+            _ => {}
+        }
+    }
+}
+
+/// The largest position of a table in `item`, nested ones included (none for a value).
+fn last_position(item: &Item) -> Option<isize> {
+    fn of_table(t: &Table) -> Option<isize> {
+        t.iter()
+            .filter_map(|(_, i)| last_position(i))
+            .chain(t.position())
+            .max()
+    }
+    match item {
+        Item::Table(t) => of_table(t),
+        Item::ArrayOfTables(a) => a.iter().filter_map(of_table).max(),
+        _ => None,
+    }
+}
+
+/// `new` in place of `old` when their content differs, with `old`'s comments and spacing; an
+/// array keeps each element's comments and line.
 fn set_value(old: &mut toml_edit::Value, new: toml_edit::Value) {
-    if !same_value(old, &new) {
-        let decor = old.decor().clone();
-        *old = new;
-        *old.decor_mut() = decor;
+    if same_value(old, &new) {
+        return;
+    }
+    if let (toml_edit::Value::Array(o), toml_edit::Value::Array(n)) = (&mut *old, &new) {
+        merge_array(o, n);
+        return;
+    }
+    let decor = old.decor().clone();
+    *old = new;
+    *old.decor_mut() = decor;
+}
+
+/// `old`'s elements become `new`'s, element by element. In a multi-line array the comment
+/// after an element is in the next element's prefix (or the array's trailing text), so a
+/// removed last element leaves its prefix as the trailing text.
+fn merge_array(old: &mut toml_edit::Array, new: &toml_edit::Array) {
+    let prefix_of = |v: &toml_edit::Value| -> String {
+        v.decor()
+            .prefix()
+            .and_then(|p| p.as_str())
+            .unwrap_or(" ")
+            .to_string()
+    };
+    while old.len() > new.len() {
+        let removed = old.remove(old.len() - 1);
+        let prefix = prefix_of(&removed);
+        if let Some(k) = prefix.rfind('\n') {
+            // Its comment line, then the indentation `]` had.
+            let trailing = old.trailing().as_str().unwrap_or("").to_string();
+            let before_bracket = trailing.rfind('\n').map_or("", |j| &trailing[j + 1..]);
+            old.set_trailing(format!("{}{before_bracket}", &prefix[..=k]));
+        }
+    }
+    for (i, v) in new.iter().enumerate() {
+        match old.get_mut(i) {
+            Some(o) => set_value(o, v.clone()),
+            None => {
+                // On the line after the last element, indented as it is (the text before `]`,
+                // the last element's comment, moves before it), or after a space.
+                let indent = old
+                    .iter()
+                    .last()
+                    .map(prefix_of)
+                    .map(|p| match p.rfind('\n') {
+                        Some(k) => p[k + 1..].to_string(),
+                        None => String::new(),
+                    });
+                let trailing = old.trailing().as_str().unwrap_or("").to_string();
+                let prefix = match (indent, trailing.rfind('\n')) {
+                    (Some(indent), Some(k)) => {
+                        old.set_trailing(format!("\n{}", &trailing[k + 1..]));
+                        format!("{}{indent}", &trailing[..=k])
+                    }
+                    (Some(_), None) => " ".to_string(),
+                    (None, _) => String::new(),
+                };
+                old.push_formatted(v.clone().decorated(prefix, ""));
+            }
+        }
     }
 }
 
@@ -216,7 +335,7 @@ mod tests {
     #[test]
     fn a_design_round_trips_through_the_document() {
         let doc = DesignDoc::of_text(STOOL).unwrap();
-        assert_eq!(doc.shape.order, 8);
+        assert_eq!(doc.shape.order, Whole::Int(8));
         let again = DesignDoc::of_text(&doc.to_toml()).unwrap();
         assert_eq!(doc, again);
     }
@@ -270,7 +389,7 @@ mod tests {
         assert_eq!(back.edit.len(), edits - 1);
         assert!(back.tuck.is_empty() && !text.contains("[[tuck]]"));
         doc.edit.push(EditDoc {
-            vertex: 5,
+            vertex: Whole::Int(5),
             du_mm: Some(1.5),
             dv_mm: None,
             mode: Some("freeze".into()),
@@ -278,5 +397,111 @@ mod tests {
         });
         let back = DesignDoc::of_text(&updated_text(&text, &doc)).unwrap();
         assert_eq!(back, doc);
+    }
+
+    /// The text's tables in order, by their header lines.
+    fn headers(text: &str) -> Vec<&str> {
+        text.lines().filter(|l| l.starts_with('[')).collect()
+    }
+
+    /// Edits added with none left go where edits go (after `[shape]`, before the tucks), and
+    /// another one after the last edit.
+    #[test]
+    fn new_tables_go_with_their_kind() {
+        let mut doc = DesignDoc::of_text(STOOL).unwrap();
+        let edits = doc.edit.clone();
+        doc.edit.clear();
+        let none = updated_text(STOOL, &doc);
+        doc.edit = edits;
+        let again = updated_text(&none, &doc);
+        assert_eq!(DesignDoc::of_text(&again).unwrap(), doc);
+        let order = [
+            "[shape]",
+            "[[edit]]",
+            "[[edit]]",
+            "[[tuck]]",
+            "[fabrication]",
+        ];
+        assert_eq!(headers(&again), order);
+        doc.edit.push(doc.edit[0].clone());
+        let three = updated_text(STOOL, &doc);
+        assert_eq!(DesignDoc::of_text(&three).unwrap(), doc);
+        let order = [
+            "[shape]",
+            "[[edit]]",
+            "[[edit]]",
+            "[[edit]]",
+            "[[tuck]]",
+            "[fabrication]",
+        ];
+        assert_eq!(headers(&three), order);
+        // The file's own text before the tucks is untouched.
+        let head = &STOOL[..STOOL.find("[[tuck]]").unwrap()];
+        assert!(three.starts_with(head.trim_end()), "{three}");
+        // With a nested table in [shape], a new edit goes after it.
+        let nested = "format = 1\n[shape]\norder = 8\nphi_deg = 90\nradii_mm = [40, 50, 60]\n\n\
+                      [shape.free_angles_deg]\n3 = 120.0\n\n[[tuck]]\nregion = \"R:2-6\"\n";
+        let mut doc = DesignDoc::of_text(nested).unwrap();
+        doc.edit.push(EditDoc {
+            vertex: Whole::Int(2),
+            du_mm: Some(1.0),
+            dv_mm: None,
+            mode: None,
+            to: None,
+        });
+        let text = updated_text(nested, &doc);
+        assert_eq!(
+            headers(&text),
+            ["[shape]", "[shape.free_angles_deg]", "[[edit]]", "[[tuck]]"]
+        );
+    }
+
+    const COMMENTED: &str = "format = 1\n[shape]\norder = 8\nphi_deg = 90\nradii_mm = [\n    40.0, # the centre\n    50.0, # the rim\n    60.0, # the foot\n]\n";
+
+    /// A multi-line array keeps each element on its line with its comment when one changes,
+    /// grows or shrinks.
+    #[test]
+    fn multi_line_arrays_keep_their_comments() {
+        let mut doc = DesignDoc::of_text(COMMENTED).unwrap();
+        doc.shape.radii_mm[1] = 52.5;
+        let text = updated_text(COMMENTED, &doc);
+        assert_eq!(
+            text,
+            COMMENTED.replace("50.0, # the rim", "52.5, # the rim")
+        );
+        doc.shape.radii_mm.push(70.0);
+        let text = updated_text(COMMENTED, &doc);
+        assert_eq!(DesignDoc::of_text(&text).unwrap(), doc);
+        assert!(
+            text.contains("    52.5, # the rim\n    60.0, # the foot\n    70.0,\n]"),
+            "{text}"
+        );
+        doc.shape.radii_mm.truncate(2);
+        let text = updated_text(COMMENTED, &doc);
+        assert_eq!(DesignDoc::of_text(&text).unwrap(), doc);
+        assert!(
+            text.contains("    40.0, # the centre\n    52.5, # the rim\n]"),
+            "{text}"
+        );
+        // A one-line array stays on one line.
+        let short = "format = 1\n[shape]\norder = 8\nphi_deg = 90\nradii_mm = [40, 50, 60] # mm\n";
+        let mut doc = DesignDoc::of_text(short).unwrap();
+        doc.shape.radii_mm.pop();
+        assert!(updated_text(short, &doc).contains("radii_mm = [40, 50] # mm"));
+        doc.shape.radii_mm.extend([60.0, 70.0]);
+        assert!(updated_text(short, &doc).contains("radii_mm = [40, 50, 60, 70.0] # mm"));
+    }
+
+    /// The page's fraction where the file takes a whole number reaches the design parser.
+    #[test]
+    fn a_fraction_for_a_whole_number_is_the_parser_s_to_refuse() {
+        let mut doc = DesignDoc::of_text(STOOL).unwrap();
+        doc.shape.order = Whole::Float(2.5);
+        let text = updated_text(STOOL, &doc);
+        let e = crate::design::parse(std::path::Path::new("stool.toml"), &text).unwrap_err();
+        assert_eq!(e.field, "order");
+        assert!(e.message.contains("must be a whole number, not 2.5"), "{e}");
+        let line = STOOL.lines().position(|l| l == "order = 8").unwrap() + 1;
+        assert_eq!(e.line, Some(line));
     }
 }

@@ -217,6 +217,29 @@ fn a_bad_design_gets_the_command_line_error() {
     let cli = run.user_error().to_string();
     let what = "order N = 2 must be between 3 and 360";
     assert!(cli.contains(what) && reply["problem"]["message"].as_str().unwrap().contains(what));
+    // The error is placed on the user's line, as the command line places it, and a fraction
+    // where a whole number goes is the parser's to refuse, in its words.
+    let sample = std::fs::read_to_string(&studio.design).unwrap();
+    let line = sample.lines().position(|l| l == "order = 8").unwrap() + 1;
+    let place = format!("stool.toml:{line}:");
+    assert!(cli.contains(&format!("bad.toml:{line}:")), "{cli}");
+    assert!(
+        reply["problem"]["message"]
+            .as_str()
+            .unwrap()
+            .contains(&place),
+        "{reply}"
+    );
+    doc["shape"]["order"] = json!(2.5);
+    let (status, reply) = studio.post("api/build", &json!({ "doc": doc }));
+    assert_eq!(status, 422, "{reply}");
+    let message = reply["problem"]["message"].as_str().unwrap();
+    assert!(
+        message.contains(&format!(
+            "{place}9: order: invalid_field: must be a whole number, not 2.5"
+        )),
+        "{message}"
+    );
     // A document the parser cannot read at all is refused as a bad request.
     let (status, _) = studio.post("api/build", &json!({ "doc": { "format": 1 } }));
     assert_eq!(status, 400);
