@@ -55,46 +55,74 @@ try {
 
   // Every handle lands where it is aimed: each P_k dragged by (du, dv) = (+2, -1.5) mm on the
   // screen, with the default camera and orbited 40 deg, the edit within 0.3 mm (then undone).
-  const aimAt = async (k, du, dv) => page.evaluate(([k, du, dv]) => {
+  // A vertex is taken by a wedge copy whose handle no other covers on the screen (wedge 0's
+  // when it can); P2 of a flat centre moves along u only.
+  const orbitBy = (deg) => page.evaluate((deg) => {
     const v = window.studioApi.view3d();
-    const h = window.studio.view.handles.find((x) => x.vertex === k);
-    const target = h.at.map((c, i) => c + du * h.h[i] + (i === 2 ? dv : 0));
-    return { from: v.handleScreen(k), to: v.screenOf(target) };
-  }, [k, du, dv]);
-  const worst = { du: 0, dv: 0 };
-  for (const orbit of [0, 40]) {
-    if (orbit) {
-      await page.evaluate((deg) => {
-        const v = window.studioApi.view3d();
-        const c = v.controls.target, p = v.camera.position.clone().sub(c);
-        p.applyAxisAngle({ x: 0, y: 0, z: 1, isVector3: true }, (deg * Math.PI) / 180);
-        v.camera.position.copy(c).add(p);
-        v.controls.update();
-        v.render();
-      }, orbit);
-    }
-    const ks = await page.evaluate(() => window.studio.view.handles.map((h) => h.vertex));
-    for (const k of ks) {
-      const { from, to } = await aimAt(k, 2, -1.5);
-      await page.mouse.move(from.x, from.y);
-      await page.mouse.down();
-      for (let j = 1; j <= 10; j++) {
-        await page.mouse.move(from.x + ((to.x - from.x) * j) / 10, from.y + ((to.y - from.y) * j) / 10);
+    const c = v.controls.target, p = v.camera.position.clone().sub(c);
+    p.applyAxisAngle({ x: 0, y: 0, z: 1, isVector3: true }, (deg * Math.PI) / 180);
+    v.camera.position.copy(c).add(p);
+    v.controls.update();
+    v.render();
+  }, deg);
+  const settled = () => page.waitForFunction(() => !window.studio.inflight && !window.studio.pending);
+  const dragEvery = async (name) => {
+    const worst = { du: 0, dv: 0, copies: new Set(), rim: 0 };
+    for (const orbit of [0, 40]) {
+      if (orbit) await orbitBy(orbit);
+      const ks = await page.evaluate(() => window.studio.view.handles.filter((h) => h.copy === 0).map((h) => h.vertex));
+      for (const k of ks) {
+        const aim = await page.evaluate(([k, du, dv]) => {
+          const v = window.studioApi.view3d();
+          const hs = window.studio.view.handles.filter((x) => x.vertex === k);
+          const h = hs.find((x) => { const p = v.handleScreen(k, x.copy); const got = v.pick(p.x, p.y); return got?.vertex === k && got.copy === x.copy; });
+          if (!h) return null;
+          const uOnly = v.uOnly(h);
+          const target = h.at.map((c, i) => c + du * h.h[i] + (i === 2 ? dv : 0));
+          const doc = window.studio.doc;
+          const last = doc.edit?.[doc.edit.length - 1];
+          const reuse = last && last.vertex === k && (last.mode ?? 'propagate') === 'propagate' && !last.to;
+          return { copy: h.copy, uOnly, from: v.handleScreen(k, h.copy), to: v.screenOf(target),
+            base: reuse ? [last.du_mm ?? 0, last.dv_mm ?? 0] : [0, 0], before: JSON.stringify(doc) };
+        }, [k, 2, -1.5]);
+        assert.ok(aim, `${name}: some copy of P${k}'s handle can be taken`);
+        await page.mouse.move(aim.from.x, aim.from.y);
+        await page.mouse.down();
+        for (let j = 1; j <= 10; j++) {
+          await page.mouse.move(aim.from.x + ((aim.to.x - aim.from.x) * j) / 10, aim.from.y + ((aim.to.y - aim.from.y) * j) / 10);
+        }
+        await page.mouse.up();
+        await settled();
+        const e = await page.evaluate(() => window.studio.doc.edit?.[window.studio.doc.edit.length - 1]);
+        assert.equal(e?.vertex, k, `${name}: the drag of P${k} took its handle (${JSON.stringify(e)})`);
+        const du = e.du_mm - aim.base[0], dv = (e.dv_mm ?? 0) - aim.base[1];
+        const wantDv = aim.uOnly ? 0 : -1.5;
+        worst.du = Math.max(worst.du, Math.abs(du - 2));
+        worst.dv = Math.max(worst.dv, Math.abs(dv - wantDv));
+        worst.copies.add(aim.copy);
+        if (aim.uOnly) { worst.rim += 1; assert.equal(dv, 0, `${name}: P${k} is the rim of a flat centre (u only)`); }
+        assert.ok(Math.abs(du - 2) <= 0.3 && Math.abs(dv - wantDv) <= 0.3,
+          `${name}: P${k} copy ${aim.copy} (orbit ${orbit}): aimed (2, ${wantDv}), got (${du}, ${dv})`);
+        await page.evaluate(() => window.studioApi.undo());
+        await page.waitForFunction((b) => JSON.stringify(window.studio.doc) === b && !window.studio.inflight && !window.studio.pending, aim.before);
       }
-      await page.mouse.up();
-      await page.waitForFunction(() => !window.studio.inflight && !window.studio.pending);
-      const e = await page.evaluate(() => window.studio.doc.edit?.[window.studio.doc.edit.length - 1]);
-      assert.equal(e?.vertex, k, `the drag of P${k} took its handle (${JSON.stringify(e)})`);
-      worst.du = Math.max(worst.du, Math.abs(e.du_mm - 2));
-      worst.dv = Math.max(worst.dv, Math.abs(e.dv_mm + 1.5));
-      assert.ok(Math.abs(e.du_mm - 2) <= 0.3 && Math.abs(e.dv_mm + 1.5) <= 0.3,
-        `P${k} (orbit ${orbit}): aimed (2, -1.5), got (${e.du_mm}, ${e.dv_mm})`);
-      await page.evaluate(() => window.studioApi.undo());
-      await page.waitForFunction(() => !window.studio.inflight && !window.studio.pending && !(window.studio.doc.edit ?? []).length);
     }
-  }
-  await page.evaluate(() => { const v = window.studioApi.view3d(); v.framed = false; v.show(window.studio.view); });
-  step(`every handle of the dome lands where aimed, default camera and orbited 40 deg: off by ${worst.du.toFixed(3)} mm in u, ${worst.dv.toFixed(3)} mm in v at most`);
+    await page.evaluate(() => { const v = window.studioApi.view3d(); v.framed = false; v.show(window.studio.view); });
+    step(`every handle of the ${name} lands where aimed, default camera and orbited 40 deg: off by ${worst.du.toFixed(3)} mm in u, ${worst.dv.toFixed(3)} mm in v at most (wedge copies used: ${[...worst.copies].join(', ')}${worst.rim ? `; the flat centre's rim moved along u only, ${worst.rim} drags` : ''})`);
+    return worst;
+  };
+  await dragEvery('dome');
+  // The handles: one per vertex and wedge, wedge 0's named.
+  const handles = await page.evaluate(() => ({
+    all: window.studio.view.handles.length, order: window.studio.view.report.order ?? window.studio.doc.shape.order,
+    vertices: new Set(window.studio.view.handles.map((h) => h.vertex)).size,
+    drawn: window.studioApi.view3d().handles.children.length,
+    labels: [...document.querySelectorAll('.handle-labels span')].map((l) => l.textContent),
+  }));
+  assert.equal(handles.all, handles.vertices * handles.order);
+  assert.equal(handles.drawn, handles.all);
+  assert.deepEqual(handles.labels, [...Array(handles.vertices)].map((_, i) => `P${i + 2}`));
+  step(`handles: ${handles.all} (${handles.vertices} vertices in ${handles.order} wedges), named ${handles.labels.join(' ')}`);
 
   // Drag P4 6 mm towards the z axis in its plane (u = -6), in 20 small moves.
   const { from, to } = await page.evaluate(() => {
@@ -130,6 +158,22 @@ try {
   const times = await page.evaluate(() => window.studio.renderMs.slice().sort((a, b) => a - b));
   step(`drawing a view (CP and 3D): median ${times[times.length >> 1].toFixed(1)} ms over ${times.length} views`);
   step(`dragged P4 by du = ${dragged.edit[0].du_mm} mm: blank region ${region} opened`);
+
+  // Hover a face of the crease pattern: the 3D view marks it; hover the folded form: the CP
+  // marks the face under the pointer.
+  const face = page.locator('#cp polygon.face').nth(3);
+  await face.hover({ force: true });
+  assert.equal(await page.evaluate(() => window.studioApi.view3d().mark.children.length), 1, 'a CP face hovered is marked in 3D');
+  await page.locator('#cp line.crease').first().hover({ force: true });
+  assert.equal(await page.evaluate(() => window.studioApi.view3d().mark.children[0]?.type), 'Line', 'a CP crease hovered is marked in 3D');
+  const centre = await page.evaluate(() => {
+    const v = window.studioApi.view3d(), view = window.studio.view;
+    const f = view.faces[0].v.map((i) => view.folded[i]);
+    return v.screenOf([0, 1, 2].map((i) => (f[0][i] + f[1][i] + f[2][i]) / 3));
+  });
+  await page.mouse.move(centre.x, centre.y);
+  await page.waitForFunction(() => document.querySelectorAll('#cp polygon.face.linked').length === 1);
+  step('linked highlight: a CP face and crease marked in 3D, a 3D face marked in the CP');
 
   // The crease pattern zooms about the cursor and pans; a double click shows the sheet again.
   const box = await page.locator('#cp svg').boundingBox();
@@ -177,6 +221,20 @@ try {
   // Nothing is applied until a row is picked: the chosen (best) row's button applies it.
   assert.equal(await page.evaluate(() => window.studio.doc.tuck[0].roots[0]), roots1[0], 'the search applied nothing by itself');
   const rows = await page.locator('#search-table tr').count();
+  // Hovering another entry's row shows the design with it, and applies nothing.
+  const tpoints = () => page.evaluate(() => [...document.querySelectorAll('#cp circle.tpoint')].map((c) => c.getAttribute('cx')).join());
+  const own = await tpoints();
+  const docBefore = await page.evaluate(() => JSON.stringify(window.studio.doc));
+  const other = page.locator('#search-table tr.ok:not(.best)').first();
+  await other.hover();
+  await page.waitForFunction(() => window.studio.preview);
+  const previewed = await page.evaluate(() => window.studio.preview);
+  assert.notEqual(await tpoints(), own, 'the hovered entry is drawn');
+  assert.equal(await page.evaluate(() => JSON.stringify(window.studio.doc)), docBefore, 'a preview applies nothing');
+  await page.mouse.move(5, 5);
+  await page.waitForFunction(() => !window.studio.preview);
+  assert.equal(await tpoints(), own, 'leaving the row draws the document again');
+  step(`search row previewed on hover (s = ${previewed.s}, roots = ${previewed.roots}), nothing applied`);
   await page.locator('#search-table tr.best button').click();
   await page.waitForFunction(() => !window.studio.inflight && !window.studio.pending);
   const searched = await page.evaluate(() => ({
@@ -281,6 +339,33 @@ try {
   writeFileSync(design, text.replace('phi_deg = 125.0', 'phi_deg = 124.0'));
   await page.waitForFunction(() => window.studio.doc.shape.phi_deg === 124, null, { timeout: 10000 });
   step('the file changed on disk: the page reloaded it');
+
+  // The stool: every handle (its P2 the rim of a flat centre, its P6 the last edit, reused),
+  // then a t-point dragged along its line to s = 0.2 lands within 0.005.
+  writeFileSync(design, readFileSync('samples/stool.toml', 'utf8'));
+  await page.waitForFunction(() => window.studio.doc?.name === 'stool' && window.studio.view?.report.name === 'stool', null, { timeout: 10000 });
+  await settled();
+  await page.evaluate(() => { const v = window.studioApi.view3d(); v.framed = false; v.show(window.studio.view); });
+  assert.ok(await page.evaluate(() => !document.getElementById('load-stale').hidden), "the dome's load analysis is marked as of an earlier design");
+  const stool = await dragEvery('stool');
+  assert.ok(stool.rim >= 2, 'P2 of the stool was dragged along u only');
+  const aimT = await page.evaluate((s) => {
+    const t = window.studio.view.tucks[0];
+    const dot = document.querySelector('#cp circle.tpoint[data-j="0"]').getBoundingClientRect();
+    const g = document.querySelector('#cp svg g').getScreenCTM();
+    const at = [t.a[0] + s * (t.b[0] - t.a[0]), t.a[1] + s * (t.b[1] - t.a[1])];
+    return { from: { x: dot.x + dot.width / 2, y: dot.y + dot.height / 2 },
+      to: { x: g.a * at[0] + g.c * at[1] + g.e, y: g.b * at[0] + g.d * at[1] + g.f } };
+  }, 0.2);
+  await page.mouse.move(aimT.from.x, aimT.from.y);
+  await page.mouse.down();
+  for (let j = 1; j <= 10; j++) await page.mouse.move(aimT.from.x + ((aimT.to.x - aimT.from.x) * j) / 10, aimT.from.y + ((aimT.to.y - aimT.from.y) * j) / 10);
+  await page.mouse.up();
+  await settled();
+  const s1 = await page.evaluate(() => window.studio.doc.tuck[0].s[0]);
+  assert.ok(Math.abs(s1 - 0.2) <= 0.005, `the t-point aimed at s = 0.2 landed at ${s1}`);
+  step(`the stool's t-point aimed at s = 0.2 landed at ${s1}`);
+  await page.screenshot({ path: join(shots, 'studio-stool.png') });
 
   // Fig. 7b, whose flap passes through the surface: the crossing pair red in both views, the
   // crossing segments drawn in the 3D view, every copy of each.

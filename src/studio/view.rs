@@ -28,7 +28,8 @@ pub struct View {
     pub crossings: Vec<[[f64; 3]; 2]>,
     /// Creases: two vertices and the kind (`M`, `V`, `F`, `boundary`, `blank_edge`).
     pub creases: Vec<(usize, usize, &'static str)>,
-    /// The editable vertices `P_2..P_n` of wedge 0 and the planes they move in.
+    /// The editable vertices `P_2..P_n` in every wedge (by vertex, then wedge) and the planes
+    /// they move in.
     pub handles: Vec<Handle>,
     /// Blank spaces and overlaps, every copy of each.
     pub regions: Vec<RegionView>,
@@ -49,18 +50,25 @@ pub struct Face {
     pub penetrates: bool,
 }
 
-/// A vertex the user may drag: `P_vertex` moves in the plane through the z axis and its ray,
-/// `du` along `h` (radial) and `dv` along z.
+/// A vertex the user may drag, in one wedge: `P_vertex` (copy 0) or its rotation by copy times
+/// the wedge angle. It moves in the plane through the z axis and its ray, `du` along `h`
+/// (radial) and `dv` along z; every copy's drag is the same edit of `P_vertex`.
 #[derive(Debug, Clone, Serialize)]
 pub struct Handle {
     /// The vertex index i of `P_i`.
     pub vertex: usize,
+    /// The wedge: 0 is `P_i` itself.
+    pub copy: usize,
     /// Where it is, mm.
     pub at: [f64; 3],
     /// The radial direction `h` of its plane (unit).
     pub h: [f64; 3],
     /// The plane's normal.
     pub n: [f64; 3],
+    /// The design has an `[[edit]]` of this vertex.
+    pub edited: bool,
+    /// `P_2` of a flat centre: a propagate edit moves it along `u` only (the rim rule).
+    pub rim: bool,
 }
 
 /// A region and its copies (the symmetric polygon of wedge 0 rotated N times), CP mm.
@@ -165,12 +173,22 @@ pub fn view(design: &Design, model: &Model, closure: bool) -> View {
         FaceOrigin::Surface { .. } => "surface",
         FaceOrigin::Fin { fin, .. } => model.fins[*fin].fin.class.as_str(),
     };
+    let flat_centre = crate::geometry::edit::is_flat_centre(&model.strip, &model.tol);
     let handles = (2..=model.strip.last())
-        .map(|i| Handle {
-            vertex: i,
-            at: model.strip.folded[i].to_array(),
-            h: frame.h(Parity::of(i)).to_array(),
-            n: frame.n(Parity::of(i)).to_array(),
+        .flat_map(|i| {
+            let edited = design.edits.iter().any(|e| e.edit.vertex == i);
+            (0..frame.order()).map(move |copy| {
+                let turn = |x: glam::DVec3| frame.copy3(copy, false, x).to_array();
+                Handle {
+                    vertex: i,
+                    copy,
+                    at: turn(model.strip.folded[i]),
+                    h: turn(frame.h(Parity::of(i))),
+                    n: turn(frame.n(Parity::of(i))),
+                    edited,
+                    rim: flat_centre && i == 2,
+                }
+            })
         })
         .collect();
     let regions = model
@@ -306,7 +324,29 @@ mod tests {
         let (design, model, view) = build_view(file, text).unwrap();
         assert_eq!(view.faces.len(), model.pattern.faces.len());
         assert_eq!(view.creases.len(), model.pattern.creases.len());
-        assert_eq!(view.handles.len(), model.strip.last() - 1);
+        let order = design.shape.order;
+        assert_eq!(view.handles.len(), (model.strip.last() - 1) * order);
+        // Copy k of a handle is P_i turned by k wedges, with its plane; the stool edits P4 and
+        // P6 and its P2 is the rim of a flat centre.
+        for h in &view.handles {
+            let p = model.strip.folded[h.vertex];
+            let angle = h.copy as f64 * std::f64::consts::TAU / order as f64;
+            let turned = crate::geometry::frame::rotate_z(p, angle);
+            assert!((glam::DVec3::from_array(h.at) - turned).length() < 1e-9);
+            assert!(
+                glam::DVec3::from_array(h.n)
+                    .dot(glam::DVec3::from_array(h.at))
+                    .abs()
+                    < 1e-9
+            );
+            assert_eq!(h.edited, [4, 6].contains(&h.vertex), "P{}", h.vertex);
+            assert_eq!(h.rim, h.vertex == 2, "P{}", h.vertex);
+        }
+        assert!(
+            view.handles
+                .chunks(order)
+                .all(|c| c.iter().enumerate().all(|(k, h)| h.copy == k))
+        );
         assert_eq!(view.tucks.len(), 1);
         let site = &view.tucks[0];
         assert_eq!((site.region.as_str(), site.spec), ("R:2-8", Some(0)));

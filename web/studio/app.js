@@ -53,6 +53,11 @@ async function start3d() {
   const { View3D, CREASE_COLOURS } = await import('./view3d.js');
   for (const [kind, hex] of Object.entries(CREASE)) CREASE_COLOURS[kind] = parseInt(hex.slice(1), 16);
   view3d = new View3D($('view3d'), onDrag);
+  // Hover a face in one view, see it in the other.
+  view3d.onHover = (what) => cp.highlight(what);
+  cp.onHover = (what) => view3d.highlight(what);
+  // P2 of a flat centre: a propagate drag grows or shrinks the centre (u only; dv is refused).
+  view3d.uOnly = (h) => h.rim && $('mode').value === 'propagate';
   if (state.view) view3d.show(state.view);
 }
 
@@ -119,6 +124,15 @@ async function rebuild() {
 }
 
 // Valid means what plot takes: a valid pattern, no penetration, every blank space tucked.
+// Both views of `view`; a new view shows the designed form, so the slider goes back to 100 %.
+function drawViews(view) {
+  cp.show(view);
+  $('fold').value = 100;
+  $('fold-value').textContent = '100 %';
+  $('fold-note').textContent = '';
+  if (view3d) view3d.show(view);
+}
+
 function verdict(r) {
   const untucked = r.regions.filter((g) => g.kind === 'blank' && !r.fins.some((f) => f.region === g.id));
   return r.cp_valid && r.penetration_free && untucked.length === 0;
@@ -153,16 +167,14 @@ function render() {
   }
   // A failed build keeps the last drawing, greyed: it is not what the document gives.
   $('views').classList.toggle('stale', !!(state.problem || state.offline));
+  markLoad();
   for (const id of ['save', 'plot', 'guide', 'export', 'load']) $(id).disabled = state.offline;
   if (state.saveProblem) $('save').disabled = true;
   if (state.view) {
     const t0 = performance.now();
-    cp.show(state.view);
-    // A new view shows the designed form: the slider goes back to 100 %.
-    $('fold').value = 100;
-    $('fold-value').textContent = '100 %';
-    $('fold-note').textContent = '';
-    if (view3d) view3d.show(state.view);
+    state.preview = null;
+    $('views').classList.remove('preview');
+    drawViews(state.view);
     state.renderMs.push(performance.now() - t0);
   }
   $('undo').disabled = !state.undo.length;
@@ -446,19 +458,46 @@ async function runSearch(region, prefer, k) {
     }
     const td = document.createElement('td');
     if (entry.status === 'ok') {
-      td.append(button('apply', () => withDoc((x) => {
-        const t = x.tuck[k];
-        t.s = entry.s.length ? entry.s : t.s;
-        t.roots = entry.roots;
-        delete t.search;
-        delete t.prefer;
-      }), 'use this entry: its s and roots go into the tuck'));
+      td.append(button('apply', () => { endPreview(); withDoc((x) => useEntry(x.tuck[k], entry)); },
+        'use this entry: its s and roots go into the tuck'));
+      // Hovering the row shows the design with it, without applying it.
+      tr.addEventListener('pointerenter', () => preview(k, entry));
+      tr.addEventListener('pointerleave', endPreview);
     }
     tr.append(td);
     table.append(tr);
   });
   box.append(table);
   state.search = json.result;
+}
+
+// A search entry's s and roots in a tuck table.
+function useEntry(t, entry) {
+  t.s = entry.s.length ? entry.s : t.s;
+  t.roots = entry.roots;
+  delete t.search;
+  delete t.prefer;
+}
+
+// The views of the document with a search entry in tuck k, drawn but not applied (the latest
+// hover wins; leaving the row draws the document's own view again).
+async function preview(k, entry) {
+  const doc = clone(state.doc);
+  useEntry(doc.tuck[k], entry);
+  const mine = (state.previewing = (state.previewing ?? 0) + 1);
+  const { status, json } = await api('api/build', { doc, dragging: true });
+  if (mine !== state.previewing || status !== 200) return;
+  drawViews(json.view);
+  state.preview = { s: entry.s, roots: entry.roots };
+  $('views').classList.add('preview');
+}
+
+function endPreview() {
+  state.previewing = (state.previewing ?? 0) + 1;
+  if (!state.preview) return;
+  state.preview = null;
+  $('views').classList.remove('preview');
+  if (state.view) drawViews(state.view);
 }
 
 async function save() {
@@ -597,11 +636,12 @@ async function showFold() {
 // `tuckplot load`): the curve and the part shaded by strain energy, and the verdict.
 async function showLoad() {
   if (!state.doc) return;
+  const analysed = JSON.stringify(state.doc);
   $('load-box').hidden = false;
   $('load-note').textContent = 'analysing the folded part under 13 kg...';
   const { status, json } = await api('api/load', { doc: clone(state.doc) });
   if (status !== 200) {
-    state.load = { error: json.error ?? json.problem?.message ?? 'no analysis' };
+    state.load = { error: json.error ?? json.problem?.message ?? 'no analysis', doc: analysed };
     $('load-note').textContent = state.load.error;
     $('load-curve').removeAttribute('src');
     $('load-energy').removeAttribute('src');
@@ -611,11 +651,19 @@ async function showLoad() {
   $('load-curve').src = svg(json.curve_svg);
   $('load-energy').src = svg(json.energy_svg);
   const r = json.report;
-  state.load = { report: r };
+  state.load = { report: r, doc: analysed };
   $('load-note').textContent = (r.holds
     ? `holds ${r.load_n.toFixed(1)} N: it sinks ${r.deflection_mm.toFixed(2)} mm`
     : `collapses at ${r.collapse_load_n?.toFixed(1) ?? '?'} N, under the ${r.load_n.toFixed(1)} N asked for`)
     + ` (${r.feet} feet, ${r.profile}; linear ${r.linear_deflection_mm.toFixed(2)} mm)`;
+  markLoad();
+}
+
+// A load analysis of an earlier document stays, greyed and said to be so.
+function markLoad() {
+  const stale = !!state.load && state.load.doc !== JSON.stringify(state.doc);
+  $('load-box').classList.toggle('stale', stale);
+  $('load-stale').hidden = !stale;
 }
 
 $('load').addEventListener('click', showLoad);

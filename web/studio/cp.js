@@ -27,6 +27,9 @@ export class CpView {
   constructor(box, onTPoint) {
     this.box = box;
     this.onTPoint = onTPoint;
+    // Set by the page: `onHover({ face } | { crease: [a, b] } | { vertex } | null)` (mesh
+    // indices) as the pointer crosses a face, crease or vertex, for the 3D view's highlight.
+    this.onHover = () => {};
     this.svg = el('svg', { xmlns: NS }, box);
     this.drag = null;
     // Zoom (the wheel, about the cursor) and pan (drag the background); a double click resets.
@@ -98,6 +101,17 @@ export class CpView {
     el('rect', { x: cx - sheet.w / 2 + sheet.margin, y: cy - sheet.h / 2 + sheet.margin,
       width: sheet.w - 2 * sheet.margin, height: sheet.h - 2 * sheet.margin, fill: 'none',
       stroke: '#bbb', 'stroke-dasharray': `${4 * this.scale} ${3 * this.scale}`, 'stroke-width': stroke(0.8) }, g);
+    // Every face, clear, to take the pointer for the linked highlight (not on huge patterns); under
+    // the regions, so a blank space keeps its own name on hover.
+    this.faces = [];
+    if (view.faces.length <= 20000) {
+      view.faces.forEach((f, k) => {
+        const p = el('polygon', { points: f.v.map((v) => view.cp[v].join(',')).join(' '), class: 'face' }, g);
+        p.addEventListener('pointerenter', () => this.onHover({ face: k }));
+        p.addEventListener('pointerleave', () => this.onHover(null));
+        this.faces.push(p);
+      });
+    }
     const tucked = Object.fromEntries(view.tucks.filter((t) => t.class).map((t) => [t.region, t]));
     for (const r of view.regions) {
       let [fill, line] = REGION[r.kind] ?? ['#eee', '#999'];
@@ -118,8 +132,10 @@ export class CpView {
     }
     for (const [a, b, kind] of view.creases) {
       const [p, q] = [view.cp[a], view.cp[b]];
-      el('line', { x1: p[0], y1: p[1], x2: q[0], y2: q[1], stroke: CREASE[kind] ?? '#777',
+      const line = el('line', { x1: p[0], y1: p[1], x2: q[0], y2: q[1], stroke: CREASE[kind] ?? '#777',
         'stroke-width': stroke(kind === 'boundary' ? 1.2 : 0.9), class: `crease ${kind}` }, g);
+      line.addEventListener('pointerenter', () => this.onHover({ crease: [a, b] }));
+      line.addEventListener('pointerleave', () => this.onHover(null));
     }
     for (const r of view.regions) {
       const c = centroid(r.copies[0]);
@@ -132,6 +148,9 @@ export class CpView {
         'data-vertex': v.index }, g);
       const sum = v.angle_sum_deg === null ? 'on the boundary' : `angle sum ${v.angle_sum_deg.toFixed(6)} deg`;
       el('title', {}, dot).textContent = `p${v.index}: ${sum} (${v.class})`;
+      // The mesh vertex at p_i, for the 3D view's highlight.
+      dot.addEventListener('pointerenter', () => this.onHover({ vertex: nearest(view.cp, v.p) }));
+      dot.addEventListener('pointerleave', () => this.onHover(null));
     }
     for (const t of view.tucks) {
       el('line', { x1: t.a[0], y1: t.a[1], x2: t.b[0], y2: t.b[1], stroke: '#6a0dad',
@@ -149,6 +168,12 @@ export class CpView {
     const fit = sheet.fits ? 'fits one sheet' : `${sheet.tiles[0]} x ${sheet.tiles[1]} tiles`;
     this.label(`sheet ${sheet.w} x ${sheet.h} mm, margin ${sheet.margin} mm: ${fit}`,
       cx - sheet.w / 2, cy + sheet.h / 2 + pad * 0.3);
+  }
+
+  // The linked highlight from the 3D view: `{ face }` or null.
+  highlight(what) {
+    for (const p of this.svg.querySelectorAll('.linked')) p.classList.remove('linked');
+    if (what?.face !== undefined) this.faces?.[what.face]?.classList.add('linked');
   }
 
   text(at, s, colour) {
@@ -187,6 +212,16 @@ export class CpView {
     this.drag = null;
     this.onTPoint(site.region, j, null, true);
   }
+}
+
+// The index of the point of `points` nearest to `p`.
+function nearest(points, p) {
+  let best = 0, d = Infinity;
+  points.forEach((q, k) => {
+    const e = (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2;
+    if (e < d) { d = e; best = k; }
+  });
+  return best;
 }
 
 function centroid(poly) {

@@ -38,6 +38,20 @@ export class View3D {
     this.lines = null;
     this.handles = new THREE.Group();
     this.scene.add(this.handles);
+    // The handles' names, kept over the canvas where their handles are drawn.
+    this.labels = document.createElement('div');
+    this.labels.className = 'handle-labels';
+    box.appendChild(this.labels);
+    // The linked highlight: a face, crease or vertex the pointer is on here or in the CP.
+    this.mark = new THREE.Group();
+    this.mark.renderOrder = 8;
+    this.scene.add(this.mark);
+    this.selected = null;
+    this.hovered = null;
+    // Set by the page: `onHover({ face } | null)` as the pointer crosses the form, and
+    // `uOnly(handle)`: whether this handle's drag keeps dv = 0.
+    this.onHover = () => {};
+    this.uOnly = () => false;
     this.framed = false;
     this.drag = null;
     this.raycaster = new THREE.Raycaster();
@@ -70,13 +84,37 @@ export class View3D {
     this.render();
   }
 
-  render() { this.renderer.render(this.scene, this.camera); }
+  render() {
+    this.renderer.render(this.scene, this.camera);
+    this.placeLabels();
+  }
+
+  // Each label beside its vertex's handle nearest the camera (the front wedge's, where the
+  // names do not crowd), hidden when that is behind the camera.
+  placeLabels() {
+    const r = this.renderer.domElement.getBoundingClientRect();
+    const eye = this.camera.position;
+    for (const label of this.labels.children) {
+      const vertex = Number(label.dataset.vertex);
+      let s = null;
+      for (const c of this.handles.children) {
+        if (c.userData.vertex === vertex && (!s || c.position.distanceTo(eye) < s.position.distanceTo(eye))) s = c;
+      }
+      const v = s ? s.position.clone().project(this.camera) : null;
+      label.hidden = !v || v.z > 1;
+      if (label.hidden) continue;
+      label.style.left = `${((v.x + 1) / 2) * r.width + 7}px`;
+      label.style.top = `${((1 - v.y) / 2) * r.height - 18}px`;
+    }
+  }
 
   // Draw a view (`folded`, `faces`, `creases`, `handles` of the server's view), or its mesh at
   // `positions` (a state of the fold path, without handles). The buffers and materials are
   // kept and written in place while the mesh keeps its size (a drag, the fold slider).
   show(view, positions = null) {
     const at = positions ?? view.folded;
+    this.view = positions ? null : view;
+    this.mark.clear();
     const c = new THREE.Color();
     const faces = this.buffers('mesh', view.faces.length * 9, () => new THREE.Mesh(
       new THREE.BufferGeometry(),
@@ -146,19 +184,85 @@ export class View3D {
     return { geometry: g, pos: g.attributes.position.array, col: g.attributes.color.array };
   }
 
+  // A handle on every wedge copy of each vertex: a faint sphere drawn through the surface (so a
+  // handle behind it can still be taken) holding a solid one that the surface hides (the depth
+  // cue). Wedge 0's are larger; each vertex is named at its handle nearest the camera; an
+  // edited vertex is orange; the selected one is
+  // larger and blue, in every wedge.
   showHandles(handles) {
     this.handles.clear();
+    this.labels.replaceChildren();
     for (const h of handles) {
-      // Drawn over the surface, so a handle behind it can still be taken.
-      const s = new THREE.Mesh(
+      const colour = this.handleColour(h);
+      const ghost = new THREE.Mesh(
         new THREE.SphereGeometry(this.handleSize, 16, 12),
-        new THREE.MeshBasicMaterial({ color: 0x6a0dad, depthTest: false, transparent: true, opacity: 0.85 }),
+        new THREE.MeshBasicMaterial({ color: colour, depthTest: false, transparent: true, opacity: 0.3 }),
       );
-      s.renderOrder = 10;
-      s.position.set(...h.at);
-      s.userData = h;
-      this.handles.add(s);
+      ghost.renderOrder = 10;
+      const solid = new THREE.Mesh(ghost.geometry, new THREE.MeshBasicMaterial({ color: colour }));
+      solid.renderOrder = 11;
+      ghost.add(solid);
+      ghost.position.set(...h.at);
+      ghost.userData = h;
+      this.scaleHandle(ghost);
+      this.handles.add(ghost);
+      if (h.copy === 0) {
+        const label = document.createElement('span');
+        label.dataset.vertex = h.vertex;
+        label.textContent = `P${h.vertex}${h.edited ? ' (edited)' : ''}`;
+        label.className = h.edited ? 'edited' : '';
+        this.labels.append(label);
+      }
     }
+  }
+
+  handleColour(h) {
+    if (h.vertex === this.selected) return 0x1f6feb;
+    return h.edited ? 0xe8590c : 0x6a0dad;
+  }
+
+  scaleHandle(s) {
+    const h = s.userData;
+    const k = (h.copy === 0 ? 1 : 0.7) * (h.vertex === this.selected || h.vertex === this.hovered ? 1.5 : 1);
+    s.scale.setScalar(k);
+  }
+
+  // Select (or hover) a vertex: its handles in every wedge grow, the selected one turns blue.
+  restyleHandles() {
+    for (const s of this.handles.children) {
+      const c = this.handleColour(s.userData);
+      s.material.color.setHex(c);
+      s.children[0].material.color.setHex(c);
+      this.scaleHandle(s);
+    }
+    for (const label of this.labels.children) {
+      label.classList.toggle('selected', Number(label.dataset.vertex) === this.selected);
+    }
+  }
+
+  // The linked highlight from the crease pattern: `{ face }`, `{ crease: [a, b] }` or
+  // `{ vertex }` (mesh indices), or null to clear it.
+  highlight(what) {
+    this.mark.clear();
+    const view = this.view;
+    if (what && view) {
+      const at = (v) => new THREE.Vector3(...view.folded[v]);
+      const material = { color: 0xffd400, depthTest: false, transparent: true, opacity: 0.75 };
+      let object = null;
+      if (what.face !== undefined) {
+        const g = new THREE.BufferGeometry().setFromPoints(view.faces[what.face].v.map(at));
+        object = new THREE.Mesh(g, new THREE.MeshBasicMaterial({ ...material, side: THREE.DoubleSide }));
+      } else if (what.crease) {
+        const g = new THREE.BufferGeometry().setFromPoints(what.crease.map(at));
+        object = new THREE.Line(g, new THREE.LineBasicMaterial({ ...material, opacity: 1, linewidth: 3 }));
+      } else if (what.vertex !== undefined) {
+        object = new THREE.Mesh(new THREE.SphereGeometry(this.handleSize * 0.8, 12, 8),
+          new THREE.MeshBasicMaterial(material));
+        object.position.copy(at(what.vertex));
+      }
+      if (object) { object.renderOrder = 8; this.mark.add(object); }
+    }
+    this.render();
   }
 
   frame(sphere) {
@@ -184,9 +288,11 @@ export class View3D {
   }
 
   pointerDown(e) {
-    const hit = this.ray(e).intersectObjects(this.handles.children)[0];
+    const hit = this.ray(e).intersectObjects(this.handles.children, false)[0];
     if (!hit) return;
     const h = hit.object.userData;
+    this.selected = h.vertex;
+    this.restyleHandles();
     // The symmetry plane of P_k: through the z axis, normal n.
     const plane = new THREE.Plane(new THREE.Vector3(...h.n), 0);
     const start = new THREE.Vector3();
@@ -197,14 +303,26 @@ export class View3D {
   }
 
   pointerMove(e) {
-    if (!this.drag) return;
+    if (!this.drag) { this.hover(e); return; }
     const p = new THREE.Vector3();
     if (!this.ray(e).ray.intersectPlane(this.drag.plane, p)) return;
     const d = p.sub(this.drag.start);
-    const du = d.dot(this.drag.h), dv = d.z;
+    const du = d.dot(this.drag.h), dv = this.uOnly(this.drag.handle.userData) ? 0 : d.z;
     this.drag.handle.position.copy(this.drag.from).addScaledVector(this.drag.h, du).add(new THREE.Vector3(0, 0, dv));
     this.render();
     this.onDrag(this.drag.handle.userData.vertex, du, dv, false);
+  }
+
+  // Over a handle: its vertex grows in every wedge; over a face: the page hears which.
+  hover(e) {
+    if (e.buttons) return;
+    const ray = this.ray(e);
+    const handle = ray.intersectObjects(this.handles.children, false)[0];
+    const vertex = handle ? handle.object.userData.vertex : null;
+    if (vertex !== this.hovered) { this.hovered = vertex; this.restyleHandles(); this.render(); }
+    const face = this.view && this.mesh ? ray.intersectObject(this.mesh, false)[0] : null;
+    const index = face ? face.faceIndex : null;
+    if (index !== this.hoveredFace) { this.hoveredFace = index; this.onHover(index === null ? null : { face: index }); }
   }
 
   pointerUp() {
@@ -222,9 +340,15 @@ export class View3D {
     return { x: r.left + ((v.x + 1) / 2) * r.width, y: r.top + ((1 - v.y) / 2) * r.height };
   }
 
-  // Where a vertex's handle is on the screen (for tests and tooltips).
-  handleScreen(vertex) {
-    const s = this.handles.children.find((c) => c.userData.vertex === vertex);
+  // The handle a press at (x, y) page pixels would take (for tests): its view entry, or null.
+  pick(x, y) {
+    const hit = this.ray({ clientX: x, clientY: y }).intersectObjects(this.handles.children, false)[0];
+    return hit ? hit.object.userData : null;
+  }
+
+  // Where a vertex's handle (in wedge `copy`) is on the screen (for tests and tooltips).
+  handleScreen(vertex, copy = 0) {
+    const s = this.handles.children.find((c) => c.userData.vertex === vertex && c.userData.copy === copy);
     return s ? this.screenOf(s.position.toArray()) : null;
   }
 }
