@@ -278,7 +278,36 @@ try {
   step(`fold slider: ${folded.note}; a state drawn in median ${foldMs[4].toFixed(1)} ms, at most ${foldMs[7].toFixed(1)} ms`);
   await slide(60);
   await page.locator('#view3d-box').screenshot({ path: join(shots, 'studio-fold.png') });
+  // Colour by strain (this state's, red at the path's largest), then by angle sum (the blank
+  // space's vertices are gaps: blue), then by fin class again.
+  const colours = () => page.evaluate(() => {
+    const col = window.studioApi.view3d().mesh.geometry.attributes.color.array;
+    const seen = { white: 0, reddish: 0, bluish: 0, green: 0 };
+    for (let i = 0; i < col.length; i += 3) {
+      const [r, g, b] = [col[i], col[i + 1], col[i + 2]];
+      if (r > 0.99 && g > 0.99 && b > 0.99) seen.white++;
+      else if (r > g + 0.1 && r > b + 0.1) seen.reddish++;
+      else if (b > r + 0.1) seen.bluish++;
+      else if (g > r + 0.1 && g > b + 0.1) seen.green++;
+    }
+    const distinct = new Set();
+    for (let i = 0; i < col.length; i += 3) distinct.add([col[i], col[i + 1], col[i + 2]].map((x) => x.toFixed(2)).join());
+    return { seen, distinct: distinct.size, legend: document.getElementById('legend').textContent };
+  });
+  await page.selectOption('#colour', 'strain');
+  await page.waitForFunction(() => document.getElementById('legend').textContent.startsWith('strain of this fold state'));
+  const strained = await colours();
+  assert.ok(strained.seen.reddish > 0 && strained.distinct > 3, JSON.stringify(strained));
+  await page.locator('#view3d-box').screenshot({ path: join(shots, 'studio-strain.png') });
   await slide(100);
+  await page.selectOption('#colour', 'sums');
+  await page.waitForFunction(() => document.getElementById('legend').textContent.startsWith('angle sum'));
+  const summed = await colours();
+  assert.ok(summed.seen.bluish > 0 && summed.seen.green > 0, JSON.stringify(summed));
+  await page.locator('#view3d-box').screenshot({ path: join(shots, 'studio-sums.png') });
+  await page.selectOption('#colour', 'class');
+  await page.waitForFunction(() => document.getElementById('legend').textContent === '');
+  step(`colour by strain (${strained.legend}: ${strained.distinct} shades) and by angle sum (${summed.seen.bluish} blue gap corners, ${summed.seen.green} green)`);
 
   await page.locator('#view3d-box').screenshot({ path: join(shots, 'studio-3d.png') });
   await page.locator('#cp-box').screenshot({ path: join(shots, 'studio-cp.png') });

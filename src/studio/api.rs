@@ -173,7 +173,8 @@ pub fn fold(state: &State, body: &[u8]) -> Reply {
         .iter()
         .map(|s| {
             let coords: Vec<[f64; 3]> = s.positions.iter().map(|p| p.to_array()).collect();
-            json!({ "percent": s.percent, "positions": coords })
+            let strain = super::view::face_strain(&model.pattern, &s.positions);
+            json!({ "percent": s.percent, "positions": coords, "face_strain": strain })
         })
         .collect();
     Reply::json(

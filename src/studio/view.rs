@@ -48,6 +48,9 @@ pub struct Face {
     pub class: &'static str,
     /// Whether it is one of a crossing pair (the report's `penetrations`, every copy).
     pub penetrates: bool,
+    /// At each corner, the angle sum of its vertex `p_i` less 360 deg (the report's, before
+    /// tucking: below is a gap, above an excess); `None` on the boundary and at t-points.
+    pub sum_off_deg: [Option<f64>; 3],
 }
 
 /// A vertex the user may drag, in one wedge: `P_vertex` (copy 0) or its rotation by copy times
@@ -226,6 +229,9 @@ pub fn view(design: &Design, model: &Model, closure: bool) -> View {
                 v: f.v,
                 class: class_of(&f.origin),
                 penetrates,
+                sum_off_deg: f
+                    .strip
+                    .map(|i| model.sums.get(i).map(|s| s.to_degrees() - 360.0)),
             })
             .collect(),
         crossings: marks
@@ -243,6 +249,23 @@ pub fn view(design: &Design, model: &Model, closure: bool) -> View {
         tucks: tuck_sites(design, model),
         sheet: sheet(design, model),
     }
+}
+
+/// Each face's largest edge strain `|l - L| / L` at `positions` against its crease-pattern
+/// edges (how much a state of the fold path stretches the sheet there).
+pub fn face_strain(p: &crate::crease::CreasePattern, positions: &[glam::DVec3]) -> Vec<f64> {
+    p.faces
+        .iter()
+        .map(|f| {
+            (0..3)
+                .map(|j| {
+                    let (a, b) = (f.v[j], f.v[(j + 1) % 3]);
+                    let rest = (p.cp[a] - p.cp[b]).length();
+                    ((positions[a] - positions[b]).length() - rest).abs() / rest
+                })
+                .fold(0.0, f64::max)
+        })
+        .collect()
 }
 
 fn kind_name(kind: CreaseKind) -> &'static str {
@@ -352,6 +375,23 @@ mod tests {
         assert_eq!((site.region.as_str(), site.spec), ("R:2-8", Some(0)));
         assert_eq!(site.s, vec![0.3, 0.7]);
         assert!(!site.penetrates);
+        // The corners carry the report's angle sums: the stool's centre p0 is developable, its
+        // p2 (where the hexagonal blank space opens) a gap.
+        let off = |i: usize| view.report.vertices[i].angle_sum_deg.map(|d| d - 360.0);
+        for (f, face) in model.pattern.faces.iter().zip(&view.faces) {
+            for (j, &i) in f.strip.iter().enumerate() {
+                let want = if i == crate::crease::mesh::T_POINT {
+                    None
+                } else {
+                    off(i)
+                };
+                match (face.sum_off_deg[j], want) {
+                    (Some(a), Some(b)) => assert!((a - b).abs() < 1e-5, "p{i}: {a} vs {b}"),
+                    (a, b) => assert_eq!(a.is_some(), b.is_some(), "p{i}"),
+                }
+            }
+        }
+        assert!(off(0).unwrap().abs() < 1e-9 && off(2).unwrap() < -1.0);
         let fins = view.faces.iter().filter(|f| f.class != "surface").count();
         assert_eq!(fins, 2 * 2 * site.m * design.shape.order);
         assert!(view.sheet.fits && view.sheet.tiles == [1, 1]);
@@ -363,6 +403,22 @@ mod tests {
                 &crate::profile::material("polypropylene-0.75mm").unwrap()
             ))
             .unwrap()
+        );
+    }
+
+    /// A face's strain is its largest edge's: none in the folded form, 10 % for a face whose
+    /// edges all grow by a tenth.
+    #[test]
+    fn face_strain_is_the_largest_edge_strain() {
+        let text = include_str!("../../samples/dome.toml");
+        let (_, model, _) = build_view(Path::new("samples/dome.toml"), text).unwrap();
+        let p = &model.pattern;
+        assert!(face_strain(p, &p.folded).iter().all(|&e| e < 1e-9));
+        let grown: Vec<glam::DVec3> = p.folded.iter().map(|x| *x * 1.1).collect();
+        assert!(
+            face_strain(p, &grown)
+                .iter()
+                .all(|&e| (e - 0.1).abs() < 1e-9)
         );
     }
 

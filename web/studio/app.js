@@ -130,7 +130,7 @@ function drawViews(view) {
   $('fold').value = 100;
   $('fold-value').textContent = '100 %';
   $('fold-note').textContent = '';
-  if (view3d) view3d.show(view);
+  if (view3d) { view3d.strain = null; view3d.show(view); }
 }
 
 function verdict(r) {
@@ -616,6 +616,7 @@ async function showFold() {
   if (!view3d || !state.view) return;
   if (percent >= 100) {
     $('fold-note').textContent = '';
+    view3d.strain = null;
     view3d.show(state.view);
     return;
   }
@@ -625,6 +626,8 @@ async function showFold() {
   const t0 = performance.now();
   const near = (s) => Math.abs(s.percent - percent);
   const at = fold.states.reduce((a, b) => (near(b) < near(a) ? b : a));
+  view3d.strain = at.face_strain;
+  view3d.strainMax = Math.max(...fold.states.flatMap((x) => x.face_strain));
   view3d.show(state.view, at.positions);
   state.foldMs.push(performance.now() - t0);
   const r = fold.report;
@@ -668,6 +671,13 @@ function markLoad() {
 
 $('load').addEventListener('click', showLoad);
 $('xray').addEventListener('change', () => view3d?.setXray($('xray').checked));
+// Colour the folded form by fin class, by angle sum (the crease pattern's colours) or by the
+// strain of the fold state shown.
+$('colour').addEventListener('change', () => {
+  if (!view3d) return;
+  view3d.colourBy = $('colour').value;
+  showFold();
+});
 $('fold').addEventListener('input', showFold);
 $('undo').addEventListener('click', undo);
 $('redo').addEventListener('click', redo);

@@ -52,6 +52,10 @@ export class View3D {
     // `uOnly(handle)`: whether this handle's drag keeps dv = 0.
     this.onHover = () => {};
     this.uOnly = () => false;
+    // What the faces are coloured by (`class`, `sums`, `strain`) and, for `strain`, each face's
+    // strain in the state shown and the path's largest (set by the page).
+    this.colourBy = 'class';
+    this.strain = null;
     this.framed = false;
     this.drag = null;
     this.raycaster = new THREE.Raycaster();
@@ -123,9 +127,10 @@ export class View3D {
         polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
       }),
     ));
+    const paint = this.painter(view);
     view.faces.forEach((f, k) => {
-      c.setHex(f.penetrates ? PENETRATION : (FACE_COLOURS[f.class] ?? 0x999999));
       f.v.forEach((v, j) => {
+        paint(f, k, j, c);
         faces.pos.set(at[v], k * 9 + j * 3);
         faces.col.set([c.r, c.g, c.b], k * 9 + j * 3);
       });
@@ -162,6 +167,37 @@ export class View3D {
     if (!this.drag) this.showHandles(positions ? [] : view.handles);
     if (!this.framed) this.frame(sphere);
     this.render();
+  }
+
+  // How corner j of face k is coloured (into `c`), by `colourBy`: the fin class; the angle sum
+  // at its vertex less 360 deg (green developable, blue a gap, red an excess, full at 5 deg;
+  // grey on the boundary and at t-points); or the largest edge strain of the fold state shown
+  // (white none, red the path's largest, by the square root so small strains show). The
+  // legend says which.
+  painter(view) {
+    const legend = this.box.querySelector('#legend');
+    const say = (text) => { if (legend) legend.textContent = text; };
+    const blend = (from, to, t, c) => c.setHex(from).lerp(new THREE.Color(to), Math.min(1, Math.max(0, t)));
+    if (this.colourBy === 'sums') {
+      const offs = view.faces.flatMap((f) => f.sum_off_deg).filter((d) => d !== null);
+      const worst = offs.reduce((a, d) => Math.max(a, Math.abs(d)), 0);
+      say(`angle sum - 360 deg: green 0, blue a gap, red an excess (full at 5 deg; largest ${worst.toFixed(2)} deg)`);
+      return (f, k, j, c) => {
+        const d = f.sum_off_deg[j];
+        if (d === null) c.setHex(0xcfcfcf);
+        else if (Math.abs(d) < 1e-6) c.setHex(0x2ca02c);
+        else blend(0xe8e8e8, d < 0 ? 0x1f77b4 : 0xd62728, 0.25 + Math.abs(d) / 5, c);
+      };
+    }
+    if (this.colourBy === 'strain') {
+      const max = Math.max(this.strainMax ?? 0, 1e-6);
+      say(this.strain
+        ? `strain of this fold state: white 0, red ${(100 * max).toFixed(2)} % (the path's largest; shaded by its square root)`
+        : 'strain: the designed form is not stretched (0 %); move the fold slider to see a state');
+      return (f, k, j, c) => (this.strain ? blend(0xffffff, 0xd62728, Math.sqrt(this.strain[k] / max), c) : c.setHex(0xffffff));
+    }
+    say('');
+    return (f, k, j, c) => c.setHex(f.penetrates ? PENETRATION : (FACE_COLOURS[f.class] ?? 0x999999));
   }
 
   // The object `key` with position and colour buffers of `n` floats: the old one if it has

@@ -1,0 +1,150 @@
+//! The studio's answer to a drag on a kept-alive connection, as the page asks it (run with
+//! `cargo bench --bench studio`; figures go in the README, never in tests): the server bound
+//! in this process, one client connection kept alive, `api/build` with the document's edit
+//! moved a little each time. For the dome, the stool and an N = 48 x 200-ring design: median
+//! and largest of the requests while dragging (no thickness solve), and of the drag's last
+//! request (with it; not for the big design: in one run a request of it with the thickness
+//! solve had not answered after 14 minutes).
+
+use serde_json::{Value, json};
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::TcpStream;
+use std::time::{Duration, Instant};
+use tuckplot::studio::Studio;
+
+/// An N = 48 design with 200 rings, one edit.
+fn big_design() -> String {
+    let radii: Vec<String> = (1..=200)
+        .map(|i| {
+            format!(
+                "{:.3}",
+                20.0 + 1.5 * i as f64 + if i % 2 == 1 { 0.6 } else { 0.0 }
+            )
+        })
+        .collect();
+    format!(
+        "format = 1\nname = \"bench-48x200\"\n[shape]\norder = 48\nphi_deg = 120.0\nradii_mm = [{}]\n\
+         branch = [{}]\n\n[[edit]]\nvertex = 60\ndu_mm = -0.4\n",
+        radii.join(", "),
+        vec!["1"; 199].join(", ")
+    )
+}
+
+struct Client {
+    reader: BufReader<TcpStream>,
+    port: u16,
+    token: String,
+}
+
+impl Client {
+    /// One request on the kept-alive connection; its status and JSON body.
+    fn ask(&mut self, method: &str, path: &str, body: &Value) -> (u16, Value) {
+        let body = if method == "GET" {
+            Vec::new()
+        } else {
+            serde_json::to_vec(body).unwrap()
+        };
+        let head = format!(
+            "{method} /{}/{path} HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nOrigin: http://127.0.0.1:{port}\r\n\
+             Content-Type: application/json\r\nContent-Length: {}\r\n\r\n",
+            self.token,
+            body.len(),
+            port = self.port
+        );
+        let stream = self.reader.get_mut();
+        stream.write_all(head.as_bytes()).unwrap();
+        stream.write_all(&body).unwrap();
+        let mut line = String::new();
+        self.reader.read_line(&mut line).unwrap();
+        let status: u16 = line.split(' ').nth(1).unwrap().parse().unwrap();
+        let mut length = 0;
+        loop {
+            line.clear();
+            self.reader.read_line(&mut line).unwrap();
+            if line == "\r\n" {
+                break;
+            }
+            if let Some((k, v)) = line.split_once(':')
+                && k.eq_ignore_ascii_case("content-length")
+            {
+                length = v.trim().parse().unwrap();
+            }
+        }
+        let mut answer = vec![0; length];
+        self.reader.read_exact(&mut answer).unwrap();
+        (
+            status,
+            serde_json::from_slice(&answer).unwrap_or(Value::Null),
+        )
+    }
+}
+
+fn median_and_max(mut times: Vec<Duration>) -> (Duration, Duration) {
+    times.sort();
+    (times[times.len() / 2], times[times.len() - 1])
+}
+
+fn bench(name: &str, text: &str, vertex: i64, drags: usize, finals: usize) {
+    let dir = std::env::temp_dir().join(format!("tuckplot-bench-studio-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let design = dir.join(format!("{name}.toml"));
+    std::fs::write(&design, text).unwrap();
+    let studio = Studio::bind(design, 0).unwrap();
+    let url = studio.url();
+    let (port, token) = url
+        .strip_prefix("http://127.0.0.1:")
+        .and_then(|r| r.trim_end_matches('/').split_once('/'))
+        .map(|(p, t)| (p.parse().unwrap(), t.to_string()))
+        .unwrap();
+    std::thread::spawn(move || studio.serve(&tuckplot::studio::run));
+    let stream = TcpStream::connect(("127.0.0.1", port)).unwrap();
+    // As a browser sends a request: at once, not held back for the head's ACK.
+    stream.set_nodelay(true).unwrap();
+    let mut client = Client {
+        reader: BufReader::new(stream),
+        port,
+        token,
+    };
+    // The page's document of the file (api/design would also build its full view first).
+    let mut doc =
+        serde_json::to_value(tuckplot::studio::doc::DesignDoc::of_text(text).unwrap()).unwrap();
+    if doc["edit"].as_array().is_none_or(|e| e.is_empty()) {
+        doc["edit"] = json!([{ "vertex": vertex, "du_mm": 0.0 }]);
+    }
+    let last = doc["edit"].as_array().unwrap().len() - 1;
+    let du0 = doc["edit"][last]["du_mm"].as_f64().unwrap_or(0.0);
+    let mut faces = 0;
+    let mut timed = |dragging: bool, k: usize| {
+        doc["edit"][last]["du_mm"] = json!(du0 + 0.01 * (k % 20) as f64);
+        let t = Instant::now();
+        let (status, reply) = client.ask(
+            "POST",
+            "api/build",
+            &json!({ "doc": doc, "dragging": dragging }),
+        );
+        let took = t.elapsed();
+        assert_eq!(status, 200, "{name}: {reply}");
+        faces = reply["view"]["faces"].as_array().map_or(0, Vec::len);
+        took
+    };
+    let drag: Vec<Duration> = (0..drags).map(|k| timed(true, k)).collect();
+    let (med, max) = median_and_max(drag);
+    let last = if finals > 0 {
+        let done: Vec<Duration> = (0..finals).map(|k| timed(false, k)).collect();
+        format!("median {:.2?}", median_and_max(done).0)
+    } else {
+        "not measured".to_string()
+    };
+    println!(
+        "{name} ({faces} faces): api/build while dragging, kept alive: median {med:.2?}, at most {max:.2?} over {drags}; \
+         the drag's last request (thickness solve): {last}"
+    );
+}
+
+fn main() {
+    let read = |f: &str| std::fs::read_to_string(f).expect("a bundled sample");
+    bench("dome", &read("samples/dome.toml"), 4, 60, 5);
+    bench("stool", &read("samples/stool.toml"), 6, 60, 5);
+    // A request with its thickness solve had not answered after 14 minutes: the drag's only.
+    bench("big-48x200", &big_design(), 60, 9, 0);
+}
