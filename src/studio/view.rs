@@ -12,6 +12,10 @@ use crate::tuck::{FaceOrigin, FinClass};
 use serde::Serialize;
 use std::path::Path;
 
+/// At most this many handles are drawn: past it (an N = 48 design of 200 rings would have
+/// 9 552), only wedge 0's, so the page stays quick.
+pub const HANDLE_BUDGET: usize = 2048;
+
 /// The page's picture of a design.
 #[derive(Debug, Clone, Serialize)]
 pub struct View {
@@ -28,8 +32,8 @@ pub struct View {
     pub crossings: Vec<[[f64; 3]; 2]>,
     /// Creases: two vertices and the kind (`M`, `V`, `F`, `boundary`, `blank_edge`).
     pub creases: Vec<(usize, usize, &'static str)>,
-    /// The editable vertices `P_2..P_n` in every wedge (by vertex, then wedge) and the planes
-    /// they move in.
+    /// The editable vertices `P_2..P_n` in every wedge (by vertex, then wedge; wedge 0 only
+    /// past [`HANDLE_BUDGET`]) and the planes they move in.
     pub handles: Vec<Handle>,
     /// Blank spaces and overlaps, every copy of each.
     pub regions: Vec<RegionView>,
@@ -177,10 +181,16 @@ pub fn view(design: &Design, model: &Model, closure: bool) -> View {
         FaceOrigin::Fin { fin, .. } => model.fins[*fin].fin.class.as_str(),
     };
     let flat_centre = crate::geometry::edit::is_flat_centre(&model.strip, &model.tol);
+    let editable = model.strip.last() - 1;
+    let copies = if editable * frame.order() <= HANDLE_BUDGET {
+        frame.order()
+    } else {
+        1
+    };
     let handles = (2..=model.strip.last())
         .flat_map(|i| {
             let edited = design.edits.iter().any(|e| e.edit.vertex == i);
-            (0..frame.order()).map(move |copy| {
+            (0..copies).map(move |copy| {
                 let turn = |x: glam::DVec3| frame.copy3(copy, false, x).to_array();
                 Handle {
                     vertex: i,
@@ -404,6 +414,23 @@ mod tests {
             ))
             .unwrap()
         );
+    }
+
+    /// A design with more handles than the budget shows wedge 0's only.
+    #[test]
+    fn past_the_budget_only_wedge_0_has_handles() {
+        let radii: Vec<String> = (1..=60).map(|i| format!("{}", 20 + 2 * i)).collect();
+        let text = format!(
+            "format = 1\n[shape]\norder = 48\nphi_deg = 120.0\nradii_mm = [{}]\nbranch = [{}]\n",
+            radii.join(", "),
+            vec!["1"; 59].join(", ")
+        );
+        // As a drag asks it: without the thickness solve.
+        let (design, model) = built(Path::new("big.toml"), &text).unwrap();
+        let view = view(&design, &model, false);
+        assert!((model.strip.last() - 1) * 48 > HANDLE_BUDGET);
+        assert_eq!(view.handles.len(), model.strip.last() - 1);
+        assert!(view.handles.iter().all(|h| h.copy == 0));
     }
 
     /// A face's strain is its largest edge's: none in the folded form, 10 % for a face whose

@@ -226,12 +226,16 @@ export class View3D {
   // edited vertex is orange; the selected one is
   // larger and blue, in every wedge.
   showHandles(handles) {
+    for (const s of this.handles.children) { s.material.dispose(); s.children[0].material.dispose(); }
     this.handles.clear();
     this.labels.replaceChildren();
+    // One sphere for all of them.
+    this.sphere?.dispose();
+    this.sphere = new THREE.SphereGeometry(this.handleSize, 16, 12);
     for (const h of handles) {
       const colour = this.handleColour(h);
       const ghost = new THREE.Mesh(
-        new THREE.SphereGeometry(this.handleSize, 16, 12),
+        this.sphere,
         new THREE.MeshBasicMaterial({ color: colour, depthTest: false, transparent: true, opacity: 0.3 }),
       );
       ghost.renderOrder = 10;
