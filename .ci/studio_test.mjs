@@ -324,8 +324,13 @@ try {
   assert.deepEqual(report, shown, 'inspect --json of the saved file is what the page showed');
   const text = readFileSync(design, 'utf8');
   assert.ok(text.includes('[[edit]]') && text.includes('[[tuck]]'), text);
+  // The round trip keeps the user's text: every comment line of the sample is still there,
+  // and the new tables come after [shape].
+  const comments = readFileSync('samples/dome.toml', 'utf8').split('\n').filter((l) => l.startsWith('#'));
+  assert.ok(comments.length > 3 && comments.every((l) => text.includes(l)), 'the comments are kept');
+  assert.ok(text.indexOf('[shape]') < text.indexOf('[[edit]]') && text.indexOf('[[edit]]') < text.indexOf('[[tuck]]'), text);
   execFileSync(bin, ['plot', design, '--out', join(dir, 'out')], { stdio: 'ignore' });
-  step('saved; inspect --json equals the page; plot accepts the file');
+  step(`saved with the sample's ${comments.length} comment lines kept; inspect --json equals the page; plot accepts the file`);
 
   // Will it hold? The page's analysis under the default load is `tuckplot load`'s, and both
   // pictures are drawn.
