@@ -316,6 +316,10 @@ try {
   // Save, then the command line on the saved file.
   await page.click('#save');
   await page.waitForFunction(() => !document.getElementById('status').textContent.includes('unsaved'));
+  // The thick sheet's closure comes after the view (the view never waits for it), and is shown.
+  await page.waitForFunction(() => window.studio.closureFor === JSON.stringify(window.studio.doc));
+  const closure = await page.evaluate(() => document.getElementById('closure').textContent);
+  assert.match(closure, /^thick sheet \(polypropylene-0\.75mm, 0\.75 mm\): worst misfit \d+\.\d\d mm with the scores on the crease lines, \d+\.\d\d mm with them shifted up to/, closure);
   const shown = await page.evaluate(() => window.studio.view.report);
   const report = JSON.parse(execFileSync(bin, ['inspect', '--json', design], { encoding: 'utf8' }));
   // The fold path is the slider's (the view itself does not wait for the simulation).
@@ -330,7 +334,7 @@ try {
   assert.ok(comments.length > 3 && comments.every((l) => text.includes(l)), 'the comments are kept');
   assert.ok(text.indexOf('[shape]') < text.indexOf('[[edit]]') && text.indexOf('[[edit]]') < text.indexOf('[[tuck]]'), text);
   execFileSync(bin, ['plot', design, '--out', join(dir, 'out')], { stdio: 'ignore' });
-  step(`saved with the sample's ${comments.length} comment lines kept; inspect --json equals the page; plot accepts the file`);
+  step(`saved with the sample's ${comments.length} comment lines kept; inspect --json equals the page (its closure: ${closure}); plot accepts the file`);
 
   // Will it hold? The page's analysis under the default load is `tuckplot load`'s, and both
   // pictures are drawn.
@@ -416,6 +420,41 @@ try {
   await page.locator('#view3d-box').screenshot({ path: join(shots, 'studio-penetrating-3d.png') });
   await page.locator('#cp-box').screenshot({ path: join(shots, 'studio-penetrating-cp.png') });
   step(`penetration marked: ${marked.message}`);
+
+  // A big pattern (N = 48, 50 rings; more faces than a drag draws): while a handle is dragged
+  // the 3D view draws the wedges nearest it and the CP their creases, with no face hover
+  // targets; on release the full form comes back and the CP's faces become hoverable.
+  const radii = [...Array(50)].map((_, i) => (20 + 1.5 * (i + 1) + ((i + 1) % 2 ? 0.6 : 0)).toFixed(3));
+  writeFileSync(design, `format = 1\nname = "big"\n[shape]\norder = 48\nphi_deg = 120.0\nradii_mm = [${radii.join(', ')}]\nbranch = [${Array(49).fill(1).join(', ')}]\n`);
+  await page.waitForFunction(() => window.studio.view?.report.name === 'big', null, { timeout: 60000 });
+  await settled();
+  const drawnNow = () => page.evaluate(() => {
+    const v = window.studioApi.view3d(), pos = v.mesh.geometry.attributes.position.array;
+    let faces = 0;
+    for (let k = 0; k < pos.length; k += 9) if (pos.subarray(k, k + 9).some((x) => x !== 0)) faces += 1;
+    const segments = [...document.querySelectorAll('#cp path.crease')].reduce((n, p) => n + p.getAttribute('d').split('M').length - 1, 0);
+    return { faces, of: window.studio.view.faces.length, segments, creases: window.studio.view.creases.length,
+      hover: document.querySelectorAll('#cp polygon.face').length, builds: window.studio.builds };
+  });
+  const full = await drawnNow();
+  assert.ok(full.of > 4000 && full.faces === full.of && full.segments === full.creases, JSON.stringify(full));
+  const bigAim = await page.evaluate(() => {
+    const v = window.studioApi.view3d();
+    const h = window.studio.view.handles.find((x) => { const p = v.handleScreen(x.vertex, x.copy); const got = v.pick(p.x, p.y); return got?.vertex === x.vertex && got.copy === x.copy; });
+    return { from: v.handleScreen(h.vertex, h.copy), to: v.screenOf(h.at.map((c, i) => c + 1.5 * h.h[i])) };
+  });
+  await page.mouse.move(bigAim.from.x, bigAim.from.y);
+  await page.mouse.down();
+  for (let j = 1; j <= 3; j++) await page.mouse.move(bigAim.from.x + ((bigAim.to.x - bigAim.from.x) * j) / 3, bigAim.from.y + ((bigAim.to.y - bigAim.from.y) * j) / 3);
+  await page.waitForFunction((b) => window.studio.builds > b && !window.studio.inflight, full.builds, { timeout: 60000 });
+  const dragging = await drawnNow();
+  await page.mouse.up();
+  await settled();
+  await page.waitForFunction(() => document.querySelectorAll('#cp polygon.face').length === window.studio.view.faces.length, null, { timeout: 60000 });
+  const released = await drawnNow();
+  assert.ok(dragging.faces > 0 && dragging.faces <= 4000 + full.of / 48 && dragging.segments < dragging.creases && dragging.hover === 0, JSON.stringify(dragging));
+  assert.ok(released.faces === released.of && released.segments === released.creases && released.hover === released.of, JSON.stringify(released));
+  step(`a big pattern (${full.of} faces): a drag draws ${dragging.faces} faces and ${dragging.segments} of ${dragging.creases} CP creases; released, all of them and ${released.hover} hover targets`);
   // The server dies: the page says so, Save and the buttons are off, the edits stay.
   server.kill();
   await page.evaluate(() => window.studioApi.undo());

@@ -17,20 +17,14 @@ use std::time::{Duration, Instant};
 use tuckplot::geometry::{Edit, EditMode, angle_sums, apply_edit, classify, find_regions};
 use tuckplot::{ModelOptions, Report, Tolerances};
 
+mod support;
+
 fn design_text() -> String {
-    let radii: Vec<String> = (1..=200)
-        .map(|i| {
-            format!(
-                "{:.3}",
-                20.0 + 1.5 * i as f64 + if i % 2 == 1 { 0.6 } else { 0.0 }
-            )
-        })
-        .collect();
-    let branch = vec!["1"; 199].join(", ");
-    format!(
-        "format = 1\nname = \"bench-64x200\"\n[shape]\norder = 64\nphi_deg = 120.0\nradii_mm = [{}]\nbranch = [{branch}]\n\
-         [[edit]]\nvertex = 60\ndu_mm = -0.4\n[[edit]]\nvertex = 121\ndv_mm = 0.3\n",
-        radii.join(", ")
+    support::generated(
+        "bench-64x200",
+        64,
+        200,
+        "[[edit]]\nvertex = 60\ndu_mm = -0.4\n[[edit]]\nvertex = 121\ndv_mm = 0.3\n",
     )
 }
 

@@ -32,20 +32,10 @@ fn options(sheet: f64) -> PlotOptions {
     }
 }
 
+mod support;
+
 fn generated(order: usize, rings: usize) -> String {
-    let radii: Vec<String> = (1..=rings)
-        .map(|i| {
-            format!(
-                "{:.3}",
-                20.0 + 1.5 * i as f64 + if i % 2 == 1 { 0.6 } else { 0.0 }
-            )
-        })
-        .collect();
-    format!(
-        "format = 1\nname = \"gen-{order}x{rings}\"\n[shape]\norder = {order}\nphi_deg = 120.0\nradii_mm = [{}]\nbranch = [{}]\n",
-        radii.join(", "),
-        vec!["1"; rings - 1].join(", ")
-    )
+    support::generated(&format!("gen-{order}x{rings}"), order, rings, "")
 }
 
 fn ms(t: Instant) -> f64 {

@@ -1,34 +1,16 @@
 //! The studio's answer to a drag on a kept-alive connection, as the page asks it (run with
 //! `cargo bench --bench studio`; figures go in the README, never in tests): the server bound
 //! in this process, one client connection kept alive, `api/build` with the document's edit
-//! moved a little each time. For the dome, the stool and an N = 48 x 200-ring design: median
-//! and largest of the requests while dragging (no thickness solve), and of the drag's last
-//! request (with it; not for the big design: in one run a request of it with the thickness
-//! solve had not answered after 14 minutes).
+//! moved a little each time. For the dome, the stool and an N = 48 x 200-ring design
+//! (`benches/designs/big-48x200.toml`): median and largest of the requests while dragging (no
+//! thickness solve), and of the drag's last request (with it, within its work budget).
+//! `benches/studio_page.mjs` measures the same drags in the browser, drawing included.
 
 use serde_json::{Value, json};
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::TcpStream;
 use std::time::{Duration, Instant};
 use tuckplot::studio::Studio;
-
-/// An N = 48 design with 200 rings, one edit.
-fn big_design() -> String {
-    let radii: Vec<String> = (1..=200)
-        .map(|i| {
-            format!(
-                "{:.3}",
-                20.0 + 1.5 * i as f64 + if i % 2 == 1 { 0.6 } else { 0.0 }
-            )
-        })
-        .collect();
-    format!(
-        "format = 1\nname = \"bench-48x200\"\n[shape]\norder = 48\nphi_deg = 120.0\nradii_mm = [{}]\n\
-         branch = [{}]\n\n[[edit]]\nvertex = 60\ndu_mm = -0.4\n",
-        radii.join(", "),
-        vec!["1"; 199].join(", ")
-    )
-}
 
 struct Client {
     reader: BufReader<TcpStream>,
@@ -37,8 +19,8 @@ struct Client {
 }
 
 impl Client {
-    /// One request on the kept-alive connection; its status and JSON body.
-    fn ask(&mut self, method: &str, path: &str, body: &Value) -> (u16, Value) {
+    /// One request on the kept-alive connection; its status and body, read whole (not parsed).
+    fn ask(&mut self, method: &str, path: &str, body: &Value) -> (u16, Vec<u8>) {
         let body = if method == "GET" {
             Vec::new()
         } else {
@@ -72,10 +54,7 @@ impl Client {
         }
         let mut answer = vec![0; length];
         self.reader.read_exact(&mut answer).unwrap();
-        (
-            status,
-            serde_json::from_slice(&answer).unwrap_or(Value::Null),
-        )
+        (status, answer)
     }
 }
 
@@ -114,30 +93,28 @@ fn bench(name: &str, text: &str, vertex: i64, drags: usize, finals: usize) {
     let last = doc["edit"].as_array().unwrap().len() - 1;
     let du0 = doc["edit"][last]["du_mm"].as_f64().unwrap_or(0.0);
     let mut faces = 0;
-    let mut timed = |dragging: bool, k: usize| {
+    let mut bytes = 0;
+    let mut timed = |path: &str, k: usize| {
         doc["edit"][last]["du_mm"] = json!(du0 + 0.01 * (k % 20) as f64);
         let t = Instant::now();
-        let (status, reply) = client.ask(
-            "POST",
-            "api/build",
-            &json!({ "doc": doc, "dragging": dragging }),
-        );
+        let (status, answer) = client.ask("POST", path, &json!({ "doc": doc }));
         let took = t.elapsed();
+        let reply: Value = serde_json::from_slice(&answer).unwrap_or(Value::Null);
         assert_eq!(status, 200, "{name}: {reply}");
-        faces = reply["view"]["faces"].as_array().map_or(0, Vec::len);
+        if path == "api/build" {
+            faces = reply["view"]["faces"].as_array().map_or(0, Vec::len);
+            bytes = answer.len();
+        }
         took
     };
-    let drag: Vec<Duration> = (0..drags).map(|k| timed(true, k)).collect();
+    let drag: Vec<Duration> = (0..drags).map(|k| timed("api/build", k)).collect();
     let (med, max) = median_and_max(drag);
-    let last = if finals > 0 {
-        let done: Vec<Duration> = (0..finals).map(|k| timed(false, k)).collect();
-        format!("median {:.2?}", median_and_max(done).0)
-    } else {
-        "not measured".to_string()
-    };
+    let done: Vec<Duration> = (0..finals).map(|k| timed("api/closure", k)).collect();
+    let (closure, _) = median_and_max(done);
     println!(
-        "{name} ({faces} faces): api/build while dragging, kept alive: median {med:.2?}, at most {max:.2?} over {drags}; \
-         the drag's last request (thickness solve): {last}"
+        "{name} ({faces} faces, {:.2} MB a view): api/build while dragging, kept alive: median {med:.2?}, at most {max:.2?} over {drags}; \
+         api/closure once it settles (the thickness solve): median {closure:.2?} over {finals}",
+        bytes as f64 / 1e6
     );
 }
 
@@ -145,6 +122,11 @@ fn main() {
     let read = |f: &str| std::fs::read_to_string(f).expect("a bundled sample");
     bench("dome", &read("samples/dome.toml"), 4, 60, 5);
     bench("stool", &read("samples/stool.toml"), 6, 60, 5);
-    // A request with its thickness solve had not answered after 14 minutes: the drag's only.
-    bench("big-48x200", &big_design(), 60, 9, 0);
+    bench(
+        "big-48x200",
+        &read("benches/designs/big-48x200.toml"),
+        60,
+        9,
+        1,
+    );
 }

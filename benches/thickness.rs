@@ -1,6 +1,7 @@
 //! The thickness stage on the samples (`cargo bench --bench thickness`): every interior
 //! vertex's misfit with the scores as the crease lines give them and as the stage shifts them,
-//! for each material profile. The figures go in `docs/thickness.md`, not in tests.
+//! for each material profile; with `-- grow`, the solve's time and work on ever bigger
+//! patterns. The figures go in `docs/thickness.md`, not in tests.
 
 use std::path::Path;
 use std::time::Instant;
@@ -19,7 +20,45 @@ fn stats(v: &mut [f64]) -> (f64, f64) {
     (worst, median)
 }
 
+mod support;
+
+/// How the solve grows with the pattern (`cargo bench --bench thickness -- grow`): N = 48
+/// designs of more and more rings, polypropylene 0.75 mm, each solve's time and counted work
+/// against the work budget.
+fn grow() {
+    let m = tuckplot::profile::material("polypropylene-0.75mm").unwrap();
+    println!(
+        "{:<10} {:>7} {:>8} {:>9} {:>14} {:>8}",
+        "design", "faces", "creases", "ms", "work", "optimal"
+    );
+    for rings in [10, 20, 30, 40, 60, 100, 200] {
+        let name = format!("gen-48x{rings}");
+        let text = support::generated(&name, 48, rings, "");
+        let design = tuckplot::design::parse(Path::new("gen.toml"), &text).unwrap();
+        let model = tuckplot::build(&design, &tuckplot::ModelOptions::default()).unwrap();
+        let segs = tuckplot::plot::segments(&model);
+        let t0 = Instant::now();
+        let th = Thickness::new(&segs, &m);
+        let ms = t0.elapsed().as_secs_f64() * 1e3;
+        println!(
+            "{name:<10} {:>7} {:>8} {ms:>9.1} {:>14} {:>8}",
+            model.pattern.faces.len(),
+            segs.len(),
+            th.work(),
+            th.optimal()
+        );
+    }
+    println!(
+        "work budget: {} multiply-adds",
+        tuckplot::stage::thickness::solve::WORK_BUDGET
+    );
+}
+
 fn main() {
+    if std::env::args().any(|a| a == "grow") {
+        grow();
+        return;
+    }
     if std::env::args().any(|a| a == "per-end") {
         let m = tuckplot::profile::material("polypropylene-0.75mm").unwrap();
         println!(

@@ -281,8 +281,11 @@ pub(crate) fn plan_with(
             margin: m,
         });
     }
-    let (front, back, cut) =
-        stage::scored_split(segs, &options.material, name, sheet, options.flip_axis);
+    let ((front, back, cut), closure) =
+        stage::scored_split_with(segs, &options.material, name, sheet, options.flip_axis);
+    if !closure.optimal() {
+        warnings.push(closure_stopped(&closure));
+    }
     let mut three = [front, back, cut];
     adjust(&mut three);
     let (sheets, tiling) = lay_out(segs, three, options)?;
@@ -335,6 +338,24 @@ pub(crate) fn plan_with(
         warnings,
         notes,
     })
+}
+
+/// What the user is told when the thickness solve stopped at its work budget: the scores are
+/// where its last feasible point put them, and the worst misfits say how far that got.
+fn closure_stopped(closure: &stage::thickness::Thickness) -> String {
+    let worst = |after: bool| {
+        closure
+            .vertices()
+            .iter()
+            .map(|v| if after { v.after.mm() } else { v.before.mm() })
+            .fold(0.0, f64::max)
+    };
+    format!(
+        "the thickness solve of this pattern stopped at its work budget ({:e} multiply-adds) before its optimum: the scores are shifted as far as it got (the worst vertex misses closing by {:.3} mm, {:.3} mm with the scores on the crease lines)",
+        stage::thickness::solve::WORK_BUDGET,
+        worst(true),
+        worst(false)
+    )
 }
 
 /// The tiles (columns, rows) a pattern spanning `(lo, hi)` needs on `sheet` inside `margin`,

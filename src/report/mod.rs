@@ -139,6 +139,9 @@ pub struct ThicknessReport {
     pub after: ClosureSummary,
     /// The farthest a score moves, mm.
     pub max_shift_mm: f64,
+    /// Whether the solve of the shifts reached its optimum (false: it stopped at its work
+    /// budget, and the shifts are as far as it got).
+    pub optimal: bool,
     /// The smallest share of its area a face keeps between its scores: on the crease lines,
     /// and as plotted.
     pub face_share: [f64; 2],
@@ -518,6 +521,7 @@ impl Report {
             before: closure_summary(th.vertices().iter().map(|v| v.before.mm())),
             after: closure_summary(th.vertices().iter().map(|v| v.after.mm())),
             max_shift_mm: round(max_shift),
+            optimal: th.optimal(),
             face_share: [round(plotted), round(placed)],
             bend_above_mm: BEND_ABOVE_MM,
             vertices: th

@@ -260,6 +260,12 @@ impl Report {
                 t.vertices.len(),
                 t.bend_above_mm
             );
+            if !t.optimal {
+                let _ = writeln!(
+                    o,
+                    "  (the solve of the shifts stopped at its work budget before its optimum: the scores are shifted as far as it got)"
+                );
+            }
             if let Some(s) = &t.shape {
                 let _ = writeln!(
                     o,

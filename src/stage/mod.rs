@@ -51,11 +51,28 @@ pub fn scored_split(
     sheet_mm: glam::DVec2,
     flip_axis: crate::job::FlipAxis,
 ) -> (crate::job::Job, crate::job::Job, crate::job::Job) {
+    let (jobs, _) = scored_split_with(segments, material, name, sheet_mm, flip_axis);
+    jobs
+}
+
+/// [`scored_split`] and the thickness solve it placed the scores by (whether it reached its
+/// optimum within its work budget is the plot's to say).
+pub fn scored_split_with(
+    segments: &[crate::job::Segment],
+    material: &crate::profile::Material,
+    name: &str,
+    sheet_mm: glam::DVec2,
+    flip_axis: crate::job::FlipAxis,
+) -> (
+    (crate::job::Job, crate::job::Job, crate::job::Job),
+    thickness::Thickness,
+) {
     let (front, back, cut) = split(segments, material, name, sheet_mm, flip_axis);
     let stop = StopShort::new(segments, material);
     let thick = thickness::Thickness::new(segments, material);
     let finish = |job| double_score(stop.apply(job, material), material);
     let mut sides = thick.apply(vec![finish(front), finish(back)]).into_iter();
     let (front, back) = (sides.next().expect("front"), sides.next().expect("back"));
-    (front, back, thick.relieve(cut, material))
+    let cut = thick.relieve(cut, material);
+    ((front, back, cut), thick)
 }

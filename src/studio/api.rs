@@ -126,10 +126,6 @@ pub fn changed(state: &State) -> Reply {
 #[serde(deny_unknown_fields)]
 struct BuildRequest {
     doc: DesignDoc,
-    /// A handle is being dragged: answer fast (no thickness solve); the drag's last request
-    /// leaves it out.
-    #[serde(default)]
-    dragging: bool,
 }
 
 fn parse<'a, T: Deserialize<'a>>(body: &'a [u8]) -> Result<T, Reply> {
@@ -144,9 +140,34 @@ pub fn build(state: &State, body: &[u8]) -> Reply {
     };
     match built(&state.design, &state.text_of(&request.doc)) {
         Ok((design, model)) => {
-            let view = view(&design, &model, !request.dragging);
-            Reply::json(200, &json!({ "view": view }))
+            #[derive(serde::Serialize)]
+            struct Built {
+                view: super::view::View,
+            }
+            Reply::json(
+                200,
+                &Built {
+                    view: view(&design, &model),
+                },
+            )
         }
+        Err(p) => problem(&p),
+    }
+}
+
+/// The thick sheet's closure of the page's document (the report's `thickness`, as `inspect`
+/// gives it; null without a readable profile): asked for once a view has settled, so no view
+/// waits for the thickness solve.
+pub fn closure(state: &State, body: &[u8]) -> Reply {
+    let request: BuildRequest = match parse(body) {
+        Ok(r) => r,
+        Err(r) => return r,
+    };
+    match built(&state.design, &state.text_of(&request.doc)) {
+        Ok((design, model)) => Reply::json(
+            200,
+            &json!({ "thickness": super::view::closure(&design, &model) }),
+        ),
         Err(p) => problem(&p),
     }
 }

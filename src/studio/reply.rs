@@ -1,6 +1,6 @@
 //! The studio's answers to requests.
 
-use serde_json::{Value, json};
+use serde_json::json;
 
 /// An answer: status, content type and body.
 pub struct Reply {
@@ -13,8 +13,9 @@ pub struct Reply {
 }
 
 impl Reply {
-    /// `value` as JSON.
-    pub fn json(status: u16, value: &Value) -> Reply {
+    /// `value` as JSON (written straight from it: a big view is not copied into a `Value`
+    /// first).
+    pub fn json(status: u16, value: &impl serde::Serialize) -> Reply {
         Reply {
             status,
             content_type: "application/json",

@@ -186,6 +186,7 @@ impl Studio {
             },
             "POST" => match path {
                 "api/build" => api::build(state, body),
+                "api/closure" => api::closure(state, body),
                 "api/search" => api::search(state, body),
                 "api/fold" => api::fold(state, body),
                 "api/load" => api::load(state, body),

@@ -12,6 +12,19 @@ use crate::tuck::{FaceOrigin, FinClass};
 use serde::Serialize;
 use std::path::Path;
 
+/// The mesh is sent to the page to this, mm (a nanometre: nothing a screen shows, and half the
+/// bytes of a big pattern's view); the handles, which drags are measured from, are sent whole.
+pub const DRAWN_MM: f64 = 1e-6;
+/// The angle sums' excess is sent to this, degrees (the report's own values are whole).
+pub const DRAWN_DEG: f64 = 1e-9;
+
+/// `x` to the nearest multiple of `step` (a power of ten below 1), never -0: divided by the
+/// whole `1 / step`, so the JSON is the short decimal (22.1, not 22.099999999999998).
+fn to_step(x: f64, step: f64) -> f64 {
+    let per = (1.0 / step).round();
+    (x * per).round() / per + 0.0
+}
+
 /// At most this many handles are drawn: past it (an N = 48 design of 200 rings would have
 /// 9 552), only wedge 0's, so the page stays quick.
 pub const HANDLE_BUDGET: usize = 2048;
@@ -21,9 +34,9 @@ pub const HANDLE_BUDGET: usize = 2048;
 pub struct View {
     /// As `inspect --json` prints it.
     pub report: Report,
-    /// Crease-pattern coordinates of every mesh vertex, mm.
+    /// Crease-pattern coordinates of every mesh vertex, mm, to [`DRAWN_MM`].
     pub cp: Vec<[f64; 2]>,
-    /// Folded coordinates of every mesh vertex, mm.
+    /// Folded coordinates of every mesh vertex, mm, to [`DRAWN_MM`].
     pub folded: Vec<[f64; 3]>,
     /// Faces: three vertices and what the face is (`surface`, or the fin's class).
     pub faces: Vec<Face>,
@@ -50,10 +63,15 @@ pub struct Face {
     pub v: [usize; 3],
     /// `surface`, or the class of its fin (`flap`, `tuck`, `on_surface`, `mixed`).
     pub class: &'static str,
-    /// Whether it is one of a crossing pair (the report's `penetrations`, every copy).
+    /// The wedge it is in (the rotation of wedge 0 it is a copy of), as a handle's `copy`.
+    pub copy: usize,
+    /// Whether it is one of a crossing pair (the report's `penetrations`, every copy); left
+    /// out when it is not.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub penetrates: bool,
     /// At each corner, the angle sum of its vertex `p_i` less 360 deg (the report's, before
-    /// tucking: below is a gap, above an excess); `None` on the boundary and at t-points.
+    /// tucking: below is a gap, above an excess), to [`DRAWN_DEG`]; `None` on the boundary and
+    /// at t-points.
     pub sum_off_deg: [Option<f64>; 3],
 }
 
@@ -153,7 +171,7 @@ impl Problem {
 /// Validate and build design text (as the command line does) and the view of it.
 pub fn build_view(file: &Path, text: &str) -> Result<(Design, Model, View), Problem> {
     let (design, model) = built(file, text)?;
-    let view = view(&design, &model, true);
+    let view = view(&design, &model);
     Ok((design, model, view))
 }
 
@@ -171,9 +189,9 @@ pub fn built(file: &Path, text: &str) -> Result<(Design, Model), Problem> {
     Ok((design, model))
 }
 
-/// The view of a built design; `closure`: with the thick sheet's closure in the report (the
-/// thickness solve, left out while a handle is dragged).
-pub fn view(design: &Design, model: &Model, closure: bool) -> View {
+/// The view of a built design. Its report leaves out the thick sheet's closure, which the page
+/// asks for once a view has settled ([`closure`]): the view never waits for the thickness solve.
+pub fn view(design: &Design, model: &Model) -> View {
     let p = &model.pattern;
     let frame = model.strip.frame();
     let class_of = |f: &FaceOrigin| match f {
@@ -220,17 +238,20 @@ pub fn view(design: &Design, model: &Model, closure: bool) -> View {
                 .collect(),
         })
         .collect();
-    // The closure of the design's material, as inspect reports it (a profile that cannot be
-    // read is the plot's error to give; the view goes without it).
-    let report = match crate::command::folding::material_of(design) {
-        Ok(material) if closure => Report::new(design, model).with_thickness(model, &material),
-        _ => Report::new(design, model),
-    };
+    let report = Report::new(design, model);
     let marks = crate::crease::crossings::marks(p, &model.penetrations, frame.order());
     View {
         report,
-        cp: p.cp.iter().map(|v| v.to_array()).collect(),
-        folded: p.folded.iter().map(|v| v.to_array()).collect(),
+        cp: p
+            .cp
+            .iter()
+            .map(|v| v.to_array().map(|c| to_step(c, DRAWN_MM)))
+            .collect(),
+        folded: p
+            .folded
+            .iter()
+            .map(|v| v.to_array().map(|c| to_step(c, DRAWN_MM)))
+            .collect(),
         faces: p
             .faces
             .iter()
@@ -238,10 +259,16 @@ pub fn view(design: &Design, model: &Model, closure: bool) -> View {
             .map(|(f, &penetrates)| Face {
                 v: f.v,
                 class: class_of(&f.origin),
+                copy: match f.origin {
+                    FaceOrigin::Surface { copy, .. } | FaceOrigin::Fin { copy, .. } => copy,
+                },
                 penetrates,
-                sum_off_deg: f
-                    .strip
-                    .map(|i| model.sums.get(i).map(|s| s.to_degrees() - 360.0)),
+                sum_off_deg: f.strip.map(|i| {
+                    model
+                        .sums
+                        .get(i)
+                        .map(|s| to_step(s.to_degrees() - 360.0, DRAWN_DEG))
+                }),
             })
             .collect(),
         crossings: marks
@@ -259,6 +286,15 @@ pub fn view(design: &Design, model: &Model, closure: bool) -> View {
         tucks: tuck_sites(design, model),
         sheet: sheet(design, model),
     }
+}
+
+/// The thick sheet's closure of the design's material, as `inspect` reports it (`None` for a
+/// profile that cannot be read: that is the plot's error to give).
+pub fn closure(design: &Design, model: &Model) -> Option<crate::report::ThicknessReport> {
+    let material = crate::command::folding::material_of(design).ok()?;
+    Report::new(design, model)
+        .with_thickness(model, &material)
+        .thickness
 }
 
 /// Each face's largest edge strain `|l - L| / L` at `positions` against its crease-pattern
@@ -402,10 +438,35 @@ mod tests {
             }
         }
         assert!(off(0).unwrap().abs() < 1e-9 && off(2).unwrap() < -1.0);
+        // Wedge k's faces are wedge 0's turned by k wedges (centroids to 1e-6 mm).
+        let centroid = |f: &Face| {
+            f.v.iter()
+                .map(|&v| glam::DVec3::from_array(view.folded[v]))
+                .sum::<glam::DVec3>()
+                / 3.0
+        };
+        let wedge0: Vec<glam::DVec3> = view
+            .faces
+            .iter()
+            .filter(|f| f.copy == 0)
+            .map(centroid)
+            .collect();
+        assert_eq!(wedge0.len() * order, view.faces.len());
+        for f in &view.faces {
+            let angle = -(f.copy as f64) * std::f64::consts::TAU / order as f64;
+            let back = crate::geometry::frame::rotate_z(centroid(f), angle);
+            let nearest = wedge0
+                .iter()
+                .map(|c| (*c - back).length())
+                .fold(f64::INFINITY, f64::min);
+            assert!(nearest < 1e-6, "a face of wedge {}: {nearest}", f.copy);
+        }
         let fins = view.faces.iter().filter(|f| f.class != "surface").count();
         assert_eq!(fins, 2 * 2 * site.m * design.shape.order);
         assert!(view.sheet.fits && view.sheet.tiles == [1, 1]);
-        let json = serde_json::to_value(&view.report).unwrap();
+        // The report and its closure are what inspect prints.
+        let mut json = serde_json::to_value(&view.report).unwrap();
+        json["thickness"] = serde_json::to_value(closure(&design, &model)).unwrap();
         assert_eq!(
             json,
             serde_json::to_value(Report::new(&design, &model).with_thickness(
@@ -414,6 +475,7 @@ mod tests {
             ))
             .unwrap()
         );
+        assert!(view.report.thickness.is_none());
     }
 
     /// A design with more handles than the budget shows wedge 0's only.
@@ -425,9 +487,8 @@ mod tests {
             radii.join(", "),
             vec!["1"; 59].join(", ")
         );
-        // As a drag asks it: without the thickness solve.
         let (design, model) = built(Path::new("big.toml"), &text).unwrap();
-        let view = view(&design, &model, false);
+        let view = view(&design, &model);
         assert!((model.strip.last() - 1) * 48 > HANDLE_BUDGET);
         assert_eq!(view.handles.len(), model.strip.last() - 1);
         assert!(view.handles.iter().all(|h| h.copy == 0));
@@ -435,6 +496,20 @@ mod tests {
 
     /// A face's strain is its largest edge's: none in the folded form, 10 % for a face whose
     /// edges all grow by a tenth.
+    #[test]
+    fn drawn_values_are_short_decimals_within_their_step() {
+        assert_eq!(to_step(22.1, DRAWN_MM), 22.1);
+        assert_eq!(
+            serde_json::to_string(&to_step(22.099_999_999_999_998, DRAWN_MM)).unwrap(),
+            "22.1"
+        );
+        assert_eq!(to_step(-4.49e-12, DRAWN_DEG).to_bits(), 0.0f64.to_bits());
+        assert_eq!(to_step(-0.612_345_678_9, DRAWN_DEG), -0.612_345_679);
+        for x in [0.1234567891, -77.77777777, 1234.5] {
+            assert!((to_step(x, DRAWN_MM) - x).abs() <= 0.5 * DRAWN_MM + 1e-12);
+        }
+    }
+
     #[test]
     fn face_strain_is_the_largest_edge_strain() {
         let text = include_str!("../../samples/dome.toml");

@@ -825,6 +825,61 @@ fn a_strong_tuck_reports_its_choice_and_the_search_s_first_under_the_load() {
     );
 }
 
+/// An N = 48 design of 20 rings: its thickness solve stops at the work budget (a count, so
+/// at the same point in every build), and inspect and plot say so.
+#[test]
+fn a_thickness_solve_past_its_budget_is_said_to_stop() {
+    let radii: Vec<String> = (1..=20)
+        .map(|i| {
+            format!(
+                "{:.3}",
+                20.0 + 1.5 * i as f64 + if i % 2 == 1 { 0.6 } else { 0.0 }
+            )
+        })
+        .collect();
+    let text = format!(
+        "format = 1\nname = \"big\"\n[shape]\norder = 48\nphi_deg = 120.0\nradii_mm = [{}]\nbranch = [{}]\n",
+        radii.join(", "),
+        vec!["1"; 19].join(", ")
+    );
+    let dir = temp_dir("budget");
+    let file = dir.join("big.toml");
+    std::fs::write(&file, text).unwrap();
+    let table = inspect(&file, &[]);
+    assert!(
+        table
+            .ok()
+            .contains("(the solve of the shifts stopped at its work budget before its optimum"),
+        "{}",
+        table.stdout
+    );
+    let out = dir.join("out");
+    let plot = tuckplot([
+        "plot".as_ref(),
+        file.as_os_str(),
+        "--out".as_ref(),
+        out.as_os_str(),
+    ]);
+    plot.ok();
+    let warning = plot
+        .stderr
+        .lines()
+        .find(|l| l.contains("thickness solve"))
+        .unwrap_or_else(|| panic!("{}", plot.stderr));
+    assert!(
+        warning.starts_with(
+            "warning: the thickness solve of this pattern stopped at its work budget (4e9 multiply-adds)"
+        ),
+        "{warning}"
+    );
+    // The two misfits it names: shifted, and on the crease lines (the shifted one is smaller).
+    let mm: Vec<f64> = warning
+        .split(" mm")
+        .filter_map(|p| p.rsplit(' ').next()?.parse().ok())
+        .collect();
+    assert!(mm.len() == 2 && mm[0] < mm[1], "{warning}");
+}
+
 #[test]
 fn inspect_reports_the_thick_sheet_s_closure_for_the_profile() {
     // The stool in its own profile (0.75 mm polypropylene) and in paper: every interior
@@ -839,6 +894,7 @@ fn inspect_reports_the_thick_sheet_s_closure_for_the_profile() {
     assert!(f(&t["after"]["worst_mm"]) <= 0.5 && f(&t["after"]["median_mm"]) <= 0.2);
     assert!(f(&t["max_shift_mm"]) <= 2.0 + 1e-9);
     assert!(f(&t["face_share"][1]) >= 0.5 - 1e-9);
+    assert_eq!(t["optimal"], true);
     let worst = t["vertices"]
         .as_array()
         .unwrap()

@@ -167,10 +167,25 @@ fn unchunked(mut body: &[u8]) -> Vec<u8> {
 
 /// `inspect --json` of a file, its fold path taken out (the studio's view leaves the simulation
 /// to the fold slider, which asks for it).
+/// `inspect --json` of the file, less the fold path (the slider's, asked for apart).
 fn inspect_json(file: &std::path::Path) -> Value {
     let run = tuckplot(["inspect".as_ref(), "--json".as_ref(), file.as_os_str()]);
     let mut report: Value = serde_json::from_str(run.ok()).unwrap();
     report.as_object_mut().unwrap().remove("fold_path");
+    report
+}
+
+/// A view's report with the closure api/closure gives for the same document: what the page
+/// shows once the closure is back.
+fn with_closure(studio: &Studio, doc: &Value, report: &Value) -> Value {
+    assert!(
+        report.get("thickness").is_none(),
+        "the view does not wait for the closure"
+    );
+    let (status, closure) = studio.post("api/closure", &json!({ "doc": doc }));
+    assert_eq!(status, 200, "{closure}");
+    let mut report = report.clone();
+    report["thickness"] = closure["thickness"].clone();
     report
 }
 
@@ -179,7 +194,10 @@ fn the_view_is_the_report_of_inspect() {
     let studio = start("stool", &[]);
     let (status, design) = studio.get("api/design");
     assert_eq!(status, 200, "{design}");
-    assert_eq!(design["view"]["report"], inspect_json(&studio.design));
+    assert_eq!(
+        with_closure(&studio, &design["doc"], &design["view"]["report"]),
+        inspect_json(&studio.design)
+    );
     assert_eq!(design["doc"]["shape"]["order"], 8);
     // The page draws with the library's crease colours and offers the command line's exports.
     assert_eq!(design["crease_colours"]["M"], "#d62728");
@@ -436,7 +454,10 @@ fn saving_keeps_the_text_and_the_saved_file_plots() {
     assert_eq!(changed.len(), 1, "{changed:?}");
     assert!(changed[0].1.starts_with("s = [0.35, 0.7]") && changed[0].1.contains('#'));
     let (_, built) = studio.post("api/build", &json!({ "doc": doc }));
-    assert_eq!(inspect_json(&studio.design), built["view"]["report"]);
+    assert_eq!(
+        inspect_json(&studio.design),
+        with_closure(&studio, &doc, &built["view"]["report"])
+    );
     // The fold slider's path is the one inspect reports, every state a vertex list of the mesh.
     let (status, fold) = studio.post("api/fold", &json!({ "doc": doc }));
     assert_eq!(status, 200, "{fold}");

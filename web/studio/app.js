@@ -18,6 +18,9 @@ const state = {
   drag: null,       // { vertex, base } while a handle is dragged
   builds: 0,        // views received (for tests)
   renderMs: [],     // how long each view took to draw, ms (the benchmark figure)
+  answerMs: [],     // from a rebuild's request to its view drawn, ms (the benchmark figure)
+  fetchMs: [],      // ... of which the request and its JSON, ms
+  closureFor: null, // the document (JSON) whose thick-sheet closure the view's report holds
   fold: null,       // { key, states, report } or { key, error }: the fold path of a document
   offline: false,   // the server stopped answering
   diskProblem: null, // the file on disk could not be read as a design (then Save asks first)
@@ -86,6 +89,7 @@ async function load() {
   state.problem = json.problem ?? null;
   state.builds += 1;
   render();
+  if (state.view) askClosure();
 }
 
 // A new document: remembered for undo (unless it continues a drag), then rebuilt.
@@ -100,18 +104,19 @@ function change(doc, record = true) {
 }
 
 // One rebuild in flight at a time; the latest document goes next, so a drag's view is never
-// more than one answer behind. While a handle is dragged the server leaves out the thickness
-// solve; the drag's last rebuild includes it.
+// more than one answer behind. A view settled (no drag, nothing pending) asks for its closure.
 async function rebuild() {
   if (state.inflight) { state.pending = true; return; }
   state.inflight = true;
   const doc = clone(state.doc);
+  const asked = performance.now();
   let status, json;
   try {
-    ({ status, json } = await api('api/build', { doc, dragging: !!(state.drag || state.tdrag) }));
+    ({ status, json } = await api('api/build', { doc }));
   } finally {
     state.inflight = false;
   }
+  state.fetchMs.push(performance.now() - asked);
   if (status === 200) {
     state.view = json.view;
     state.problem = null;
@@ -120,13 +125,48 @@ async function rebuild() {
   }
   state.builds += 1;
   render();
-  if (state.pending) { state.pending = false; rebuild(); }
+  state.answerMs.push(performance.now() - asked);
+  if (state.pending) { state.pending = false; rebuild(); return; }
+  if (status === 200 && !state.drag && !state.tdrag) askClosure();
+}
+
+// The thick sheet's closure of the document shown (the thickness solve: milliseconds for the
+// samples, seconds for a big pattern), asked once its view has settled so that no view waits
+// for it; dropped if the document changed meanwhile. One at a time: asked again while one is
+// out, it asks for the latest document when that one is back.
+async function askClosure() {
+  if (state.closureBusy) { state.closureAgain = true; return; }
+  state.closureBusy = true;
+  const doc = clone(state.doc);
+  const key = JSON.stringify(doc);
+  $('closure').textContent = 'thick sheet: solving the score shifts...';
+  let status, json;
+  try {
+    ({ status, json } = await api('api/closure', { doc }));
+  } finally {
+    state.closureBusy = false;
+  }
+  if (state.closureAgain) { state.closureAgain = false; askClosure(); }
+  if (JSON.stringify(state.doc) !== key || !state.view) return;
+  const t = status === 200 ? json.thickness : null;
+  if (t) state.view.report.thickness = t;
+  state.closureFor = key;
+  $('closure').textContent = t ? closureLine(t) : '';
+}
+
+function closureLine(t) {
+  const bend = t.after.bending ? `; ${t.after.bending} of ${t.vertices.length} vertices bend (over ${t.bend_above_mm} mm)` : '';
+  return `thick sheet (${t.profile}, ${t.thickness_mm} mm): worst misfit ${t.before.worst_mm.toFixed(2)} mm with the scores on the crease lines, `
+    + `${t.after.worst_mm.toFixed(2)} mm with them shifted up to ${t.max_shift_mm.toFixed(2)} mm${bend}`
+    + `${t.optimal ? '' : ' (the solve stopped at its work budget: shifted as far as it got)'}`;
 }
 
 // Valid means what plot takes: a valid pattern, no penetration, every blank space tucked.
 // Both views of `view`; a new view shows the designed form, so the slider goes back to 100 %.
 function drawViews(view) {
-  cp.show(view);
+  // While a handle is dragged the CP's faces take no pointer (their hover targets wait for the
+  // drag's last view), and a big pattern draws the wedges the 3D view draws.
+  cp.show(view, { hover: !(state.drag || state.tdrag), wedges: view3d?.dragWedges(view) ?? null });
   $('fold').value = 100;
   $('fold-value').textContent = '100 %';
   $('fold-note').textContent = '';
@@ -167,6 +207,8 @@ function render() {
   }
   // A failed build keeps the last drawing, greyed: it is not what the document gives.
   $('views').classList.toggle('stale', !!(state.problem || state.offline));
+  // So is a closure of an earlier document (until the new one's arrives).
+  $('closure').classList.toggle('stale', state.closureFor !== JSON.stringify(state.doc) || !!state.problem);
   markLoad();
   for (const id of ['save', 'plot', 'guide', 'export', 'load']) $(id).disabled = state.offline;
   if (state.saveProblem) $('save').disabled = true;
@@ -244,8 +286,22 @@ function renderPanel() {
   if (focused >= 0 && after.length === before.length) after[focused].focus();
 }
 
+// The shape's controls as last drawn (JSON of the shape): a drag changes only the edits, and a
+// big design's hundreds of ring controls are not drawn again for it.
+let drawnShape = null;
+
 function drawPanel() {
   const d = state.doc, sh = d.shape;
+  const shapeKey = JSON.stringify(sh);
+  if (shapeKey !== drawnShape) {
+    drawnShape = shapeKey;
+    drawShape(sh);
+  }
+  renderEdits();
+  renderTucks();
+}
+
+function drawShape(sh) {
   const shape = $('shape');
   shape.replaceChildren(
     labelled('order N', numberInput(sh.order, (v) => withDoc((x) => { x.shape.order = v; }), { step: 1, min: 3, id: 'order' })),
@@ -303,8 +359,6 @@ function drawPanel() {
     withDoc((x) => { x.shape.free_angles_deg = { ...(x.shape.free_angles_deg ?? {}), [String(Number(step.value))]: Number(angle.value) }; });
   }, 'an angle for a degenerate step (geometry S3)'));
   shape.append(free, addFree);
-  renderEdits();
-  renderTucks();
 }
 
 function renderEdits() {
@@ -404,7 +458,7 @@ function onDrag(vertex, du, dv, done) {
     state.undo.push(clone(state.doc));
     state.redo = [];
   }
-  // The drag's last view includes the thickness solve the drag left out.
+  // The drag's last view asks for the thick sheet's closure.
   if (done) { state.drag = null; if ($('readout')) $('readout').textContent = ''; rebuild(); return; }
   const d = state.drag;
   const doc = clone(d.base);
@@ -485,7 +539,7 @@ async function preview(k, entry) {
   const doc = clone(state.doc);
   useEntry(doc.tuck[k], entry);
   const mine = (state.previewing = (state.previewing ?? 0) + 1);
-  const { status, json } = await api('api/build', { doc, dragging: true });
+  const { status, json } = await api('api/build', { doc });
   if (mine !== state.previewing || status !== 200) return;
   drawViews(json.view);
   state.preview = { s: entry.s, roots: entry.roots };

@@ -11,6 +11,14 @@ const REGION = {
   overlap: ['#ff000055', '#c00'], crossing: ['#ff000055', '#c00'],
 };
 
+// Past this many creases they are drawn as one path per kind, not anti-aliased, with no crease
+// hover: thousands of SVG elements take longer to build than a view may, and anti-aliased
+// strokes longer to paint (an N = 48 x 200 design has 28 704 creases).
+export const CREASE_ELEMENTS = 4000;
+// The faces' hover targets are added this many per frame after the drawing, so a big pattern
+// shows at once and becomes hoverable over the next frames (a new view cancels the rest).
+export const FACES_PER_FRAME = 3000;
+
 function el(name, attrs, parent) {
   const e = document.createElementNS(NS, name);
   for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
@@ -80,8 +88,12 @@ export class CpView {
     this.applyZoom();
   }
 
-  show(view) {
+  // Draw `view`; `hover`: with the faces' hover targets (added over the next frames);
+  // `wedges(copy)`: the wedges whose creases are drawn (a drag of a big pattern), else all.
+  show(view, { hover = true, wedges = null } = {}) {
     const svg = this.svg;
+    if (this.detail) cancelAnimationFrame(this.detail);
+    this.detail = null;
     svg.replaceChildren();
     const [w, h] = view.report.size_cp_mm;
     const [lo] = view.report.bbox_cp_mm;
@@ -101,17 +113,21 @@ export class CpView {
     el('rect', { x: cx - sheet.w / 2 + sheet.margin, y: cy - sheet.h / 2 + sheet.margin,
       width: sheet.w - 2 * sheet.margin, height: sheet.h - 2 * sheet.margin, fill: 'none',
       stroke: '#bbb', 'stroke-dasharray': `${4 * this.scale} ${3 * this.scale}`, 'stroke-width': stroke(0.8) }, g);
-    // Every face, clear, to take the pointer for the linked highlight (not on huge patterns); under
-    // the regions, so a blank space keeps its own name on hover.
+    // Every face, clear, to take the pointer for the linked highlight; under the regions, so a
+    // blank space keeps its own name on hover. Added FACES_PER_FRAME at a time.
     this.faces = [];
-    if (view.faces.length <= 20000) {
-      view.faces.forEach((f, k) => {
-        const p = el('polygon', { points: f.v.map((v) => view.cp[v].join(',')).join(' '), class: 'face' }, g);
+    const under = el('g', { class: 'faces' }, g);
+    const addFaces = (from) => {
+      const to = Math.min(view.faces.length, from + FACES_PER_FRAME);
+      for (let k = from; k < to; k += 1) {
+        const p = el('polygon', { points: view.faces[k].v.map((v) => view.cp[v].join(',')).join(' '), class: 'face' }, under);
         p.addEventListener('pointerenter', () => this.onHover({ face: k }));
         p.addEventListener('pointerleave', () => this.onHover(null));
         this.faces.push(p);
-      });
-    }
+      }
+      this.detail = to < view.faces.length ? requestAnimationFrame(() => addFaces(to)) : null;
+    };
+    if (hover) addFaces(0);
     const tucked = Object.fromEntries(view.tucks.filter((t) => t.class).map((t) => [t.region, t]));
     for (const r of view.regions) {
       let [fill, line] = REGION[r.kind] ?? ['#eee', '#999'];
@@ -130,12 +146,32 @@ export class CpView {
         fill: '#e6394688', stroke: 'none', class: 'penetrating' }, g);
       el('title', {}, p).textContent = 'this face crosses another in the folded form';
     }
-    for (const [a, b, kind] of view.creases) {
-      const [p, q] = [view.cp[a], view.cp[b]];
-      const line = el('line', { x1: p[0], y1: p[1], x2: q[0], y2: q[1], stroke: CREASE[kind] ?? '#777',
-        'stroke-width': stroke(kind === 'boundary' ? 1.2 : 0.9), class: `crease ${kind}` }, g);
-      line.addEventListener('pointerenter', () => this.onHover({ crease: [a, b] }));
-      line.addEventListener('pointerleave', () => this.onHover(null));
+    const width = (kind) => stroke(kind === 'boundary' ? 1.2 : 0.9);
+    // The vertices of the faces in the wedges drawn: a crease is drawn when both its ends are.
+    let held = null;
+    if (wedges) {
+      held = new Uint8Array(view.cp.length);
+      for (const f of view.faces) if (wedges(f.copy)) for (const v of f.v) held[v] = 1;
+    }
+    if (view.creases.length > CREASE_ELEMENTS) {
+      const paths = {};
+      for (const [a, b, kind] of view.creases) {
+        if (held && !(held[a] && held[b])) continue;
+        const [p, q] = [view.cp[a], view.cp[b]];
+        (paths[kind] ??= []).push(`M${p[0]} ${p[1]}L${q[0]} ${q[1]}`);
+      }
+      for (const [kind, d] of Object.entries(paths)) {
+        el('path', { d: d.join(''), stroke: CREASE[kind] ?? '#777', fill: 'none',
+          'stroke-width': width(kind), 'shape-rendering': 'optimizeSpeed', class: `crease ${kind}` }, g);
+      }
+    } else {
+      for (const [a, b, kind] of view.creases) {
+        const [p, q] = [view.cp[a], view.cp[b]];
+        const line = el('line', { x1: p[0], y1: p[1], x2: q[0], y2: q[1], stroke: CREASE[kind] ?? '#777',
+          'stroke-width': width(kind), class: `crease ${kind}` }, g);
+        line.addEventListener('pointerenter', () => this.onHover({ crease: [a, b] }));
+        line.addEventListener('pointerleave', () => this.onHover(null));
+      }
     }
     for (const r of view.regions) {
       const c = centroid(r.copies[0]);

@@ -12,6 +12,10 @@ export const FACE_COLOURS = {
 export const PENETRATION = 0xe63946;
 // The crease kinds' colours: the server's table, set by the page before the first view.
 export const CREASE_COLOURS = {};
+// Past this many faces, a drag's views draw only the wedges nearest the dragged handle, about
+// this many faces, and the whole form comes back on release (each view of an N = 48 x 200
+// design would otherwise draw 19 104 faces).
+export const DRAG_FACES = 4000;
 
 export class View3D {
   // `onDrag(vertex, du, dv, done)`: a handle moved by (du, dv) mm from where the drag began;
@@ -70,14 +74,20 @@ export class View3D {
   // X-ray: the faces see-through, so tucks inside the form show.
   setXray(on) {
     this.xray = on;
-    if (this.mesh) {
-      const m = this.mesh.material;
-      m.transparent = on;
-      m.opacity = on ? 0.35 : 1;
-      m.depthWrite = !on;
-      m.needsUpdate = true;
-    }
+    this.applyXray();
     this.render();
+  }
+
+  // The faces' material as x-ray says, changed (and its shader rebuilt) only when it differs.
+  applyXray() {
+    if (!this.mesh) return;
+    const m = this.mesh.material, on = !!this.xray;
+    if (m.userData.xray === on) return;
+    m.userData.xray = on;
+    m.transparent = on;
+    m.opacity = on ? 0.35 : 1;
+    m.depthWrite = !on;
+    m.needsUpdate = true;
   }
 
   resize() {
@@ -89,8 +99,15 @@ export class View3D {
   }
 
   render() {
+    if (this.soon) { cancelAnimationFrame(this.soon); this.soon = null; }
     this.renderer.render(this.scene, this.camera);
     this.placeLabels();
+  }
+
+  // A render at the next frame (pointer moves come faster than a big form draws): one however
+  // many are asked for before it.
+  renderSoon() {
+    if (!this.soon) this.soon = requestAnimationFrame(() => { this.soon = null; this.render(); });
   }
 
   // Each label beside its vertex's handle nearest the camera (the front wedge's, where the
@@ -128,23 +145,34 @@ export class View3D {
       }),
     ));
     const paint = this.painter(view);
+    // Faces left out (by the drag's budget) are written degenerate, so the buffers keep their
+    // size; so are the creases whose ends no drawn face holds.
+    const drawn = this.dragWedges(view);
+    const held = drawn ? new Uint8Array(at.length) : null;
     view.faces.forEach((f, k) => {
+      const on = !drawn || drawn(f.copy);
       f.v.forEach((v, j) => {
         paint(f, k, j, c);
-        faces.pos.set(at[v], k * 9 + j * 3);
+        if (on) faces.pos.set(at[v], k * 9 + j * 3);
+        else faces.pos.fill(0, k * 9 + j * 3, k * 9 + j * 3 + 3);
         faces.col.set([c.r, c.g, c.b], k * 9 + j * 3);
+        if (on && held) held[v] = 1;
       });
     });
     const lines = this.buffers('lines', view.creases.length * 6, () => new THREE.LineSegments(
       new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ vertexColors: true }),
     ));
     view.creases.forEach(([a, b, kind], k) => {
-      lines.pos.set(at[a], k * 6);
-      lines.pos.set(at[b], k * 6 + 3);
+      if (held && !(held[a] && held[b])) {
+        lines.pos.fill(0, k * 6, k * 6 + 6);
+      } else {
+        lines.pos.set(at[a], k * 6);
+        lines.pos.set(at[b], k * 6 + 3);
+      }
       c.setHex(CREASE_COLOURS[kind] ?? 0x777777);
       lines.col.set([c.r, c.g, c.b, c.r, c.g, c.b], k * 6);
     });
-    if (this.xray !== undefined) this.setXray(this.xray);
+    this.applyXray();
     // The crossings belong to the folded form: none on a state of the fold path.
     const crossings = positions ? [] : (view.crossings ?? []);
     const marks = this.buffers('crossings', crossings.length * 6, () => {
@@ -167,6 +195,19 @@ export class View3D {
     if (!this.drag) this.showHandles(positions ? [] : view.handles);
     if (!this.framed) this.frame(sphere);
     this.render();
+  }
+
+  // While a handle of a big form is dragged: which wedges to draw (by a face's `copy`), those
+  // within w of the dragged copy, about DRAG_FACES faces in all; null draws every face.
+  dragWedges(view) {
+    if (!this.drag || view.faces.length <= DRAG_FACES) return null;
+    const order = 1 + view.faces.reduce((m, f) => Math.max(m, f.copy), 0);
+    const w = Math.max(1, Math.floor(DRAG_FACES / (view.faces.length / order) / 2));
+    const at = this.drag.handle.userData.copy;
+    return (copy) => {
+      const d = Math.abs(copy - at) % order;
+      return Math.min(d, order - d) <= w;
+    };
   }
 
   // How corner j of face k is coloured (into `c`), by `colourBy`: the fin class; the angle sum
@@ -349,7 +390,7 @@ export class View3D {
     const d = p.sub(this.drag.start);
     const du = d.dot(this.drag.h), dv = this.uOnly(this.drag.handle.userData) ? 0 : d.z;
     this.drag.handle.position.copy(this.drag.from).addScaledVector(this.drag.h, du).add(new THREE.Vector3(0, 0, dv));
-    this.render();
+    this.renderSoon();
     this.onDrag(this.drag.handle.userData.vertex, du, dv, false);
   }
 

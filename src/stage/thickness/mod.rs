@@ -74,6 +74,8 @@ pub struct Thickness {
     face_share: (f64, f64),
     /// Whether the solve reached its optimum.
     optimal: bool,
+    /// The solve's work, multiply-adds (against [`solve::WORK_BUDGET`]).
+    work: u64,
     thickness: f64,
 }
 
@@ -214,6 +216,7 @@ impl Thickness {
             vertices,
             face_share,
             optimal: solution.optimal,
+            work: solution.work,
             thickness: t,
         }
     }
@@ -354,6 +357,11 @@ impl Thickness {
     /// Whether the solve reached its optimum (else the shifts are its last feasible point).
     pub fn optimal(&self) -> bool {
         self.optimal
+    }
+
+    /// The solve's work, multiply-adds (it stops at [`solve::WORK_BUDGET`]).
+    pub fn work(&self) -> u64 {
+        self.work
     }
 }
 

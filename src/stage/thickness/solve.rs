@@ -20,6 +20,11 @@ pub const ELASTIC_COST: f64 = 1e4;
 const PROXIMAL_ROUNDS: usize = 8;
 /// Active-set steps allowed per variable and constraint.
 const STEPS_PER_UNKNOWN: usize = 4;
+/// The solve's work at most, in multiply-adds as [`Solution::work`] counts them (counted, not
+/// timed, so a problem always stops at the same point): past it the solve returns its last
+/// feasible point, not optimal. A step costs about the working rows times the unknowns, so a
+/// big pattern's solve would otherwise grow with the cube of its size.
+pub const WORK_BUDGET: u64 = 4_000_000_000;
 
 /// One linear constraint `lo <= a x <= hi` (either side may be infinite).
 #[derive(Debug, Clone, PartialEq)]
@@ -55,9 +60,11 @@ pub struct Solution {
     pub x: Vec<f64>,
     /// Active-set steps taken.
     pub steps: usize,
-    /// Whether the optimality conditions hold (false only when the steps ran out; `x` is then
-    /// the last feasible point, no worse than `0`).
+    /// Whether the optimality conditions hold (false only when the steps or the work budget
+    /// ran out; `x` is then the last feasible point, no worse than `0`).
     pub optimal: bool,
+    /// The multiply-adds spent (the measure of [`WORK_BUDGET`]).
+    pub work: u64,
     /// The constraints left unmet, each with its excess (elastic ones only).
     pub unmet: Vec<(usize, f64)>,
 }
@@ -146,8 +153,13 @@ impl Problem {
     }
 
     /// The constrained minimiser (`J^T J + damping^2 I` must be positive definite; where it is
-    /// not, `x = 0` and not optimal).
+    /// not, `x = 0` and not optimal), within [`WORK_BUDGET`].
     pub fn solve(&self) -> Solution {
+        self.solve_within(WORK_BUDGET)
+    }
+
+    /// [`Problem::solve`] with at most `budget` multiply-adds of work.
+    pub fn solve_within(&self, budget: u64) -> Solution {
         let e = self.elastic();
         let total = e.hessian.len();
         if total == 0 {
@@ -155,18 +167,32 @@ impl Problem {
                 x: Vec::new(),
                 steps: 0,
                 optimal: true,
+                work: 0,
                 unmet: Vec::new(),
             };
         }
         let mut x = vec![0.0; total];
+        let unmet_at = |x: &[f64]| {
+            e.slack
+                .iter()
+                .filter(|(_, s)| x[*s] > 1e-9)
+                .map(|&(i, s)| (i, x[s]))
+                .collect()
+        };
         let give_up = |x: Vec<f64>, steps| Solution {
             x: x[..self.unknowns].to_vec(),
             steps,
             optimal: false,
-            unmet: Vec::new(),
+            work: 0,
+            unmet: unmet_at(&x),
         };
         let Some(h) = e.factor() else {
             return give_up(x, 0);
+        };
+        let mut work = Work {
+            spent: 0,
+            budget,
+            hessian: e.hessian.iter().map(|c| c.len() as u64).sum(),
         };
         // The start: unknowns 0, each slack just what its constraint needs.
         for &(i, s) in &e.slack {
@@ -175,6 +201,13 @@ impl Problem {
         }
         let mut working = Working::default();
         for (i, row) in e.rows.iter().enumerate() {
+            if !work.left() {
+                // Out of work before the first step: the start, which is feasible.
+                return Solution {
+                    work: work.spent,
+                    ..give_up(x, 0)
+                };
+            }
             let at = dot(&row.a, &x);
             let side = if at == row.lo {
                 Side::Lo
@@ -184,6 +217,7 @@ impl Problem {
                 continue;
             };
             working.add(i, side, &e.rows, &h, total);
+            work.add_row(&working, total);
         }
         let limit = STEPS_PER_UNKNOWN * (total + e.rows.len()).max(1);
         let mut optimal = false;
@@ -204,6 +238,7 @@ impl Problem {
                 &mut x,
                 &mut working,
                 limit - steps.min(limit),
+                &mut work,
             );
             steps += taken;
             optimal = done;
@@ -215,17 +250,13 @@ impl Problem {
                 break;
             }
         }
-        let unmet = e
-            .slack
-            .iter()
-            .filter(|(_, s)| x[*s] > 1e-9)
-            .map(|&(i, s)| (i, x[s]))
-            .collect();
+        let unmet = unmet_at(&x);
         x.truncate(self.unknowns);
         Solution {
             x,
             steps,
             optimal,
+            work: work.spent,
             unmet,
         }
     }
@@ -353,8 +384,36 @@ impl Factor {
     }
 }
 
+/// The work a solve has spent and may spend, in multiply-adds (a count of the dense and sparse
+/// products a step makes, the Hessian's nonzeros standing for its factor's).
+struct Work {
+    spent: u64,
+    budget: u64,
+    hessian: u64,
+}
+
+impl Work {
+    /// A working row added: one solve with `H` and a row of the Schur factor.
+    fn add_row(&mut self, working: &Working, total: usize) {
+        let k = working.rows.len() as u64;
+        self.spent += 2 * self.hessian + k * (total as u64) + k * k;
+    }
+
+    /// One step: the gradient, a solve with `H`, the working rows' products and triangles,
+    /// and the scan of every row for the blocking one.
+    fn step(&mut self, working: &Working, total: usize, rows: usize) {
+        let k = working.rows.len() as u64;
+        self.spent += 3 * self.hessian + (k + 1) * (total as u64) + k * k + rows as u64;
+    }
+
+    fn left(&self) -> bool {
+        self.spent < self.budget
+    }
+}
+
 /// Active-set steps from `x` (feasible, `working` its active rows) to the minimiser of
-/// `x^T H x / 2 + linear^T x`: the steps taken and whether it got there within `limit`.
+/// `x^T H x / 2 + linear^T x`: the steps taken and whether it got there within `limit` steps
+/// and the work left.
 fn active_set(
     e: &Elastic,
     h: &Factor,
@@ -362,14 +421,18 @@ fn active_set(
     x: &mut [f64],
     working: &mut Working,
     limit: usize,
+    work: &mut Work,
 ) -> (usize, bool) {
     let total = x.len();
     let mut steps = 0;
     // Rows found to depend on the working ones (a double score's third bound where two hold):
     // they cannot block a step in the working rows' null space, whatever rounding says.
     let mut implied: Vec<usize> = Vec::new();
-    while steps < limit {
+    // Rows in the working set or implied, by row (the blocking scan looks each row up).
+    let mut skip = vec![false; e.rows.len()];
+    while steps < limit && work.left() {
         steps += 1;
+        work.step(working, total, e.rows.len());
         let gradient: Vec<f64> = (0..total)
             .map(|j| linear[j] + e.hessian[j].iter().map(|(&k, &v)| v * x[k]).sum::<f64>())
             .collect();
@@ -397,8 +460,12 @@ fn active_set(
         // The longest step along p that keeps every other row within its limits.
         let mut alpha = 1.0;
         let mut blocking = None;
+        skip.fill(false);
+        for &i in working.rows.iter().map(|(i, _)| i).chain(&implied) {
+            skip[i] = true;
+        }
         for (i, row) in e.rows.iter().enumerate() {
-            if working.rows.iter().any(|w| w.0 == i) || implied.contains(&i) {
+            if skip[i] {
                 continue;
             }
             let ap = dot(&row.a, &p);
@@ -418,10 +485,12 @@ fn active_set(
         for (xj, pj) in x.iter_mut().zip(&p) {
             *xj += alpha * pj;
         }
-        if let Some((i, side)) = blocking
-            && !working.add(i, side, &e.rows, h, total)
-        {
-            implied.push(i);
+        if let Some((i, side)) = blocking {
+            if working.add(i, side, &e.rows, h, total) {
+                work.add_row(working, total);
+            } else {
+                implied.push(i);
+            }
         }
     }
     (steps, false)
@@ -512,6 +581,50 @@ mod tests {
             (s.x[0] - 1.0).abs() < 1e-12 && (s.x[1] - 1.0).abs() < 1e-12,
             "{:?}",
             s.x
+        );
+    }
+
+    #[test]
+    fn a_solve_past_its_work_budget_stops_feasible_and_no_worse_than_zero() {
+        // A chain x_j - x_(j+1) = 1 pulled by x_0 = 40 with every |x_j| <= 1: many bounds
+        // become active one step at a time.
+        let n = 40;
+        let mut entries = vec![(0, 0, 1.0)];
+        for j in 0..n - 1 {
+            entries.push((j + 1, j, 1.0));
+            entries.push((j + 1, j + 1, -1.0));
+        }
+        let mut r0 = vec![-40.0];
+        r0.extend(vec![-1.0; n - 1]);
+        let p = Problem {
+            entries,
+            r0,
+            damping: 0.05,
+            unknowns: n,
+            constraints: (0..n).map(|j| bound(j, -1.0, 1.0)).collect(),
+        };
+        // The rounds' proximal damping leads to a least-squares minimiser: judged by |r|^2.
+        let f = |x: &[f64]| p.residual(x).iter().map(|r| r * r).sum::<f64>();
+        let full = p.solve();
+        assert!(full.optimal && full.steps > 10, "{full:?}");
+        assert!(full.work > 0 && full.work < WORK_BUDGET);
+        // The same budget as it spent: the same answer, to the bit.
+        assert_eq!(p.solve_within(full.work), full);
+        let half = p.solve_within(full.work / 2);
+        assert!(!half.optimal && half.steps < full.steps, "{half:?}");
+        assert!(half.work >= full.work / 2 && half.work < full.work);
+        for c in &p.constraints {
+            let v = dot(&c.a, &half.x);
+            assert!(v >= c.lo - 1e-12 && v <= c.hi + 1e-12);
+        }
+        let zero = vec![0.0; n];
+        assert_ne!(half.x, full.x);
+        assert!(
+            f(&full.x) <= f(&half.x) + 1e-9 && f(&half.x) < f(&zero),
+            "{} {} {}",
+            f(&full.x),
+            f(&half.x),
+            f(&zero)
         );
     }
 
