@@ -319,6 +319,7 @@ try {
   // The thick sheet's closure comes after the view (the view never waits for it), and is shown.
   await page.waitForFunction(() => window.studio.closureFor === JSON.stringify(window.studio.doc));
   const closure = await page.evaluate(() => document.getElementById('closure').textContent);
+  assert.ok(!(await page.evaluate(() => document.getElementById('closure').classList.contains('stale'))), 'the closure shown is not greyed');
   assert.match(closure, /^thick sheet \(polypropylene-0\.75mm, 0\.75 mm\): worst misfit \d+\.\d\d mm with the scores on the crease lines, \d+\.\d\d mm with them shifted up to/, closure);
   const shown = await page.evaluate(() => window.studio.view.report);
   const report = JSON.parse(execFileSync(bin, ['inspect', '--json', design], { encoding: 'utf8' }));

@@ -152,6 +152,7 @@ async function askClosure() {
   if (t) state.view.report.thickness = t;
   state.closureFor = key;
   $('closure').textContent = t ? closureLine(t) : '';
+  $('closure').classList.toggle('stale', !!state.problem);
 }
 
 function closureLine(t) {
