@@ -12,8 +12,8 @@ use crate::tuck::{FaceOrigin, FinClass};
 use serde::Serialize;
 use std::path::Path;
 
-/// The mesh is sent to the page to this, mm (a nanometre: nothing a screen shows, and half the
-/// bytes of a big pattern's view); the handles, which drags are measured from, are sent whole.
+/// The mesh is sent to the page to this, mm (a nanometre: nothing a screen shows, and far
+/// fewer bytes than 17 digits); the handles, which drags are measured from, are sent whole.
 pub const DRAWN_MM: f64 = 1e-6;
 /// The angle sums' excess is sent to this, degrees (the report's own values are whole).
 pub const DRAWN_DEG: f64 = 1e-9;
@@ -494,8 +494,6 @@ mod tests {
         assert!(view.handles.iter().all(|h| h.copy == 0));
     }
 
-    /// A face's strain is its largest edge's: none in the folded form, 10 % for a face whose
-    /// edges all grow by a tenth.
     #[test]
     fn drawn_values_are_short_decimals_within_their_step() {
         assert_eq!(to_step(22.1, DRAWN_MM), 22.1);
@@ -510,6 +508,8 @@ mod tests {
         }
     }
 
+    /// A face's strain is its largest edge's: none in the folded form, 10 % for a face whose
+    /// edges all grow by a tenth.
     #[test]
     fn face_strain_is_the_largest_edge_strain() {
         let text = include_str!("../../samples/dome.toml");

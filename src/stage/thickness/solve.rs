@@ -22,8 +22,8 @@ const PROXIMAL_ROUNDS: usize = 8;
 const STEPS_PER_UNKNOWN: usize = 4;
 /// The solve's work at most, in multiply-adds as [`Solution::work`] counts them (counted, not
 /// timed, so a problem always stops at the same point): past it the solve returns its last
-/// feasible point, not optimal. A step costs about the working rows times the unknowns, so a
-/// big pattern's solve would otherwise grow with the cube of its size.
+/// feasible point, not optimal. A step costs about the working rows times the unknowns, and a
+/// big pattern takes more steps, so its solve would otherwise grow much faster than it.
 pub const WORK_BUDGET: u64 = 4_000_000_000;
 
 /// One linear constraint `lo <= a x <= hi` (either side may be infinite).
