@@ -423,8 +423,9 @@ try {
   step(`penetration marked: ${marked.message}`);
 
   // A big pattern (N = 48, 50 rings; more faces than a drag draws): while a handle is dragged
-  // the 3D view draws the wedges nearest it and the CP their creases, with no face hover
-  // targets; on release the full form comes back and the CP's faces become hoverable.
+  // the server sends the wedges nearest it only (the view's `near`), the 3D view draws them and
+  // the CP their creases, with no face hover targets; on release the full form comes back and
+  // the CP's faces become hoverable.
   const radii = [...Array(50)].map((_, i) => (20 + 1.5 * (i + 1) + ((i + 1) % 2 ? 0.6 : 0)).toFixed(3));
   writeFileSync(design, `format = 1\nname = "big"\n[shape]\norder = 48\nphi_deg = 120.0\nradii_mm = [${radii.join(', ')}]\nbranch = [${Array(49).fill(1).join(', ')}]\n`);
   await page.waitForFunction(() => window.studio.view?.report.name === 'big', null, { timeout: 60000 });
@@ -435,7 +436,7 @@ try {
     for (let k = 0; k < pos.length; k += 9) if (pos.subarray(k, k + 9).some((x) => x !== 0)) faces += 1;
     const segments = [...document.querySelectorAll('#cp path.crease')].reduce((n, p) => n + p.getAttribute('d').split('M').length - 1, 0);
     return { faces, of: window.studio.view.faces.length, segments, creases: window.studio.view.creases.length,
-      hover: document.querySelectorAll('#cp polygon.face').length, builds: window.studio.builds };
+      hover: document.querySelectorAll('#cp polygon.face').length, builds: window.studio.builds, near: window.studio.view.near ?? null };
   });
   const full = await drawnNow();
   assert.ok(full.of > 4000 && full.faces === full.of && full.segments === full.creases, JSON.stringify(full));
@@ -453,9 +454,13 @@ try {
   await settled();
   await page.waitForFunction(() => document.querySelectorAll('#cp polygon.face').length === window.studio.view.faces.length, null, { timeout: 60000 });
   const released = await drawnNow();
-  assert.ok(dragging.faces > 0 && dragging.faces <= 4000 + full.of / 48 && dragging.segments < dragging.creases && dragging.hover === 0, JSON.stringify(dragging));
-  assert.ok(released.faces === released.of && released.segments === released.creases && released.hover === released.of, JSON.stringify(released));
-  step(`a big pattern (${full.of} faces): a drag draws ${dragging.faces} faces and ${dragging.segments} of ${dragging.creases} CP creases; released, all of them and ${released.hover} hover targets`);
+  // 4 704 faces, 98 a wedge: the wedges within 20 of the dragged one (copy 0, wedge 0's handles).
+  assert.deepEqual(dragging.near, { copy: 0, reach: 20 }, JSON.stringify(dragging));
+  assert.ok(dragging.of === 41 * full.of / 48 && dragging.faces === dragging.of && dragging.hover === 0, JSON.stringify(dragging));
+  assert.ok(dragging.segments === dragging.creases && dragging.creases < full.creases, JSON.stringify(dragging));
+  assert.ok(released.near === null && released.of === full.of && released.faces === released.of, JSON.stringify(released));
+  assert.ok(released.segments === released.creases && released.hover === released.of, JSON.stringify(released));
+  step(`a big pattern (${full.of} faces): a drag's views hold ${dragging.of} faces and ${dragging.creases} of ${full.creases} creases, all drawn; released, all of them and ${released.hover} hover targets`);
   // The server dies: the page says so, Save and the buttons are off, the edits stay.
   server.kill();
   await page.evaluate(() => window.studioApi.undo());

@@ -3,7 +3,8 @@
 //! in this process, one client connection kept alive, `api/build` with the document's edit
 //! moved a little each time. For the dome, the stool and an N = 48 x 200-ring design
 //! (`benches/designs/big-48x200.toml`): median and largest of the requests while dragging (no
-//! thickness solve), and of the drag's last request (with it, within its work budget).
+//! thickness solve; for the big design also with the wedges near the handle only, as the page
+//! asks), and of the drag's last request (with it, within its work budget).
 //! `benches/studio_page.mjs` measures the same drags in the browser, drawing included.
 
 use serde_json::{Value, json};
@@ -92,31 +93,58 @@ fn bench(name: &str, text: &str, vertex: i64, drags: usize, finals: usize) {
     }
     let last = doc["edit"].as_array().unwrap().len() - 1;
     let du0 = doc["edit"][last]["du_mm"].as_f64().unwrap_or(0.0);
-    let mut faces = 0;
-    let mut bytes = 0;
-    let mut timed = |path: &str, k: usize| {
+    // Each request's time, and for api/build its view's faces, bytes, order and wedge faces.
+    let mut timed = |path: &str, k: usize, near: Option<Value>| {
         doc["edit"][last]["du_mm"] = json!(du0 + 0.01 * (k % 20) as f64);
+        let mut body = json!({ "doc": doc });
+        if let Some(n) = near {
+            body["near"] = n;
+        }
         let t = Instant::now();
-        let (status, answer) = client.ask("POST", path, &json!({ "doc": doc }));
+        let (status, answer) = client.ask("POST", path, &body);
         let took = t.elapsed();
         let reply: Value = serde_json::from_slice(&answer).unwrap_or(Value::Null);
         assert_eq!(status, 200, "{name}: {reply}");
-        if path == "api/build" {
-            faces = reply["view"]["faces"].as_array().map_or(0, Vec::len);
-            bytes = answer.len();
-        }
-        took
+        let view = &reply["view"];
+        let count = |key: &str| view[key].as_u64().unwrap_or(0);
+        let faces = view["faces"].as_array().map_or(0, Vec::len);
+        let shape = (faces, answer.len(), count("order"), count("wedge_faces"));
+        (took, shape)
     };
-    let drag: Vec<Duration> = (0..drags).map(|k| timed("api/build", k)).collect();
-    let (med, max) = median_and_max(drag);
-    let done: Vec<Duration> = (0..finals).map(|k| timed("api/closure", k)).collect();
+    let mut drags_of = |near: Option<Value>| {
+        let runs: Vec<_> = (0..drags)
+            .map(|k| timed("api/build", k, near.clone()))
+            .collect();
+        let shape = runs[0].1;
+        let (med, max) = median_and_max(runs.into_iter().map(|r| r.0).collect());
+        (med, max, shape)
+    };
+    let (med, max, (faces, bytes, order, per)) = drags_of(None);
+    // As the page asks during a drag of a big pattern (web/studio/view3d.js, `dragNear`): the
+    // wedges within DRAG_FACES / 2 faces on each side of the dragged one.
+    let near = (order * per > DRAG_FACES).then(|| {
+        let reach = (DRAG_FACES / per / 2).max(1);
+        let (med, max, (faces, bytes, ..)) = drags_of(Some(json!({ "copy": 0, "reach": reach })));
+        format!(
+            "; with the {} wedges near the handle ({faces} faces, {:.2} MB a view): median {med:.2?}, at most {max:.2?}",
+            2 * reach + 1,
+            bytes as f64 / 1e6
+        )
+    });
+    let done: Vec<Duration> = (0..finals)
+        .map(|k| timed("api/closure", k, None).0)
+        .collect();
     let (closure, _) = median_and_max(done);
     println!(
-        "{name} ({faces} faces, {:.2} MB a view): api/build while dragging, kept alive: median {med:.2?}, at most {max:.2?} over {drags}; \
+        "{name} ({faces} faces, {:.2} MB a view): api/build while dragging, kept alive: median {med:.2?}, at most {max:.2?} over {drags}{}; \
          api/closure once it settles (the thickness solve): median {closure:.2?} over {finals}",
-        bytes as f64 / 1e6
+        bytes as f64 / 1e6,
+        near.unwrap_or_default()
     );
 }
+
+/// The page's `DRAG_FACES` (web/studio/view3d.js): past it, a drag's views hold fewer wedges.
+const DRAG_FACES: u64 = 4000;
 
 fn main() {
     let read = |f: &str| std::fs::read_to_string(f).expect("a bundled sample");

@@ -131,6 +131,9 @@ pub fn marks(pattern: &CreasePattern, crossings: &[Crossing], order: usize) -> M
 /// The crossing pairs of `hits` located in `pattern`, in the test's order. `fins` are the fins
 /// the hits index (the pattern's own).
 pub fn located(pattern: &CreasePattern, fins: &[&Fin], hits: &[Hit]) -> Vec<Crossing> {
+    if hits.iter().all(|h| h.contact != Contact::Cross) {
+        return Vec::new();
+    }
     let index: HashMap<FaceOrigin, usize> = pattern
         .faces
         .iter()

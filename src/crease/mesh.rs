@@ -6,8 +6,9 @@ use crate::geometry::fold::fold_angle;
 use crate::tolerance::Tolerances;
 pub use crate::tuck::FaceOrigin;
 use glam::{DVec2, DVec3};
+use rustc_hash::FxHashMap;
 use serde::Serialize;
-use std::collections::{BTreeSet, HashMap};
+use std::collections::BTreeSet;
 
 /// The `strip` entry of a fin's t-point (t-points are not strip vertices).
 pub const T_POINT: usize = usize::MAX;
@@ -178,9 +179,14 @@ pub struct MeshBuilder {
     consistency: f64,
     cp: Vec<DVec2>,
     folded: Vec<DVec3>,
-    grid: HashMap<(i64, i64), Vec<usize>>,
+    /// Vertex ids by grid cell, cells [`CELL_PER_MERGE`] merge distances wide.
+    grid: FxHashMap<(i64, i64), Vec<usize>>,
     faces: Vec<Face>,
 }
+
+/// The vertex grid's cell, in merge distances: wide enough that a vertex's merge disk almost
+/// always lies in its own cell (one lookup, not nine), far below any edge of a pattern.
+const CELL_PER_MERGE: f64 = 64.0;
 
 impl MeshBuilder {
     /// A builder for a model of scale `L`.
@@ -191,43 +197,47 @@ impl MeshBuilder {
             consistency: 1e-7 * scale,
             cp: Vec::new(),
             folded: Vec::new(),
-            grid: HashMap::new(),
+            grid: FxHashMap::default(),
             faces: Vec::new(),
         }
     }
 
     fn cell(&self, p: DVec2) -> (i64, i64) {
-        (
-            (p.x / self.merge).floor() as i64,
-            (p.y / self.merge).floor() as i64,
-        )
+        let side = CELL_PER_MERGE * self.merge;
+        ((p.x / side).floor() as i64, (p.y / side).floor() as i64)
     }
 
+    /// The vertex within the merge distance of `p` with the smallest id (the first added), or
+    /// a new one; a merged vertex must fold to within the consistency distance of `x`.
     fn vertex(&mut self, p: DVec2, x: DVec3) -> Result<usize, GeometryError> {
-        let (cx, cy) = self.cell(p);
-        for dx in -1..=1 {
-            for dy in -1..=1 {
-                if let Some(ids) = self.grid.get(&(cx + dx, cy + dy)) {
-                    for &id in ids {
-                        if (self.cp[id] - p).length() <= self.merge {
-                            let distance = (self.folded[id] - x).length();
-                            if distance > self.consistency {
-                                return Err(GeometryError::InconsistentVertexMerge {
-                                    x: p.x,
-                                    y: p.y,
-                                    distance,
-                                });
-                            }
-                            return Ok(id);
-                        }
+        let reach = DVec2::splat(self.merge);
+        let (lo, hi) = (self.cell(p - reach), self.cell(p + reach));
+        let mut found: Option<usize> = None;
+        for cx in lo.0..=hi.0 {
+            for cy in lo.1..=hi.1 {
+                let near = self.grid.get(&(cx, cy)).into_iter().flatten();
+                for &id in near {
+                    if (self.cp[id] - p).length() <= self.merge && found.is_none_or(|f| id < f) {
+                        found = Some(id);
                     }
                 }
             }
         }
+        if let Some(id) = found {
+            let distance = (self.folded[id] - x).length();
+            if distance > self.consistency {
+                return Err(GeometryError::InconsistentVertexMerge {
+                    x: p.x,
+                    y: p.y,
+                    distance,
+                });
+            }
+            return Ok(id);
+        }
         let id = self.cp.len();
         self.cp.push(p);
         self.folded.push(x);
-        self.grid.entry((cx, cy)).or_default().push(id);
+        self.grid.entry(self.cell(p)).or_default().push(id);
         Ok(id)
     }
 
@@ -328,5 +338,37 @@ impl MeshBuilder {
             faces: self.faces,
             creases,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Vertices merge within the merge distance wherever the grid's cells fall, and a point near
+    /// two kept vertices takes the first added; a merge that folds apart is refused.
+    #[test]
+    fn vertices_merge_within_the_merge_distance_across_cells() {
+        let mut b = MeshBuilder::new(1000.0, &Tolerances::default());
+        let m = b.merge;
+        let side = CELL_PER_MERGE * m;
+        let up = DVec3::Z;
+        // Either side of a cell corner, a quarter of the merge distance from it.
+        let a = b.vertex(DVec2::splat(side - 0.25 * m), up).unwrap();
+        let same = b.vertex(DVec2::splat(side + 0.25 * m), up).unwrap();
+        assert_eq!(a, same);
+        let apart = b.vertex(DVec2::new(side + 1.5 * m, side), up).unwrap();
+        assert_ne!(apart, a);
+        // 0.75 m from both a (at side - 0.25 m) and apart (at side + 1.5 m, 1.75 m from a).
+        let between = DVec2::new(side + 0.625 * m, side - 0.25 * m + 0.3 * m);
+        assert!((between - DVec2::splat(side - 0.25 * m)).length() <= m);
+        assert!((between - DVec2::new(side + 1.5 * m, side)).length() <= m);
+        assert_eq!(b.vertex(between, up).unwrap(), a.min(apart));
+        let far = b.vertex(DVec2::splat(-3.0 * side), up).unwrap();
+        assert_eq!(far, 2);
+        assert!(matches!(
+            b.vertex(DVec2::splat(side), DVec3::X),
+            Err(GeometryError::InconsistentVertexMerge { .. })
+        ));
     }
 }

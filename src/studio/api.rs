@@ -5,7 +5,7 @@
 use super::action::{Action, Outcome, Runner};
 use super::doc::{DesignDoc, updated_text};
 use super::reply::Reply;
-use super::view::{Problem, build_view, built, view};
+use super::view::{Problem, build_view, built, view, view_near};
 use crate::interchange::ExportFormat;
 use serde::Deserialize;
 use serde_json::{Value, json};
@@ -128,13 +128,23 @@ struct BuildRequest {
     doc: DesignDoc,
 }
 
+/// `api/build`'s request: the document, and during a drag of a big pattern the wedges to send.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ViewRequest {
+    doc: DesignDoc,
+    #[serde(default)]
+    near: Option<super::view::Near>,
+}
+
 fn parse<'a, T: Deserialize<'a>>(body: &'a [u8]) -> Result<T, Reply> {
     serde_json::from_slice(body).map_err(|e| Reply::refused(400, &format!("bad request: {e}")))
 }
 
-/// The view of the page's document (422 with the command line's error if it is not valid).
+/// The view of the page's document (422 with the command line's error if it is not valid);
+/// with `near`, only the wedges near a dragged handle are in its mesh.
 pub fn build(state: &State, body: &[u8]) -> Reply {
-    let request: BuildRequest = match parse(body) {
+    let request: ViewRequest = match parse(body) {
         Ok(r) => r,
         Err(r) => return r,
     };
@@ -144,12 +154,16 @@ pub fn build(state: &State, body: &[u8]) -> Reply {
             struct Built {
                 view: super::view::View,
             }
-            Reply::json(
-                200,
-                &Built {
-                    view: view(&design, &model),
-                },
-            )
+            let order = design.shape.order;
+            let view = match request.near {
+                None => view(&design, &model),
+                Some(n) if n.copy < order => view_near(&design, &model, n),
+                Some(n) => {
+                    let why = format!("near.copy {} is not a wedge of N = {order}", n.copy);
+                    return Reply::refused(400, &format!("bad request: {why}"));
+                }
+            };
+            Reply::json(200, &Built { view })
         }
         Err(p) => problem(&p),
     }

@@ -9,7 +9,7 @@ use crate::geometry::{Parity, RegionKind};
 use crate::model::Model;
 use crate::report::Report;
 use crate::tuck::{FaceOrigin, FinClass};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// The mesh is sent to the page to this, mm (a nanometre: nothing a screen shows, and far
@@ -29,11 +29,38 @@ fn to_step(x: f64, step: f64) -> f64 {
 /// 9 552), only wedge 0's, so the page stays quick.
 pub const HANDLE_BUDGET: usize = 2048;
 
+/// The wedges a drag's view of a big pattern holds: those within `reach` wedges of wedge
+/// `copy`, around the form either way (a drag redraws only the form near its handle).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Near {
+    /// The wedge of the dragged handle (below the order N).
+    pub copy: usize,
+    /// How many wedges on each side of it.
+    pub reach: usize,
+}
+
+impl Near {
+    /// Whether wedge `copy` of a form of `order` wedges is held.
+    pub fn holds(&self, copy: usize, order: usize) -> bool {
+        let d = copy.abs_diff(self.copy) % order;
+        d.min(order - d) <= self.reach
+    }
+}
+
 /// The page's picture of a design.
 #[derive(Debug, Clone, Serialize)]
 pub struct View {
     /// As `inspect --json` prints it.
     pub report: Report,
+    /// The number of wedges N.
+    pub order: usize,
+    /// The faces of one wedge (every wedge has as many): the form has `order` times this.
+    pub wedge_faces: usize,
+    /// Present in a drag's view: only these wedges' vertices, faces and creases are in `cp`,
+    /// `folded`, `faces` and `creases` (numbered among themselves); the rest is the whole form's.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub near: Option<Near>,
     /// Crease-pattern coordinates of every mesh vertex, mm, to [`DRAWN_MM`].
     pub cp: Vec<[f64; 2]>,
     /// Folded coordinates of every mesh vertex, mm, to [`DRAWN_MM`].
@@ -192,6 +219,16 @@ pub fn built(file: &Path, text: &str) -> Result<(Design, Model), Problem> {
 /// The view of a built design. Its report leaves out the thick sheet's closure, which the page
 /// asks for once a view has settled ([`closure`]): the view never waits for the thickness solve.
 pub fn view(design: &Design, model: &Model) -> View {
+    drawn(design, model, None)
+}
+
+/// The view of a built design during a drag: only the wedges `near` holds are in its mesh
+/// (the whole view when they are all of them).
+pub fn view_near(design: &Design, model: &Model, near: Near) -> View {
+    drawn(design, model, Some(near))
+}
+
+fn drawn(design: &Design, model: &Model, near: Option<Near>) -> View {
     let p = &model.pattern;
     let frame = model.strip.frame();
     let class_of = |f: &FaceOrigin| match f {
@@ -240,28 +277,50 @@ pub fn view(design: &Design, model: &Model) -> View {
         .collect();
     let report = Report::new(design, model);
     let marks = crate::crease::crossings::marks(p, &model.penetrations, frame.order());
+    let order = frame.order();
+    let copy_of = |f: &crate::crease::mesh::Face| match f.origin {
+        FaceOrigin::Surface { copy, .. } | FaceOrigin::Fin { copy, .. } => copy,
+    };
+    let near = near.filter(|n| 2 * n.reach + 1 < order);
+    let held: Vec<bool> = p
+        .faces
+        .iter()
+        .map(|f| near.is_none_or(|n| n.holds(copy_of(f), order)))
+        .collect();
+    // The held faces' vertices, numbered in the order the held faces first use them.
+    let mut number = vec![usize::MAX; p.cp.len()];
+    let mut kept = Vec::with_capacity(p.cp.len());
+    for (f, _) in p.faces.iter().zip(&held).filter(|(_, h)| **h) {
+        for &v in &f.v {
+            if number[v] == usize::MAX {
+                number[v] = kept.len();
+                kept.push(v);
+            }
+        }
+    }
     View {
         report,
-        cp: p
-            .cp
+        order,
+        wedge_faces: p.faces.len() / order,
+        near,
+        cp: kept
             .iter()
-            .map(|v| v.to_array().map(|c| to_step(c, DRAWN_MM)))
+            .map(|&v| p.cp[v].to_array().map(|c| to_step(c, DRAWN_MM)))
             .collect(),
-        folded: p
-            .folded
+        folded: kept
             .iter()
-            .map(|v| v.to_array().map(|c| to_step(c, DRAWN_MM)))
+            .map(|&v| p.folded[v].to_array().map(|c| to_step(c, DRAWN_MM)))
             .collect(),
         faces: p
             .faces
             .iter()
             .zip(&marks.faces)
-            .map(|(f, &penetrates)| Face {
-                v: f.v,
+            .zip(&held)
+            .filter(|(_, h)| **h)
+            .map(|((f, &penetrates), _)| Face {
+                v: f.v.map(|v| number[v]),
                 class: class_of(&f.origin),
-                copy: match f.origin {
-                    FaceOrigin::Surface { copy, .. } | FaceOrigin::Fin { copy, .. } => copy,
-                },
+                copy: copy_of(f),
                 penetrates,
                 sum_off_deg: f.strip.map(|i| {
                     model
@@ -279,7 +338,8 @@ pub fn view(design: &Design, model: &Model) -> View {
         creases: p
             .creases
             .iter()
-            .map(|c| (c.v[0], c.v[1], kind_name(c.kind)))
+            .filter(|c| c.faces.iter().any(|&f| held[f]))
+            .map(|c| (number[c.v[0]], number[c.v[1]], kind_name(c.kind)))
             .collect(),
         handles,
         regions,
@@ -492,6 +552,72 @@ mod tests {
         assert!((model.strip.last() - 1) * 48 > HANDLE_BUDGET);
         assert_eq!(view.handles.len(), model.strip.last() - 1);
         assert!(view.handles.iter().all(|h| h.copy == 0));
+    }
+
+    /// A drag's view holds the wedges near the handle: the whole view's faces of those wedges,
+    /// in its order, with their vertices numbered among themselves and the creases on them.
+    #[test]
+    fn a_near_view_is_the_whole_view_of_its_wedges() {
+        let file = Path::new("samples/stool.toml");
+        let (design, model) = built(file, include_str!("../../samples/stool.toml")).unwrap();
+        let whole = view(&design, &model);
+        let order = whole.order;
+        assert_eq!((order, whole.wedge_faces * order), (8, whole.faces.len()));
+        let near = Near { copy: 0, reach: 1 };
+        let part = view_near(&design, &model, near);
+        assert_eq!(part.near, Some(near));
+        let wedges = |v: &View| {
+            let mut c: Vec<usize> = v.faces.iter().map(|f| f.copy).collect();
+            c.sort();
+            c.dedup();
+            c
+        };
+        assert_eq!(wedges(&part), vec![0, 1, 7]);
+        assert_eq!(part.faces.len(), 3 * whole.wedge_faces);
+        let corners = |v: &View, f: &Face| f.v.map(|i| (v.cp[i], v.folded[i]));
+        let held: Vec<&Face> = whole
+            .faces
+            .iter()
+            .filter(|f| near.holds(f.copy, order))
+            .collect();
+        assert_eq!(held.len(), part.faces.len());
+        for (a, b) in held.iter().zip(&part.faces) {
+            assert_eq!(corners(&whole, a), corners(&part, b));
+            assert_eq!(
+                (a.class, a.copy, a.sum_off_deg),
+                (b.class, b.copy, b.sum_off_deg)
+            );
+        }
+        // Every vertex is a held face's, and every crease of a held face is there once.
+        let mut used = vec![false; part.cp.len()];
+        part.faces
+            .iter()
+            .flat_map(|f| f.v)
+            .for_each(|v| used[v] = true);
+        assert!(used.iter().all(|&u| u) && part.folded.len() == part.cp.len());
+        let key = |v: &View, (a, b, k): &(usize, usize, &'static str)| {
+            let (p, q) = (v.cp[*a], v.cp[*b]);
+            (format!("{p:?}{q:?}"), *k)
+        };
+        let on_held =
+            |a: usize, b: usize| held.iter().any(|f| f.v.contains(&a) && f.v.contains(&b));
+        let mut want: Vec<_> = whole
+            .creases
+            .iter()
+            .filter(|c| on_held(c.0, c.1))
+            .map(|c| key(&whole, c))
+            .collect();
+        let mut got: Vec<_> = part.creases.iter().map(|c| key(&part, c)).collect();
+        want.sort();
+        got.sort();
+        assert_eq!(got, want);
+        // The report, regions and handles are the whole form's.
+        assert_eq!(part.handles.len(), whole.handles.len());
+        assert_eq!(part.regions.len(), whole.regions.len());
+        // A reach that takes every wedge is the whole view.
+        let all = view_near(&design, &model, Near { copy: 5, reach: 4 });
+        assert_eq!((all.near, all.faces.len()), (None, whole.faces.len()));
+        assert!(Near { copy: 7, reach: 2 }.holds(1, 8) && !Near { copy: 7, reach: 2 }.holds(2, 8));
     }
 
     #[test]

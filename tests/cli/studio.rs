@@ -215,6 +215,54 @@ fn the_view_is_the_report_of_inspect() {
     assert!(page.as_str().unwrap().contains("tuckplot studio"));
 }
 
+/// During a drag of a big pattern the page asks for the wedges near the handle only: the view
+/// says which it holds, its report is the whole form's, and a wedge the form lacks is refused.
+#[test]
+fn a_drag_view_holds_the_wedges_near_its_handle() {
+    let studio = start("stool", &[]);
+    let (_, design) = studio.get("api/design");
+    let doc = &design["doc"];
+    let near = json!({ "copy": 2, "reach": 1 });
+    let (status, part) = studio.post("api/build", &json!({ "doc": doc, "near": near }));
+    assert_eq!(status, 200, "{part}");
+    let (view, whole) = (&part["view"], &design["view"]);
+    assert_eq!(view["near"], near);
+    assert_eq!(whole["near"], Value::Null);
+    assert_eq!(
+        (view["order"].as_u64(), whole["wedge_faces"].as_u64()),
+        (Some(8), Some(28))
+    );
+    let faces = view["faces"].as_array().unwrap();
+    assert_eq!(faces.len(), 3 * 28);
+    assert!(
+        faces
+            .iter()
+            .all(|f| [1, 2, 3].contains(&f["copy"].as_u64().unwrap()))
+    );
+    let vertices = view["cp"].as_array().unwrap().len();
+    assert!(vertices < whole["cp"].as_array().unwrap().len());
+    assert!(
+        faces
+            .iter()
+            .flat_map(|f| f["v"].as_array().unwrap())
+            .all(|v| (v.as_u64().unwrap() as usize) < vertices)
+    );
+    assert_eq!(view["report"], whole["report"]);
+    assert_eq!(view["handles"], whole["handles"]);
+    let (status, reply) = studio.post(
+        "api/build",
+        &json!({ "doc": doc, "near": { "copy": 8, "reach": 1 } }),
+    );
+    assert_eq!(status, 400);
+    assert!(
+        reply["error"]
+            .as_str()
+            .unwrap()
+            .contains("near.copy 8 is not a wedge of N = 8"),
+        "{reply}"
+    );
+}
+
 #[test]
 fn a_bad_design_gets_the_command_line_error() {
     let studio = start("stool", &[]);

@@ -10,6 +10,7 @@ const clone = (x) => structuredClone(x);
 const state = {
   doc: null,        // the design document being edited
   view: null,       // the last view the server drew
+  viewDoc: null,    // the document it is the view of
   problem: null,    // why the current document is not valid, if it is not
   saved: null,      // the document as last saved or loaded
   mtime: null,      // the file's modification time as we last saw it
@@ -86,6 +87,7 @@ async function load() {
   state.doc = json.doc;
   state.saved = clone(json.doc);
   state.view = json.view ?? null;
+  state.viewDoc = state.view ? clone(json.doc) : null;
   state.problem = json.problem ?? null;
   state.builds += 1;
   render();
@@ -105,20 +107,28 @@ function change(doc, record = true) {
 
 // One rebuild in flight at a time; the latest document goes next, so a drag's view is never
 // more than one answer behind. A view settled (no drag, nothing pending) asks for its closure.
+// A drag of a big pattern asks for the wedges near its handle only (the view's `near`); once
+// it ends, a document that does not build leaves the last valid document's whole form shown.
 async function rebuild() {
   if (state.inflight) { state.pending = true; return; }
   state.inflight = true;
   const doc = clone(state.doc);
+  const near = state.drag && view3d && state.view ? view3d.dragNear(state.view) : null;
   const asked = performance.now();
   let status, json;
   try {
-    ({ status, json } = await api('api/build', { doc }));
+    ({ status, json } = await api('api/build', near ? { doc, near } : { doc }));
+    if (status !== 200 && status !== 0 && !state.drag && state.view?.near && state.viewDoc) {
+      const whole = await api('api/build', { doc: state.viewDoc });
+      if (whole.status === 200) state.view = whole.json.view;
+    }
   } finally {
     state.inflight = false;
   }
   state.fetchMs.push(performance.now() - asked);
   if (status === 200) {
     state.view = json.view;
+    state.viewDoc = doc;
     state.problem = null;
   } else if (status !== 0) {
     state.problem = json.problem ?? { kind: 'error', message: json.error };

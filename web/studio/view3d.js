@@ -191,22 +191,29 @@ export class View3D {
       g.computeBoundingSphere();
     }
     const sphere = faces.geometry.boundingSphere;
-    this.handleSize = (sphere.radius || 100) * 0.025;
+    // The handles' size is the whole form's (a drag's view holds only some wedges).
+    if (!view.near || !this.handleSize) this.handleSize = (sphere.radius || 100) * 0.025;
     if (!this.drag) this.showHandles(positions ? [] : view.handles);
     if (!this.framed) this.frame(sphere);
     this.render();
   }
 
-  // While a handle of a big form is dragged: which wedges to draw (by a face's `copy`), those
-  // within w of the dragged copy, about DRAG_FACES faces in all; null draws every face.
+  // While a handle of a big form is dragged: the wedges its views hold, `{ copy, reach }` (those
+  // within reach of the dragged copy, about DRAG_FACES faces in all), asked of the server so a
+  // view sends and draws only them; null for the whole form.
+  dragNear(view) {
+    if (!this.drag || view.order * view.wedge_faces <= DRAG_FACES) return null;
+    return { copy: this.drag.handle.userData.copy, reach: Math.max(1, Math.floor(DRAG_FACES / view.wedge_faces / 2)) };
+  }
+
+  // Which of a view's wedges to draw (by a face's `copy`): during a drag, a whole view (one
+  // asked before the drag began) draws those dragNear holds; null draws every face.
   dragWedges(view) {
-    if (!this.drag || view.faces.length <= DRAG_FACES) return null;
-    const order = 1 + view.faces.reduce((m, f) => Math.max(m, f.copy), 0);
-    const w = Math.max(1, Math.floor(DRAG_FACES / (view.faces.length / order) / 2));
-    const at = this.drag.handle.userData.copy;
+    const near = view.near ? null : this.dragNear(view);
+    if (!near) return null;
     return (copy) => {
-      const d = Math.abs(copy - at) % order;
-      return Math.min(d, order - d) <= w;
+      const d = Math.abs(copy - near.copy) % view.order;
+      return Math.min(d, view.order - d) <= near.reach;
     };
   }
 
@@ -242,20 +249,22 @@ export class View3D {
   }
 
   // The object `key` with position and colour buffers of `n` floats: the old one if it has
-  // that size, else a new one from `make`. (Flat shading needs no normals.)
+  // that size; else the old object and material with new buffers (a material made again is a
+  // shader compiled again: seconds in software GL, at every drag of a big form), or a new one
+  // from `make`. (Flat shading needs no normals.)
   buffers(key, n, make) {
     let object = this[key];
     if (!object || object.geometry.attributes.position.count * 3 !== n) {
       if (object) {
-        this.scene.remove(object);
         object.geometry.dispose();
-        object.material.dispose();
+        object.geometry = new THREE.BufferGeometry();
+      } else {
+        object = make();
+        this[key] = object;
+        this.scene.add(object);
       }
-      object = make();
       object.geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(n), 3));
       object.geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(n), 3));
-      this[key] = object;
-      this.scene.add(object);
     }
     const g = object.geometry;
     return { geometry: g, pos: g.attributes.position.array, col: g.attributes.color.array };
