@@ -62,7 +62,7 @@ pub fn run(design: &Design, request: &GuideRequest) -> Result<GuideOutcome, Comm
         &material,
         sheet,
         FlipAxis::Vertical,
-        Vec::new(),
+        None,
     )?;
     let name = format!("{}-guide.pdf", design.name);
     let written = single(
@@ -74,7 +74,8 @@ pub fn run(design: &Design, request: &GuideRequest) -> Result<GuideOutcome, Comm
     Ok(GuideOutcome { remarks, written })
 }
 
-/// The fold guide PDF of a built model; `pieces` are a tiled plot's, for its pieces page.
+/// The fold guide PDF of a built model; `plot`: the plot it goes with, whose pieces (when
+/// tiled) get a page of their own and whose thickness solve places the scores (else solved here).
 pub(crate) fn pdf(
     design: &Design,
     model: &Model,
@@ -82,11 +83,19 @@ pub(crate) fn pdf(
     material: &crate::profile::Material,
     sheet: (f64, f64),
     flip_axis: FlipAxis,
-    pieces: Vec<crate::stage::seams::Piece>,
+    plot: Option<&crate::plot::Plan>,
 ) -> Result<Vec<u8>, CommandError> {
-    let mut info =
-        crate::guide::GuideInfo::of(&design.name, model, paper, material, sheet, flip_axis);
-    info.pieces = pieces;
+    let name = &design.name;
+    let mut info = match plot {
+        Some(p) => {
+            let t = p.thickness.clone();
+            crate::guide::GuideInfo::placed(name, model, paper, material, sheet, flip_axis, t)
+        }
+        None => crate::guide::GuideInfo::of(name, model, paper, material, sheet, flip_axis),
+    };
+    info.pieces = plot
+        .and_then(|p| p.tiling.as_ref())
+        .map_or_else(Vec::new, |t| t.0.pieces.clone());
     // The sequence shows the simulated path; a sheet that does not settle shows the folded form.
     info.path = super::folding::path_of(design, model, crate::mechanics::DEFAULT_STATES)?.ok();
     let pages = crate::guide::pages(&model.pattern, &info).map_err(in_file(&design.file))?;

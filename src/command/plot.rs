@@ -139,10 +139,6 @@ pub fn run(design: &Design, request: &PlotRequest) -> Result<PlotOutcome, Comman
     let mut files = crate::plot::render(&plan, &design.name, formats, &options).map_err(input)?;
     let mut manifest = Manifest::new(&design.name, &options, &plan, &files);
     if request.guide {
-        let pieces = plan
-            .tiling
-            .as_ref()
-            .map_or_else(Vec::new, |t| t.0.pieces.clone());
         let sheet = (w, h);
         let bytes = super::guide::pdf(
             design,
@@ -151,7 +147,7 @@ pub fn run(design: &Design, request: &PlotRequest) -> Result<PlotOutcome, Comman
             &options.material,
             sheet,
             options.flip_axis,
-            pieces,
+            Some(&plan),
         )?;
         let file = OutputFile::guide(format!("{}-guide.pdf", design.name), bytes);
         manifest.files.push(file.entry.clone());

@@ -50,7 +50,8 @@ pub struct GuideInfo {
 pub const A4_MM: (f64, f64) = (210.0, 297.0);
 
 impl GuideInfo {
-    /// What the guide of a built model says besides its crease pattern.
+    /// What the guide of a built model says besides its crease pattern, with the scores where
+    /// the thickness stage of `material` puts them.
     pub fn of(
         name: &str,
         model: &crate::model::Model,
@@ -60,6 +61,23 @@ impl GuideInfo {
         flip_axis: FlipAxis,
     ) -> GuideInfo {
         let segments = crate::job::Segment::all(&model.pattern);
+        let thickness = crate::stage::thickness::Thickness::new(&segments, material);
+        GuideInfo::placed(
+            name, model, paper_mm, material, sheet_mm, flip_axis, thickness,
+        )
+    }
+
+    /// [`GuideInfo::of`] with the thickness solve already made (a plot's, of the same
+    /// pattern and material), so it is not solved twice.
+    pub fn placed(
+        name: &str,
+        model: &crate::model::Model,
+        paper_mm: (f64, f64),
+        material: &crate::profile::Material,
+        sheet_mm: (f64, f64),
+        flip_axis: FlipAxis,
+        thickness: crate::stage::thickness::Thickness,
+    ) -> GuideInfo {
         GuideInfo {
             name: name.to_string(),
             paper_mm: DVec2::new(paper_mm.0, paper_mm.1),
@@ -74,7 +92,7 @@ impl GuideInfo {
             outside: model.outside.as_str().to_string(),
             pieces: Vec::new(),
             path: None,
-            thickness: Some(crate::stage::thickness::Thickness::new(&segments, material)),
+            thickness: Some(thickness),
         }
     }
 }

@@ -250,6 +250,8 @@ pub struct Plan {
     pub warnings: Vec<String>,
     /// Notes: sheets with no room for the 100 mm reference square.
     pub notes: Vec<String>,
+    /// The thickness solve the scores were placed by (the fold guide draws them there).
+    pub thickness: stage::thickness::Thickness,
 }
 
 /// The segments of the full crease pattern.
@@ -337,6 +339,7 @@ pub(crate) fn plan_with(
         tiling,
         warnings,
         notes,
+        thickness: closure,
     })
 }
 

@@ -109,9 +109,21 @@ fn guide_papers_and_plot_guide() {
         plot.to_str().unwrap(),
     ])
     .ok();
-    assert!(plot.join("flap-quad-guide.pdf").exists());
     let manifest = std::fs::read_to_string(plot.join("manifest.json")).unwrap();
     assert!(manifest.contains("flap-quad-guide.pdf"));
+    // The plot's guide draws the scores where the plot's own thickness solve put them: the
+    // same guide, to the byte, as `guide` solving it again.
+    let alone = out.join("alone.pdf");
+    tuckplot([
+        "guide",
+        "samples/flap-quad.toml",
+        "--out",
+        alone.to_str().unwrap(),
+    ])
+    .ok();
+    let with_plot = std::fs::read(plot.join("flap-quad-guide.pdf")).unwrap();
+    assert!(with_plot.starts_with(b"%PDF"));
+    assert_eq!(with_plot, std::fs::read(&alone).unwrap());
 }
 
 /// The dome's design text (no edits, no tucks) with every radius multiplied by `k`.
