@@ -427,7 +427,7 @@ try {
   // the CP their creases, with no face hover targets; on release the full form comes back and
   // the CP's faces become hoverable.
   const radii = [...Array(50)].map((_, i) => (20 + 1.5 * (i + 1) + ((i + 1) % 2 ? 0.6 : 0)).toFixed(3));
-  writeFileSync(design, `format = 1\nname = "big"\n[shape]\norder = 48\nphi_deg = 120.0\nradii_mm = [${radii.join(', ')}]\nbranch = [${Array(49).fill(1).join(', ')}]\n`);
+  writeFileSync(design, `format = 1\nname = "big"\n[shape]\norder = 48\nphi_deg = 120.0\nradii_mm = [${radii.join(', ')}]\nbranch = [${Array(49).fill(1).join(', ')}]\n[fabrication]\nsheet_mm = [150.0, 150.0]\n`);
   await page.waitForFunction(() => window.studio.view?.report.name === 'big', null, { timeout: 60000 });
   await settled();
   const drawnNow = () => page.evaluate(() => {
@@ -439,6 +439,15 @@ try {
       hover: document.querySelectorAll('#cp polygon.face').length, builds: window.studio.builds, near: window.studio.view.near ?? null };
   });
   const full = await drawnNow();
+  // The sheet's label sits above the sheet and the pattern (here taller than its sheet), over
+  // no crease.
+  const label = await page.evaluate(() => {
+    const text = [...document.querySelectorAll('#cp text')].find((t) => t.textContent.startsWith('sheet '));
+    const top = Math.min(...[...document.querySelectorAll('#cp path.crease')].map((p) => p.getBoundingClientRect().top));
+    const r = window.studio.view.report.size_cp_mm, sheet = window.studio.view.sheet;
+    return { bottom: text.getBoundingClientRect().bottom, top, over: r[1] > sheet.h };
+  });
+  assert.ok(label.over && label.bottom <= label.top, JSON.stringify(label));
   assert.ok(full.of > 4000 && full.faces === full.of && full.segments === full.creases, JSON.stringify(full));
   const bigAim = await page.evaluate(() => {
     const v = window.studioApi.view3d();
@@ -461,7 +470,9 @@ try {
   assert.ok(released.near === null && released.of === full.of && released.faces === released.of, JSON.stringify(released));
   assert.ok(released.segments === released.creases && released.hover === released.of, JSON.stringify(released));
   step(`a big pattern (${full.of} faces): a drag's views hold ${dragging.of} faces and ${dragging.creases} of ${full.creases} creases, all drawn; released, all of them and ${released.hover} hover targets`);
-  // The server dies: the page says so, Save and the buttons are off, the edits stay.
+  // The server dies: the page says so, Save and the buttons are off, the edits stay. (Its
+  // closure answered first: an answer that arrives after the kill rightly says it was alive.)
+  await page.waitForFunction(() => window.studio.closureFor === JSON.stringify(window.studio.doc) && !window.studio.closureBusy, null, { timeout: 120000 });
   server.kill();
   await page.evaluate(() => window.studioApi.undo());
   await page.waitForFunction(() => document.getElementById('status').textContent === 'server not answering', null, { timeout: 10000 });

@@ -202,8 +202,9 @@ export class CpView {
       });
     }
     const fit = sheet.fits ? 'fits one sheet' : `${sheet.tiles[0]} x ${sheet.tiles[1]} tiles`;
+    // Above the sheet or the pattern, whichever reaches higher (never over the creases).
     this.label(`sheet ${sheet.w} x ${sheet.h} mm, margin ${sheet.margin} mm: ${fit}`,
-      cx - sheet.w / 2, cy + sheet.h / 2 + pad * 0.3);
+      cx - sw / 2, cy + sh / 2 + pad * 0.3);
   }
 
   // The linked highlight from the 3D view: `{ face }` or null.
