@@ -287,17 +287,24 @@ fn drawn(design: &Design, model: &Model, near: Option<Near>) -> View {
         .iter()
         .map(|f| near.is_none_or(|n| n.holds(copy_of(f), order)))
         .collect();
-    // The held faces' vertices, numbered in the order the held faces first use them.
-    let mut number = vec![usize::MAX; p.cp.len()];
-    let mut kept = Vec::with_capacity(p.cp.len());
-    for (f, _) in p.faces.iter().zip(&held).filter(|(_, h)| **h) {
-        for &v in &f.v {
-            if number[v] == usize::MAX {
-                number[v] = kept.len();
-                kept.push(v);
+    // The whole form keeps the pattern's vertex numbers (a fold path's states are given by
+    // them); a drag's view numbers its faces' vertices in the order its faces first use them.
+    let (number, kept) = if near.is_none() {
+        let all: Vec<usize> = (0..p.cp.len()).collect();
+        (all.clone(), all)
+    } else {
+        let mut number = vec![usize::MAX; p.cp.len()];
+        let mut kept = Vec::new();
+        for (f, _) in p.faces.iter().zip(&held).filter(|(_, h)| **h) {
+            for &v in &f.v {
+                if number[v] == usize::MAX {
+                    number[v] = kept.len();
+                    kept.push(v);
+                }
             }
         }
-    }
+        (number, kept)
+    };
     View {
         report,
         order,
@@ -563,6 +570,10 @@ mod tests {
         let whole = view(&design, &model);
         let order = whole.order;
         assert_eq!((order, whole.wedge_faces * order), (8, whole.faces.len()));
+        // The whole view's vertices are the pattern's, in its numbering.
+        let faces: Vec<[usize; 3]> = whole.faces.iter().map(|f| f.v).collect();
+        let pattern: Vec<[usize; 3]> = model.pattern.faces.iter().map(|f| f.v).collect();
+        assert_eq!((whole.cp.len(), faces), (model.pattern.cp.len(), pattern));
         let near = Near { copy: 0, reach: 1 };
         let part = view_near(&design, &model, near);
         assert_eq!(part.near, Some(near));
