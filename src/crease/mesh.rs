@@ -188,6 +188,38 @@ pub struct MeshBuilder {
 /// always lies in its own cell (one lookup, not nine), far below any edge of a pattern.
 const CELL_PER_MERGE: f64 = 64.0;
 
+/// `(smaller id, larger id, face, local edge index)` for every face edge, sorted: the faces of
+/// one edge become neighbours, in a deterministic order. A counting sort on the smaller id
+/// (`vertices` of them), then a sort of each vertex's few edges: the order of a full sort.
+fn sorted_edges(faces: &[Face], vertices: usize) -> Vec<(usize, usize, usize, usize)> {
+    let ends = |face: &Face, e: usize| {
+        let (a, b) = (face.v[e], face.v[(e + 1) % 3]);
+        (a.min(b), a.max(b))
+    };
+    let mut start = vec![0usize; vertices + 1];
+    for face in faces {
+        for e in 0..3 {
+            start[ends(face, e).0 + 1] += 1;
+        }
+    }
+    for v in 0..vertices {
+        start[v + 1] += start[v];
+    }
+    let mut next = start.clone();
+    let mut half = vec![(0, 0, 0, 0); faces.len() * 3];
+    for (f, face) in faces.iter().enumerate() {
+        for e in 0..3 {
+            let (lo, hi) = ends(face, e);
+            half[next[lo]] = (lo, hi, f, e);
+            next[lo] += 1;
+        }
+    }
+    for v in 0..vertices {
+        half[start[v]..start[v + 1]].sort_unstable();
+    }
+    half
+}
+
 impl MeshBuilder {
     /// A builder for a model of scale `L`.
     pub fn new(scale: f64, tol: &Tolerances) -> MeshBuilder {
@@ -259,17 +291,7 @@ impl MeshBuilder {
 
     /// Classify every edge and compute fold angles (`flat` in radians).
     pub fn finish(self, context: &EdgeContext, flat: f64) -> Result<CreasePattern, GeometryError> {
-        // (smaller id, larger id, face, local edge index) for every face edge, sorted: the
-        // faces of one edge become neighbours, in a deterministic order.
-        let mut half: Vec<(usize, usize, usize, usize)> = Vec::with_capacity(self.faces.len() * 3);
-        for (f, face) in self.faces.iter().enumerate() {
-            for e in 0..3 {
-                let a = face.v[e];
-                let b = face.v[(e + 1) % 3];
-                half.push((a.min(b), a.max(b), f, e));
-            }
-        }
-        half.sort_unstable();
+        let half = sorted_edges(&self.faces, self.cp.len());
         let mut creases = Vec::new();
         let mut i = 0;
         while i < half.len() {
@@ -370,5 +392,36 @@ mod tests {
             b.vertex(DVec2::splat(side), DVec3::X),
             Err(GeometryError::InconsistentVertexMerge { .. })
         ));
+    }
+
+    /// The counting sort gives the full sort's order, for faces that share vertices and
+    /// edges in any order.
+    #[test]
+    fn edges_sort_as_a_full_sort_does() {
+        let mut rng = crate::seeded::Rng::new(7);
+        let vertices = 40;
+        let faces: Vec<Face> = (0..300)
+            .map(|k| Face {
+                v: [0; 3].map(|_| rng.below(vertices)),
+                strip: [k, k + 1, k + 2],
+                origin: FaceOrigin::Surface {
+                    triangle: 2,
+                    copy: 0,
+                    mirrored: false,
+                },
+            })
+            .collect();
+        let mut full: Vec<_> = faces
+            .iter()
+            .enumerate()
+            .flat_map(|(f, face)| {
+                (0..3).map(move |e| {
+                    let (a, b) = (face.v[e], face.v[(e + 1) % 3]);
+                    (a.min(b), a.max(b), f, e)
+                })
+            })
+            .collect();
+        full.sort_unstable();
+        assert_eq!(sorted_edges(&faces, vertices), full);
     }
 }

@@ -30,13 +30,14 @@ pub fn surface_builder(strip: &Strip, tol: &Tolerances) -> Result<MeshBuilder, G
     let mut builder = MeshBuilder::new(strip.scale(), tol);
     for copy in 0..frame.order() {
         for mirrored in [false, true] {
+            let turn = frame.copy(copy, mirrored);
             for i in 2..=strip.last() {
                 let mut idx = ccw_triangle(i);
                 if mirrored {
                     idx.reverse();
                 }
-                let cp = idx.map(|j| frame.copy2(copy, mirrored, strip.cp[j]));
-                let folded = idx.map(|j| frame.copy3(copy, mirrored, strip.folded[j]));
+                let cp = idx.map(|j| turn.map2(strip.cp[j]));
+                let folded = idx.map(|j| turn.map3(strip.folded[j]));
                 builder.add_face(
                     cp,
                     folded,

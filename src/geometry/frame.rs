@@ -114,24 +114,59 @@ impl Frame {
         x - 2.0 * x.dot(m) * m
     }
 
+    /// Copy `(k, mirrored)` of the half-wedge: its rotation computed once, for many points.
+    pub fn copy(&self, k: usize, mirrored: bool) -> WedgeCopy {
+        WedgeCopy {
+            frame: *self,
+            mirrored,
+            turn: {
+                let (s, c) = (2.0 * k as f64 * self.theta).sin_cos();
+                DVec2::new(c, s)
+            },
+        }
+    }
+
     /// Copy `(k, mirrored)` of the half-wedge in the CP: `Rot(2 k theta) o M_B^m`.
     pub fn copy2(&self, k: usize, mirrored: bool, x: DVec2) -> DVec2 {
-        let x = if mirrored {
-            self.mirror2(Parity::Odd, x)
-        } else {
-            x
-        };
-        DVec2::from_angle(2.0 * k as f64 * self.theta).rotate(x)
+        self.copy(k, mirrored).map2(x)
     }
 
     /// Copy `(k, mirrored)` of the half-wedge in 3D: `Rz(2 k theta) o M_odd^m`.
     pub fn copy3(&self, k: usize, mirrored: bool, x: DVec3) -> DVec3 {
-        let x = if mirrored {
-            self.mirror3(Parity::Odd, x)
+        self.copy(k, mirrored).map3(x)
+    }
+}
+
+/// One copy `(k, mirrored)` of the half-wedge (S9), as [`Frame::copy`] makes it: its points are
+/// [`rotate_z`]'s to the bit (the fins' copies turn by it), without a `sin_cos` each.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WedgeCopy {
+    frame: Frame,
+    mirrored: bool,
+    /// `(cos, sin)` of the rotation `2 k theta`.
+    turn: DVec2,
+}
+
+impl WedgeCopy {
+    /// The CP point: `Rot(2 k theta) o M_B^m`.
+    pub fn map2(&self, x: DVec2) -> DVec2 {
+        let x = if self.mirrored {
+            self.frame.mirror2(Parity::Odd, x)
         } else {
             x
         };
-        rotate_z(x, 2.0 * k as f64 * self.theta)
+        self.turn.rotate(x)
+    }
+
+    /// The 3D point: `Rz(2 k theta) o M_odd^m`.
+    pub fn map3(&self, x: DVec3) -> DVec3 {
+        let x = if self.mirrored {
+            self.frame.mirror3(Parity::Odd, x)
+        } else {
+            x
+        };
+        let (c, s) = (self.turn.x, self.turn.y);
+        DVec3::new(c * x.x - s * x.y, s * x.x + c * x.y, x.z)
     }
 }
 
@@ -163,6 +198,36 @@ mod tests {
 
     fn frame() -> Frame {
         Frame::new(8)
+    }
+
+    /// A copy's points are, to the bit, the mirror then `rotate_z` by `2 k theta` (as the fins'
+    /// copies are made), and in the CP the same turn of the CP mirror.
+    #[test]
+    fn a_wedge_copy_is_the_turn_of_its_mirror_to_the_bit() {
+        let f = Frame::new(48);
+        let points = [DVec3::new(0.3, 188.7, -13.1), DVec3::new(-12.0, 7.25, 61.4)];
+        for k in [0, 1, 7, 24, 47] {
+            for mirrored in [false, true] {
+                let copy = f.copy(k, mirrored);
+                let angle = 2.0 * k as f64 * f.theta();
+                for x in points {
+                    let m = if mirrored {
+                        f.mirror3(Parity::Odd, x)
+                    } else {
+                        x
+                    };
+                    assert_eq!(copy.map3(x), rotate_z(m, angle));
+                    let p = DVec2::new(x.x, x.y);
+                    let m = if mirrored {
+                        f.mirror2(Parity::Odd, p)
+                    } else {
+                        p
+                    };
+                    let turned = rotate_z(m.extend(0.0), angle);
+                    assert_eq!(copy.map2(p), DVec2::new(turned.x, turned.y));
+                }
+            }
+        }
     }
 
     #[test]

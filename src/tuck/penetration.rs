@@ -30,6 +30,11 @@ impl Boxed {
     fn near(&self, other: &Boxed, tol: f64) -> bool {
         self.lo.cmple(other.hi + tol).all() && other.lo.cmple(self.hi + tol).all()
     }
+
+    /// Whether the box meets the closed box `lo..hi` (touching counts, as in [`BoxIndex`]).
+    fn meets(&self, lo: DVec3, hi: DVec3) -> bool {
+        self.lo.cmple(hi).all() && lo.cmple(self.hi).all()
+    }
 }
 
 /// One contact found.
@@ -46,10 +51,22 @@ pub struct Hit {
 }
 
 /// The surface triangles (all 2N copies), prepared once for many fin tests.
+///
+/// Every query comes from a wedge-0 probe, so the R-tree holds the triangles whose box comes
+/// near wedge 0; the others get theirs when a query box first reaches out of wedge 0's box (a
+/// fin that sticks out), not before (a surface with no such fin never pays for it).
 #[derive(Debug, Clone)]
 pub struct SurfaceSet {
     items: Vec<(FaceOrigin, Boxed)>,
+    /// The R-tree over the items near wedge 0, by their place in `indexed`.
     index: BoxIndex<[f64; 3]>,
+    indexed: Vec<usize>,
+    /// The other items, and their R-tree once a query needs it.
+    others: Vec<usize>,
+    others_index: std::sync::OnceLock<BoxIndex<[f64; 3]>>,
+    /// Wedge 0's box (lower, upper corner), grown by the tolerance: a query box inside it
+    /// meets indexed items only.
+    reach: (DVec3, DVec3),
     tol: f64,
 }
 
@@ -64,8 +81,9 @@ impl SurfaceSet {
         let mut items = Vec::new();
         for copy in 0..frame.order() {
             for mirrored in [false, true] {
+                let turn = frame.copy(copy, mirrored);
                 for i in 2..=strip.last() {
-                    let tri = ccw_triangle(i).map(|j| frame.copy3(copy, mirrored, strip.folded[j]));
+                    let tri = ccw_triangle(i).map(|j| turn.map3(strip.folded[j]));
                     items.push((
                         FaceOrigin::Surface {
                             triangle: i,
@@ -77,21 +95,52 @@ impl SurfaceSet {
                 }
             }
         }
-        let index = BoxIndex::new(items.iter().map(|(_, b)| corners(b, 0.0)));
+        let tol = tol.tri_rel * strip.scale();
+        let (lo, hi) = items.iter().filter(|(origin, _)| origin.in_wedge0()).fold(
+            (DVec3::INFINITY, DVec3::NEG_INFINITY),
+            |(lo, hi), (_, b)| (lo.min(b.lo), hi.max(b.hi)),
+        );
+        let reach = (lo - tol, hi + tol);
+        let (indexed, others): (Vec<usize>, Vec<usize>) =
+            (0..items.len()).partition(|&k| items[k].1.meets(reach.0, reach.1));
+        let index = BoxIndex::new(indexed.iter().map(|&k| corners(&items[k].1, 0.0)));
         SurfaceSet {
             items,
             index,
-            tol: tol.tri_rel * strip.scale(),
+            indexed,
+            others,
+            others_index: std::sync::OnceLock::new(),
+            reach,
+            tol,
         }
+    }
+
+    /// The items whose boxes meet the box `b` grown by the tolerance (touching counts), in
+    /// order.
+    fn meeting(&self, b: &Boxed) -> Vec<usize> {
+        let (lo, hi) = corners(b, self.tol);
+        let mut found: Vec<usize> = self
+            .index
+            .meeting(lo, hi)
+            .into_iter()
+            .map(|k| self.indexed[k])
+            .collect();
+        let inside = DVec3::from_array(lo).cmpge(self.reach.0).all()
+            && DVec3::from_array(hi).cmple(self.reach.1).all();
+        if !inside {
+            let index = self.others_index.get_or_init(|| {
+                BoxIndex::new(self.others.iter().map(|&k| corners(&self.items[k].1, 0.0)))
+            });
+            let out = index.meeting(lo, hi);
+            found.extend(out.into_iter().map(|k| self.others[k]));
+            found.sort_unstable();
+        }
+        found
     }
 
     /// The surface triangles whose boxes come within the tolerance of `b`, in order.
     fn near(&self, b: &Boxed) -> impl Iterator<Item = &(FaceOrigin, Boxed)> {
-        let (lo, hi) = corners(b, self.tol);
-        self.index
-            .meeting(lo, hi)
-            .into_iter()
-            .map(|k| &self.items[k])
+        self.meeting(b).into_iter().map(|k| &self.items[k])
     }
 
     /// S11 `surface_self`: every surface face of wedge 0 against all surface faces, each
@@ -102,8 +151,7 @@ impl SurfaceSet {
             if !probe.in_wedge0() {
                 continue;
             }
-            let (lo, hi) = corners(pb, self.tol);
-            let others = self.index.meeting(lo, hi).into_iter();
+            let others = self.meeting(pb).into_iter();
             let untested = others
                 .filter(|&j| j > i || !self.items[j].0.in_wedge0())
                 .map(|j| &self.items[j]);
@@ -208,4 +256,66 @@ pub fn penetration_free(fins: &[&Fin], hits: &[Hit]) -> bool {
         && fins
             .iter()
             .all(|f| f.class != FinClass::Mixed && f.tip_consistent)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{ForwardSpec, forward};
+
+    /// The R-tree over wedge 0's neighbourhood, with the scan of the rest, finds what testing
+    /// every surface triangle finds: for wedge-0 probes and for boxes far out of wedge 0.
+    #[test]
+    fn the_surface_finds_what_every_triangle_finds() {
+        let tol = Tolerances::default();
+        let spec = ForwardSpec {
+            order: 24,
+            phi: 120f64.to_radians(),
+            radii: (0..21)
+                .map(|k| 22.1 + 3.0 * k as f64 + 0.9 * (k % 2) as f64)
+                .collect(),
+            branch: vec![],
+            free_angles: Default::default(),
+        };
+        let strip = forward(&spec, &tol).unwrap();
+        let surface = SurfaceSet::new(&strip, &tol);
+        assert!(
+            surface.others.len() > surface.indexed.len(),
+            "most triangles lie far from wedge 0: {} indexed, {} not",
+            surface.indexed.len(),
+            surface.others.len()
+        );
+        let every = |b: &Boxed| -> Vec<usize> {
+            let (lo, hi) = corners(b, surface.tol);
+            let (lo, hi) = (DVec3::from_array(lo), DVec3::from_array(hi));
+            (0..surface.items.len())
+                .filter(|&k| surface.items[k].1.meets(lo, hi))
+                .collect()
+        };
+        let wedge0: Vec<Boxed> = surface
+            .items
+            .iter()
+            .filter(|(o, _)| o.in_wedge0())
+            .map(|(_, b)| *b)
+            .collect();
+        for b in &wedge0 {
+            assert_eq!(surface.meeting(b), every(b));
+        }
+        assert!(
+            surface.others_index.get().is_none(),
+            "wedge 0's own probes stay in its box"
+        );
+        // A wedge-0 triangle turned a radian about the axis: among other copies' triangles.
+        let turned = |b: &Boxed| Boxed::new(b.tri.map(|x| rotate_z(x, 1.0)));
+        let mut outside = 0;
+        for probe in wedge0.iter().map(turned) {
+            let found = surface.meeting(&probe);
+            assert_eq!(found, every(&probe));
+            outside += usize::from(found.iter().any(|k| surface.others.contains(k)));
+        }
+        assert!(
+            outside > 0,
+            "some turned probes meet triangles out of the R-tree"
+        );
+    }
 }
