@@ -86,13 +86,9 @@ pub(crate) fn pdf(
     plot: Option<&crate::plot::Plan>,
 ) -> Result<Vec<u8>, CommandError> {
     let name = &design.name;
-    let mut info = match plot {
-        Some(p) => {
-            let t = p.thickness.clone();
-            crate::guide::GuideInfo::placed(name, model, paper, material, sheet, flip_axis, t)
-        }
-        None => crate::guide::GuideInfo::of(name, model, paper, material, sheet, flip_axis),
-    };
+    let solved = plot.map(|p| p.thickness.clone());
+    let mut info =
+        crate::guide::GuideInfo::of(name, model, paper, material, sheet, flip_axis, solved);
     info.pieces = plot
         .and_then(|p| p.tiling.as_ref())
         .map_or_else(Vec::new, |t| t.0.pieces.clone());

@@ -51,7 +51,8 @@ pub const A4_MM: (f64, f64) = (210.0, 297.0);
 
 impl GuideInfo {
     /// What the guide of a built model says besides its crease pattern, with the scores where
-    /// the thickness stage of `material` puts them.
+    /// the thickness stage of `material` puts them: `solved` when that solve is already made (a
+    /// plot's, of the same pattern and material, so it is not made twice), else solved here.
     pub fn of(
         name: &str,
         model: &crate::model::Model,
@@ -59,25 +60,12 @@ impl GuideInfo {
         material: &crate::profile::Material,
         sheet_mm: (f64, f64),
         flip_axis: FlipAxis,
+        solved: Option<crate::stage::thickness::Thickness>,
     ) -> GuideInfo {
-        let segments = crate::job::Segment::all(&model.pattern);
-        let thickness = crate::stage::thickness::Thickness::new(&segments, material);
-        GuideInfo::placed(
-            name, model, paper_mm, material, sheet_mm, flip_axis, thickness,
-        )
-    }
-
-    /// [`GuideInfo::of`] with the thickness solve already made (a plot's, of the same
-    /// pattern and material), so it is not solved twice.
-    pub fn placed(
-        name: &str,
-        model: &crate::model::Model,
-        paper_mm: (f64, f64),
-        material: &crate::profile::Material,
-        sheet_mm: (f64, f64),
-        flip_axis: FlipAxis,
-        thickness: crate::stage::thickness::Thickness,
-    ) -> GuideInfo {
+        let thickness = solved.unwrap_or_else(|| {
+            let segments = crate::job::Segment::all(&model.pattern);
+            crate::stage::thickness::Thickness::new(&segments, material)
+        });
         GuideInfo {
             name: name.to_string(),
             paper_mm: DVec2::new(paper_mm.0, paper_mm.1),

@@ -249,6 +249,7 @@ mod tests {
             &crate::profile::material("polypropylene-0.75mm").unwrap(),
             (500.0, 500.0),
             crate::job::FlipAxis::Vertical,
+            None,
         );
         (model.pattern, info)
     }

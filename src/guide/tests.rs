@@ -226,6 +226,7 @@ fn sample(name: &str) -> (CreasePattern, GuideInfo) {
         &crate::profile::material("polypropylene-0.75mm").unwrap(),
         (500.0, 500.0),
         FlipAxis::Vertical,
+        None,
     );
     (model.pattern, info)
 }
@@ -608,6 +609,7 @@ fn a_tiled_plots_guide_shows_its_pieces_and_its_pages_are_named_apart_from_them(
         &crate::profile::material("polypropylene-0.75mm").unwrap(),
         (300.0, 300.0),
         FlipAxis::Vertical,
+        None,
     );
     let untiled = pages(&model.pattern, &info).unwrap().len();
     info.pieces = tiling.pieces.clone();
